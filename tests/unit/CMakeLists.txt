@@ -1,0 +1,1 @@
+kiosk_add_all_subdirectories()
