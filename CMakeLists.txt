@@ -36,9 +36,7 @@ if(NOT KIOSK_FUZZ)
 endif()
 
 include(tools/setup/kiosk_targets.cmake)
-if(NOT KIOSK_FUZZ)
-  enable_testing()
-endif()
+enable_testing()
 
 add_subdirectory(runtime)
 add_subdirectory(hal)

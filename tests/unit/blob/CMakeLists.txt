@@ -1,0 +1,1 @@
+kiosk_add_test(blob_test SOURCES blob_test.cpp LIBS kiosk_blob)

@@ -1,0 +1,99 @@
+// blobtool: what an operator or content author runs to look inside a blob.
+//
+//   blobtool info FILE [--json]   kind, versions, sections (tag, offset, size, count, hash ok)
+//   blobtool verify FILE          exit 0 when intact; otherwise one line naming the file, the
+//                                 section and the problem, and exit 1
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "blob/reader.hpp"
+#include "core/file_io.hpp"
+
+namespace {
+
+using kiosk::blob::BlobReport;
+using kiosk::blob::fourcc_text;
+
+std::string hex(const std::uint8_t* bytes, std::size_t n) {
+  static const char* digits = "0123456789abcdef";
+  std::string s;
+  for (std::size_t i = 0; i < n; ++i) {
+    s += digits[bytes[i] >> 4];
+    s += digits[bytes[i] & 15];
+  }
+  return s;
+}
+
+nlohmann::json report_json(const std::string& path, const BlobReport& r) {
+  nlohmann::json j;
+  j["file"] = path;
+  j["intact"] = r.problems.empty();
+  j["problems"] = r.problems;
+  if (!r.header_ok) return j;
+  j["kind"] = fourcc_text(r.header.kind);
+  j["format_version"] = std::to_string(r.header.format_major) + "." + std::to_string(r.header.format_minor);
+  j["content_version"] = r.header.content_version;
+  j["build_id"] = hex(r.header.build_id, 16);
+  j["total_size"] = r.header.total_size;
+  j["sections"] = nlohmann::json::array();
+  for (const auto& s : r.sections)
+    j["sections"].push_back({{"tag", fourcc_text(s.entry.tag)},
+                             {"offset", s.entry.offset},
+                             {"size", s.entry.size},
+                             {"count", s.entry.element_count},
+                             {"in_bounds", s.in_bounds},
+                             {"hash_ok", s.hash_ok}});
+  return j;
+}
+
+void print_text(const std::string& path, const BlobReport& r) {
+  std::printf("%s\n", path.c_str());
+  if (r.header_ok) {
+    std::printf("  kind %s, format %u.%u, content version %llu, %llu bytes, %u sections\n",
+                fourcc_text(r.header.kind).c_str(), r.header.format_major, r.header.format_minor,
+                static_cast<unsigned long long>(r.header.content_version),
+                static_cast<unsigned long long>(r.header.total_size), r.header.section_count);
+    std::printf("  build id %s\n", hex(r.header.build_id, 16).c_str());
+    std::printf("  %-4s %10s %12s %10s  %s\n", "tag", "offset", "size", "count", "hash");
+    for (const auto& s : r.sections)
+      std::printf("  %-4s %10llu %12llu %10llu  %s\n", fourcc_text(s.entry.tag).c_str(),
+                  static_cast<unsigned long long>(s.entry.offset), static_cast<unsigned long long>(s.entry.size),
+                  static_cast<unsigned long long>(s.entry.element_count),
+                  !s.in_bounds ? "out of bounds" : s.hash_ok ? "ok" : "MISMATCH");
+  }
+  for (const auto& p : r.problems) std::printf("  problem: %s\n", p.c_str());
+}
+
+int usage() {
+  std::fprintf(stderr, "usage: blobtool info FILE [--json]\n       blobtool verify FILE\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) return usage();
+  std::string command = argv[1];
+  std::string path = argv[2];
+  bool json = argc > 3 && std::string(argv[3]) == "--json";
+  if (command != "info" && command != "verify") return usage();
+
+  auto file = kiosk::MappedFile::open(path);
+  if (!file) {
+    std::fprintf(stderr, "%s\n", file.error().message.c_str());
+    return 1;
+  }
+  BlobReport report = kiosk::blob::inspect(file->bytes(), path);
+  if (command == "verify") {
+    if (report.problems.empty()) return 0;
+    std::fprintf(stderr, "%s\n", report.problems.front().c_str());
+    return 1;
+  }
+  if (json)
+    std::cout << report_json(path, report).dump(2) << "\n";
+  else
+    print_text(path, report);
+  return report.problems.empty() ? 0 : 1;
+}
