@@ -6,8 +6,10 @@
 // line. write_bvh() writes a Clip back; read -> write -> read gives the same poses.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/result.hpp"
 #include "skeleton/clip.hpp"
@@ -23,12 +25,23 @@ struct BvhReadOptions {
   double scale = 1.0;  // file units -> metres (CMU files in inches*: 0.056444)
   JointPositionMode joint_positions = JointPositionMode::kDetect;
   std::size_t max_bytes = std::size_t(1) << 30;  // refuse absurd files before allocating
+  std::size_t max_values = std::size_t(1) << 27;  // frames x channels, checked before allocating
 };
 
 struct BvhInfo {
   int channel_count = 0;                 // values per frame line
   JointPositionMode joint_positions_used = JointPositionMode::kAddToOffset;
-  std::vector<std::string> channels;     // per joint, e.g. "Xposition Yposition Zposition Zrotation Xrotation Yrotation"
+  // Per skeleton joint (end sites included, with ""), e.g. "Xposition Yposition Zposition
+  // Zrotation Xrotation Yrotation".
+  std::vector<std::string> channels;
+  double frame_time_s = 0;               // as written; Clip::fps is its inverse, rounded to a
+                                         // whole number when within 0.01 % of one
+  // Non-root translations: the clip keeps one rest offset per joint (the effective translation
+  // at frame 0). When the root has a single child with position channels, that child's motion
+  // is folded into the root position (exact for it and its subtree) and it is named here.
+  std::string folded_joint;
+  double max_dropped_translation_m = 0;  // largest per-frame translation change dropped
+  int ignored_frame_lines = 0;           // non-blank lines after the last of "Frames:" frames
 };
 
 struct BvhClip {
