@@ -1,3 +1,3 @@
 # kiosk_planner: eq. (1) pose queries, graph search, playback, fingertip IK and gaze (issue 6).
-add_library(kiosk_planner arm_chain.cpp arm_ik.cpp)
+add_library(kiosk_planner arm_chain.cpp arm_ik.cpp inertializer.cpp)
 target_link_libraries(kiosk_planner PUBLIC kiosk_skeleton kiosk_core)

@@ -1,0 +1,54 @@
+// Transition blending by inertialisation: when playback jumps from one frame of the motion graph
+// to another, the difference between where the pose was going and where the new frame is
+// (per-joint rotation and root position, with their velocities) becomes an offset that decays
+// to zero, critically damped. Chosen over Kovar's linear blend because it needs only the current
+// and the new pose (no look-ahead of both clips), keeps velocity continuous at the jump, and
+// costs a few quaternion operations per joint per tick.
+//
+// Buffers are sized once by reset(joint_count); begin() and apply() never allocate.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <span>
+#include <vector>
+
+namespace kiosk::planner {
+
+// Rotation vector (axis × angle) of a quaternion, taking the short way round.
+Eigen::Vector3f quat_to_rotation_vector(const Eigen::Quaternionf& q);
+Eigen::Quaternionf rotation_vector_to_quat(const Eigen::Vector3f& v);
+
+// A pose and its velocity: root position (m) and velocity (m/s), local rotations and angular
+// velocities (rad/s, as rotation vectors in each joint's parent frame).
+struct PoseState {
+  Eigen::Vector3f root_position = Eigen::Vector3f::Zero();
+  Eigen::Vector3f root_velocity = Eigen::Vector3f::Zero();
+  std::span<const Eigen::Quaternionf> rotations;
+  std::span<const Eigen::Vector3f> angular_velocities;
+};
+
+class Inertializer {
+ public:
+  void reset(int joint_count);
+  void set_halflife(float halflife_s) { halflife_s_ = halflife_s; }
+
+  // At a jump: `source` is where the output was (pose and velocity), `destination` the new
+  // frame. Offsets accumulate with any transition still decaying.
+  void begin(const PoseState& source, const PoseState& destination);
+
+  // Advances the offsets by dt and adds them to the destination's pose, in place.
+  void apply(float dt_s, Eigen::Vector3f& root_position, std::span<Eigen::Quaternionf> rotations);
+
+  bool active() const { return active_; }
+
+ private:
+  float halflife_s_ = 0.1f;
+  bool active_ = false;
+  Eigen::Vector3f root_offset_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f root_velocity_offset_ = Eigen::Vector3f::Zero();
+  std::vector<Eigen::Vector3f> rotation_offsets_;  // rotation vectors
+  std::vector<Eigen::Vector3f> angular_velocity_offsets_;
+};
+
+}  // namespace kiosk::planner
