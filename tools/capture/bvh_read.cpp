@@ -235,7 +235,7 @@ class Converter {
     if (fold_ >= 0) out_.info.folded_joint = h_.joints[static_cast<std::size_t>(fold_)].name;
   }
 
-  void add_frame(const std::vector<double>& values) {
+  bool add_frame(const std::vector<double>& values) {
     const RawJoint& root = h_.joints[0];
     Eigen::Vector3d root_position = translation(root, values, absolute_);
     const Eigen::Quaterniond root_rotation = rotation(root, values);
@@ -251,7 +251,9 @@ class Converter {
             std::max(out_.info.max_dropped_translation_m, delta.norm() * std::abs(options_.scale));
       }
     }
-    out_.clip.root_positions.push_back((root_position * options_.scale).cast<float>());
+    const Eigen::Vector3f root_m = (root_position * options_.scale).cast<float>();
+    out_.clip.root_positions.push_back(root_m);
+    return root_m.allFinite();  // false when a value overflows a float in metres
   }
 
  private:
@@ -290,7 +292,9 @@ Result<BvhClip> parse_bvh(std::string_view text, const std::string& name, const 
   for (long long f = 0; f < header->frames; ++f) {
     if (Status st = read_frame_line(lex, f, values); !st) return st.error();
     if (f == 0) converter.first_frame(values);
-    converter.add_frame(values);
+    if (!converter.add_frame(values)) {
+      return lex.error(lex.line() - 1, "frame " + std::to_string(f) + ": root position out of range");
+    }
   }
   // Real exporters sometimes write more lines than "Frames:" says (Boxing_Toes.bvh: one more);
   // they are counted, not read.
