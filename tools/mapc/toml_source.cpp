@@ -20,7 +20,7 @@ class Parser {
   Error error_at(const toml::node* node, const std::string& what) const {
     std::string where = name_;
     if (node && node->source().begin.line > 0)
-      where += ":" + std::to_string(node->source().begin.line);
+      where.append(":").append(std::to_string(node->source().begin.line));
     return make_error(where + ": " + what);
   }
 
