@@ -1,0 +1,82 @@
+#include "planner/gaze.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "planner/damper.hpp"
+
+namespace kiosk::planner {
+namespace {
+
+int find_head(const Skeleton& s) {
+  for (const char* name : {"Head", "head", "HEAD"})
+    if (auto j = s.find(name)) return *j;
+  return -1;
+}
+
+// Rotation taking direction a to b, limited to max_angle.
+Eigen::Quaternionf limited_turn(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float max_angle) {
+  Eigen::Quaternionf q = Eigen::Quaternionf::FromTwoVectors(a, b);
+  Eigen::AngleAxisf aa(q);
+  if (aa.angle() > max_angle) aa.angle() = max_angle;
+  return Eigen::Quaternionf(aa);
+}
+
+}  // namespace
+
+void Gaze::init(const motion::MotionDatabase& db, GazeSettings settings) {
+  settings_ = settings;
+  const Skeleton& s = db.skeleton();
+  head_ = find_head(s);
+  if (head_ < 0) return;
+  neck_ = s.parents[head_] > 0 ? s.parents[head_] : -1;
+  // forward_local = mean over sampled frames of R_head⁻¹ · facing.
+  std::vector<Eigen::Quaternionf> scratch(s.joint_count()), rot(s.joint_count());
+  std::vector<Eigen::Vector3f> pos(s.joint_count());
+  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+  std::uint32_t step = std::max<std::uint32_t>(1, db.frame_count() / 200);
+  for (std::uint32_t f = 0; f < db.frame_count(); f += step) {
+    db.decode_model_pose(f, scratch, pos, rot);
+    float yaw = db.guide_facing_rad()[f];
+    sum += rot[head_].conjugate() * Eigen::Vector3f(std::sin(yaw), 0, std::cos(yaw));
+  }
+  if (sum.norm() > 1e-6f) forward_local_ = sum.normalized();
+}
+
+void Gaze::apply(const Eigen::Vector3f& target_world, float weight, float dt_s, std::span<Eigen::Quaternionf> local,
+                 std::span<const Eigen::Vector3f> model_positions, std::span<const Eigen::Quaternionf> model_rotations) {
+  if (head_ < 0) return;
+  if (!point_valid_) {
+    point_ = target_world;
+    point_valid_ = true;
+  }
+  // Spring the gaze point toward the target: decay the offset between them.
+  Eigen::Vector3f offset = point_ - target_world;
+  decay_critical(offset, point_velocity_, settings_.halflife_s, dt_s);
+  point_ = target_world + offset;
+  float rate = settings_.blend_rate_per_s * dt_s;
+  weight_ += std::clamp(std::clamp(weight, 0.0f, 1.0f) - weight_, -rate, rate);
+  if (weight_ <= 1e-4f) return;
+
+  Eigen::Vector3f to_target = point_ - model_positions[head_];
+  if (to_target.norm() < 1e-3f) return;
+  Eigen::Quaternionf head_world = model_rotations[head_];
+  Eigen::Quaternionf turn = limited_turn(face_forward(head_world), to_target.normalized(), settings_.max_angle_rad);
+  turn = Eigen::Quaternionf::Identity().slerp(weight_, turn);
+  // World-space turn D at a joint with parent rotation P: local' = P⁻¹·D·P·local.
+  if (neck_ >= 0) {
+    Eigen::Quaternionf neck_turn = Eigen::Quaternionf::Identity().slerp(settings_.neck_share, turn);
+    Eigen::Quaternionf p = model_rotations[neck_] * local[neck_].conjugate();
+    local[neck_] = (p.conjugate() * neck_turn * p * local[neck_]).normalized();
+    // The head's parent turned by neck_turn; the head takes the rest.
+    Eigen::Quaternionf rest = turn * neck_turn.conjugate();
+    Eigen::Quaternionf head_parent = neck_turn * model_rotations[neck_];
+    local[head_] = (head_parent.conjugate() * rest * head_parent * local[head_]).normalized();
+  } else {
+    Eigen::Quaternionf p = model_rotations[head_] * local[head_].conjugate();
+    local[head_] = (p.conjugate() * turn * p * local[head_]).normalized();
+  }
+}
+
+}  // namespace kiosk::planner

@@ -1,0 +1,54 @@
+// Head gaze over the captured head motion: toward the visitor between legs and toward the
+// pointed spot during a leg, shared between neck (40 %) and head (60 %), within the neck's range
+// (human-motion.md: rotation 70°, flexion 45° / extension 55°; one cone limit of 60° keeps
+// inside all of them), with the gaze point moved by a critically damped spring so the head
+// turns like a person's rather than snapping.
+//
+// The face's forward axis in the head's frame is learnt once from the data: averaged over the
+// frames, the head's rotation applied to this axis gives the body's facing.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <span>
+
+#include "motion/motion_database.hpp"
+
+namespace kiosk::planner {
+
+struct GazeSettings {
+  float max_angle_rad = 1.05f;   // 60°
+  float neck_share = 0.4f;
+  float halflife_s = 0.12f;      // of the gaze point's spring
+  float blend_rate_per_s = 4.0f; // how fast the gaze weight follows its goal
+};
+
+class Gaze {
+ public:
+  Gaze() = default;
+  // Finds neck and head ("Neck", "Head" by name, else the head end site's parents) and the
+  // face's forward axis. Without a head the gaze does nothing.
+  void init(const motion::MotionDatabase& db, GazeSettings settings = {});
+  bool enabled() const { return head_ >= 0; }
+
+  // Turns neck and head toward `target_world` with `weight` (0..1, smoothed here). Reads and
+  // writes local rotations; `model_rotations` / `model_positions` must be this pose's FK.
+  void apply(const Eigen::Vector3f& target_world, float weight, float dt_s, std::span<Eigen::Quaternionf> local,
+             std::span<const Eigen::Vector3f> model_positions, std::span<const Eigen::Quaternionf> model_rotations);
+
+  // Where the face points for a head rotation (model space).
+  Eigen::Vector3f face_forward(const Eigen::Quaternionf& head_rotation) const { return head_rotation * forward_local_; }
+  int head_joint() const { return head_; }
+
+ private:
+  GazeSettings settings_;
+  int neck_ = -1;
+  int head_ = -1;
+  Eigen::Vector3f forward_local_ = Eigen::Vector3f::UnitZ();
+  Eigen::Vector3f point_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f point_velocity_ = Eigen::Vector3f::Zero();
+  bool point_valid_ = false;
+  float weight_ = 0;
+};
+
+}  // namespace kiosk::planner

@@ -1,0 +1,60 @@
+// Dijkstra on a state's motion graph (paper, step 2): the cheapest way to play from one frame
+// to another. The nodes are frames; the edges are "play the next frame" and the graph's
+// transitions. Edge cost, in seconds-equivalent:
+//   dt                                        every frame played
+//   + jump_cost_s + jump_cost_per_m · d       a transition (d: its RMS joint distance)
+//   + stray_weight · |fingertip − segment| · dt   when a segment is set: how far the fingertip
+//                                             strays from the leg on the way
+// All buffers are sized once for the database; search() allocates nothing.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "motion/motion_database.hpp"
+#include "planner/segment.hpp"
+
+namespace kiosk::planner {
+
+struct SearchCosts {
+  float jump_cost_s = 0.05f;
+  float jump_cost_per_m = 2.0f;
+  float stray_weight_per_m = 20.0f;
+};
+
+class GraphSearch {
+ public:
+  explicit GraphSearch(const motion::MotionDatabase& db, SearchCosts costs = {});
+
+  // Writes the frames from `from` to `to` inclusive into `path` (cleared first; its capacity is
+  // kept). False when `to` cannot be reached from `from`, or the path would not fit in
+  // max_frames. `segment`, when given, adds the stray cost.
+  bool search(std::uint32_t from, std::uint32_t to, const BoardSegment* segment, std::size_t max_frames,
+              std::vector<std::uint32_t>& path);
+
+  std::uint32_t last_expanded() const { return expanded_; }
+
+ private:
+  struct Item {
+    float cost;
+    std::uint32_t frame;
+  };
+  void relax(std::uint32_t from, std::uint32_t to, float edge_cost);
+  float stray_cost(std::uint32_t frame, const BoardSegment* segment) const;
+  void push(Item item);
+  Item pop();
+
+  const motion::MotionDatabase* db_;
+  SearchCosts costs_;
+  float dt_s_;
+  std::vector<float> cost_;
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::uint32_t> stamp_;
+  std::vector<Item> heap_;
+  std::uint32_t search_id_ = 0;
+  std::uint32_t expanded_ = 0;
+};
+
+}  // namespace kiosk::planner

@@ -1,0 +1,245 @@
+#include "planner/guide_player.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planner/arm_ik.hpp"
+
+namespace kiosk::planner {
+namespace {
+
+// splitmix64: a small, portable, deterministic generator for the idle walk.
+std::uint64_t next_random(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+// The idle state's graph when the data has one, else the explain state's.
+std::uint32_t pick_idle_state(const motion::MotionDatabase& db) {
+  for (const char* name : {"idle", "listen"})
+    if (auto s = db.find_state(name); s && !s->graph_frames.empty()) return s->index;
+  if (auto s = db.explain_state()) return s->index;
+  return 0;
+}
+
+// ik-only's standing pose: of the idle graph's frames, the one with the hand lowest (hanging).
+std::uint32_t pick_neutral_frame(const motion::MotionDatabase& db, std::uint32_t idle_state) {
+  auto frames = db.state(idle_state).graph_frames;
+  std::uint32_t best = frames.empty() ? 0 : frames.front();
+  float lowest = std::numeric_limits<float>::infinity();
+  for (std::uint32_t f : frames)
+    if (db.fingertip_board_m()[f].y < lowest) {
+      lowest = db.fingertip_board_m()[f].y;
+      best = f;
+    }
+  return best;
+}
+
+}  // namespace
+
+GuidePlayer::GuidePlayer(const motion::MotionDatabase& db, PlayerSettings settings)
+    : db_(&db),
+      settings_(settings),
+      planner_(db, settings.variant, settings.plan),
+      corrector_(settings.correction),
+      dt_s_(1.0f / db.fps()),
+      board_lower_edge_m_(db.board().lower_edge_m),
+      rng_(settings.seed) {
+  std::size_t n = static_cast<std::size_t>(db.joint_count());
+  local_.assign(n, Eigen::Quaternionf::Identity());
+  last_local_ = scratch_ = local_;
+  model_rotations_ = local_;
+  last_angular_velocity_.assign(n, Eigen::Vector3f::Zero());
+  dest_angular_velocity_ = last_angular_velocity_;
+  model_positions_ = last_angular_velocity_;
+  timeline_.reserve(settings.timeline_capacity);
+  inertializer_.reset(db.joint_count());
+  gaze_.init(db, settings.gaze);
+  idle_state_ = pick_idle_state(db);
+  neutral_frame_ = pick_neutral_frame(db, idle_state_);
+}
+
+Result<std::unique_ptr<GuidePlayer>> GuidePlayer::create(const motion::MotionDatabase& db, PlayerSettings settings) {
+  if (db.frame_count() == 0) return make_error(db.name() + ": no frames");
+  if (!db.explain_state() || db.explain_state()->graph_frames.empty())
+    return make_error(db.name() + ": no explain state with a motion graph: nothing to explain a route with");
+  auto chain = find_arm_chain(db.skeleton(), db.fingertip_joint());
+  if (!chain) return make_error(db.name() + ": " + chain.error().message);
+  std::unique_ptr<GuidePlayer> player(new GuidePlayer(db, settings));
+  player->arm_ = *chain;
+  return player;
+}
+
+Eigen::Vector3f GuidePlayer::board_to_world(const Eigen::Vector3f& uvn) const {
+  return {uvn.x(), uvn.y() + board_lower_edge_m_, uvn.z()};
+}
+
+Eigen::Vector3f GuidePlayer::world_to_board(const Eigen::Vector3f& world) const {
+  return {world.x(), world.y() - board_lower_edge_m_, world.z()};
+}
+
+Status GuidePlayer::start_route(std::span<const BoardSegment> legs, const Eigen::Vector3f& visitor_world) {
+  if (legs.empty()) return make_error("planner: the route has no legs");
+  if (!visitor_world.allFinite()) return make_error("planner: the visitor position is not finite");
+  std::uint32_t from = have_previous_ ? previous_frame_ : neutral_frame_;
+  bool in_explain = db_->in_graph(from) && db_->frame_states()[from] == db_->explain_state()->index;
+  if (settings_.variant != Variant::kIkOnly && !in_explain) from = nearest_explain_frame(from);
+  if (Status s = planner_.begin(legs, visitor_world, from, neutral_frame_); !s) return s;
+  timeline_.clear();
+  cursor_ = 0;
+  corrector_.reset();
+  visitor_world_ = visitor_world;
+  // The first entry is the frame planning starts from: a jump into explain when it differs.
+  timeline_.push_back({from, 0, Phase::kApproach, 0.0f});
+  planner_.plan_next(timeline_);
+  explaining_ = true;
+  return {};
+}
+
+void GuidePlayer::stop_route() {
+  timeline_.clear();
+  cursor_ = 0;
+  explaining_ = false;
+}
+
+void GuidePlayer::plan_ahead() {
+  // Keep at least two seconds planned beyond the cursor.
+  if (explaining_ && !planner_.done() && timeline_.size() - cursor_ < static_cast<std::size_t>(2 * db_->fps()))
+    planner_.plan_next(timeline_);
+}
+
+// The explain graph frame nearest to `frame` by where the guide stands and where its hand is.
+std::uint32_t GuidePlayer::nearest_explain_frame(std::uint32_t frame) const {
+  Eigen::Vector3f root = motion::to_eigen(db_->guide_root_world_m()[frame]);
+  Eigen::Vector3f tip = motion::to_eigen(db_->fingertip_board_m()[frame]);
+  const motion::StateView explain = *db_->explain_state();
+  std::uint32_t best = explain.graph_frames.front();
+  float best_cost = std::numeric_limits<float>::infinity();
+  for (std::uint32_t f : explain.graph_frames) {
+    float c = (motion::to_eigen(db_->guide_root_world_m()[f]) - root).norm() +
+              0.5f * (motion::to_eigen(db_->fingertip_board_m()[f]) - tip).norm();
+    if (c < best_cost) {
+      best_cost = c;
+      best = f;
+    }
+  }
+  return best;
+}
+
+// Idle: play on; at the end of a run, or now and then, take one of the graph's transitions.
+std::uint32_t GuidePlayer::idle_next(std::uint32_t frame) {
+  auto jumps = db_->transitions(frame);
+  auto next = db_->next_frame(frame);
+  bool in_idle = db_->in_graph(frame) && db_->frame_states()[frame] == idle_state_;
+  if (!in_idle) {
+    auto frames = db_->state(idle_state_).graph_frames;
+    return frames[next_random(rng_) % frames.size()];
+  }
+  if (!jumps.empty() && (!next || next_random(rng_) % 60 == 0)) return jumps[next_random(rng_) % jumps.size()].to_frame;
+  return next ? *next : frame;
+}
+
+TimelineEntry GuidePlayer::next_entry() {
+  if (explaining_ && cursor_ < timeline_.size()) return timeline_[cursor_++];
+  if (explaining_ && planner_.done()) explaining_ = false;
+  if (explaining_) {
+    // Planning fell behind (it should not): hold the last planned frame.
+    TimelineEntry hold = timeline_.empty() ? TimelineEntry{} : timeline_.back();
+    return hold;
+  }
+  std::uint32_t from = have_previous_ ? previous_frame_ : neutral_frame_;
+  return {have_previous_ ? idle_next(from) : from, -1, Phase::kIdle, 0.0f};
+}
+
+void GuidePlayer::begin_blend(std::uint32_t frame, float halflife_s) {
+  // The destination's velocity from the frame before it, when that one leads into it.
+  std::fill(dest_angular_velocity_.begin(), dest_angular_velocity_.end(), Eigen::Vector3f::Zero());
+  Eigen::Vector3f dest_root_velocity = Eigen::Vector3f::Zero();
+  if (frame > 0 && db_->next_frame(frame - 1) == frame) {
+    PoseView before = db_->decode_pose(frame - 1, scratch_);
+    for (std::size_t j = 0; j < local_.size(); ++j)
+      dest_angular_velocity_[j] = quat_to_rotation_vector(local_[j] * scratch_[j].conjugate()) / dt_s_;
+    dest_root_velocity = (root_ - before.root_position) / dt_s_;
+  }
+  inertializer_.set_halflife(halflife_s);
+  inertializer_.begin({last_root_ + last_root_velocity_ * dt_s_, last_root_velocity_, last_local_, last_angular_velocity_},
+                      {root_, dest_root_velocity, local_, dest_angular_velocity_});
+}
+
+void GuidePlayer::forward_kinematics() {
+  local_to_model(db_->skeleton(), {root_, local_}, model_positions_, model_rotations_);
+}
+
+void GuidePlayer::correct_fingertip(const TimelineEntry& entry) {
+  const BoardSegment* leg = entry.leg >= 0 && explaining_ ? &planner_.legs()[entry.leg] : nullptr;
+  Eigen::Vector3f captured = model_positions_[arm_.fingertip];
+  out_.captured_fingertip_world_m = captured;
+  CorrectionGoal goal = corrector_.update(settings_.variant, entry, leg, world_to_board(captured), dt_s_);
+  out_.target_world_m = board_to_world(goal.target_uvn);
+  out_.correction_weight = goal.weight;
+  if (settings_.variant == Variant::kNoCorrection) return;
+  ArmIkJob job;
+  job.skeleton = &db_->skeleton();
+  job.chain = &arm_;
+  int top = db_->skeleton().parents[arm_.joints[0]];
+  job.chain_parent_position_m = model_positions_[top];
+  job.chain_parent_rotation = model_rotations_[top];
+  job.target_m = out_.target_world_m;
+  job.weight = goal.weight;
+  job.wall_min_z_m = settings_.correction.wall_min_z_m;
+  job.local_rotations = local_;
+  job.run();
+}
+
+void GuidePlayer::turn_head(const TimelineEntry& entry, const Eigen::Vector3f& visitor_world) {
+  Eigen::Vector3f visitor_eyes(visitor_world.x(), settings_.visitor_eye_height_m, visitor_world.z());
+  bool pointing = entry.phase == Phase::kTrace;
+  out_.gaze_target_world_m = pointing ? out_.target_world_m : visitor_eyes;
+  // Looks at the visitor between legs and when idle; at the spot while tracing.
+  gaze_.apply(out_.gaze_target_world_m, 0.85f, dt_s_, local_, model_positions_, model_rotations_);
+}
+
+void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
+  Eigen::Vector3f visitor_world = visitor_world_in.allFinite() ? visitor_world_in : visitor_world_;
+  visitor_world_ = visitor_world;
+  TimelineEntry entry = next_entry();
+  bool jump = have_previous_ && entry.frame != previous_frame_ && db_->next_frame(previous_frame_) != entry.frame;
+  PoseView pose = db_->decode_pose(entry.frame, local_);
+  root_ = pose.root_position;
+  if (jump) {
+    bool state_change = db_->frame_states()[entry.frame] != db_->frame_states()[previous_frame_];
+    begin_blend(entry.frame, state_change ? settings_.state_change_halflife_s : settings_.transition_halflife_s);
+  }
+  inertializer_.apply(dt_s_, root_, local_);
+  // Velocities of the blended captured pose, for the next blend's source.
+  if (have_previous_) {
+    last_root_velocity_ = (root_ - last_root_) / dt_s_;
+    for (std::size_t j = 0; j < local_.size(); ++j)
+      last_angular_velocity_[j] = quat_to_rotation_vector(local_[j] * last_local_[j].conjugate()) / dt_s_;
+  }
+  last_root_ = root_;
+  std::copy(local_.begin(), local_.end(), last_local_.begin());
+
+  forward_kinematics();
+  correct_fingertip(entry);
+  forward_kinematics();
+  turn_head(entry, visitor_world);
+  forward_kinematics();
+
+  previous_frame_ = entry.frame;
+  have_previous_ = true;
+  out_.frame = entry.frame;
+  out_.phase = explaining_ ? entry.phase : Phase::kIdle;
+  out_.leg = explaining_ ? entry.leg : -1;
+  out_.jumped = jump;
+  out_.root_position_m = root_;
+  out_.local_rotations = local_;
+  out_.model_positions_m = model_positions_;
+  out_.model_rotations = model_rotations_;
+  out_.fingertip_world_m = model_positions_[arm_.fingertip];
+}
+
+}  // namespace kiosk::planner

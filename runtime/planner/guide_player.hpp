@@ -1,0 +1,123 @@
+// The guide's motion, one tick at a time: plays the planned timeline (or the idle state's graph
+// when there is no route), blends jumps by inertialisation, corrects the fingertip onto the leg
+// by IK, turns the head, and hands out the final pose. Everything is allocated in create();
+// start_route(), plan_ahead() and tick() allocate nothing.
+//
+//   auto player = GuidePlayer::create(db, settings);
+//   player->start_route(legs, visitor);           // plans the first leg
+//   every tick: player->plan_ahead(); player->tick(visitor); use player->output()
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/result.hpp"
+#include "motion/motion_database.hpp"
+#include "planner/arm_chain.hpp"
+#include "planner/correction.hpp"
+#include "planner/gaze.hpp"
+#include "planner/inertializer.hpp"
+#include "planner/leg_planner.hpp"
+#include "planner/timeline.hpp"
+#include "planner/variant.hpp"
+
+namespace kiosk::planner {
+
+struct PlayerSettings {
+  Variant variant = Variant::kFull;
+  LegPlanSettings plan;
+  CorrectionSettings correction;
+  GazeSettings gaze;
+  float transition_halflife_s = 0.08f;
+  float state_change_halflife_s = 0.2f;
+  float visitor_eye_height_m = 1.55f;  // where the guide looks when it looks at the visitor
+  std::size_t timeline_capacity = 64 * 2 * 30 * 30;
+  std::uint64_t seed = 1;              // the idle walk's choices
+};
+
+// The pose of this tick and what it was made for. Spans point into the player.
+struct TickOutput {
+  std::uint32_t frame = 0;
+  Phase phase = Phase::kIdle;
+  int leg = -1;
+  bool jumped = false;                         // this tick started a transition blend
+  Eigen::Vector3f root_position_m = Eigen::Vector3f::Zero();
+  std::span<const Eigen::Quaternionf> local_rotations;
+  std::span<const Eigen::Vector3f> model_positions_m;   // world frame
+  std::span<const Eigen::Quaternionf> model_rotations;
+  Eigen::Vector3f fingertip_world_m = Eigen::Vector3f::Zero();
+  Eigen::Vector3f captured_fingertip_world_m = Eigen::Vector3f::Zero();  // before correction
+  Eigen::Vector3f target_world_m = Eigen::Vector3f::Zero();
+  float correction_weight = 0;
+  Eigen::Vector3f gaze_target_world_m = Eigen::Vector3f::Zero();
+};
+
+class GuidePlayer {
+ public:
+  static Result<std::unique_ptr<GuidePlayer>> create(const motion::MotionDatabase& db, PlayerSettings settings = {});
+
+  // Legs in the board frame. Refuses an empty route and a visitor position that is not finite
+  // (the caller falls back to a default position; see firmware).
+  Status start_route(std::span<const BoardSegment> legs, const Eigen::Vector3f& visitor_world);
+  // Plans at most one more leg, when the timeline runs short. Call once per tick.
+  void plan_ahead();
+  void tick(const Eigen::Vector3f& visitor_world);
+  // Drops the route; the guide returns to idle.
+  void stop_route();
+
+  bool explaining() const { return explaining_; }
+  const TickOutput& output() const { return out_; }
+  const ArmChain& arm() const { return arm_; }
+  std::uint32_t neutral_frame() const { return neutral_frame_; }
+  const motion::MotionDatabase& database() const { return *db_; }
+  Variant variant() const { return settings_.variant; }
+
+ private:
+  GuidePlayer(const motion::MotionDatabase& db, PlayerSettings settings);
+  TimelineEntry next_entry();
+  std::uint32_t idle_next(std::uint32_t frame);
+  std::uint32_t nearest_explain_frame(std::uint32_t frame) const;
+  void begin_blend(std::uint32_t frame, float halflife_s);
+  void correct_fingertip(const TimelineEntry& entry);
+  void turn_head(const TimelineEntry& entry, const Eigen::Vector3f& visitor_world);
+  void forward_kinematics();
+  Eigen::Vector3f board_to_world(const Eigen::Vector3f& uvn) const;
+  Eigen::Vector3f world_to_board(const Eigen::Vector3f& world) const;
+
+  const motion::MotionDatabase* db_;
+  PlayerSettings settings_;
+  LegPlanner planner_;
+  FingertipCorrector corrector_;
+  Inertializer inertializer_;
+  Gaze gaze_;
+  ArmChain arm_;
+  float dt_s_;
+  float board_lower_edge_m_;
+  std::uint32_t idle_state_ = 0;
+  std::uint32_t neutral_frame_ = 0;
+  std::uint64_t rng_;
+
+  std::vector<TimelineEntry> timeline_;
+  std::size_t cursor_ = 0;
+  bool explaining_ = false;
+  bool have_previous_ = false;
+  std::uint32_t previous_frame_ = 0;
+  Eigen::Vector3f visitor_world_ = Eigen::Vector3f::Zero();
+
+  // Pose buffers: the blended captured pose (before IK and gaze) of this and the last tick
+  // give the source velocity of a blend.
+  Eigen::Vector3f root_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f last_root_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f last_root_velocity_ = Eigen::Vector3f::Zero();
+  std::vector<Eigen::Quaternionf> local_, last_local_, scratch_;
+  std::vector<Eigen::Vector3f> last_angular_velocity_, dest_angular_velocity_;
+  std::vector<Eigen::Vector3f> model_positions_;
+  std::vector<Eigen::Quaternionf> model_rotations_;
+  TickOutput out_;
+};
+
+}  // namespace kiosk::planner

@@ -1,0 +1,76 @@
+// Planning a route explanation, one leg at a time (paper, steps 1–2 for every segment w_i):
+// eq. (1) picks t_start and t_end for the leg's start and end points and where the visitor
+// stands, then Dijkstra finds the way there from what is already planned (approach) and from
+// t_start to t_end with the fingertip kept near the leg (trace). Each call of plan_next() plans
+// one leg and appends its frames to the timeline, so the player can call it once per tick
+// ahead of playback and no tick waits for more than one leg's search.
+//
+// For the ik-only variant there is no graph: the timeline holds the neutral standing frame,
+// with a reach to each leg's start and a trace along it timed like a person (Fitts' law for the
+// reach, 0.15 m/s along the line).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/result.hpp"
+#include "motion/motion_database.hpp"
+#include "planner/graph_search.hpp"
+#include "planner/pose_query.hpp"
+#include "planner/segment.hpp"
+#include "planner/timeline.hpp"
+#include "planner/variant.hpp"
+
+namespace kiosk::planner {
+
+struct LegPlanSettings {
+  PoseQueryWeights query;
+  SearchCosts search;
+  std::size_t max_path_frames = 30 * 30;  // one search never plans more than 30 s
+  std::size_t max_legs = 64;
+  float ik_trace_speed_m_s = 0.15f;       // human-motion.md: tracing at 0.1–0.3 m/s
+};
+
+class LegPlanner {
+ public:
+  LegPlanner(const motion::MotionDatabase& db, Variant variant, LegPlanSettings settings = {});
+
+  // Starts a route. `from_frame` is the frame playing now (its successors are planned from it);
+  // `neutral_frame` is the standing pose the ik-only variant holds.
+  Status begin(std::span<const BoardSegment> legs, const Eigen::Vector3f& visitor_world, std::uint32_t from_frame,
+               std::uint32_t neutral_frame);
+  // Plans the next leg onto the end of `timeline`; false when every leg is planned.
+  bool plan_next(std::vector<TimelineEntry>& timeline);
+  bool done() const { return next_leg_ >= legs_.size(); }
+  std::span<const BoardSegment> legs() const { return legs_; }
+
+  // Frames chosen by eq. (1) for the last planned leg (for tests and the evaluation).
+  std::uint32_t last_start_frame() const { return last_start_; }
+  std::uint32_t last_end_frame() const { return last_end_; }
+
+ private:
+  void plan_graph_leg(std::size_t leg, std::vector<TimelineEntry>& timeline);
+  void plan_ik_leg(std::size_t leg, std::vector<TimelineEntry>& timeline);
+  void append_path(std::uint32_t from, std::uint32_t to, const BoardSegment* segment, Phase phase, std::size_t leg,
+                   bool include_first, std::vector<TimelineEntry>& timeline);
+  void append_hold(std::uint32_t frame, Phase phase, std::size_t leg, int ticks, std::vector<TimelineEntry>& timeline) const;
+
+  const motion::MotionDatabase* db_;
+  Variant variant_;
+  LegPlanSettings settings_;
+  PoseQuery query_;
+  GraphSearch search_;
+  std::vector<BoardSegment> legs_;
+  std::vector<std::uint32_t> path_;
+  Eigen::Vector3f visitor_world_ = Eigen::Vector3f::Zero();
+  Eigen::Vector2f ik_hand_uv_ = Eigen::Vector2f::Zero();  // where the ik-only hand was last
+  std::size_t next_leg_ = 0;
+  std::uint32_t last_frame_ = 0;
+  std::uint32_t neutral_frame_ = 0;
+  std::uint32_t last_start_ = 0;
+  std::uint32_t last_end_ = 0;
+};
+
+}  // namespace kiosk::planner

@@ -1,0 +1,46 @@
+// Equation (1) of the paper: the explain-state frame that best fits a point on the board and
+// where the visitor stands,
+//   t* = argmin_t  α·|w − p_point(t)| + β·|p_user − p_person(t)|.
+//
+// Candidates are the frames of the explain state's graph whose fingertip touches the board
+// (the contact flag), when there are any: a frame with the hand away from the board points at
+// nothing, so matching its fingertip to a board point only finds frames in mid-reach, from
+// which the leg would start with a jump of the hand. Visitor distance is measured on the floor
+// (x, z): the visitor's height says nothing about where they stand.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "motion/motion_database.hpp"
+
+namespace kiosk::planner {
+
+struct PoseQueryWeights {
+  float alpha = 1.0f;  // per metre of fingertip distance to the point
+  float beta = 0.3f;   // per metre of visitor distance on the floor
+};
+
+class PoseQuery {
+ public:
+  // Collects the candidate frames once (allocation here, none in find()).
+  explicit PoseQuery(const motion::MotionDatabase& db, PoseQueryWeights weights = {});
+
+  // point_uvn: board frame (u, v, n) metres; visitor_world: world frame metres.
+  std::uint32_t find(const Eigen::Vector3f& point_uvn, const Eigen::Vector3f& visitor_world) const;
+  float cost(std::uint32_t frame, const Eigen::Vector3f& point_uvn, const Eigen::Vector3f& visitor_world) const;
+
+  bool empty() const { return candidates_.empty(); }
+  std::span<const std::uint32_t> candidates() const { return candidates_; }
+  bool contact_only() const { return contact_only_; }
+
+ private:
+  const motion::MotionDatabase* db_;
+  PoseQueryWeights weights_;
+  std::vector<std::uint32_t> candidates_;
+  bool contact_only_ = false;
+};
+
+}  // namespace kiosk::planner

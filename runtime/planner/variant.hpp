@@ -1,0 +1,28 @@
+// The paper's three ways of making a map-explanation motion, kept selectable everywhere for
+// evaluation: IK on a standing pose (Fig. 2), graph playback without correction (Fig. 3), and
+// graph playback with fingertip correction (Fig. 4, the method).
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace kiosk::planner {
+
+enum class Variant { kFull, kNoCorrection, kIkOnly };
+
+inline std::string_view variant_name(Variant v) {
+  switch (v) {
+    case Variant::kFull: return "full";
+    case Variant::kNoCorrection: return "no-correction";
+    case Variant::kIkOnly: return "ik-only";
+  }
+  return "full";
+}
+
+inline std::optional<Variant> parse_variant(std::string_view name) {
+  for (Variant v : {Variant::kFull, Variant::kNoCorrection, Variant::kIkOnly})
+    if (variant_name(v) == name) return v;
+  return std::nullopt;
+}
+
+}  // namespace kiosk::planner
