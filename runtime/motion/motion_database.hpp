@@ -85,6 +85,10 @@ class MotionDatabase {
   // The jumps out of `frame` (empty for frames outside every graph).
   std::span<const TransitionRecord> transitions(std::uint32_t frame) const;
   std::span<const TransitionRecord> all_transitions() const { return edges_; }
+  // Index into all_transitions() of transitions(frame)[0].
+  std::uint32_t first_transition(std::uint32_t frame) const { return graph_offsets_[frame]; }
+  // Parallel to all_transitions() with 2-D alignment; empty for board-frame data (identity).
+  std::span<const TransitionAlignment> transition_alignments() const { return alignments_; }
 
   std::uint32_t state_count() const { return static_cast<std::uint32_t>(states_.size()); }
   StateView state(std::uint32_t index) const;
@@ -132,6 +136,7 @@ class MotionDatabase {
   std::span<const std::uint32_t> state_nodes_;
   std::span<const std::uint32_t> graph_offsets_;
   std::span<const TransitionRecord> edges_;
+  std::span<const TransitionAlignment> alignments_;
   std::string_view metadata_;
   Skeleton skeleton_;
 };

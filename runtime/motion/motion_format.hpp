@@ -18,6 +18,7 @@
 //   SNOD  uint32 frame indices: the frames in each state's graph (its SCC), ascending
 //   GOFF  uint32 × (frame_count + 1)         CSR offsets of each frame's transitions into GEDG
 //   GEDG  TransitionRecord × edge_count      jumps "after frame f play frame to_frame"
+//   GALN  TransitionAlignment × edge_count   only with 2-D alignment (absent in board-frame data)
 //   META  char: build metadata as JSON (source takes, parameters), NUL-terminated
 //
 // Frames: world frame of DESIGN.md §5 (x along the wall, y up, z into the room, metres). The
@@ -52,6 +53,7 @@ inline constexpr std::uint32_t kTagStates = fourcc("STAT");
 inline constexpr std::uint32_t kTagStateNodes = fourcc("SNOD");
 inline constexpr std::uint32_t kTagGraphOffsets = fourcc("GOFF");
 inline constexpr std::uint32_t kTagGraphEdges = fourcc("GEDG");
+inline constexpr std::uint32_t kTagGraphAlignment = fourcc("GALN");
 inline constexpr std::uint32_t kTagMetadata = fourcc("META");
 
 // Bytes after the last frame so the bit reader may always load 8 bytes.
@@ -141,16 +143,21 @@ static_assert(sizeof(StateRecord) == 24);
 enum TransitionFlag : std::uint16_t { kTransitionAligned = 1u << 0 };
 
 // A jump: after playing `from` (the CSR row), play `to_frame`, blending the continuation of
-// `from` into `to_frame` over blend_frames. With 2-D alignment the destination is first rotated
-// about +y by align_yaw_rad and shifted by align_offset_m (x, z).
+// `from` into `to_frame` over blend_frames.
 struct TransitionRecord {
   std::uint32_t to_frame;
   std::uint16_t blend_frames;
   std::uint16_t flags;         // TransitionFlag
   float distance_m;            // RMS joint distance per joint over the window
-  float align_yaw_rad;
-  float align_offset_m[2];     // x, z
 };
-static_assert(sizeof(TransitionRecord) == 24);
+static_assert(sizeof(TransitionRecord) == 12);
+
+// With 2-D alignment (kTransitionAligned), the destination is first rotated about +y by
+// yaw_rad and shifted by offset_m (x, z) onto the source. Parallel to GEDG.
+struct TransitionAlignment {
+  float yaw_rad;
+  float offset_m[2];  // x, z
+};
+static_assert(sizeof(TransitionAlignment) == 12);
 
 }  // namespace kiosk::motion

@@ -71,6 +71,9 @@ Status MotionDatabase::read_sections() {
     }
     return view_.section_error(kTagHeader, "a section has the wrong record size or alignment");
   }
+  auto alignments = view_.array<TransitionAlignment>(kTagGraphAlignment);  // optional section
+  if (!alignments) return alignments.error();
+  alignments_ = *alignments;
   if (!meta.empty()) {
     if (meta.back() != '\0') return view_.section_error(kTagMetadata, "not NUL-terminated");
     metadata_ = std::string_view(meta.data(), meta.size() - 1);
@@ -212,6 +215,14 @@ Status MotionDatabase::validate_graph() {
   if (Status s = expect_count(view_, kTagGraphEdges, edges_, header_->edge_count, "MHDR edge_count"); !s) return s;
   if (graph_offsets_[0] != 0 || graph_offsets_[n] != edges_.size())
     return view_.section_error(kTagGraphOffsets, "offsets must start at 0 and end at the edge count");
+  if (!alignments_.empty()) {
+    if (Status s = expect_count(view_, kTagGraphAlignment, alignments_, edges_.size(), "GEDG records"); !s) return s;
+    for (std::size_t k = 0; k < alignments_.size(); ++k) {
+      const TransitionAlignment& a = alignments_[k];
+      if (!std::isfinite(a.yaw_rad) || !std::isfinite(a.offset_m[0]) || !std::isfinite(a.offset_m[1]))
+        return view_.section_error(kTagGraphAlignment, at(k) + "not finite");
+    }
+  }
   for (std::size_t f = 0; f < n; ++f) {
     const std::uint32_t b = graph_offsets_[f], e = graph_offsets_[f + 1];
     if (e < b) return view_.section_error(kTagGraphOffsets, at(f) + "offsets decrease");
@@ -222,8 +233,7 @@ Status MotionDatabase::validate_graph() {
       if (t.to_frame >= n || frame_states_[t.to_frame] != frame_states_[f] || !(frame_flags_[t.to_frame] & kFrameInGraph))
         return view_.section_error(kTagGraphEdges, at(k) + "target frame " + std::to_string(t.to_frame) +
                                                        " is not an in-graph frame of the same state");
-      if (!std::isfinite(t.distance_m) || !std::isfinite(t.align_yaw_rad) || !std::isfinite(t.align_offset_m[0]) ||
-          !std::isfinite(t.align_offset_m[1]) || t.blend_frames == 0)
+      if (!std::isfinite(t.distance_m) || t.blend_frames == 0)
         return view_.section_error(kTagGraphEdges, at(k) + "blend data not finite or empty");
     }
   }

@@ -34,11 +34,17 @@ std::vector<std::uint8_t> frame_flags(const LayoutInputs& in) {
 struct Graph {
   std::vector<std::uint32_t> offsets;
   std::vector<TransitionRecord> edges;
+  std::vector<TransitionAlignment> alignments;
 };
 
 Graph global_graph(const LayoutInputs& in) {
   const std::uint32_t n = in.set.frame_count();
-  std::vector<std::pair<std::uint32_t, TransitionRecord>> all;
+  struct Edge {
+    std::uint32_t from;
+    TransitionRecord record;
+    TransitionAlignment alignment;
+  };
+  std::vector<Edge> all;
   for (const StateResult& s : in.states)
     for (const Transition& t : s.graph.kept) {
       TransitionRecord r{};
@@ -46,17 +52,17 @@ Graph global_graph(const LayoutInputs& in) {
       r.blend_frames = static_cast<std::uint16_t>(std::max(1, in.options.distance.window_frames));
       r.flags = in.options.distance.align_2d ? kTransitionAligned : 0;
       r.distance_m = t.rms_m;
-      r.align_yaw_rad = t.yaw_rad;
-      r.align_offset_m[0] = t.offset_x_m;
-      r.align_offset_m[1] = t.offset_z_m;
-      all.emplace_back(s.frames[t.from], r);
+      all.push_back({s.frames[t.from], r, {t.yaw_rad, {t.offset_x_m, t.offset_z_m}}});
     }
-  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(all.begin(), all.end(), [](const Edge& a, const Edge& b) { return a.from < b.from; });
   Graph g;
   g.offsets.assign(n + 1, 0);
-  for (const auto& [from, r] : all) ++g.offsets[from + 1];
+  for (const Edge& e : all) ++g.offsets[e.from + 1];
   for (std::uint32_t f = 0; f < n; ++f) g.offsets[f + 1] += g.offsets[f];
-  for (const auto& e : all) g.edges.push_back(e.second);
+  for (const Edge& e : all) {
+    g.edges.push_back(e.record);
+    if (in.options.distance.align_2d) g.alignments.push_back(e.alignment);
+  }
   return g;
 }
 
@@ -167,6 +173,7 @@ Result<std::vector<std::byte>> lay_out_blob(const LayoutInputs& in) {
   w.add_array(kTagStateNodes, nodes);
   w.add_array(kTagGraphOffsets, graph.offsets);
   w.add_array(kTagGraphEdges, graph.edges);
+  if (in.options.distance.align_2d) w.add_array(kTagGraphAlignment, graph.alignments);
   w.add_array(kTagMetadata, meta_bytes);
   return w.finish();
 }

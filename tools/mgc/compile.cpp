@@ -74,7 +74,10 @@ std::vector<float> facing_yaw(const MotionSet& set, const std::vector<Eigen::Vec
                                     {"lhip", "rhip"},           {"thigh_l", "thigh_r"},       {"LeftHip", "RightHip"},
                                     {"LeftArm", "RightArm"},   {"UpperArm_L", "UpperArm_R"}};
   int left = -1, right = -1;
+  if (auto l = set.skeleton.find(set.left_hip_joint), r = set.skeleton.find(set.right_hip_joint); l && r)
+    left = *l, right = *r;
   for (auto& pair : kPairs) {
+    if (left >= 0) break;
     auto l = set.skeleton.find(pair[0]), r = set.skeleton.find(pair[1]);
     if (l && r) {
       left = *l, right = *r;

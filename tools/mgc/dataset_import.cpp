@@ -39,6 +39,8 @@ Result<MotionSet> import_dataset(const dataset::Dataset& d) {
   set.board_width_m = static_cast<float>(d.board.width_m);
   set.board_height_m = static_cast<float>(d.board.height_m);
   set.board_lower_edge_m = static_cast<float>(d.board.lower_edge_m);
+  set.left_hip_joint = d.joint_for("left_hip");
+  set.right_hip_joint = d.joint_for("right_hip");
   if (d.takes.empty()) return make_error(d.source + ": no takes");
   const Eigen::Matrix3d rotation = d.board.capture_to_world_rotation();
   const Eigen::Vector3d translation = d.board.capture_to_world(Eigen::Vector3d::Zero());

@@ -29,7 +29,8 @@ struct MotionSet {
   std::vector<std::string> state_names;
   int explain_state = -1;
   float board_width_m = 1.2f, board_height_m = 0.9f, board_lower_edge_m = 0.9f;
-  Eigen::Vector3f forward_axis_local{0, 0, 1};  // the root's forward axis (facing)
+  Eigen::Vector3f forward_axis_local{0, 0, 1};  // the root's forward axis (facing fallback)
+  std::string left_hip_joint, right_hip_joint;   // facing from the hips when named (dataset roles)
 
   // Per frame (world frame, metres).
   std::vector<Eigen::Vector3f> root_world_m;
