@@ -201,7 +201,8 @@ void PoseSolver::solve_right_arm(const TakePlan& plan, double t) {
   TwoBone ik = two_bone(s, target - hand * tip_local, a, b, pole, kArmMaxReach);
   // In transit (hand swinging clear of the shoulder) the wrist could bend past its range: keep
   // the hand within 50° of the forearm, at the cost of the tip leaving its (transit) path.
-  for (int pass = 0; pass < 2; ++pass) {
+  // The last pass keeps the solved arm and only turns the hand.
+  for (int pass = 0; pass < 3; ++pass) {
     const Vec3 df0 = (ik.end - ik.mid).normalized();
     const double bend = std::atan2(df0.cross(u).norm(), df0.dot(u));
     const double max_bend = 50.0 * M_PI / 180;
@@ -210,7 +211,7 @@ void PoseSolver::solve_right_arm(const TakePlan& plan, double t) {
     if (side.norm() < 1e-9) side = df0.unitOrthogonal();
     u = (std::cos(max_bend) * df0 + std::sin(max_bend) * side.normalized()).normalized();
     hand = align(kDown, Vec3::UnitX(), u, palm);
-    ik = two_bone(s, target - hand * tip_local, a, b, pole, kArmMaxReach);
+    if (pass < 2) ik = two_bone(s, target - hand * tip_local, a, b, pole, kArmMaxReach);
   }
   const Vec3 du = (ik.mid - s).normalized(), df = (ik.end - ik.mid).normalized();
   Vec3 hinge = du.cross(df);

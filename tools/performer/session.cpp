@@ -57,6 +57,19 @@ dataset::Dataset describe(const SessionOptions& o, const std::vector<TakeFiles>&
 
 }  // namespace
 
+SessionScript script_session(const SessionOptions& o) {
+  Rng session_rng(o.seed * 0x9E3779B97F4A7C15ull + 17);
+  SessionScript script;
+  script.body = make_body(1.70 + session_rng.uniform(-0.04, 0.04));
+  const std::vector<double> explain_s = explain_lengths_s(o, session_rng);
+  for (int i = 0; i < o.takes; ++i) {
+    char base[32];
+    std::snprintf(base, sizeof base, "take%02d", i + 1);
+    script.takes.push_back({base, i, explain_s[static_cast<std::size_t>(i)], session_rng.bits()});
+  }
+  return script;
+}
+
 dataset::BoardPose session_board_pose() {
   // Capture frame: the mocap system's origin is in the middle of the room, its +x axis points
   // from the wall into the room and its z axis runs along the wall (to the left seen from the
@@ -79,21 +92,15 @@ Result<SessionSummary> write_session(const SessionOptions& o) {
   std::filesystem::create_directories(o.out_dir, ec);
   if (ec) return make_error(o.out_dir + ": cannot create folder: " + ec.message());
 
-  Rng session_rng(o.seed * 0x9E3779B97F4A7C15ull + 17);
-  const Body body = make_body(1.70 + session_rng.uniform(-0.04, 0.04));
+  const SessionScript script = script_session(o);
+  const Body& body = script.body;
+  const std::vector<TakeRequest>& requests = script.takes;
   const Skeleton skeleton = make_skeleton(body);
   const BoardGeometry board;
   const dataset::BoardPose pose = session_board_pose();
-  const std::vector<double> explain_s = explain_lengths_s(o, session_rng);
-  std::vector<TakeRequest> requests;
   std::vector<TakeFiles> files;
-  for (int i = 0; i < o.takes; ++i) {
-    char base[32];
-    std::snprintf(base, sizeof base, "take%02d", i + 1);
-    requests.push_back({base, i, explain_s[static_cast<std::size_t>(i)], session_rng.bits()});
-    files.push_back({std::string(base) + "_guide.bvh", std::string(base) + "_visitor.csv",
-                     std::string(base) + ".anvil"});
-  }
+  for (const TakeRequest& r : requests)
+    files.push_back({r.name + "_guide.bvh", r.name + "_visitor.csv", r.name + ".anvil"});
 
   SessionSummary summary;
   summary.takes = o.takes;

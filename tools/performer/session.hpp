@@ -8,9 +8,12 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/result.hpp"
 #include "dataset/dataset.hpp"
+#include "performer/body.hpp"
+#include "performer/script.hpp"
 
 namespace kiosk::performer {
 
@@ -29,6 +32,13 @@ struct SessionSummary {
   long explain_frames_planned = 0;
   int far_reaches = 0, far_reaches_with_step = 0;
 };
+
+// What the session will perform: one body, one request per take (deterministic for a seed).
+struct SessionScript {
+  Body body;
+  std::vector<TakeRequest> takes;
+};
+SessionScript script_session(const SessionOptions& options);
 
 // The capture frame of the synthetic session and its board (DESIGN.md §5 default board).
 dataset::BoardPose session_board_pose();

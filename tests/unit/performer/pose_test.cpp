@@ -90,3 +90,30 @@ TEST_F(Fixture, PlantedFeetDoNotMove) {
 
 }  // namespace
 }  // namespace kiosk::performer
+
+#include "performer/session.hpp"
+
+namespace kiosk::performer {
+namespace {
+
+TEST(DefaultSession, EveryFrameKeepsTheWristAndElbowInRange) {
+  SessionOptions o;
+  const SessionScript script = script_session(o);
+  const Skeleton skeleton = make_skeleton(script.body);
+  PoseSolver solver(script.body, skeleton);
+  WorldPose pose;
+  for (const TakeRequest& r : script.takes) {
+    const TakePlan plan = plan_take(script.body, BoardGeometry{}, r);
+    for (int f = 0; f < plan.duration_s * 30; ++f) {
+      const double t = f / 30.0;
+      solver.solve(plan, t, pose);
+      const auto& p = pose.positions;
+      const double wrist = angle_deg(p[kRightWrist] - p[kRightElbow], p[kRightIndex1] - p[kRightWrist]);
+      ASSERT_LT(wrist, 70) << r.name << " f " << f << " blend " << plan.arm_blend.at(t)
+                           << " point " << plan.pointing.at(t) << " lift " << plan.lift_m.at(t);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace kiosk::performer
