@@ -152,6 +152,8 @@ Status MotionDatabase::validate_features() {
     if (!finite3(visitor_root_world_m_[f])) return view_.section_error(kTagVisitorRoot, at(f) + "not finite");
     if (frame_states_[f] >= header_->state_count)
       return view_.section_error(kTagFrameState, at(f) + "state " + std::to_string(frame_states_[f]) + " out of range");
+  }
+  for (std::size_t f = 0; f < n; ++f) {
     if ((frame_flags_[f] & kFrameHasNext) &&
         (f + 1 >= n || frame_states_[f + 1] != frame_states_[f] || !(frame_flags_[f + 1] & kFrameInGraph) ||
          !(frame_flags_[f] & kFrameInGraph)))
