@@ -1,0 +1,2 @@
+kiosk_add_test(mgc_integration_test SOURCES mgc_integration_test.cpp LIBS kiosk_motion nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(mgc_integration_test mgc blobtool)
