@@ -122,7 +122,11 @@ void JointLimitCheck::leg(bool left) {
   record(side + "knee_flexion", angle_between(P(k) - P(h), P(a) - P(k)), 135);
   if (t >= 0) {
     auto R = [&](int j) { return V(rest_[j].cast<double>()); };
-    const double rest = angle_between(R(a) - R(k), R(t) - R(a));
+    // Neutral ankle: the rest pose's angle when the rest pose stands (shank within 20° of
+    // straight down), else 70° (a standing foot, ankle to ball of the foot).
+    const V up = dataset_.up_axis == dataset::UpAxis::kY ? V(0, 1, 0) : V(0, 0, 1);
+    const bool standing_rest = angle_between(R(a) - R(k), -up) < 20;
+    const double rest = standing_rest ? angle_between(R(a) - R(k), R(t) - R(a)) : 70.0;
     const double now = angle_between(P(a) - P(k), P(t) - P(a));
     record(side + "ankle_dorsiflexion", rest - now, 20);
     record(side + "ankle_plantarflexion", now - rest, 50);
@@ -137,7 +141,8 @@ void JointLimitCheck::leg(bool left) {
   const double flex = deg(std::atan2(d.dot(f), -d.dot(u)));
   record(side + "hip_flexion", flex, 120);
   record(side + "hip_extension", -flex, 20);
-  const double abd = deg(std::atan2(d.dot(out), -d.dot(u)));
+  // Out of the sagittal plane: well defined however far the thigh is flexed (climbing).
+  const double abd = deg(std::asin(std::clamp(d.dot(out), -1.0, 1.0)));
   record(side + "hip_abduction", abd, 45);
   record(side + "hip_adduction", -abd, 30);
 }
@@ -147,23 +152,27 @@ void JointLimitCheck::trunk_and_neck() {
             lh = joint("left_hip"), rh = joint("right_hip");
   auto R = [&](int j) { return V(rest_[j].cast<double>()); };
   auto Q = [&](int j) { return q_[j].cast<double>(); };
-  if (pel >= 0 && ch >= 0 && lh >= 0 && rh >= 0) {
-    // Rest axes in the model frame (the pelvis frame at rest).
-    const V up = (R(ch) - R(pel)).normalized();
-    V right = R(rh) - R(lh);
+  const int ls = joint("left_shoulder"), rs = joint("right_shoulder");
+  auto P = [&](int j) { return V(p_[j].cast<double>()); };
+  if (pel >= 0 && ch >= 0 && lh >= 0 && rh >= 0 && ls >= 0 && rs >= 0) {
+    // From positions, so a skeleton's rest convention does not matter: the spine's lean in a
+    // frame of the hip line and the vertical, and the twist of the shoulder line against the
+    // hip line about the spine.
+    const V up = dataset_.up_axis == dataset::UpAxis::kY ? V(0, 1, 0) : V(0, 0, 1);
+    V right = P(rh) - P(lh);
     right = (right - right.dot(up) * up).normalized();
     const V fwd = up.cross(right);
-    const Eigen::Quaterniond rel = Q(pel).conjugate() * Q(ch);
-    double twist;
-    V swing;
-    swing_twist(rel, up, twist, swing);
-    record("trunk_rotation", std::abs(twist), 35);
-    const double flex = -swing.dot(right);  // rotation about the left axis bends forward
+    const V spine = (P(ch) - P(pel)).normalized();
+    const double flex = deg(std::atan2(spine.dot(fwd), spine.dot(up)));
     record("trunk_flexion", flex, 80);
     record("trunk_extension", -flex, 25);
-    record("trunk_lateral_bend", std::abs(swing.dot(fwd)), 30);
+    record("trunk_lateral_bend", std::abs(deg(std::asin(std::clamp(spine.dot(right), -1.0, 1.0)))), 30);
+    V hips = P(rh) - P(lh), shoulders = P(rs) - P(ls);
+    hips -= hips.dot(spine) * spine;
+    shoulders -= shoulders.dot(spine) * spine;
+    record("trunk_rotation", angle_between(hips, shoulders), 35);
   } else if (first_) {
-    skipped_.push_back("trunk (needs pelvis, chest, left_hip, right_hip)");
+    skipped_.push_back("trunk (needs pelvis, chest, left/right hip, left/right shoulder)");
   }
   if (ch >= 0 && nk >= 0 && hd >= 0) {
     const V axis = (R(hd) - R(nk)).normalized();
