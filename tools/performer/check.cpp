@@ -127,8 +127,9 @@ void contacts_and_reaches(const dataset::Dataset& d, const WorldTake& w, Metrics
       if (f > 0 && w.contact[f - 1] && !w.contact[f]) prev_end = f;
       continue;
     }
-    // A contact starts at f: the reach began when the last contact ended (at most 3 s ago).
-    const int from = std::max(prev_end, f - static_cast<int>(3 * w.fps));
+    // A contact starts at f: the approach (lift, steps, reach) began when the last contact
+    // ended, at most 6 s ago (two side-step pairs and a reach take about 4 s).
+    const int from = std::max(prev_end, f - static_cast<int>(6 * w.fps));
     ++m.reaches;
     const double dist = (w.at(f, w.fingertip) - w.at(from, *sh)).norm();
     if (dist <= comfortable) continue;

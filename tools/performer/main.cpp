@@ -99,8 +99,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("performer: wrote %d takes, %ld frames (%ld explain) to %s in %.1f s\n",
+  std::printf("performer: wrote %d takes, %ld frames (%ld explain, %d far targets reached after a step, %d stretched) to %s in %.1f s\n",
               summary->takes, summary->frames, summary->explain_frames_planned,
+              summary->far_reaches_with_step, summary->far_reaches,
               session.out_dir.c_str(), s);
   return 0;
 }

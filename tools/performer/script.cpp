@@ -117,7 +117,7 @@ void Planner::reach(const Vec3& q, bool board_point) {
   const double dist = (q - from).norm();
   const double dur = fitts_duration_s(dist, kTargetWidthM, rng_.uniform(0.12, 0.18),
                                       rng_.uniform(0.10, 0.14));
-  if ((q - shoulder).norm() > body_.comfortable_reach_m()) ++plan_.far_reaches;
+  if (board_point && (q - shoulder).norm() > body_.comfortable_reach_m()) ++plan_.far_reaches;  // stretched
   look_at(q);
   if (arm_out_) {
     // From one board point to another: lift off, arc, land again.

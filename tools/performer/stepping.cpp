@@ -10,7 +10,7 @@ namespace {
 constexpr double kFootHalfSpacing = 0.13;   // ankle centres about 0.26 m apart
 constexpr double kToeOut = 0.10;            // rad, each foot
 constexpr double kMaxFootStep = 0.32;       // m
-constexpr double kShoulderWallGap = 0.36;   // m from the wall to the pointing shoulder
+constexpr double kShoulderWallGap = 0.40;   // m from the wall to the pointing shoulder
 
 }  // namespace
 

@@ -18,7 +18,7 @@ double foot_yaw(const Stance& stance, bool left);
 Vec3 right_shoulder_at(const Body& body, const Stance& stance);
 
 // Where to stand to point at `board_point` with the right hand: to the right of it, the right
-// shoulder a little right of the point and about 0.27 m from the wall, facing along the wall
+// shoulder a little right of the point and 0.40 m from the wall, facing along the wall
 // and opened by `open_rad` toward the room (torso opens toward the visitor).
 Stance stance_for(const Body& body, const Vec3& board_point, double open_rad);
 
