@@ -49,9 +49,15 @@ Window bounds(const dataset::Dataset& d, const std::vector<WorldTake>& takes) {
   return w;
 }
 
-std::set<int> pointing_chain(const WorldTake& t) {
+// The pointing arm: from the fingertip up to the right shoulder joint (or 7 joints up when the
+// dataset does not name the shoulder).
+std::set<int> pointing_chain(const WorldTake& t, const dataset::Dataset& d) {
   std::set<int> chain;
-  for (int j = t.fingertip, n = 0; j > 0 && n < 7; j = t.skeleton.parents[j], ++n) chain.insert(j);
+  const auto shoulder = t.skeleton.find(d.joint_for("right_shoulder"));
+  for (int j = t.fingertip, n = 0; j > 0 && n < 8; j = t.skeleton.parents[j], ++n) {
+    chain.insert(j);
+    if (shoulder ? j == *shoulder : n == 6) break;
+  }
   return chain;
 }
 
@@ -139,7 +145,7 @@ void draw_figure(cairo_t* cr, const WorldTake& t, int f, const std::set<int>& ch
 
 void draw_cell(cairo_t* cr, const dataset::Dataset& d, const WorldTake& t, int f,
                const Layout& L) {
-  const auto chain = pointing_chain(t);
+  const auto chain = pointing_chain(t, d);
   for (bool front : {true, false}) {
     cairo_save(cr);
     if (!front) cairo_translate(cr, L.front_w, 0);
