@@ -9,7 +9,11 @@ namespace kiosk::planner {
 namespace {
 
 constexpr int kMaxDofs = 12;
-using Jacobian = Eigen::Matrix<float, 3, Eigen::Dynamic, 0, 3, kMaxDofs>;
+constexpr int kMaxRows = 3 + kMaxArmJoints;  // the fingertip, plus one wall row per joint
+constexpr float kWallMarginM = 0.01f;        // joints above the fingertip keep this far out
+using Jacobian = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxDofs>;
+using Task = Eigen::Matrix<float, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
+using RowSquare = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>;
 using Vector = Eigen::Matrix<float, Eigen::Dynamic, 1, 0, kMaxDofs, 1>;
 
 struct Dof {
@@ -153,23 +157,37 @@ bool ArmIkJob::run() {
   auto step_toward = [&](const Eigen::Vector3f& goal) {
     Eigen::Vector3f tip = pos[chain->count];
     Eigen::Vector3f e = goal - tip;
-    if (e.norm() < settings.tolerance_m) return false;
+    bool arm_clear = true;
+    for (int k = 1; k < chain->count; ++k) arm_clear = arm_clear && pos[k].z() >= wall_min_z_m;
+    if (e.norm() < settings.tolerance_m && arm_clear) return false;
     DofSet set = build_dofs(*chain, std::span<const Eigen::Vector3f>(pos, chain->count + 1), settings);
-    Jacobian J(3, set.count);
+    // Rows: the fingertip's 3-D error, then for every arm joint that comes near the wall the
+    // push back out of it (the hand never passes through the map to reach a point on it).
+    int wall_rows = 0;
+    int wall_joint[kMaxArmJoints];
+    for (int k = 1; k < chain->count; ++k)
+      if (pos[k].z() < wall_min_z_m + kWallMarginM) wall_joint[wall_rows++] = k;
+    Jacobian J = Jacobian::Zero(3 + wall_rows, set.count);
+    Task err(3 + wall_rows);
+    err.head<3>() = e;
     Vector stiff(set.count), th(set.count);
     for (int i = 0; i < set.count; ++i) {
-      J.col(i) = set.dofs[i].axis.cross(tip - pos[set.dofs[i].link]);
-      stiff[i] = set.dofs[i].stiffness;
+      const Dof& d = set.dofs[i];
+      J.block<3, 1>(0, i) = d.axis.cross(tip - pos[d.link]);
+      for (int r = 0; r < wall_rows; ++r)
+        if (d.link < wall_joint[r]) J(3 + r, i) = d.axis.cross(pos[wall_joint[r]] - pos[d.link]).z();
+      stiff[i] = d.stiffness;
       th[i] = theta[i];
     }
+    for (int r = 0; r < wall_rows; ++r) err[3 + r] = wall_min_z_m + kWallMarginM - pos[wall_joint[r]].z();
     // Weighted damped pseudo-inverse: J⁺ = W⁻¹Jᵀ(J W⁻¹ Jᵀ + λ²I)⁻¹, W = stiffness. The pull back
-    // toward the captured pose acts only in the null space of the fingertip task, so it never
-    // costs accuracy.
+    // toward the captured pose acts only in the null space of the tasks, so it never costs
+    // accuracy.
     Vector inv_stiff = stiff.cwiseInverse();
-    Eigen::Matrix3f JWJt = J * inv_stiff.asDiagonal() * J.transpose();
+    RowSquare JWJt = J * inv_stiff.asDiagonal() * J.transpose();
     JWJt.diagonal().array() += lambda2;
-    Jacobian pinv_t = (JWJt.ldlt().solve(J * inv_stiff.asDiagonal()));  // (J⁺)ᵀ, 3 × n
-    Vector step = pinv_t.transpose() * e;
+    Jacobian pinv_t = JWJt.ldlt().solve(J * inv_stiff.asDiagonal());  // (J⁺)ᵀ
+    Vector step = pinv_t.transpose() * err;
     Vector pull = -mu * th;
     step += pull - pinv_t.transpose() * (J * pull);
     clamp_step(set, settings, elbow_flexion_rad(*chain, std::span<const Eigen::Vector3f>(pos, chain->count + 1)),

@@ -3,6 +3,9 @@
 // transitions. Edge cost, in seconds-equivalent:
 //   dt                                        every frame played
 //   + jump_cost_s + jump_cost_per_m · d       a transition (d: its RMS joint distance)
+// A transition is taken together with the min_frames_after_jump frames that follow its
+// destination, so two jumps are never closer than that: a blend must settle before the next
+// one starts (back-to-back jumps make the blended pose drift).
 //   + stray_weight · |fingertip − segment| · dt   when a segment is set: how far the fingertip
 //                                             strays from the leg on the way
 // All buffers are sized once for the database; search() allocates nothing.
@@ -19,9 +22,10 @@
 namespace kiosk::planner {
 
 struct SearchCosts {
-  float jump_cost_s = 0.05f;
+  float jump_cost_s = 0.1f;
   float jump_cost_per_m = 2.0f;
   float stray_weight_per_m = 20.0f;
+  int min_frames_after_jump = 8;
 };
 
 class GraphSearch {
@@ -41,7 +45,9 @@ class GraphSearch {
     float cost;
     std::uint32_t frame;
   };
-  void relax(std::uint32_t from, std::uint32_t to, float edge_cost);
+  void relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via);
+  void relax_jump(std::uint32_t from, const motion::TransitionRecord& t, std::uint32_t goal, const BoardSegment* segment);
+  bool build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
   float stray_cost(std::uint32_t frame, const BoardSegment* segment) const;
   void push(Item item);
   Item pop();
@@ -51,6 +57,7 @@ class GraphSearch {
   float dt_s_;
   std::vector<float> cost_;
   std::vector<std::uint32_t> parent_;
+  std::vector<std::uint32_t> via_;  // the jump's destination frame when reached by a jump run
   std::vector<std::uint32_t> stamp_;
   std::vector<Item> heap_;
   std::uint32_t search_id_ = 0;

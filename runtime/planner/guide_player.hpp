@@ -70,6 +70,8 @@ class GuidePlayer {
   void stop_route();
 
   bool explaining() const { return explaining_; }
+  std::size_t planned_legs() const { return planner_.planned_legs(); }
+  std::span<const BoardSegment> legs() const { return planner_.legs(); }
   const TickOutput& output() const { return out_; }
   const ArmChain& arm() const { return arm_; }
   std::uint32_t neutral_frame() const { return neutral_frame_; }

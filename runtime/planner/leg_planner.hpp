@@ -44,6 +44,7 @@ class LegPlanner {
   // Plans the next leg onto the end of `timeline`; false when every leg is planned.
   bool plan_next(std::vector<TimelineEntry>& timeline);
   bool done() const { return next_leg_ >= legs_.size(); }
+  std::size_t planned_legs() const { return next_leg_; }
   std::span<const BoardSegment> legs() const { return legs_; }
 
   // Frames chosen by eq. (1) for the last planned leg (for tests and the evaluation).

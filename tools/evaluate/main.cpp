@@ -1,0 +1,121 @@
+// evaluate: the paper's comparison (Fig. 2–4) in numbers. Runs N routes between random
+// destinations × K visitor positions for each variant and reports, per variant, how well the
+// fingertip follows the route, how the body copes (over-extension, joint limits, the wall,
+// root travel toward far targets, transition speed, foot slide) and how long planning takes.
+//
+//   evaluate --motion M --map P [--routes N] [--visitors K] [--seed S] [--variant V|all] [--json out.json]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/file_io.hpp"
+#include "map/map_view.hpp"
+#include "metrics.hpp"
+#include "motion/motion_database.hpp"
+#include "planner/guide_player.hpp"
+#include "planner/route_segments.hpp"
+#include "scenarios.hpp"
+
+namespace {
+
+using namespace kiosk;
+
+struct Args {
+  std::string motion, map, json, variant = "all";
+  int routes = 20, visitors = 3;
+  std::uint64_t seed = 1;
+};
+
+int usage(const char* why) {
+  std::fprintf(stderr, "evaluate: %s\nusage: evaluate --motion M --map P [--routes N] [--visitors K] [--seed S] "
+               "[--variant full|no-correction|ik-only|all] [--json out.json]\n", why);
+  return 2;
+}
+
+bool parse(int argc, char** argv, Args& a) {
+  for (int i = 1; i + 1 < argc; i += 2) {
+    std::string k = argv[i], v = argv[i + 1];
+    if (k == "--motion") a.motion = v;
+    else if (k == "--map") a.map = v;
+    else if (k == "--json") a.json = v;
+    else if (k == "--variant") a.variant = v;
+    else if (k == "--routes") a.routes = std::atoi(v.c_str());
+    else if (k == "--visitors") a.visitors = std::atoi(v.c_str());
+    else if (k == "--seed") a.seed = std::strtoull(v.c_str(), nullptr, 10);
+    else return false;
+  }
+  return argc % 2 == 1 && !a.motion.empty() && !a.map.empty() && a.routes > 0 && a.visitors > 0;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// One route for one visitor: play it to the end (or 90 s), then a second of idle.
+void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, const planner::RouteSegments& segments,
+              const Eigen::Vector3f& visitor) {
+  auto t0 = std::chrono::steady_clock::now();
+  if (!player.start_route(segments.segments, visitor)) return;
+  metrics.add_plan_seconds(seconds_since(t0));
+  player.tick(visitor);
+  metrics.begin_route(player);
+  metrics.add_tick(player);
+  for (int tick = 0; tick < 90 * 30 && player.explaining(); ++tick) {
+    std::size_t planned = player.planned_legs();
+    auto t = std::chrono::steady_clock::now();
+    player.plan_ahead();
+    if (player.planned_legs() > planned) metrics.add_plan_seconds(seconds_since(t));
+    player.tick(visitor);
+    metrics.add_tick(player);
+  }
+  for (int tick = 0; tick < 30; ++tick) {
+    player.tick(visitor);
+    metrics.add_tick(player);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  if (!parse(argc, argv, args)) return usage("missing or bad arguments");
+  auto db = motion::MotionDatabase::open_file(args.motion);
+  if (!db) return usage(db.error().message.c_str());
+  auto map = map::MapFile::open(args.map);
+  if (!map) return usage(map.error().message.c_str());
+  if (Status same = planner::check_same_board(map->view(), *db); !same) return usage(same.error().message.c_str());
+  auto routes = evaluate::make_routes(map->view(), args.routes, args.seed);
+  if (!routes) return usage(routes.error().message.c_str());
+  auto visitors = evaluate::make_visitors(map->view(), args.visitors, args.seed);
+  double captured_p99 = evaluate::captured_speed_p99(*db);
+
+  nlohmann::json report = {{"routes", routes->size()}, {"visitors", visitors.size()}, {"seed", args.seed},
+                           {"captured_speed_p99_rad_s", captured_p99}, {"variants", nlohmann::json::object()}};
+  for (auto variant : {planner::Variant::kFull, planner::Variant::kNoCorrection, planner::Variant::kIkOnly}) {
+    std::string name(planner::variant_name(variant));
+    if (args.variant != "all" && args.variant != name) continue;
+    planner::PlayerSettings settings;
+    settings.variant = variant;
+    settings.seed = args.seed;
+    auto player = planner::GuidePlayer::create(*db, settings);
+    if (!player) return usage(player.error().message.c_str());
+    evaluate::VariantMetrics metrics(*db, (*player)->arm());
+    planner::RouteSegments segments;
+    for (const auto& route : *routes) {
+      planner::route_segments(route.legs, map->view().board(), segments);
+      for (const auto& visitor : visitors) run_case(**player, metrics, segments, visitor);
+    }
+    report["variants"][name] = metrics.report(captured_p99);
+    std::fprintf(stderr, "%-14s %s\n", name.c_str(), report["variants"][name].dump().c_str());
+  }
+  if (!args.json.empty()) {
+    if (Status s = write_file_atomic(args.json, report.dump(2) + "\n"); !s) return usage(s.error().message.c_str());
+  } else {
+    std::cout << report.dump(2) << "\n";
+  }
+  return 0;
+}

@@ -1,0 +1,225 @@
+#include "metrics.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "planner/inertializer.hpp"
+
+namespace kiosk::evaluate {
+namespace {
+
+constexpr float kPointingMaxN = 0.05f;     // fingertip within 5 cm of the board: pointing at it
+constexpr float kOverextended = 0.98f;     // shoulder-to-fingertip share of the arm's length
+constexpr float kWallTolerance = 0.001f;   // behind the wall plane by more than this
+constexpr int kTransitionWindow = 10;      // ticks after a jump that count as "at the transition"
+constexpr float kPlantedSpeed = 0.05f;     // m/s: a foot slower than this is planted
+constexpr float kPlantedHeight = 0.04f;    // m above the foot's lowest height seen
+// Joint ranges (human-motion.md) with 5° tolerance: elbow flexion 145°, wrist 80°, and the
+// head's rotation relative to the chest, measured from the data's own neutral (the mean over the
+// explain frames, so no rest-pose convention matters), 70°.
+constexpr double kElbowMaxDeg = 150, kWristMaxDeg = 85, kNeckMaxDeg = 75;
+
+// Mean of chest⁻¹·head over the explain frames (sign-aligned quaternion average).
+Eigen::Quaternionf mean_neck(const motion::MotionDatabase& db, int chest, int head) {
+  std::vector<Eigen::Quaternionf> scratch(db.joint_count()), rot(db.joint_count());
+  std::vector<Eigen::Vector3f> pos(db.joint_count());
+  Eigen::Vector4f sum = Eigen::Vector4f::Zero();
+  auto explain = db.explain_state();
+  if (!explain) return Eigen::Quaternionf::Identity();
+  for (std::uint32_t f : explain->graph_frames) {
+    db.decode_model_pose(f, scratch, pos, rot);
+    Eigen::Quaternionf q = rot[chest].conjugate() * rot[head];
+    sum += (sum.dot(q.coeffs()) < 0 ? -1.0f : 1.0f) * q.coeffs();
+  }
+  if (sum.norm() < 1e-6f) return Eigen::Quaternionf::Identity();
+  return Eigen::Quaternionf(sum.normalized());
+}
+
+double angle_deg(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+}
+
+bool name_has(const std::string& name, const char* word) {
+  std::string lower = name;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower.find(word) != std::string::npos;
+}
+
+}  // namespace
+
+Percentiles percentiles(std::vector<double> v) {
+  Percentiles p;
+  if (v.empty()) return p;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))]; };
+  p.median = at(0.5);
+  p.p95 = at(0.95);
+  p.p99 = at(0.99);
+  p.max = v.back();
+  return p;
+}
+
+double captured_speed_p99(const motion::MotionDatabase& db) {
+  std::vector<Eigen::Quaternionf> a(db.joint_count()), b(db.joint_count());
+  std::vector<double> speeds;
+  auto explain = db.explain_state();
+  if (!explain) return 0;
+  for (std::uint32_t f : explain->graph_frames) {
+    auto next = db.next_frame(f);
+    if (!next) continue;
+    db.decode_rotations(f, a);
+    db.decode_rotations(*next, b);
+    double peak = 0;
+    for (int j = 0; j < db.joint_count(); ++j)
+      if (!db.skeleton().is_end_site[j])
+        peak = std::max(peak, double(planner::quat_to_rotation_vector(b[j] * a[j].conjugate()).norm()) * db.fps());
+    speeds.push_back(peak);
+  }
+  return percentiles(speeds).p99;
+}
+
+std::vector<int> foot_joints(const Skeleton& s) {
+  std::vector<int> feet;
+  for (int j = 0; j < s.joint_count(); ++j)
+    if (!s.is_end_site[j] && (name_has(s.names[j], "foot") || name_has(s.names[j], "ankle") || name_has(s.names[j], "toe")))
+      feet.push_back(j);
+  return feet;
+}
+
+VariantMetrics::VariantMetrics(const motion::MotionDatabase& db, const planner::ArmChain& arm)
+    : db_(&db), arm_(arm), feet_(foot_joints(db.skeleton())) {
+  last_local_.resize(db.joint_count());
+  plant_position_.resize(feet_.size());
+  last_foot_.resize(feet_.size());
+  planted_.assign(feet_.size(), false);
+  if (auto head = db.skeleton().find("Head")) {
+    head_ = *head;
+    // The chest: where the pointing arm's chain hangs from.
+    chest_ = db.skeleton().parents[arm.joints[0]];
+    neutral_neck_ = mean_neck(db, chest_, head_);
+  }
+}
+
+void VariantMetrics::begin_route(const planner::GuidePlayer& player) {
+  const auto& out = player.output();
+  route_start_root_ = out.root_position_m;
+  route_start_shoulder_ = out.model_positions_m[arm_.joints[arm_.shoulder_index]];
+  travel_leg_ = -1;
+}
+
+void VariantMetrics::add_pointing(const planner::GuidePlayer& player) {
+  const auto& out = player.output();
+  if (out.phase != planner::Phase::kTrace || out.leg < 0) return;
+  float lower = db_->board().lower_edge_m;
+  Eigen::Vector3f tip_uvn(out.fingertip_world_m.x(), out.fingertip_world_m.y() - lower, out.fingertip_world_m.z());
+  if (tip_uvn.z() > kPointingMaxN) return;
+  ++pointing_ticks_;
+  fingertip_error_mm_.push_back(player.legs()[out.leg].distance(tip_uvn) * 1000.0);
+  // The arm's length with the hand as it is: shoulder-elbow + elbow-wrist + wrist-fingertip.
+  const auto& j = arm_.joints;
+  int s = arm_.shoulder_index;
+  const auto& p = out.model_positions_m;
+  float length = (p[j[s + 1]] - p[j[s]]).norm() + (p[j[s + 2]] - p[j[s + 1]]).norm() + (out.fingertip_world_m - p[j[s + 2]]).norm();
+  if ((out.fingertip_world_m - p[j[s]]).norm() >= kOverextended * length) ++overextended_ticks_;
+}
+
+void VariantMetrics::add_speed(const planner::TickOutput& out) {
+  double peak = 0;
+  if (have_last_)
+    for (int j = 0; j < db_->joint_count(); ++j)
+      if (!db_->skeleton().is_end_site[j])
+        peak = std::max(peak, double(planner::quat_to_rotation_vector(out.local_rotations[j] * last_local_[j].conjugate()).norm()) * db_->fps());
+  std::copy(out.local_rotations.begin(), out.local_rotations.end(), last_local_.begin());
+  have_last_ = true;
+  if (out.jumped) {
+    if (ticks_since_jump_ <= kTransitionWindow) transition_peaks_.push_back(current_peak_);
+    ticks_since_jump_ = 0;
+    current_peak_ = 0;
+  }
+  if (ticks_since_jump_ <= kTransitionWindow) {
+    current_peak_ = std::max(current_peak_, peak);
+    if (ticks_since_jump_ == kTransitionWindow) transition_peaks_.push_back(current_peak_);
+  }
+  ++ticks_since_jump_;
+}
+
+void VariantMetrics::add_feet(const planner::TickOutput& out) {
+  for (std::size_t i = 0; i < feet_.size(); ++i) {
+    Eigen::Vector3f p = out.model_positions_m[feet_[i]];
+    Eigen::Vector2f step(p.x() - last_foot_[i].x(), p.z() - last_foot_[i].z());
+    bool slow = have_last_ && step.norm() * db_->fps() < kPlantedSpeed && p.y() < kPlantedHeight + 0.15f;
+    if (slow && !planted_[i]) plant_position_[i] = p;
+    if (slow) {
+      Eigen::Vector2f slide(p.x() - plant_position_[i].x(), p.z() - plant_position_[i].z());
+      foot_slide_max_m_ = std::max(foot_slide_max_m_, double(slide.norm()));
+    }
+    planted_[i] = slow;
+    last_foot_[i] = p;
+  }
+}
+
+// For a leg beyond comfortable reach (80 % of the arm) of where the shoulder was when the
+// route began, how far the guide's root moved toward it by the middle of its trace.
+void VariantMetrics::add_root_travel(const planner::GuidePlayer& player) {
+  const auto& out = player.output();
+  if (out.phase != planner::Phase::kTrace || out.leg == travel_leg_ || out.leg < 0) return;
+  const planner::BoardSegment& leg = player.legs()[out.leg];
+  Eigen::Vector2f mid_uv = leg.at(0.5f);
+  Eigen::Vector3f mid(mid_uv.x(), mid_uv.y() + db_->board().lower_edge_m, 0.0f);
+  if ((mid - route_start_shoulder_).norm() < 0.8f * arm_.full_reach_m) return;
+  travel_leg_ = out.leg;
+  Eigen::Vector2f toward(mid.x() - route_start_root_.x(), 0.0f);
+  Eigen::Vector2f moved(out.root_position_m.x() - route_start_root_.x(), out.root_position_m.z() - route_start_root_.z());
+  root_travel_far_m_.push_back(toward.norm() > 1e-4f ? std::max(0.0f, moved.dot(toward.normalized())) : 0.0f);
+}
+
+void VariantMetrics::add_tick(const planner::GuidePlayer& player) {
+  const planner::TickOutput& out = player.output();
+  add_pointing(player);
+  add_root_travel(player);
+  add_speed(out);
+  add_feet(out);
+  bool behind = false;
+  for (const Eigen::Vector3f& p : out.model_positions_m) behind = behind || p.z() < -kWallTolerance;
+  if (behind) ++wall_penetrations_;
+  const auto& j = arm_.joints;
+  int s = arm_.shoulder_index;
+  Eigen::Vector3f upper = out.model_positions_m[j[s + 1]] - out.model_positions_m[j[s]];
+  Eigen::Vector3f fore = out.model_positions_m[j[s + 2]] - out.model_positions_m[j[s + 1]];
+  Eigen::Vector3f hand = out.fingertip_world_m - out.model_positions_m[j[s + 2]];
+  if (angle_deg(upper, fore) > kElbowMaxDeg) ++limit_elbow_;
+  if (angle_deg(fore, hand) > kWristMaxDeg) ++limit_wrist_;
+  if (head_ >= 0) {
+    Eigen::Quaternionf relative = out.model_rotations[chest_].conjugate() * out.model_rotations[head_];
+    if (Eigen::AngleAxisf(relative * neutral_neck_.conjugate()).angle() * 180.0 / M_PI > kNeckMaxDeg) ++limit_neck_;
+  }
+}
+
+nlohmann::json VariantMetrics::report(double captured_p99) const {
+  Percentiles err = percentiles(fingertip_error_mm_);
+  Percentiles plan = percentiles(plan_ms_);
+  Percentiles peaks = percentiles(transition_peaks_);
+  double travel = 0;
+  for (double t : root_travel_far_m_) travel += t;
+  if (!root_travel_far_m_.empty()) travel /= static_cast<double>(root_travel_far_m_.size());
+  return {
+      {"fingertip_error_mm", {{"median", err.median}, {"p95", err.p95}, {"max", err.max}}},
+      {"overextended_share", pointing_ticks_ ? double(overextended_ticks_) / double(pointing_ticks_) : 0.0},
+      {"joint_limit_violations", limit_elbow_ + limit_wrist_ + limit_neck_},
+      {"joint_limit_violations_by_joint", {{"elbow", limit_elbow_}, {"wrist", limit_wrist_}, {"neck", limit_neck_}}},
+      {"wall_penetrations", wall_penetrations_},
+      {"root_travel_far_m", travel},
+      {"transition_speed_ratio", captured_p99 > 0 ? peaks.p99 / captured_p99 : 0.0},
+      {"foot_slide_max_cm", foot_slide_max_m_ * 100.0},
+      {"plan_ms", {{"p50", plan.median}, {"p99", plan.p99}}},
+      {"pointing_ticks", pointing_ticks_},
+      {"transitions", transition_peaks_.size()},
+      {"far_legs", root_travel_far_m_.size()},
+  };
+}
+
+}  // namespace kiosk::evaluate

@@ -1,0 +1,67 @@
+// What the evaluation measures about a variant's motion, tick by tick (issue 6 and the paper's
+// Fig. 2–4 comparison in numbers). Each accumulator sees every tick's output pose.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <vector>
+
+#include "motion/motion_database.hpp"
+#include "planner/guide_player.hpp"
+
+namespace kiosk::evaluate {
+
+struct Percentiles {
+  double median = 0, p95 = 0, p99 = 0, max = 0;
+};
+Percentiles percentiles(std::vector<double> values);
+
+// Peak joint angular speed of the captured data: p99 over the explain state's natural frame
+// pairs of the largest per-joint angular speed (rad/s), end sites excluded.
+double captured_speed_p99(const motion::MotionDatabase& db);
+
+// Feet of the skeleton: joints whose names say foot, ankle or toe (not end sites).
+std::vector<int> foot_joints(const Skeleton& skeleton);
+
+class VariantMetrics {
+ public:
+  VariantMetrics(const motion::MotionDatabase& db, const planner::ArmChain& arm);
+
+  // Call at the start of each route with the player's first output after start_route().
+  void begin_route(const planner::GuidePlayer& player);
+  void add_tick(const planner::GuidePlayer& player);
+  void add_plan_seconds(double seconds) { plan_ms_.push_back(seconds * 1000.0); }
+  nlohmann::json report(double captured_speed_p99) const;
+
+ private:
+  void add_pointing(const planner::GuidePlayer& player);
+  void add_speed(const planner::TickOutput& out);
+  void add_feet(const planner::TickOutput& out);
+  void add_root_travel(const planner::GuidePlayer& player);
+
+  const motion::MotionDatabase* db_;
+  planner::ArmChain arm_;
+  std::vector<int> feet_;
+  int head_ = -1, chest_ = 0;
+  Eigen::Quaternionf neutral_neck_ = Eigen::Quaternionf::Identity();
+  std::vector<double> fingertip_error_mm_, plan_ms_, transition_peaks_, root_travel_far_m_;
+  std::size_t pointing_ticks_ = 0, overextended_ticks_ = 0;
+  std::size_t wall_penetrations_ = 0, limit_elbow_ = 0, limit_wrist_ = 0, limit_neck_ = 0;
+  double foot_slide_max_m_ = 0;
+  // Speed at transitions: the peak over the ticks after each jump.
+  std::vector<Eigen::Quaternionf> last_local_;
+  bool have_last_ = false;
+  int ticks_since_jump_ = 1 << 20;
+  double current_peak_ = 0;
+  // Feet: where each foot was planted, and whether it is.
+  std::vector<Eigen::Vector3f> plant_position_, last_foot_;
+  std::vector<bool> planted_;
+  // Root travel toward far legs.
+  Eigen::Vector3f route_start_root_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f route_start_shoulder_ = Eigen::Vector3f::Zero();
+  int travel_leg_ = -1;
+};
+
+}  // namespace kiosk::evaluate

@@ -1,0 +1,59 @@
+#include "scenarios.hpp"
+
+#include "map/route_finder.hpp"
+
+namespace kiosk::evaluate {
+namespace {
+
+// splitmix64, so a seed gives the same cases with any standard library.
+std::uint64_t next_random(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+float uniform(std::uint64_t& state, float lo, float hi) {
+  return lo + (hi - lo) * static_cast<float>(next_random(state) >> 40) / static_cast<float>(1ull << 24);
+}
+
+}  // namespace
+
+Result<std::vector<RouteCase>> make_routes(const map::MapView& map, int count, std::uint64_t seed) {
+  auto destinations = map.destinations();
+  if (destinations.size() < 2) return make_error(map.name() + ": fewer than two destinations to route between");
+  map::RouteFinder finder(map);
+  map::LegBuilder builder;
+  map::Route route;
+  std::vector<RouteCase> cases;
+  std::uint64_t state = seed * 7919 + 1;
+  for (int attempt = 0; static_cast<int>(cases.size()) < count && attempt < count * 20; ++attempt) {
+    bool from_here = cases.empty() || next_random(state) % 4 == 0;
+    std::uint32_t from = static_cast<std::uint32_t>(next_random(state) % destinations.size());
+    std::uint32_t to = static_cast<std::uint32_t>(next_random(state) % destinations.size());
+    if (!from_here && from == to) continue;
+    std::uint32_t from_node = from_here ? map.here_node() : destinations[from].node;
+    if (!finder.find(from_node, destinations[to].node, route)) continue;
+    RouteCase c;
+    c.from = from_here ? "here" : std::string(map.text(destinations[from].id));
+    c.to = std::string(map.text(destinations[to].id));
+    if (!builder.build(map, route, from_here ? map::kNone : from, to, c.legs) || c.legs.empty()) continue;
+    cases.push_back(std::move(c));
+  }
+  if (cases.empty()) return make_error(map.name() + ": no route with legs between its destinations");
+  return cases;
+}
+
+std::vector<Eigen::Vector3f> make_visitors(const map::MapView& map, int count, std::uint64_t seed) {
+  std::uint64_t state = seed * 104729 + 3;
+  float w = map.board().width_m;
+  std::vector<Eigen::Vector3f> visitors;
+  for (int k = 0; k < count; ++k) {
+    // Cycle left, centre, right so every few cases cover all three.
+    float centre = (k % 3 == 0) ? -0.2f * w : (k % 3 == 1) ? 0.5f * w : 1.2f * w;
+    visitors.emplace_back(centre + uniform(state, -0.2f, 0.2f), 0.0f, uniform(state, 0.8f, 2.5f));
+  }
+  return visitors;
+}
+
+}  // namespace kiosk::evaluate
