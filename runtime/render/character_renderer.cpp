@@ -1,0 +1,128 @@
+#include "render/character_renderer.hpp"
+
+#include <cstddef>
+#include <string>
+
+#include "render/character_shaders.hpp"
+
+namespace kiosk::render {
+
+Status CharacterRenderer::init_pass(Pass& pass, const char* name, const char* fragment_source) {
+  auto program = build_program(name, kCharacterVertexShader, fragment_source);
+  if (!program) return program.error();
+  pass.program.reset(*program);
+  pass.u_wall_to_clip = glGetUniformLocation(*program, "u_wall_to_clip");
+  pass.u_outline_m = glGetUniformLocation(*program, "u_outline_m");
+  const GLuint block = glGetUniformBlockIndex(*program, "Joints");
+  if (block == GL_INVALID_INDEX) return make_error(std::string(name) + ": uniform block Joints not found");
+  glUniformBlockBinding(*program, block, 0);
+  return {};
+}
+
+Status CharacterRenderer::init(const MannequinMesh& mesh) {
+  if (Status s = init_pass(fill_, "character", kCharacterFragmentShader); !s) return s;
+  if (Status s = init_pass(outline_, "character outline", kOutlineFragmentShader); !s) return s;
+  const GLuint p = fill_.program.id();
+  u_outline_rgb_ = glGetUniformLocation(outline_.program.id(), "u_outline_rgb");
+  u_rim_rgb_ = glGetUniformLocation(p, "u_rim_rgb");
+  u_rim_strength_ = glGetUniformLocation(p, "u_rim_strength");
+  u_shadow_level_ = glGetUniformLocation(p, "u_shadow_level");
+  u_light_dir_ = glGetUniformLocation(p, "u_light_dir");
+
+  glBindVertexArray(vao_.create());
+  glBindBuffer(GL_ARRAY_BUFFER, vertices_.create());
+  glBufferData(GL_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(MannequinVertex)),
+               mesh.vertices.data(), GL_STATIC_DRAW);
+  const GLsizei stride = sizeof(MannequinVertex);
+  auto at = [](std::size_t offset) { return reinterpret_cast<const void*>(offset); };
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, at(offsetof(MannequinVertex, position_model)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, at(offsetof(MannequinVertex, normal_model)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribIPointer(2, 4, GL_UNSIGNED_BYTE, stride, at(offsetof(MannequinVertex, joints)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, at(offsetof(MannequinVertex, weights)));
+  glEnableVertexAttribArray(4);
+  glVertexAttribPointer(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, at(offsetof(MannequinVertex, colour)));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.create());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+               mesh.indices.data(), GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  index_count_ = static_cast<GLsizei>(mesh.indices.size());
+
+  glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.create());
+  glBufferData(GL_UNIFORM_BUFFER, kMaxSkinJoints * 16 * sizeof(float), nullptr, GL_DYNAMIC_DRAW);
+  glBindBuffer(GL_UNIFORM_BUFFER, 0);
+  rest_positions_ = mesh.rest_positions_model;
+  skin_scratch_.assign(rest_positions_.size() * 16, 0.0f);
+  return check_gl("character: mesh upload");
+}
+
+// skin(j) = T(position_world) * R(rotation_world) * T(-rest_position_model): rest rotations
+// are identity (BVH rest pose), so the inverse bind matrix is a translation.
+void CharacterRenderer::upload_skin(const CharacterPose& pose) {
+  for (std::size_t j = 0; j < rest_positions_.size(); ++j) {
+    const Eigen::Matrix3f r = pose.joint_rotations_world[j].toRotationMatrix();
+    const Eigen::Vector3f t = pose.joint_positions_world[j] - r * rest_positions_[j];
+    float* m = &skin_scratch_[j * 16];
+    for (int c = 0; c < 3; ++c) {
+      for (int row = 0; row < 3; ++row) m[c * 4 + row] = r(row, c);
+      m[c * 4 + 3] = 0.0f;
+    }
+    m[12] = t.x();
+    m[13] = t.y();
+    m[14] = t.z();
+    m[15] = 1.0f;
+  }
+  glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.id());
+  glBufferSubData(GL_UNIFORM_BUFFER, 0,
+                  static_cast<GLsizeiptr>(skin_scratch_.size() * sizeof(float)),
+                  skin_scratch_.data());
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_.id());
+}
+
+Status CharacterRenderer::draw(const CharacterPose& pose, const std::array<float, 16>& wall_to_clip,
+                               bool mirrored, const CharacterStyle& style) {
+  if (pose.joint_positions_world.size() != rest_positions_.size() ||
+      pose.joint_rotations_world.size() != rest_positions_.size())
+    return make_error("character: pose has " + std::to_string(pose.joint_positions_world.size()) +
+                      " joints, the mannequin " + std::to_string(rest_positions_.size()));
+  upload_skin(pose);
+  glBindVertexArray(vao_.id());
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glEnable(GL_CULL_FACE);
+  glFrontFace(mirrored ? GL_CW : GL_CCW);
+  // Fill first, so that the outline hull only shades the rim the body leaves uncovered.
+  glUseProgram(fill_.program.id());
+  glUniformMatrix4fv(fill_.u_wall_to_clip, 1, GL_FALSE, wall_to_clip.data());
+  glUniform1f(fill_.u_outline_m, 0.0f);
+  glUniform3fv(u_rim_rgb_, 1, style.rim_rgb);
+  glUniform1f(u_rim_strength_, style.rim_strength);
+  glUniform1f(u_shadow_level_, style.shadow_level);
+  const Eigen::Vector3f light =
+      Eigen::Vector3f(style.light_dir_world[0], style.light_dir_world[1], style.light_dir_world[2])
+          .normalized();
+  glUniform3fv(u_light_dir_, 1, light.data());
+  glCullFace(GL_BACK);
+  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  if (style.outline_width_m > 0) {
+    glUseProgram(outline_.program.id());
+    glUniformMatrix4fv(outline_.u_wall_to_clip, 1, GL_FALSE, wall_to_clip.data());
+    glUniform1f(outline_.u_outline_m, style.outline_width_m);
+    glUniform3fv(u_outline_rgb_, 1, style.outline_rgb);
+    glCullFace(GL_FRONT);
+    glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_DEPTH_TEST);
+  return check_gl("character: draw");
+}
+
+}  // namespace kiosk::render

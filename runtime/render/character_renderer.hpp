@@ -1,0 +1,67 @@
+// Draws the skinned mannequin so that it reads as projected light on a printed map: a solid
+// fill per body part, soft (half-Lambert) shading from a key light above-left, a rim light
+// along the silhouette and a dark outline (an inverted hull: back faces pushed out along their
+// normals), all in world metres through the wall -> projector matrix.
+#pragma once
+
+#include <GLES3/gl3.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <span>
+
+#include "core/result.hpp"
+#include "render/gl_util.hpp"
+#include "render/mannequin_mesh.hpp"
+
+namespace kiosk::render {
+
+// A pose in world space: each joint's position (metres) and rotation, after forward
+// kinematics and the placement of the figure in front of the wall.
+struct CharacterPose {
+  std::span<const Eigen::Vector3f> joint_positions_world;
+  std::span<const Eigen::Quaternionf> joint_rotations_world;
+};
+
+struct CharacterStyle {
+  float outline_width_m = 0.009f;           // 0 draws no outline
+  float outline_rgb[3] = {0.06f, 0.08f, 0.16f};
+  float rim_rgb[3] = {1.0f, 0.97f, 0.85f};
+  float rim_strength = 0.55f;
+  float shadow_level = 0.45f;               // brightness of the side facing away from the light
+  float light_dir_world[3] = {-0.45f, 0.65f, 0.62f};
+};
+
+class CharacterRenderer {
+ public:
+  // Uploads the mesh and builds the program; needs a current GLES 3.0 context.
+  Status init(const MannequinMesh& mesh);
+
+  // Draws with depth test into the bound framebuffer. `pose` must have one transform per joint
+  // of the skeleton the mesh was built from. No allocation.
+  Status draw(const CharacterPose& pose, const std::array<float, 16>& wall_to_clip,
+              bool mirrored, const CharacterStyle& style);
+
+  int joint_count() const { return static_cast<int>(rest_positions_.size()); }
+
+ private:
+  void upload_skin(const CharacterPose& pose);
+
+  struct Pass {
+    GlProgram program;
+    GLint u_wall_to_clip = -1, u_outline_m = -1;
+  };
+  Status init_pass(Pass& pass, const char* name, const char* fragment_source);
+
+  Pass fill_, outline_;
+  GlVertexArray vao_;
+  GlBuffer vertices_, indices_, joints_ubo_;
+  GLsizei index_count_ = 0;
+  GLint u_outline_rgb_ = -1;
+  GLint u_rim_rgb_ = -1, u_rim_strength_ = -1, u_shadow_level_ = -1, u_light_dir_ = -1;
+  std::vector<Eigen::Vector3f> rest_positions_;
+  std::vector<float> skin_scratch_;  // 16 floats per joint, sized once
+};
+
+}  // namespace kiosk::render

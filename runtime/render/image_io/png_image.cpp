@@ -1,0 +1,73 @@
+#include "render/image_io/png_image.hpp"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+namespace kiosk::render {
+namespace {
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+}  // namespace
+
+Result<Image> read_png(const std::string& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str()))
+    return make_error(path + ": cannot read PNG: " + png.message);
+  png.format = PNG_FORMAT_RGBA;
+  Image image;
+  image.width = static_cast<int>(png.width);
+  image.height = static_cast<int>(png.height);
+  image.rgba.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr))
+    return make_error(path + ": cannot decode PNG: " + png.message);
+  return image;
+}
+
+Status write_png(const std::string& path, const Image& image) {
+  if (image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
+    return make_error(path + ": image buffer does not match its size");
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGBA;
+  if (!png_image_write_to_file(&png, path.c_str(), 0, image.rgba.data(), 0, nullptr))
+    return make_error(path + ": cannot write PNG: " + png.message);
+  return {};
+}
+
+Result<ImageDifference> compare_images(const Image& expected, const Image& actual,
+                                       int tolerance) {
+  if (expected.width != actual.width || expected.height != actual.height)
+    return make_error("image sizes differ: expected " + std::to_string(expected.width) + "x" +
+                      std::to_string(expected.height) + ", got " + std::to_string(actual.width) +
+                      "x" + std::to_string(actual.height));
+  ImageDifference d;
+  d.visual = expected;
+  const std::size_t n = static_cast<std::size_t>(expected.width) * expected.height;
+  for (std::size_t i = 0; i < n; ++i) {
+    int delta = 0;
+    for (int c = 0; c < 4; ++c)
+      delta = std::max(delta, std::abs(int(expected.rgba[i * 4 + c]) - int(actual.rgba[i * 4 + c])));
+    d.max_channel_delta = std::max(d.max_channel_delta, delta);
+    std::uint8_t* v = &d.visual.rgba[i * 4];
+    if (delta > tolerance) {
+      ++d.differing_pixels;
+      v[0] = 255, v[1] = 0, v[2] = 0;
+    } else {
+      for (int c = 0; c < 3; ++c) v[c] = static_cast<std::uint8_t>(v[c] / 4);
+    }
+    v[3] = 255;
+  }
+  return d;
+}
+
+}  // namespace kiosk::render

@@ -1,0 +1,81 @@
+#include "render/renderer.hpp"
+
+#include "render/test_pattern.hpp"
+
+namespace kiosk::render {
+
+Result<std::unique_ptr<Renderer>> Renderer::create(const Skeleton& skeleton,
+                                                   const RendererConfig& config) {
+  std::unique_ptr<Renderer> r(new Renderer());
+  if (Status s = r->init(skeleton, config); !s) return s.error();
+  return r;
+}
+
+Status Renderer::init(const Skeleton& skeleton, const RendererConfig& config) {
+  config_ = config;
+  auto h = solve_board_homography(config.board, config.calibration);
+  if (!h) return h.error();
+  homography_ = *h;
+  auto mesh = build_mannequin(skeleton);
+  if (!mesh) return mesh.error();
+  mesh_ = std::move(*mesh);
+  if (Status s = character_.init(mesh_); !s) return s;
+  if (Status s = batch_.init(); !s) return s;
+  auto text = TextRenderer::open(config.font_path, config.font_face_index);
+  if (!text) return text.error();
+  text_ = std::move(*text);
+  return {};
+}
+
+Status Renderer::set_calibration(const ProjectorCalibration& calibration) {
+  auto h = solve_board_homography(config_.board, calibration);
+  if (!h) return h.error();
+  homography_ = *h;
+  config_.calibration = calibration;
+  return {};
+}
+
+Status Renderer::set_poster(std::span<const std::uint8_t> rgba, int width_px, int height_px) {
+  return poster_.set(rgba, width_px, height_px);
+}
+
+void Renderer::prepare_text(std::string_view utf8) { text_->prepare(utf8, 1.0f); }
+
+Status Renderer::render(const RenderFrame& frame, const RenderTarget& target) {
+  if (target.width_px <= 0 || target.height_px <= 0)
+    return make_error("render: target size must be positive");
+  const ProjectorCalibration& cal = config_.calibration;
+  const auto wall_to_clip = homography_.wall_to_clip(cal.width_px, cal.height_px);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+  glViewport(0, 0, target.width_px, target.height_px);
+  glDepthMask(GL_TRUE);
+  const Rgba& bg = config_.background;
+  glClearColor(bg.r, bg.g, bg.b, bg.a);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  batch_.clear();
+  if (frame.test_pattern) {
+    draw_test_pattern(batch_, *text_, config_.board, homography_, cal.width_px, cal.height_px);
+    if (Status s = text_->upload(); !s) return s;
+    if (Status s = batch_.upload(); !s) return s;
+    return batch_.draw(0, batch_.size(), wall_to_clip, text_->texture(), poster_.texture());
+  }
+  if (frame.show_poster) poster_.draw(batch_, config_.board);
+  draw_route_layer(batch_, *text_, frame.overlays, config_.layout, config_.overlay_style);
+  const std::size_t under = batch_.size();
+  draw_ui_layer(batch_, *text_, frame.overlays, config_.layout, config_.overlay_style);
+  if (Status s = text_->upload(); !s) return s;
+  if (Status s = batch_.upload(); !s) return s;
+  if (Status s = batch_.draw(0, under, wall_to_clip, text_->texture(), poster_.texture()); !s)
+    return s;
+  if (frame.character != nullptr) {
+    if (Status s = character_.draw(*frame.character, wall_to_clip, homography_.mirrored(),
+                                   config_.character);
+        !s)
+      return s;
+  }
+  return batch_.draw(under, batch_.size() - under, wall_to_clip, text_->texture(),
+                     poster_.texture());
+}
+
+}  // namespace kiosk::render
