@@ -57,15 +57,18 @@ Status CharacterRenderer::init(const MannequinMesh& mesh) {
   glBufferData(GL_UNIFORM_BUFFER, kMaxSkinJoints * 16 * sizeof(float), nullptr, GL_DYNAMIC_DRAW);
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
   rest_positions_ = mesh.rest_positions_model;
+  rest_rotations_inverse_.clear();
+  for (const auto& q : mesh.rest_rotations_model) rest_rotations_inverse_.push_back(q.conjugate());
   skin_scratch_.assign(rest_positions_.size() * 16, 0.0f);
   return check_gl("character: mesh upload");
 }
 
-// skin(j) = T(position_world) * R(rotation_world) * T(-rest_position_model): rest rotations
-// are identity (BVH rest pose), so the inverse bind matrix is a translation.
+// skin(j) = T(position_world) R(rotation_world) R(bind_rotation)^-1 T(-bind_position): the
+// bind pose is the mesh's pose (the rest pose unless the mesh was built in another).
 void CharacterRenderer::upload_skin(const CharacterPose& pose) {
   for (std::size_t j = 0; j < rest_positions_.size(); ++j) {
-    const Eigen::Matrix3f r = pose.joint_rotations_world[j].toRotationMatrix();
+    const Eigen::Matrix3f r =
+        (pose.joint_rotations_world[j] * rest_rotations_inverse_[j]).toRotationMatrix();
     const Eigen::Vector3f t = pose.joint_positions_world[j] - r * rest_positions_[j];
     float* m = &skin_scratch_[j * 16];
     for (int c = 0; c < 3; ++c) {

@@ -61,6 +61,7 @@ class CharacterRenderer {
   GLint u_outline_rgb_ = -1;
   GLint u_rim_rgb_ = -1, u_rim_strength_ = -1, u_shadow_level_ = -1, u_light_dir_ = -1;
   std::vector<Eigen::Vector3f> rest_positions_;
+  std::vector<Eigen::Quaternionf> rest_rotations_inverse_;
   std::vector<float> skin_scratch_;  // 16 floats per joint, sized once
 };
 

@@ -83,10 +83,11 @@ void Emitter::capsule(const Capsule& c, int segments, int cap_rings) {
   }
 }
 
-// Cross-section axes of a bone along `dir`: depth is the model's forward (+z) made
-// perpendicular to the bone, or up (+y) for bones that point forward (feet).
-void cross_axes(const Eigen::Vector3f& dir, Eigen::Vector3f& side, Eigen::Vector3f& depth) {
-  Eigen::Vector3f ref = std::abs(dir.z()) > 0.8f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitZ();
+// Cross-section axes of a bone along `dir`: depth is the figure's forward made perpendicular
+// to the bone, or up (+y) for bones that point forward (feet).
+void cross_axes(const Eigen::Vector3f& dir, const Eigen::Vector3f& forward, Eigen::Vector3f& side,
+                Eigen::Vector3f& depth) {
+  Eigen::Vector3f ref = std::abs(dir.dot(forward)) > 0.8f ? Eigen::Vector3f::UnitY() : forward;
   depth = (ref - dir * dir.dot(ref)).normalized();
   side = depth.cross(dir).normalized();
 }
@@ -101,6 +102,7 @@ struct Builder {
   MannequinMesh& mesh;
   float floor_y = 0, scale = 1;
   bool has_fingers = false;
+  Eigen::Vector3f forward = Eigen::Vector3f::UnitZ();
 
   Emitter emitter(int joint, BodyPart part) {
     float rgb[3];
@@ -130,7 +132,7 @@ void Builder::bone(int parent, int child) {
   const Eigen::Vector3f dir = (b - a) / length;
   Capsule c{a, b, {}, {}, scaled(bone_shape(part, height_frac(a), height_frac(b), length), scale),
             0, 0};
-  cross_axes(dir, c.side_axis, c.depth_axis);
+  cross_axes(dir, forward, c.side_axis, c.depth_axis);
   c.axial_start = std::min(c.shape.side_start_m, c.shape.depth_start_m);
   c.axial_end = std::min(c.shape.side_end_m, c.shape.depth_end_m);
   // A bone that ends in an end site (fingertip, toe tip) stops exactly there.
@@ -148,11 +150,11 @@ void Builder::head(int joint, const Eigen::Vector3f& top) {
   const float half_height = std::max(0.5f * (top - base).norm(), 0.1f * scale);
   const Eigen::Vector3f up = (top - base).norm() > 1e-3f ? (top - base).normalized()
                                                          : Eigen::Vector3f::UnitY();
-  const Eigen::Vector3f centre = base + up * half_height + Eigen::Vector3f(0, 0, 0.01f * scale);
+  const Eigen::Vector3f centre = base + up * half_height + forward * (0.01f * scale);
   const BoneShape shape = scaled(bone_shape(BodyPart::kHead, 0, 0, 0), scale);
   Capsule c{centre - up * 0.01f * scale, centre + up * 0.01f * scale, {}, {}, shape,
             half_height - 0.01f * scale, half_height - 0.01f * scale};
-  cross_axes(up, c.side_axis, c.depth_axis);
+  cross_axes(up, forward, c.side_axis, c.depth_axis);
   emitter(joint, BodyPart::kHead).capsule(c, opt.torso_segments + 2, 5);
   // Eyes, so that the direction the guide looks in reads from across the room.
   Emitter eyes = emitter(joint, BodyPart::kHead);
@@ -174,7 +176,7 @@ void Builder::pointing_hand(int joint, const Eigen::Vector3f& a, const Eigen::Ve
   const Eigen::Vector3f dir = (b - a) / length;
   Capsule palm{a, a + dir * (0.5f * length), {}, {},
                scaled(bone_shape(BodyPart::kHand, 0, 0, 0), scale), 0, 0};
-  cross_axes(dir, palm.side_axis, palm.depth_axis);
+  cross_axes(dir, forward, palm.side_axis, palm.depth_axis);
   palm.axial_start = palm.shape.side_start_m;
   palm.axial_end = palm.shape.depth_end_m * 0.8f;
   emitter(joint, BodyPart::kHand).capsule(palm, opt.limb_segments, 2);
@@ -184,20 +186,43 @@ void Builder::pointing_hand(int joint, const Eigen::Vector3f& a, const Eigen::Ve
   emitter(joint, BodyPart::kFinger).capsule(finger, opt.small_segments, 1);
 }
 
+// The horizontal direction the feet point in (ankle -> toe), or +z.
+Eigen::Vector3f facing(const Skeleton& sk, const std::vector<Eigen::Vector3f>& p) {
+  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+  for (int j = 1; j < sk.joint_count(); ++j) {
+    if (classify_bone(sk, sk.parents[j], j) != BodyPart::kFoot) continue;
+    Eigen::Vector3f d = p[j] - p[sk.parents[j]];
+    d.y() = 0;
+    if (d.norm() > 1e-4f) sum += d.normalized();
+  }
+  return sum.norm() > 0.5f ? Eigen::Vector3f(sum.normalized()) : Eigen::Vector3f::UnitZ();
+}
+
 }  // namespace
 
-Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinOptions& options) {
+Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinOptions& options,
+                                      const BindPose* bind) {
   if (Status s = skeleton.validate(); !s) return make_error("mannequin: " + s.error().message);
   const int n = skeleton.joint_count();
   if (n > kMaxJoints)
     return make_error("mannequin: " + std::to_string(n) + " joints; the skinning buffer holds " +
                       std::to_string(kMaxJoints));
   MannequinMesh mesh;
-  mesh.rest_positions_model.resize(n);
-  std::vector<Eigen::Quaternionf> identity(n, Eigen::Quaternionf::Identity());
-  std::vector<Eigen::Quaternionf> rotations(n);
-  local_to_model(skeleton, PoseView{Eigen::Vector3f::Zero(), identity}, mesh.rest_positions_model,
-                 rotations);
+  if (bind != nullptr) {
+    if (bind->positions_model.size() != static_cast<std::size_t>(n) ||
+        bind->rotations_model.size() != static_cast<std::size_t>(n))
+      return make_error("mannequin: the bind pose has " +
+                        std::to_string(bind->positions_model.size()) + " joints, the skeleton " +
+                        std::to_string(n));
+    mesh.rest_positions_model.assign(bind->positions_model.begin(), bind->positions_model.end());
+    mesh.rest_rotations_model.assign(bind->rotations_model.begin(), bind->rotations_model.end());
+  } else {
+    mesh.rest_positions_model.resize(n);
+    mesh.rest_rotations_model.resize(n);
+    std::vector<Eigen::Quaternionf> identity(n, Eigen::Quaternionf::Identity());
+    local_to_model(skeleton, PoseView{Eigen::Vector3f::Zero(), identity},
+                   mesh.rest_positions_model, mesh.rest_rotations_model);
+  }
   float min_y = mesh.rest_positions_model[0].y(), max_y = min_y;
   for (const auto& p : mesh.rest_positions_model) {
     min_y = std::min(min_y, p.y());
@@ -205,9 +230,10 @@ Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinO
   }
   mesh.standing_height_m = max_y - min_y;
   if (!(mesh.standing_height_m > 0.2f))
-    return make_error("mannequin: the rest pose is " + std::to_string(mesh.standing_height_m) +
-                      " m tall; expected a standing figure in metres");
+    return make_error("mannequin: the figure is " + std::to_string(mesh.standing_height_m) +
+                      " m tall; expected a standing figure in metres (pass a standing bind pose)");
   Builder builder{skeleton, options, mesh, min_y, mesh.standing_height_m / 1.70f, false};
+  builder.forward = facing(skeleton, mesh.rest_positions_model);
   for (int j = 1; j < n; ++j)
     builder.has_fingers |= classify_bone(skeleton, skeleton.parents[j], j) == BodyPart::kFinger;
   for (int j = 1; j < n; ++j) builder.bone(skeleton.parents[j], j);

@@ -7,7 +7,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/result.hpp"
@@ -26,7 +28,9 @@ struct MannequinVertex {
 struct MannequinMesh {
   std::vector<MannequinVertex> vertices;
   std::vector<std::uint32_t> indices;             // triangles, counter-clockwise seen from outside
-  std::vector<Eigen::Vector3f> rest_positions_model;  // per joint, FK of the rest pose
+  // The pose the mesh was built in (the bind pose), per joint, model space.
+  std::vector<Eigen::Vector3f> rest_positions_model;
+  std::vector<Eigen::Quaternionf> rest_rotations_model;
   float standing_height_m = 0;                    // feet to crown in the rest pose
   int triangle_count() const { return static_cast<int>(indices.size() / 3); }
 };
@@ -39,8 +43,19 @@ struct MannequinOptions {
   int small_segments = 6;   // fingers, eyes
 };
 
-// Refuses an invalid skeleton, more than 128 joints (the skinning buffer) and a rest pose with
-// no height.
-Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinOptions& options = {});
+// A standing pose to build the mesh in, model space (FK output), one entry per joint. Needed
+// when the skeleton's rest pose (all rotations identity) is not a standing figure, as in
+// MotionBuilder exports whose bones lie along their local x axes (Bandai-Namco).
+struct BindPose {
+  std::span<const Eigen::Vector3f> positions_model;
+  std::span<const Eigen::Quaternionf> rotations_model;
+};
+
+// Builds the mesh in the rest pose, or in `bind` when given. The figure's forward direction is
+// taken from its feet (ankle -> toe), +z when it has none. Refuses an invalid skeleton, more
+// than 128 joints (the skinning buffer), a bind pose of the wrong size and a figure with no
+// height.
+Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinOptions& options = {},
+                                      const BindPose* bind = nullptr);
 
 }  // namespace kiosk::render

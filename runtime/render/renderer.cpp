@@ -5,18 +5,20 @@
 namespace kiosk::render {
 
 Result<std::unique_ptr<Renderer>> Renderer::create(const Skeleton& skeleton,
-                                                   const RendererConfig& config) {
+                                                   const RendererConfig& config,
+                                                   const BindPose* bind) {
   std::unique_ptr<Renderer> r(new Renderer());
-  if (Status s = r->init(skeleton, config); !s) return s.error();
+  if (Status s = r->init(skeleton, config, bind); !s) return s.error();
   return r;
 }
 
-Status Renderer::init(const Skeleton& skeleton, const RendererConfig& config) {
+Status Renderer::init(const Skeleton& skeleton, const RendererConfig& config,
+                      const BindPose* bind) {
   config_ = config;
   auto h = solve_board_homography(config.board, config.calibration);
   if (!h) return h.error();
   homography_ = *h;
-  auto mesh = build_mannequin(skeleton);
+  auto mesh = build_mannequin(skeleton, MannequinOptions{}, bind);
   if (!mesh) return mesh.error();
   mesh_ = std::move(*mesh);
   if (Status s = character_.init(mesh_); !s) return s;

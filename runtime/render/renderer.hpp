@@ -58,8 +58,10 @@ struct RenderTarget {
 
 class Renderer {
  public:
+  // `bind`: a standing pose to build the mannequin in when the skeleton's rest pose is not one.
   static Result<std::unique_ptr<Renderer>> create(const Skeleton& skeleton,
-                                                  const RendererConfig& config);
+                                                  const RendererConfig& config,
+                                                  const BindPose* bind = nullptr);
 
   Status render(const RenderFrame& frame, const RenderTarget& target);
 
@@ -76,7 +78,7 @@ class Renderer {
 
  private:
   Renderer() = default;
-  Status init(const Skeleton& skeleton, const RendererConfig& config);
+  Status init(const Skeleton& skeleton, const RendererConfig& config, const BindPose* bind);
 
   RendererConfig config_;
   Homography homography_;

@@ -89,10 +89,10 @@ void BM_Setup(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_Frame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_Frame1080pReadback)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_Parts1080p)->Unit(benchmark::kMillisecond)->MinTime(1.0)->ArgName("empty1_char2_ovl3")->DenseRange(1, 3);
-BENCHMARK(BM_Setup)->Unit(benchmark::kMillisecond)->Iterations(8);
+BENCHMARK(BM_Frame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_Frame1080pReadback)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_Parts1080p)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime()->ArgName("empty1_char2_ovl3")->DenseRange(1, 3);
+BENCHMARK(BM_Setup)->Unit(benchmark::kMillisecond)->Iterations(8)->UseRealTime();
 
 }  // namespace
 }  // namespace kiosk::render

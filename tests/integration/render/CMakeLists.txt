@@ -5,3 +5,11 @@ kiosk_add_test(render_gl_test
   LIBS kiosk_render kiosk_render_fixture kiosk_display_offscreen kiosk_image_io
   LABELS integration)
 set_tests_properties(render_gl_test PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+
+# tools/preview end to end (needs the preview program built).
+kiosk_add_test(render_preview_test
+  SOURCES preview_test.cpp
+  LIBS kiosk_image_io
+  LABELS integration)
+add_dependencies(render_preview_test preview)
+set_tests_properties(render_preview_test PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")

@@ -1,0 +1,71 @@
+#include "frame_output.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+namespace kiosk::preview {
+
+std::string frame_path(const std::string& dir, int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%05d.png", index);
+  return dir + name;
+}
+
+void ContactSheet::add(const render::Image& frame) {
+  const int w = thumb_width_, h = std::max(1, frame.height * w / frame.width);
+  render::Image t{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)};
+  const int step = std::max(1, frame.width / w);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      int sum[4] = {0, 0, 0, 0}, count = 0;
+      for (int dy = 0; dy < step; ++dy)
+        for (int dx = 0; dx < step; ++dx) {
+          const int sx = std::min(frame.width - 1, x * frame.width / w + dx);
+          const int sy = std::min(frame.height - 1, y * frame.height / h + dy);
+          const std::uint8_t* p = &frame.rgba[(static_cast<std::size_t>(sy) * frame.width + sx) * 4];
+          for (int c = 0; c < 4; ++c) sum[c] += p[c];
+          ++count;
+        }
+      for (int c = 0; c < 4; ++c)
+        t.rgba[(static_cast<std::size_t>(y) * w + x) * 4 + c] = static_cast<std::uint8_t>(sum[c] / count);
+    }
+  thumbs_.push_back(std::move(t));
+}
+
+Status ContactSheet::write(const std::string& path) const {
+  if (thumbs_.empty()) return make_error(path + ": no frames for the contact sheet");
+  const int tw = thumbs_[0].width, th = thumbs_[0].height, gap = 4;
+  const int cols = std::min<int>(columns_, static_cast<int>(thumbs_.size()));
+  const int rows = (static_cast<int>(thumbs_.size()) + cols - 1) / cols;
+  render::Image sheet{cols * (tw + gap) + gap, rows * (th + gap) + gap, {}};
+  sheet.rgba.assign(static_cast<std::size_t>(sheet.width) * sheet.height * 4, 60);
+  for (std::size_t i = 0; i < thumbs_.size(); ++i) {
+    const int ox = gap + static_cast<int>(i) % cols * (tw + gap);
+    const int oy = gap + static_cast<int>(i) / cols * (th + gap);
+    for (int y = 0; y < th; ++y)
+      std::copy_n(&thumbs_[i].rgba[static_cast<std::size_t>(y) * tw * 4], tw * 4,
+                  &sheet.rgba[(static_cast<std::size_t>(oy + y) * sheet.width + ox) * 4]);
+  }
+  return render::write_png(path, sheet);
+}
+
+std::string encode_mp4(const std::string& dir, double fps) {
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) return "ffmpeg not installed: no MP4";
+  const std::string out = dir + "/preview.mp4";
+  const std::string cmd = "ffmpeg -y -loglevel error -framerate " + std::to_string(fps) + " -i '" +
+                          dir + "/frame_%05d.png' -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" +
+                          out + "'";
+  return std::system(cmd.c_str()) == 0 ? "wrote " + out : "ffmpeg failed: " + cmd;
+}
+
+void progress(int done, int total) {
+  constexpr int kWidth = 40;
+  const int filled = total > 0 ? done * kWidth / total : kWidth;
+  std::fprintf(stderr, "\r[%.*s%*s] %d/%d", filled, "########################################",
+               kWidth - filled, "", done, total);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace kiosk::preview

@@ -1,0 +1,32 @@
+// What the preview writes: numbered PNG frames, a contact sheet of evenly spaced frames, an
+// MP4 through ffmpeg when it is installed, and a progress bar on the terminal.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/result.hpp"
+#include "render/image_io/png_image.hpp"
+
+namespace kiosk::preview {
+
+std::string frame_path(const std::string& dir, int index);
+
+// Keeps a downscaled copy of every `keep_every`-th frame and tiles them `columns` wide.
+class ContactSheet {
+ public:
+  ContactSheet(int columns, int thumb_width_px) : columns_(columns), thumb_width_(thumb_width_px) {}
+  void add(const render::Image& frame);
+  Status write(const std::string& path) const;
+
+ private:
+  int columns_, thumb_width_;
+  std::vector<render::Image> thumbs_;
+};
+
+// Runs ffmpeg on DIR/frame_%05d.png if ffmpeg is on PATH; says what happened.
+std::string encode_mp4(const std::string& dir, double fps);
+
+void progress(int done, int total);
+
+}  // namespace kiosk::preview
