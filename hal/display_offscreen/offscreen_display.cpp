@@ -184,7 +184,9 @@ Status OffscreenDisplay::open() {
 }
 
 Status OffscreenDisplay::begin_frame() {
-  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+  // Re-binding an already current context is not free on Mesa; only do it when needed.
+  if (eglGetCurrentContext() != context_ &&
+      !eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
     return egl_error("eglMakeCurrent");
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, options_.width_px, options_.height_px);

@@ -17,6 +17,32 @@ namespace {
 
 constexpr int kAtlasSize = 1024;
 constexpr int kPadding = 2;
+constexpr int kMipLevels = 6;  // 1024 .. 32: enough for text a few pixels high
+
+// Uploads the atlas and its mip levels, box-filtered on the CPU: glGenerateMipmap makes
+// llvmpipe compile a blit shader per context (about 100 ms of setup here).
+void upload_levels(const std::vector<std::uint8_t>& atlas, std::vector<std::uint8_t>& scratch,
+                   bool allocate) {
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  if (allocate) glTexStorage2D(GL_TEXTURE_2D, kMipLevels, GL_R8, kAtlasSize, kAtlasSize);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kAtlasSize, kAtlasSize, GL_RED, GL_UNSIGNED_BYTE,
+                  atlas.data());
+  scratch.resize(static_cast<std::size_t>(kAtlasSize) * kAtlasSize / 4 * 2);
+  const std::uint8_t* src = atlas.data();
+  std::uint8_t* a = scratch.data();
+  std::uint8_t* b = scratch.data() + static_cast<std::size_t>(kAtlasSize) * kAtlasSize / 4;
+  for (int level = 1, size = kAtlasSize / 2; level < kMipLevels; ++level, size /= 2) {
+    const int from = size * 2;
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
+        const std::uint8_t* p = src + (2 * y) * from + 2 * x;
+        a[y * size + x] = static_cast<std::uint8_t>((p[0] + p[1] + p[from] + p[from + 1] + 2) / 4);
+      }
+    glTexSubImage2D(GL_TEXTURE_2D, level, 0, 0, size, size, GL_RED, GL_UNSIGNED_BYTE, a);
+    src = a;
+    std::swap(a, b);
+  }
+}
 
 struct AtlasGlyph {
   int x = 0, y = 0, width = 0, height = 0;  // atlas pixels
@@ -32,6 +58,7 @@ struct TextRenderer::Impl {
   hb_buffer_t* buffer = nullptr;
   int pixel_size = 48;
   std::vector<std::uint8_t> atlas = std::vector<std::uint8_t>(kAtlasSize * kAtlasSize, 0);
+  std::vector<std::uint8_t> mip_scratch;
   std::unordered_map<std::uint32_t, AtlasGlyph> glyphs;
   int shelf_x = kPadding, shelf_y = kPadding, shelf_height = 0;
   bool dirty = true;
@@ -108,14 +135,13 @@ Result<std::unique_ptr<TextRenderer>> TextRenderer::open(const std::string& font
   hb_buffer_pre_allocate(impl->buffer, 256);
   impl->glyphs.reserve(512);
   glBindTexture(GL_TEXTURE_2D, impl->texture.create());
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kAtlasSize, kAtlasSize, 0, GL_RED, GL_UNSIGNED_BYTE,
-               impl->atlas.data());
+  upload_levels(impl->atlas, impl->mip_scratch, true);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, kMipLevels - 1);
+  impl->dirty = false;
   if (Status s = check_gl("text: atlas texture"); !s) return s.error();
   return std::unique_ptr<TextRenderer>(new TextRenderer(std::move(impl)));
 }
@@ -172,10 +198,7 @@ TextMetrics TextRenderer::draw(OverlayBatch& batch, std::string_view utf8,
 Status TextRenderer::upload() {
   if (!impl_->dirty) return {};
   glBindTexture(GL_TEXTURE_2D, impl_->texture.id());
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kAtlasSize, kAtlasSize, GL_RED, GL_UNSIGNED_BYTE,
-                  impl_->atlas.data());
-  glGenerateMipmap(GL_TEXTURE_2D);
+  upload_levels(impl_->atlas, impl_->mip_scratch, false);
   impl_->dirty = false;
   return check_gl("text: atlas upload");
 }
