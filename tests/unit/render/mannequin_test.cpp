@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -110,6 +111,43 @@ TEST(BodyParts, NamesFromSeveralConventionsAreRecognised) {
   EXPECT_EQ(classify_bone(s, *s.find("Hips"), *s.find("LeftUpLeg")), BodyPart::kPelvis);
   EXPECT_EQ(classify_bone(s, *s.find("RightHandIndex1"), *s.find("RightHandIndex2")),
             BodyPart::kFinger);
+}
+
+}  // namespace
+}  // namespace kiosk::render
+
+namespace kiosk::render {
+namespace {
+
+TEST(Mannequin, BuiltInATurnedBindPoseTheEyesFaceWhereTheFeetPoint) {
+  const Skeleton s = testing::make_test_human();
+  // Bind pose: the rest pose turned 90 degrees about +y, so the figure faces +x.
+  std::vector<Eigen::Quaternionf> locals(s.joint_count(), Eigen::Quaternionf::Identity());
+  locals[0] = Eigen::Quaternionf(Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Eigen::Vector3f::UnitY()));
+  std::vector<Eigen::Vector3f> p(s.joint_count());
+  std::vector<Eigen::Quaternionf> r(s.joint_count());
+  local_to_model(s, PoseView{Eigen::Vector3f::Zero(), locals}, p, r);
+  const BindPose bind{p, r};
+  auto mesh = build_mannequin(s, MannequinOptions{}, &bind);
+  ASSERT_TRUE(mesh) << mesh.error().message;
+  const int head = *s.find("Head");
+  int eye_vertices = 0;
+  for (const auto& v : mesh->vertices) {
+    if (v.joints[0] != head || v.colour[0] > 100) continue;  // the dark eye vertices
+    ++eye_vertices;
+    EXPECT_GT(v.position_model[0], p[head].x() + 0.05f);
+  }
+  EXPECT_GT(eye_vertices, 0);
+}
+
+TEST(Mannequin, RefusesABindPoseOfTheWrongSize) {
+  const Skeleton s = testing::make_test_human();
+  std::vector<Eigen::Vector3f> p(3);
+  std::vector<Eigen::Quaternionf> r(3);
+  const BindPose bind{p, r};
+  auto mesh = build_mannequin(s, MannequinOptions{}, &bind);
+  ASSERT_FALSE(mesh);
+  EXPECT_NE(mesh.error().message.find("bind pose has 3 joints"), std::string::npos);
 }
 
 }  // namespace
