@@ -52,7 +52,7 @@ uniform sampler2D u_texture;
 in vec4 v_colour;
 in vec2 v_uv;
 out vec4 o_colour;
-void main() { o_colour = vec4(v_colour.rgb, v_colour.a * texture(u_texture, v_uv).r); }
+void main() { o_colour = v_colour * texture(u_texture, v_uv); }  // atlas: white, alpha = coverage
 )";
 
 constexpr const char* kImageFragmentShader = R"(#version 300 es

@@ -19,28 +19,31 @@ constexpr int kAtlasSize = 1024;
 constexpr int kPadding = 2;
 constexpr int kMipLevels = 6;  // 1024 .. 32: enough for text a few pixels high
 
-// Uploads the atlas and its mip levels, box-filtered on the CPU: glGenerateMipmap makes
-// llvmpipe compile a blit shader per context (about 100 ms of setup here).
+// Uploads the atlas and its mip levels as RGBA8 (white, coverage in alpha), box-filtered on
+// the CPU. Why not R8 and glGenerateMipmap: llvmpipe compiles a blit shader per context for
+// glGenerateMipmap (about 100 ms of setup), and samples RGBA8 much faster than R8.
 void upload_levels(const std::vector<std::uint8_t>& atlas, std::vector<std::uint8_t>& scratch,
-                   bool allocate) {
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  if (allocate) glTexStorage2D(GL_TEXTURE_2D, kMipLevels, GL_R8, kAtlasSize, kAtlasSize);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kAtlasSize, kAtlasSize, GL_RED, GL_UNSIGNED_BYTE,
-                  atlas.data());
-  scratch.resize(static_cast<std::size_t>(kAtlasSize) * kAtlasSize / 4 * 2);
-  const std::uint8_t* src = atlas.data();
-  std::uint8_t* a = scratch.data();
-  std::uint8_t* b = scratch.data() + static_cast<std::size_t>(kAtlasSize) * kAtlasSize / 4;
-  for (int level = 1, size = kAtlasSize / 2; level < kMipLevels; ++level, size /= 2) {
-    const int from = size * 2;
-    for (int y = 0; y < size; ++y)
-      for (int x = 0; x < size; ++x) {
-        const std::uint8_t* p = src + (2 * y) * from + 2 * x;
-        a[y * size + x] = static_cast<std::uint8_t>((p[0] + p[1] + p[from] + p[from + 1] + 2) / 4);
-      }
-    glTexSubImage2D(GL_TEXTURE_2D, level, 0, 0, size, size, GL_RED, GL_UNSIGNED_BYTE, a);
-    src = a;
-    std::swap(a, b);
+                   bool allocate, int levels) {
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  if (allocate) glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGBA8, kAtlasSize, kAtlasSize);
+  std::vector<std::uint8_t> level(atlas);  // coverage of the current level
+  scratch.resize(static_cast<std::size_t>(kAtlasSize) * kAtlasSize * 4);
+  for (int l = 0, size = kAtlasSize; l < levels; ++l, size /= 2) {
+    if (l > 0) {
+      const int from = size * 2;
+      for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+          const std::uint8_t* p = level.data() + (2 * y) * from + 2 * x;
+          level[y * size + x] =
+              static_cast<std::uint8_t>((p[0] + p[1] + p[from] + p[from + 1] + 2) / 4);
+        }
+    }
+    for (int i = 0; i < size * size; ++i) {
+      std::uint8_t* q = &scratch[static_cast<std::size_t>(i) * 4];
+      q[0] = q[1] = q[2] = 255;
+      q[3] = level[i];
+    }
+    glTexSubImage2D(GL_TEXTURE_2D, l, 0, 0, size, size, GL_RGBA, GL_UNSIGNED_BYTE, scratch.data());
   }
 }
 
@@ -135,7 +138,7 @@ Result<std::unique_ptr<TextRenderer>> TextRenderer::open(const std::string& font
   hb_buffer_pre_allocate(impl->buffer, 256);
   impl->glyphs.reserve(512);
   glBindTexture(GL_TEXTURE_2D, impl->texture.create());
-  upload_levels(impl->atlas, impl->mip_scratch, true);
+  upload_levels(impl->atlas, impl->mip_scratch, true, kMipLevels);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -198,7 +201,7 @@ TextMetrics TextRenderer::draw(OverlayBatch& batch, std::string_view utf8,
 Status TextRenderer::upload() {
   if (!impl_->dirty) return {};
   glBindTexture(GL_TEXTURE_2D, impl_->texture.id());
-  upload_levels(impl_->atlas, impl_->mip_scratch, false);
+  upload_levels(impl_->atlas, impl_->mip_scratch, false, kMipLevels);
   impl_->dirty = false;
   return check_gl("text: atlas upload");
 }
