@@ -3,6 +3,9 @@
 //   BM_Frame1080pReadback  the same plus glReadPixels of the frame (preview, tests)
 //   BM_Setup               EGL display + context + FBO + renderer (mesh, programs, font)
 //                          <= 150 ms
+// Time is wall time; CPU is the whole process (main thread + llvmpipe's rasterizer threads),
+// which stays meaningful on a shared, loaded machine: CPU / 2 is about the wall time an idle
+// 2-core machine would take.
 // Run: LP_NUM_THREADS=2 build/bin/bench_render --benchmark_repetitions=5
 //        --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -89,10 +92,10 @@ void BM_Setup(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_Frame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
-BENCHMARK(BM_Frame1080pReadback)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
-BENCHMARK(BM_Parts1080p)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime()->ArgName("empty1_char2_ovl3")->DenseRange(1, 3);
-BENCHMARK(BM_Setup)->Unit(benchmark::kMillisecond)->Iterations(8)->UseRealTime();
+BENCHMARK(BM_Frame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_Frame1080pReadback)->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_Parts1080p)->Unit(benchmark::kMillisecond)->MinTime(1.0)->MeasureProcessCPUTime()->UseRealTime()->ArgName("empty1_char2_ovl3")->DenseRange(1, 3);
+BENCHMARK(BM_Setup)->Unit(benchmark::kMillisecond)->Iterations(8)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
 }  // namespace kiosk::render
