@@ -26,7 +26,7 @@ void main() {
   if (a_weights.z > 0.0) skin += u_skin[a_joints.z] * a_weights.z;
   if (a_weights.w > 0.0) skin += u_skin[a_joints.w] * a_weights.w;
   vec3 n = normalize(mat3(skin) * a_normal);
-  vec3 p = (skin * vec4(a_position, 1.0)).xyz + n * u_outline_m;
+  vec3 p = (skin * vec4(a_position, 1.0)).xyz + n * (u_outline_m * a_colour.a);
   v_normal = n;
   v_colour = a_colour.rgb;
   gl_Position = u_wall_to_clip * vec4(p, 1.0);

@@ -109,7 +109,9 @@ struct Builder {
     part_colour(part, rgb);
     Emitter e{mesh, joint, {}};
     for (int i = 0; i < 3; ++i) e.colour[i] = static_cast<std::uint8_t>(std::lround(rgb[i] * 255));
-    e.colour[3] = 255;
+    // Fingers are about as thick as the outline: keep the outline from swallowing them.
+    const bool small = part == BodyPart::kFinger || part == BodyPart::kThumb;
+    e.colour[3] = small ? 90 : part == BodyPart::kHand ? 170 : 255;
     return e;
   }
   float height_frac(const Eigen::Vector3f& p) const {
@@ -158,7 +160,7 @@ void Builder::head(int joint, const Eigen::Vector3f& top) {
   emitter(joint, BodyPart::kHead).capsule(c, opt.torso_segments + 2, 5);
   // Eyes, so that the direction the guide looks in reads from across the room.
   Emitter eyes = emitter(joint, BodyPart::kHead);
-  const std::uint8_t dark[4] = {40, 32, 30, 255};
+  const std::uint8_t dark[4] = {40, 32, 30, 0};  // no outline around the eyes
   std::copy(dark, dark + 4, eyes.colour);
   for (float side : {-1.0f, 1.0f}) {
     const Eigen::Vector3f p = centre + c.depth_axis * (0.9f * shape.depth_start_m) +

@@ -22,7 +22,8 @@ struct MannequinVertex {
   float normal_model[3];
   std::uint8_t joints[4];   // joint indices
   std::uint8_t weights[4];  // 0..255, sum 255
-  std::uint8_t colour[4];   // RGBA8 of the body part (skin, shirt, trousers, shoes, eyes)
+  std::uint8_t colour[4];   // RGB of the body part (skin, shirt, trousers, shoes, eyes);
+                            // A scales the outline width (thin parts get a thinner outline)
 };
 
 struct MannequinMesh {
