@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <numbers>
 
 #include "capture/bvh.hpp"
 
@@ -86,7 +87,7 @@ void pose_in_world(const StagedClip& staged, const StageOptions& options, int fr
   const Clip& clip = staged.clip;
   local_to_model(clip.skeleton, clip.pose(frame), positions, rotations);
   const Eigen::Vector3f origin(clip.root_positions[0].x(), 0, clip.root_positions[0].z());
-  const Eigen::Quaternionf yaw(Eigen::AngleAxisf(options.yaw_deg * static_cast<float>(M_PI) / 180.0f,
+  const Eigen::Quaternionf yaw(Eigen::AngleAxisf(options.yaw_deg * std::numbers::pi_v<float> / 180.0f,
                                                  Eigen::Vector3f::UnitY()));
   const Eigen::Vector3f at(options.at_xz.x(), 0, options.at_xz.y());
   for (std::size_t j = 0; j < positions.size(); ++j) {

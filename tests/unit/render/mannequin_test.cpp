@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <utility>
 
 #include "human_figure.hpp"
@@ -123,7 +124,7 @@ TEST(Mannequin, BuiltInATurnedBindPoseTheEyesFaceWhereTheFeetPoint) {
   const Skeleton s = testing::make_test_human();
   // Bind pose: the rest pose turned 90 degrees about +y, so the figure faces +x.
   std::vector<Eigen::Quaternionf> locals(s.joint_count(), Eigen::Quaternionf::Identity());
-  locals[0] = Eigen::Quaternionf(Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Eigen::Vector3f::UnitY()));
+  locals[0] = Eigen::Quaternionf(Eigen::AngleAxisf(std::numbers::pi_v<float> / 2, Eigen::Vector3f::UnitY()));
   std::vector<Eigen::Vector3f> p(s.joint_count());
   std::vector<Eigen::Quaternionf> r(s.joint_count());
   local_to_model(s, PoseView{Eigen::Vector3f::Zero(), locals}, p, r);
