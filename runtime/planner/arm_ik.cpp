@@ -10,7 +10,8 @@ namespace {
 
 constexpr int kMaxDofs = 12;
 constexpr int kMaxRows = 3 + kMaxArmJoints;  // the fingertip, plus one wall row per joint
-constexpr float kWallMarginM = 0.01f;        // joints above the fingertip keep this far out
+constexpr float kWallMarginM = 0.01f;        // joints closer to the wall than this are held back
+constexpr float kMaxStepM = 0.06f;           // largest fingertip move asked of one iteration
 using Jacobian = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxDofs>;
 using Task = Eigen::Matrix<float, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
 using RowSquare = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>;
@@ -38,13 +39,16 @@ Eigen::Vector3f any_perpendicular(const Eigen::Vector3f& v) {
   return p.normalized();
 }
 
-// Two axes across a bone: swinging it, not twisting it.
-void add_swing(DofSet& set, int link, const Eigen::Vector3f& bone, float stiffness, float max_abs) {
-  if (bone.squaredNorm() < 1e-10f) return;
-  Eigen::Vector3f a1 = any_perpendicular(bone);
-  Eigen::Vector3f a2 = bone.normalized().cross(a1).normalized();
-  set.add({link, a1, stiffness, max_abs, false});
-  set.add({link, a2, stiffness, max_abs, false});
+// Two axes across a bone: swinging it, not twisting it. They are chosen in the joint's own frame
+// (where the bone does not move) and carried into model space by the joint's rotation, so they
+// turn with the limb and never flip from one tick to the next.
+void add_swing(DofSet& set, int link, const Eigen::Vector3f& bone_local, const Eigen::Quaternionf& joint_rotation,
+               float stiffness, float max_abs) {
+  if (bone_local.squaredNorm() < 1e-10f) return;
+  Eigen::Vector3f a1 = any_perpendicular(bone_local);
+  Eigen::Vector3f a2 = bone_local.normalized().cross(a1).normalized();
+  set.add({link, joint_rotation * a1, stiffness, max_abs, false});
+  set.add({link, joint_rotation * a2, stiffness, max_abs, false});
 }
 
 Eigen::Vector3f elbow_hinge_axis(const Eigen::Vector3f& upper, const Eigen::Vector3f& fore) {
@@ -53,12 +57,14 @@ Eigen::Vector3f elbow_hinge_axis(const Eigen::Vector3f& upper, const Eigen::Vect
   return any_perpendicular(upper);  // straight arm: any hinge across it
 }
 
-DofSet build_dofs(const ArmChain& chain, std::span<const Eigen::Vector3f> pos, const ArmIkSettings& s) {
+DofSet build_dofs(const ArmChain& chain, std::span<const Eigen::Vector3f> pos, std::span<const Eigen::Quaternionf> rot,
+                  const ArmIkSettings& s) {
   DofSet set;
   for (int k = 0; k < chain.count; ++k) {
     Eigen::Vector3f bone = pos[k + 1] - pos[k];
+    Eigen::Vector3f bone_local = rot[k].conjugate() * bone;
     switch (chain.roles[k]) {
-      case ArmRole::kClavicle: add_swing(set, k, bone, s.stiffness_clavicle, s.max_clavicle_rad); break;
+      case ArmRole::kClavicle: add_swing(set, k, bone_local, rot[k], s.stiffness_clavicle, s.max_clavicle_rad); break;
       case ArmRole::kShoulder:
         for (int a = 0; a < 3; ++a) set.add({k, Eigen::Vector3f::Unit(a), s.stiffness_shoulder, s.max_shoulder_rad, false});
         break;
@@ -66,8 +72,8 @@ DofSet build_dofs(const ArmChain& chain, std::span<const Eigen::Vector3f> pos, c
         set.add({k, elbow_hinge_axis(pos[k] - pos[k - 1], bone), s.stiffness_elbow, 0, true});
         break;
       case ArmRole::kWrist: {
-        // The hand bone runs from the wrist to the fingertip's side of the hand.
-        add_swing(set, k, pos[chain.count] - pos[k], s.stiffness_wrist, s.max_wrist_rad);
+        // The hand runs from the wrist to the fingertip (rigid: the pointing finger is extended).
+        add_swing(set, k, rot[k].conjugate() * (pos[chain.count] - pos[k]), rot[k], s.stiffness_wrist, s.max_wrist_rad);
         break;
       }
       case ArmRole::kFinger: break;
@@ -154,13 +160,14 @@ bool ArmIkJob::run() {
   const float mu = settings.pull_to_capture;
   const float lambda2 = settings.damping * settings.damping;
   // One damped least-squares step of the fingertip toward `goal`; false once it is there.
-  auto step_toward = [&](const Eigen::Vector3f& goal) {
+  auto step_toward = [&](const Eigen::Vector3f& goal, bool pull_back) {
     Eigen::Vector3f tip = pos[chain->count];
     Eigen::Vector3f e = goal - tip;
     bool arm_clear = true;
     for (int k = 1; k < chain->count; ++k) arm_clear = arm_clear && pos[k].z() >= wall_min_z_m;
     if (e.norm() < settings.tolerance_m && arm_clear) return false;
-    DofSet set = build_dofs(*chain, std::span<const Eigen::Vector3f>(pos, chain->count + 1), settings);
+    DofSet set = build_dofs(*chain, std::span<const Eigen::Vector3f>(pos, chain->count + 1),
+                            std::span<const Eigen::Quaternionf>(rot, chain->count + 1), settings);
     // Rows: the fingertip's 3-D error, then for every arm joint that comes near the wall the
     // push back out of it (the hand never passes through the map to reach a point on it).
     int wall_rows = 0;
@@ -169,7 +176,9 @@ bool ArmIkJob::run() {
       if (pos[k].z() < wall_min_z_m + kWallMarginM) wall_joint[wall_rows++] = k;
     Jacobian J = Jacobian::Zero(3 + wall_rows, set.count);
     Task err(3 + wall_rows);
-    err.head<3>() = e;
+    // Clamped error (Buss & Kim): a far target is approached in steps of at most this, so the
+    // linearisation holds and a straight arm does not fling the hand past it.
+    err.head<3>() = e.norm() > kMaxStepM ? Eigen::Vector3f(e * (kMaxStepM / e.norm())) : e;
     Vector stiff(set.count), th(set.count);
     for (int i = 0; i < set.count; ++i) {
       const Dof& d = set.dofs[i];
@@ -179,7 +188,8 @@ bool ArmIkJob::run() {
       stiff[i] = d.stiffness;
       th[i] = theta[i];
     }
-    for (int r = 0; r < wall_rows; ++r) err[3 + r] = wall_min_z_m + kWallMarginM - pos[wall_joint[r]].z();
+    // Inside the margin a joint may not move closer (error 0); behind the wall it is pushed out.
+    for (int r = 0; r < wall_rows; ++r) err[3 + r] = std::max(0.0f, wall_min_z_m - pos[wall_joint[r]].z());
     // Weighted damped pseudo-inverse: J⁺ = W⁻¹Jᵀ(J W⁻¹ Jᵀ + λ²I)⁻¹, W = stiffness. The pull back
     // toward the captured pose acts only in the null space of the tasks, so it never costs
     // accuracy.
@@ -188,7 +198,9 @@ bool ArmIkJob::run() {
     JWJt.diagonal().array() += lambda2;
     Jacobian pinv_t = JWJt.ldlt().solve(J * inv_stiff.asDiagonal());  // (J⁺)ᵀ
     Vector step = pinv_t.transpose() * err;
-    Vector pull = -mu * th;
+    // The damped projector leaks a little of the pull into the task, so the last iterations
+    // reach without it.
+    Vector pull = -(pull_back ? mu : 0.0f) * th;
     step += pull - pinv_t.transpose() * (J * pull);
     clamp_step(set, settings, elbow_flexion_rad(*chain, std::span<const Eigen::Vector3f>(pos, chain->count + 1)),
                std::span<const float>(theta, set.count), step);
@@ -206,12 +218,12 @@ bool ArmIkJob::run() {
   Eigen::Vector3f aim = goal_m;
   aim.z() = std::max(aim.z(), wall_min_z_m + settings.tolerance_m);
   for (int it = 0; it < settings.iterations; ++it)
-    if (!step_toward(aim)) break;
+    if (!step_toward(aim, it < settings.iterations / 2)) break;
   // Guard: an unconverged solve may still end behind the wall; push straight out of it.
   for (int it = 0; it < 4 && pos[chain->count].z() < wall_min_z_m; ++it) {
     Eigen::Vector3f out = pos[chain->count];
     out.z() = wall_min_z_m + 2 * settings.tolerance_m;
-    step_toward(out);
+    step_toward(out, false);
   }
   fingertip_m = pos[chain->count];
   error_m = (fingertip_m - goal_m).norm();

@@ -21,9 +21,9 @@
 namespace kiosk::planner {
 
 struct ArmIkSettings {
-  int iterations = 10;
+  int iterations = 24;
   float tolerance_m = 0.0005f;
-  float damping = 0.02f;          // λ: keeps steps small near singular (straight-arm) poses
+  float damping = 0.05f;          // λ: keeps steps small near singular (straight-arm) poses
   float pull_to_capture = 0.3f;   // share of each DOF's deviation undone per iteration, in the null space
   // Relative stiffness per role (a stiffer joint takes less of the correction).
   float stiffness_clavicle = 6.0f;
@@ -35,7 +35,7 @@ struct ArmIkSettings {
   float max_clavicle_rad = 0.26f;
   float max_shoulder_rad = 2.8f;  // ik-only starts from a hanging arm
   float max_wrist_rad = 0.6f;
-  float elbow_min_flexion_rad = 0.035f;
+  float elbow_min_flexion_rad = 0.14f;  // 8°: people do not lock the elbow, and the hinge stays defined
   float elbow_max_flexion_rad = 2.53f;
 };
 

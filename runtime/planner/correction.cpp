@@ -45,20 +45,25 @@ CorrectionGoal FingertipCorrector::update(Variant variant, const TimelineEntry& 
     goal.target_uvn << leg->at(s_), 0.0f;
     wanted = variant == Variant::kIkOnly ? 1.0f : raw_weight(captured_uvn, leg->at(s_));
   } else if (leg != nullptr && entry.phase == Phase::kApproach) {
+    // A hand still held at the board moves its target from where it was to the leg's start
+    // (minimum jerk over the approach) rather than jumping there.
     goal.target_uvn << leg->start_uv, 0.0f;
-    wanted = raw_weight(captured_uvn, leg->start_uv);
-    if (variant == Variant::kIkOnly) {
-      // From the hanging arm for the first leg; from the last leg's end, hand kept up, later.
-      wanted = approach_from_valid_ ? 1.0f : minimum_jerk(entry.progress);
-      if (approach_from_valid_)
-        goal.target_uvn.head<2>() = approach_from_uv_ + minimum_jerk(entry.progress) * (leg->start_uv - approach_from_uv_);
-    }
+    if (approach_from_valid_)
+      goal.target_uvn.head<2>() = approach_from_uv_ + minimum_jerk(entry.progress) * (leg->start_uv - approach_from_uv_);
+    wanted = raw_weight(captured_uvn, goal.target_uvn.head<2>());
+    // ik-only: from the hanging arm for the first leg; later the hand stays up.
+    if (variant == Variant::kIkOnly) wanted = approach_from_valid_ ? 1.0f : minimum_jerk(entry.progress);
+  } else {
+    goal.target_uvn = last_target_uvn_;  // no leg: the hand leaves from where it was
   }
   last_target_uv_ = goal.target_uvn.head<2>();
+  last_target_uvn_ = goal.target_uvn;
   if (variant == Variant::kNoCorrection) wanted = 0;
-  // ik-only's weight is its own reach profile; the graph variants' is rate-limited.
+  // ik-only's weight is its own reach profile while it explains; otherwise, and for the graph
+  // variants, the weight changes at a bounded rate.
   float rate = settings_.weight_rate_per_s * dt_s;
-  weight_ = variant == Variant::kIkOnly ? wanted : weight_ + std::clamp(wanted - weight_, -rate, rate);
+  bool profile = variant == Variant::kIkOnly && leg != nullptr && entry.phase != Phase::kIdle;
+  weight_ = profile ? wanted : weight_ + std::clamp(wanted - weight_, -rate, rate);
   goal.weight = weight_;
   return goal;
 }

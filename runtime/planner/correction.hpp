@@ -50,6 +50,7 @@ class FingertipCorrector {
   float s_ = 0;       // where the trace target is along the leg
   float weight_ = 0;
   Eigen::Vector2f last_target_uv_ = Eigen::Vector2f::Zero();
+  Eigen::Vector3f last_target_uvn_ = Eigen::Vector3f::Zero();
   Eigen::Vector2f approach_from_uv_ = Eigen::Vector2f::Zero();
   bool approach_from_valid_ = false;  // the hand was up at the board when this approach began
 };

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "planner/damper.hpp"
+#include "planner/inertializer.hpp"
 
 namespace kiosk::planner {
 namespace {
@@ -31,6 +32,7 @@ void Gaze::init(const motion::MotionDatabase& db, GazeSettings settings) {
   head_ = find_head(s);
   if (head_ < 0) return;
   neck_ = s.parents[head_] > 0 ? s.parents[head_] : -1;
+  chest_ = neck_ >= 0 ? s.parents[neck_] : s.parents[head_];
   // forward_local = mean over sampled frames of R_head⁻¹ · facing.
   std::vector<Eigen::Quaternionf> scratch(s.joint_count()), rot(s.joint_count());
   std::vector<Eigen::Vector3f> pos(s.joint_count());
@@ -42,6 +44,23 @@ void Gaze::init(const motion::MotionDatabase& db, GazeSettings settings) {
     sum += rot[head_].conjugate() * Eigen::Vector3f(std::sin(yaw), 0, std::cos(yaw));
   }
   if (sum.norm() > 1e-6f) forward_local_ = sum.normalized();
+}
+
+// Shrinks the turn until the head, turned, is within the cone around its rest pose on the chest
+// (the rest pose of a capture skeleton stands upright, head straight).
+Eigen::Quaternionf Gaze::limit_to_neck_range(const Eigen::Quaternionf& turn, const Eigen::Quaternionf& head_world,
+                                             const Eigen::Quaternionf& chest_world) const {
+  auto beyond = [&](const Eigen::Quaternionf& t) {
+    Eigen::Quaternionf rel = chest_world.conjugate() * (t * head_world);
+    return Eigen::AngleAxisf(rel).angle() > settings_.max_angle_rad;
+  };
+  if (!beyond(turn)) return turn;
+  float lo = 0, hi = 1;  // bisect the share of the turn that stays in range
+  for (int i = 0; i < 8; ++i) {
+    float mid = 0.5f * (lo + hi);
+    (beyond(Eigen::Quaternionf::Identity().slerp(mid, turn)) ? hi : lo) = mid;
+  }
+  return Eigen::Quaternionf::Identity().slerp(lo, turn);
 }
 
 void Gaze::apply(const Eigen::Vector3f& target_world, float weight, float dt_s, std::span<Eigen::Quaternionf> local,
@@ -57,13 +76,19 @@ void Gaze::apply(const Eigen::Vector3f& target_world, float weight, float dt_s, 
   point_ = target_world + offset;
   float rate = settings_.blend_rate_per_s * dt_s;
   weight_ += std::clamp(std::clamp(weight, 0.0f, 1.0f) - weight_, -rate, rate);
-  if (weight_ <= 1e-4f) return;
 
   Eigen::Vector3f to_target = point_ - model_positions[head_];
   if (to_target.norm() < 1e-3f) return;
   Eigen::Quaternionf head_world = model_rotations[head_];
-  Eigen::Quaternionf turn = limited_turn(face_forward(head_world), to_target.normalized(), settings_.max_angle_rad);
-  turn = Eigen::Quaternionf::Identity().slerp(weight_, turn);
+  Eigen::Quaternionf wanted = limited_turn(face_forward(head_world), to_target.normalized(), settings_.max_angle_rad);
+  wanted = Eigen::Quaternionf::Identity().slerp(weight_, wanted);
+  wanted = limit_to_neck_range(wanted, head_world, model_rotations[chest_]);
+  // The added turn follows what is wanted at a bounded angular speed.
+  Eigen::Vector3f change = quat_to_rotation_vector(wanted) - applied_;
+  float max_change = settings_.max_speed_rad_s * dt_s;
+  if (change.norm() > max_change) change *= max_change / change.norm();
+  applied_ += change;
+  Eigen::Quaternionf turn = limit_to_neck_range(rotation_vector_to_quat(applied_), head_world, model_rotations[chest_]);
   // World-space turn D at a joint with parent rotation P: local' = P⁻¹·D·P·local.
   if (neck_ >= 0) {
     Eigen::Quaternionf neck_turn = Eigen::Quaternionf::Identity().slerp(settings_.neck_share, turn);

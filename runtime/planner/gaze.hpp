@@ -1,7 +1,8 @@
 // Head gaze over the captured head motion: toward the visitor between legs and toward the
-// pointed spot during a leg, shared between neck (40 %) and head (60 %), within the neck's range
-// (human-motion.md: rotation 70°, flexion 45° / extension 55°; one cone limit of 60° keeps
-// inside all of them), with the gaze point moved by a critically damped spring so the head
+// pointed spot during a leg, shared between neck (40 %) and head (60 %). The head stays within
+// the neck's range (human-motion.md: rotation 70°, flexion 45° / extension 55°; one cone of 60°
+// around the rest pose's head-on-chest keeps inside all of them), the gaze point moves on
+// a critically damped spring, and the added turn changes no faster than max_speed, so the head
 // turns like a person's rather than snapping.
 //
 // The face's forward axis in the head's frame is learnt once from the data: averaged over the
@@ -21,6 +22,7 @@ struct GazeSettings {
   float neck_share = 0.4f;
   float halflife_s = 0.12f;      // of the gaze point's spring
   float blend_rate_per_s = 4.0f; // how fast the gaze weight follows its goal
+  float max_speed_rad_s = 4.0f;  // of the added turn (a fast head turn is 5–8 rad/s)
 };
 
 class Gaze {
@@ -42,8 +44,13 @@ class Gaze {
 
  private:
   GazeSettings settings_;
+  Eigen::Quaternionf limit_to_neck_range(const Eigen::Quaternionf& turn, const Eigen::Quaternionf& head_world,
+                                         const Eigen::Quaternionf& chest_world) const;
+
   int neck_ = -1;
   int head_ = -1;
+  int chest_ = -1;                                               // the neck's parent
+  Eigen::Vector3f applied_ = Eigen::Vector3f::Zero();            // last added turn, rotation vector
   Eigen::Vector3f forward_local_ = Eigen::Vector3f::UnitZ();
   Eigen::Vector3f point_ = Eigen::Vector3f::Zero();
   Eigen::Vector3f point_velocity_ = Eigen::Vector3f::Zero();

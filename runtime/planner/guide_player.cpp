@@ -50,7 +50,7 @@ GuidePlayer::GuidePlayer(const motion::MotionDatabase& db, PlayerSettings settin
       rng_(settings.seed) {
   std::size_t n = static_cast<std::size_t>(db.joint_count());
   local_.assign(n, Eigen::Quaternionf::Identity());
-  last_local_ = scratch_ = local_;
+  last_local_ = scratch_ = captured_local_ = local_;
   model_rotations_ = local_;
   last_angular_velocity_.assign(n, Eigen::Vector3f::Zero());
   dest_angular_velocity_ = last_angular_velocity_;
@@ -160,9 +160,11 @@ void GuidePlayer::begin_blend(std::uint32_t frame, float halflife_s) {
   Eigen::Vector3f dest_root_velocity = Eigen::Vector3f::Zero();
   if (frame > 0 && db_->next_frame(frame - 1) == frame) {
     PoseView before = db_->decode_pose(frame - 1, scratch_);
+    PoseView now = db_->decode_pose(frame, captured_local_);
     for (std::size_t j = 0; j < local_.size(); ++j)
-      dest_angular_velocity_[j] = quat_to_rotation_vector(local_[j] * scratch_[j].conjugate()) / dt_s_;
-    dest_root_velocity = (root_ - before.root_position) / dt_s_;
+      dest_angular_velocity_[j] = quat_to_rotation_vector(captured_local_[j] * scratch_[j].conjugate()) / dt_s_;
+    dest_root_velocity = now.root_position - before.root_position;
+    dest_root_velocity /= dt_s_;
   }
   inertializer_.set_halflife(halflife_s);
   inertializer_.begin({last_root_ + last_root_velocity_ * dt_s_, last_root_velocity_, last_local_, last_angular_velocity_},
@@ -181,17 +183,22 @@ void GuidePlayer::correct_fingertip(const TimelineEntry& entry) {
   out_.target_world_m = board_to_world(goal.target_uvn);
   out_.correction_weight = goal.weight;
   if (settings_.variant == Variant::kNoCorrection) return;
+  ArmIkJob job = arm_job(out_.target_world_m, goal.weight);
+  job.run();
+}
+
+ArmIkJob GuidePlayer::arm_job(const Eigen::Vector3f& target_world, float weight) {
   ArmIkJob job;
   job.skeleton = &db_->skeleton();
   job.chain = &arm_;
   int top = db_->skeleton().parents[arm_.joints[0]];
   job.chain_parent_position_m = model_positions_[top];
   job.chain_parent_rotation = model_rotations_[top];
-  job.target_m = out_.target_world_m;
-  job.weight = goal.weight;
+  job.target_m = target_world;
+  job.weight = weight;
   job.wall_min_z_m = settings_.correction.wall_min_z_m;
   job.local_rotations = local_;
-  job.run();
+  return job;
 }
 
 void GuidePlayer::turn_head(const TimelineEntry& entry, const Eigen::Vector3f& visitor_world) {
@@ -209,25 +216,22 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   bool jump = have_previous_ && entry.frame != previous_frame_ && db_->next_frame(previous_frame_) != entry.frame;
   PoseView pose = db_->decode_pose(entry.frame, local_);
   root_ = pose.root_position;
-  if (jump) {
-    bool state_change = db_->frame_states()[entry.frame] != db_->frame_states()[previous_frame_];
-    begin_blend(entry.frame, state_change ? settings_.state_change_halflife_s : settings_.transition_halflife_s);
-  }
-  inertializer_.apply(dt_s_, root_, local_);
-  // Velocities of the blended captured pose, for the next blend's source.
-  if (have_previous_) {
-    last_root_velocity_ = (root_ - last_root_) / dt_s_;
-    for (std::size_t j = 0; j < local_.size(); ++j)
-      last_angular_velocity_[j] = quat_to_rotation_vector(local_[j] * last_local_[j].conjugate()) / dt_s_;
-  }
-  last_root_ = root_;
-  std::copy(local_.begin(), local_.end(), last_local_.begin());
+  std::copy(local_.begin(), local_.end(), captured_local_.begin());
 
   forward_kinematics();
   correct_fingertip(entry);
   forward_kinematics();
   turn_head(entry, visitor_world);
+  // Blending comes last, over the corrected pose: whatever jumps at a transition (the frame,
+  // and the IK's answer for the new frame) starts from where the output was.
+  if (jump) {
+    bool state_change = db_->frame_states()[entry.frame] != db_->frame_states()[previous_frame_];
+    begin_blend(entry.frame, state_change ? settings_.state_change_halflife_s : settings_.transition_halflife_s);
+  }
+  inertializer_.apply(dt_s_, root_, local_);
   forward_kinematics();
+  keep_arm_out_of_wall();
+  remember_output();
 
   previous_frame_ = entry.frame;
   have_previous_ = true;
@@ -240,6 +244,27 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   out_.model_positions_m = model_positions_;
   out_.model_rotations = model_rotations_;
   out_.fingertip_world_m = model_positions_[arm_.fingertip];
+}
+
+// Velocities of the output, for the next blend's source.
+void GuidePlayer::remember_output() {
+  if (have_previous_) {
+    last_root_velocity_ = (root_ - last_root_) / dt_s_;
+    for (std::size_t j = 0; j < local_.size(); ++j)
+      last_angular_velocity_[j] = quat_to_rotation_vector(local_[j] * last_local_[j].conjugate()) / dt_s_;
+  }
+  last_root_ = root_;
+  std::copy(local_.begin(), local_.end(), last_local_.begin());
+}
+
+// A blend may carry the hand into the wall for a few ticks; push it straight back out.
+void GuidePlayer::keep_arm_out_of_wall() {
+  bool behind = model_positions_[arm_.fingertip].z() < settings_.correction.wall_min_z_m;
+  for (int k = 1; k < arm_.count; ++k) behind = behind || model_positions_[arm_.joints[k]].z() < 0.0f;
+  if (!behind) return;
+  ArmIkJob job = arm_job(model_positions_[arm_.fingertip], 0.0f);
+  job.run();
+  forward_kinematics();
 }
 
 }  // namespace kiosk::planner

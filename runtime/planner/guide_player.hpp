@@ -18,6 +18,7 @@
 #include "core/result.hpp"
 #include "motion/motion_database.hpp"
 #include "planner/arm_chain.hpp"
+#include "planner/arm_ik.hpp"
 #include "planner/correction.hpp"
 #include "planner/gaze.hpp"
 #include "planner/inertializer.hpp"
@@ -87,6 +88,9 @@ class GuidePlayer {
   void correct_fingertip(const TimelineEntry& entry);
   void turn_head(const TimelineEntry& entry, const Eigen::Vector3f& visitor_world);
   void forward_kinematics();
+  void remember_output();
+  void keep_arm_out_of_wall();
+  ArmIkJob arm_job(const Eigen::Vector3f& target_world, float weight);
   Eigen::Vector3f board_to_world(const Eigen::Vector3f& uvn) const;
   Eigen::Vector3f world_to_board(const Eigen::Vector3f& world) const;
 
@@ -110,12 +114,11 @@ class GuidePlayer {
   std::uint32_t previous_frame_ = 0;
   Eigen::Vector3f visitor_world_ = Eigen::Vector3f::Zero();
 
-  // Pose buffers: the blended captured pose (before IK and gaze) of this and the last tick
-  // give the source velocity of a blend.
+  // Pose buffers: the output of this and the last tick give the source of a blend.
   Eigen::Vector3f root_ = Eigen::Vector3f::Zero();
   Eigen::Vector3f last_root_ = Eigen::Vector3f::Zero();
   Eigen::Vector3f last_root_velocity_ = Eigen::Vector3f::Zero();
-  std::vector<Eigen::Quaternionf> local_, last_local_, scratch_;
+  std::vector<Eigen::Quaternionf> local_, last_local_, scratch_, captured_local_;
   std::vector<Eigen::Vector3f> last_angular_velocity_, dest_angular_velocity_;
   std::vector<Eigen::Vector3f> model_positions_;
   std::vector<Eigen::Quaternionf> model_rotations_;

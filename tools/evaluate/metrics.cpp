@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "planner/inertializer.hpp"
@@ -12,32 +10,15 @@
 namespace kiosk::evaluate {
 namespace {
 
-constexpr float kPointingMaxN = 0.05f;     // fingertip within 5 cm of the board: pointing at it
+constexpr float kPointingMaxN = 0.05f;     // fingertip within 5 cm of the board: touching it
 constexpr float kOverextended = 0.98f;     // shoulder-to-fingertip share of the arm's length
 constexpr float kWallTolerance = 0.001f;   // behind the wall plane by more than this
 constexpr int kTransitionWindow = 10;      // ticks after a jump that count as "at the transition"
 constexpr float kPlantedSpeed = 0.05f;     // m/s: a foot slower than this is planted
 constexpr float kPlantedHeight = 0.04f;    // m above the foot's lowest height seen
 // Joint ranges (human-motion.md) with 5° tolerance: elbow flexion 145°, wrist 80°, and the
-// head's rotation relative to the chest, measured from the data's own neutral (the mean over the
-// explain frames, so no rest-pose convention matters), 70°.
+// head's rotation on the chest away from the rest pose (upright, head straight) 70°.
 constexpr double kElbowMaxDeg = 150, kWristMaxDeg = 85, kNeckMaxDeg = 75;
-
-// Mean of chest⁻¹·head over the explain frames (sign-aligned quaternion average).
-Eigen::Quaternionf mean_neck(const motion::MotionDatabase& db, int chest, int head) {
-  std::vector<Eigen::Quaternionf> scratch(db.joint_count()), rot(db.joint_count());
-  std::vector<Eigen::Vector3f> pos(db.joint_count());
-  Eigen::Vector4f sum = Eigen::Vector4f::Zero();
-  auto explain = db.explain_state();
-  if (!explain) return Eigen::Quaternionf::Identity();
-  for (std::uint32_t f : explain->graph_frames) {
-    db.decode_model_pose(f, scratch, pos, rot);
-    Eigen::Quaternionf q = rot[chest].conjugate() * rot[head];
-    sum += (sum.dot(q.coeffs()) < 0 ? -1.0f : 1.0f) * q.coeffs();
-  }
-  if (sum.norm() < 1e-6f) return Eigen::Quaternionf::Identity();
-  return Eigen::Quaternionf(sum.normalized());
-}
 
 double angle_deg(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
@@ -100,7 +81,6 @@ VariantMetrics::VariantMetrics(const motion::MotionDatabase& db, const planner::
     head_ = *head;
     // The chest: where the pointing arm's chain hangs from.
     chest_ = db.skeleton().parents[arm.joints[0]];
-    neutral_neck_ = mean_neck(db, chest_, head_);
   }
 }
 
@@ -116,8 +96,8 @@ void VariantMetrics::add_pointing(const planner::GuidePlayer& player) {
   if (out.phase != planner::Phase::kTrace || out.leg < 0) return;
   float lower = db_->board().lower_edge_m;
   Eigen::Vector3f tip_uvn(out.fingertip_world_m.x(), out.fingertip_world_m.y() - lower, out.fingertip_world_m.z());
-  if (tip_uvn.z() > kPointingMaxN) return;
   ++pointing_ticks_;
+  if (tip_uvn.z() <= kPointingMaxN) ++touching_ticks_;
   fingertip_error_mm_.push_back(player.legs()[out.leg].distance(tip_uvn) * 1000.0);
   // The arm's length with the hand as it is: shoulder-elbow + elbow-wrist + wrist-fingertip.
   const auto& j = arm_.joints;
@@ -129,10 +109,14 @@ void VariantMetrics::add_pointing(const planner::GuidePlayer& player) {
 
 void VariantMetrics::add_speed(const planner::TickOutput& out) {
   double peak = 0;
+  int pj = -1;
   if (have_last_)
     for (int j = 0; j < db_->joint_count(); ++j)
-      if (!db_->skeleton().is_end_site[j])
-        peak = std::max(peak, double(planner::quat_to_rotation_vector(out.local_rotations[j] * last_local_[j].conjugate()).norm()) * db_->fps());
+      if (!db_->skeleton().is_end_site[j]) {
+        double sp = double(planner::quat_to_rotation_vector(out.local_rotations[j] * last_local_[j].conjugate()).norm()) * db_->fps();
+        if (sp > peak) { peak = sp; pj = j; }
+      }
+  if (getenv("EVAL_DEBUG") && peak > 30) fprintf(stderr, "fast %.1f %s phase %d leg %d since %d frame %u w %.2f\n", peak, db_->skeleton().names[pj].c_str(), int(out.phase), out.leg, ticks_since_jump_, out.frame, out.correction_weight);
   std::copy(out.local_rotations.begin(), out.local_rotations.end(), last_local_.begin());
   have_last_ = true;
   if (out.jumped) {
@@ -195,7 +179,7 @@ void VariantMetrics::add_tick(const planner::GuidePlayer& player) {
   if (angle_deg(fore, hand) > kWristMaxDeg) ++limit_wrist_;
   if (head_ >= 0) {
     Eigen::Quaternionf relative = out.model_rotations[chest_].conjugate() * out.model_rotations[head_];
-    if (Eigen::AngleAxisf(relative * neutral_neck_.conjugate()).angle() * 180.0 / M_PI > kNeckMaxDeg) ++limit_neck_;
+    if (Eigen::AngleAxisf(relative).angle() * 180.0 / M_PI > kNeckMaxDeg) ++limit_neck_;
   }
 }
 
@@ -217,6 +201,7 @@ nlohmann::json VariantMetrics::report(double captured_p99) const {
       {"foot_slide_max_cm", foot_slide_max_m_ * 100.0},
       {"plan_ms", {{"p50", plan.median}, {"p99", plan.p99}}},
       {"pointing_ticks", pointing_ticks_},
+      {"touching_share", pointing_ticks_ ? double(touching_ticks_) / double(pointing_ticks_) : 0.0},
       {"transitions", transition_peaks_.size()},
       {"far_legs", root_travel_far_m_.size()},
   };
