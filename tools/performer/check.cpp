@@ -8,6 +8,7 @@
 
 #include "dataset/take.hpp"
 #include "performer/joint_limits.hpp"
+#include "performer/joint_speed.hpp"
 
 namespace kiosk::performer {
 namespace {
@@ -143,7 +144,7 @@ void contacts_and_reaches(const dataset::Dataset& d, const WorldTake& w, Metrics
 double round_to(double v, double step) { return std::round(v / step) * step; }
 
 nlohmann::json report_of(const dataset::Dataset& d, const Metrics& m, const JointLimitCheck* limits,
-                         long frames_total) {
+                         const JointSpeedCheck& speeds, long frames_total) {
   nlohmann::json j;
   j["dataset"] = d.name;
   j["takes"] = d.takes.size();
@@ -172,6 +173,7 @@ nlohmann::json report_of(const dataset::Dataset& d, const Metrics& m, const Join
   j["far_targets"] = m.far_targets;
   j["far_target_steps"] = m.far_target_steps;
   j["far_targets_without_step"] = m.far_without_step;
+  speeds.report(j);
   return j;
 }
 
@@ -185,6 +187,7 @@ Result<CheckResult> check_dataset(const std::string& path, const CheckOptions& o
   Metrics m;
   std::unique_ptr<JointLimitCheck> owner;
   JointLimitCheck* limits = nullptr;
+  JointSpeedCheck speeds;
   long frames_total = 0;
   const char* foot_roles[] = {"left_ankle", "right_ankle", "left_toe", "right_toe"};
   for (int i = 0; i < static_cast<int>(d->takes.size()); ++i) {
@@ -194,6 +197,8 @@ Result<CheckResult> check_dataset(const std::string& path, const CheckOptions& o
       return make_error(d->takes[static_cast<std::size_t>(i)].guide_path +
                         ": skeleton differs from the first take's (" + d->source + ")");
     if (Status s = joint_limits(*d, d->takes[static_cast<std::size_t>(i)].name, limits, owner, loaded->guide.clip); !s) return s.error();
+    speeds.set_take(d->takes[static_cast<std::size_t>(i)].name);
+    speeds.add_clip(loaded->guide.clip);
     auto w = to_world(*d, i, *loaded);
     if (!w) return w.error();
     frames_total += w->frames;
@@ -203,7 +208,7 @@ Result<CheckResult> check_dataset(const std::string& path, const CheckOptions& o
     contacts_and_reaches(*d, *w, m);
     if (options.keep_takes) result.takes.push_back(std::move(*w));
   }
-  result.report = report_of(*d, m, limits, frames_total);
+  result.report = report_of(*d, m, limits, speeds, frames_total);
   return result;
 }
 
