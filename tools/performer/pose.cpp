@@ -54,12 +54,57 @@ TwoBone two_bone(const Vec3& s, const Vec3& w, double a, double b, const Vec3& p
   return r;
 }
 
-constexpr double kArmMaxReach = 0.985;  // of upper arm + forearm: the elbow keeps ≥ ~14° flexion
-constexpr double kLegMaxReach = 0.993;  // soft knees
-
 const Vec3 kDown(0, -1, 0);
 const Vec3 kArmHingeRest(-1, 0, 0);  // elbow flexes the forearm toward +z
 const Vec3 kLegHingeRest(1, 0, 0);   // knee flexes the shank toward −z
+// Forearm pronation of the pointing hand: 75° of the 80° range (human-motion.md) from the
+// palm-in neutral turns the palm down.
+constexpr double kPronationRad = 75.0 * M_PI / 180;
+
+// On the way out and back the hand swings on an arc about the shoulder: direction and
+// distance from the shoulder are interpolated separately, so the hand never comes closer to
+// the shoulder than its two ends. (A straight line from the thigh to the map passes close to
+// the shoulder: the elbow folds shut and the wrist sweeps through the swivel pole, which
+// flipped the upper arm and hand by ~3 rad in one frame.)
+Vec3 swing_between(const Vec3& s, const Vec3& from, const Vec3& to, double blend) {
+  blend = std::clamp(blend, 0.0, 1.0);
+  if (blend <= 0) return from;
+  if (blend >= 1) return to;
+  const Vec3 a = from - s, b = to - s;
+  const double da = a.norm(), db = b.norm();
+  if (da < 1e-9 || db < 1e-9) return (1 - blend) * from + blend * to;
+  const Quat q = Quat::FromTwoVectors(a / da, b / db);
+  const Vec3 dir = Quat::Identity().slerp(blend, q) * (a / da);
+  return s + ((1 - blend) * da + blend * db) * dir;
+}
+
+// The elbow swivel pole, in the chest frame: out by the take's swivel style and down for a
+// raised arm; for a lowered arm it turns backward (behind the shoulder-to-wrist line), so
+// the pole never lines up with the arm: near that line the elbow would whirl about the
+// shoulder-to-wrist axis from one frame to the next.
+Vec3 elbow_pole(const Quat& chest, const Vec3& shoulder_to_wrist, double swivel) {
+  const Vec3 d = chest.conjugate() * shoulder_to_wrist.normalized();
+  return chest * Vec3(-swivel, -1, -1.5 * std::max(0.0, -d.y())).normalized();
+}
+
+// World rotation of the right forearm (bone along local −y, elbow hinge along local −x).
+Quat forearm_rotation(const Vec3& s, const Vec3& elbow, const Vec3& wrist, const Vec3& pole) {
+  const Vec3 du = (elbow - s).normalized(), df = (wrist - elbow).normalized();
+  Vec3 hinge = du.cross(df);
+  if (hinge.norm() < 1e-6) hinge = du.cross(pole);
+  return align(kDown, kArmHingeRest, df, hinge);
+}
+
+// The right hand: relaxed it continues the forearm, palm in; pointing (point = 1) it is
+// pronated about the forearm axis (palm down) and swung, without twist, onto u_point.
+Quat pointing_hand(const Quat& forearm, const Vec3& u_point, double point) {
+  const Vec3 axis = forearm * kDown;
+  const Quat swing = Quat::Identity().slerp(point, Quat::FromTwoVectors(axis, u_point));
+  return (swing * forearm * rot_y(kPronationRad * point)).normalized();
+}
+
+constexpr double kArmMaxReach = 0.985;  // of upper arm + forearm: the elbow keeps ≥ ~14° flexion
+constexpr double kLegMaxReach = 0.993;  // soft knees
 
 }  // namespace
 
@@ -181,38 +226,25 @@ void PoseSolver::solve_right_arm(const TakePlan& plan, double t) {
                          rot_z(c1) * (Vec3(0, -l1, 0) + rot_z(c2) * (Vec3(0, -l2, 0) + rot_z(c3) * Vec3(0, -l3, 0)));
   const Quat rest_hand = align(kDown, Vec3::UnitX(), rest_fore, chest_left);
   const Vec3 rest_tip = s + a * rest_upper + b * rest_fore + rest_hand * tip_local;
-  Vec3 target = (1 - blend) * rest_tip + blend * target_out;
+  Vec3 target = swing_between(s, rest_tip, target_out, blend);
   target.z() += plan.lift_m.at(t);
-  // On the way out and back the hand swings clear of the shoulder (a straight line from the
-  // thigh to the map would pass through it and fold the elbow shut).
-  const Vec3 from_s = target - s;
-  const double keep = 0.42 * std::min(1.0, 2.5 * std::sin(M_PI * std::clamp(blend, 0.0, 1.0)));
-  if (from_s.norm() < keep) target = s + from_s.normalized() * keep;
   // Pointing hand: the index continues the forearm (wrist near neutral), tilted a little into
-  // the board when touching it, palm down. First solve the arm as if forearm and hand were one
-  // straight segment to find where the forearm points, then bend the wrist slightly and solve
-  // the real two-bone chain to the wrist. Relaxed hand: along the forearm, palm in.
-  const Vec3 pole = chest * Vec3(-plan.elbow_swivel, -1, -0.3).normalized();
+  // the board when touching it, forearm pronated (palm down). First solve the arm as if forearm
+  // and hand were one straight segment to find where the forearm points, then bend the wrist
+  // slightly and solve the real two-bone chain to the wrist. Relaxed hand: along the forearm,
+  // palm in. The hand's roll comes from the forearm (pronation about its own axis), never from
+  // a world "palm" direction, which the hand axis can sweep through.
+  const Vec3 pole = elbow_pole(chest, target - s, plan.elbow_swivel);
   const TwoBone straight = two_bone(s, target, a, b + tip_local.norm(), pole, 0.995);
   const Vec3 u_point = ((target - straight.mid).normalized() + 0.25 * board * Vec3(0, 0, -1)).normalized();
-  Vec3 u = ((1 - point) * rest_fore + point * u_point).normalized();
-  const Vec3 palm = (1 - point) * chest_left + point * Vec3(0, -1, -0.3 * board).normalized();
-  Quat hand = align(kDown, Vec3::UnitX(), u, palm);
+  // Two fixed passes (no data-dependent branching, so the pose is continuous in time): the
+  // forearm frame of the straight solve, then of the real chain.
+  Quat forearm = forearm_rotation(s, straight.mid, target, pole);
+  Quat hand = pointing_hand(forearm, u_point, point);
   TwoBone ik = two_bone(s, target - hand * tip_local, a, b, pole, kArmMaxReach);
-  // In transit (hand swinging clear of the shoulder) the wrist could bend past its range: keep
-  // the hand within 50° of the forearm, at the cost of the tip leaving its (transit) path.
-  // The last pass keeps the solved arm and only turns the hand.
-  for (int pass = 0; pass < 3; ++pass) {
-    const Vec3 df0 = (ik.end - ik.mid).normalized();
-    const double bend = std::atan2(df0.cross(u).norm(), df0.dot(u));
-    const double max_bend = 50.0 * M_PI / 180;
-    if (bend <= max_bend) break;
-    Vec3 side = u - u.dot(df0) * df0;
-    if (side.norm() < 1e-9) side = df0.unitOrthogonal();
-    u = (std::cos(max_bend) * df0 + std::sin(max_bend) * side.normalized()).normalized();
-    hand = align(kDown, Vec3::UnitX(), u, palm);
-    if (pass < 2) ik = two_bone(s, target - hand * tip_local, a, b, pole, kArmMaxReach);
-  }
+  forearm = forearm_rotation(s, ik.mid, ik.end, pole);
+  hand = pointing_hand(forearm, u_point, point);
+  ik = two_bone(s, target - hand * tip_local, a, b, pole, kArmMaxReach);
   const Vec3 du = (ik.mid - s).normalized(), df = (ik.end - ik.mid).normalized();
   Vec3 hinge = du.cross(df);
   if (hinge.norm() < 1e-6) hinge = du.cross(pole);

@@ -127,6 +127,9 @@ void Planner::reach(const Vec3& q, bool board_point) {
     plan_.lift_m.move(mid, t_ + dur, 0.0);
     plan_.arm_target.move(t_, t_ + dur, q, Profile::kReach);
   } else {
+    // The target may only jump while the arm is fully at rest: a retract overlapping the
+    // next action still has some blend left, and a jump then moves the hand in one frame.
+    t_ = std::max(t_, plan_.arm_blend.last_time());
     plan_.arm_target.set(t_, q);
     plan_.arm_blend.move(t_, t_ + dur, 1.0, Profile::kReach);
     plan_.pointing.move(t_, t_ + dur * 0.7, 1.0);
