@@ -47,7 +47,8 @@ void main() {
   float wrap = dot(n, u_light_dir) * 0.5 + 0.5;
   float light = mix(u_shadow_level, 1.0, wrap * wrap);
   float facing = clamp(n.z, 0.0, 1.0);
-  float rim = pow(1.0 - facing, 3.0) * u_rim_strength;
+  float away = 1.0 - facing;
+  float rim = away * away * away * u_rim_strength;
   vec3 c = v_colour * light + u_rim_rgb * rim;
   o_colour = vec4(min(c, vec3(1.0)), 1.0);
 }

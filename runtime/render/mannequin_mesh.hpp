@@ -40,7 +40,7 @@ struct MannequinOptions {
   // Around each ring. llvmpipe's cost is per triangle, and the mesh is drawn twice (fill,
   // outline): about 3k triangles keeps a 1080p frame in budget and the silhouette smooth.
   int torso_segments = 12;  // torso, pelvis, head
-  int limb_segments = 10;
+  int limb_segments = 8;
   int small_segments = 6;   // fingers, eyes
 };
 
