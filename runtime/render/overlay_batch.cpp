@@ -24,6 +24,13 @@ void main() {
 }
 )";
 
+constexpr const char* kFlatFragmentShader = R"(#version 300 es
+precision mediump float;
+in vec4 v_colour;
+out vec4 o_colour;
+void main() { o_colour = v_colour; }
+)";
+
 constexpr const char* kShapesFragmentShader = R"(#version 300 es
 precision mediump float;
 in vec4 v_colour;
@@ -71,9 +78,10 @@ std::uint8_t to_byte(float v) {
 }  // namespace
 
 Status OverlayBatch::init(int reserve_vertices) {
-  const char* names[kFamilies] = {"overlays (shapes)", "overlays (text)", "overlays (image)"};
-  const char* sources[kFamilies] = {kShapesFragmentShader, kGlyphsFragmentShader,
-                                    kImageFragmentShader};
+  const char* names[kFamilies] = {"overlays (flat)", "overlays (shapes)", "overlays (text)",
+                                  "overlays (image)"};
+  const char* sources[kFamilies] = {kFlatFragmentShader, kShapesFragmentShader,
+                                    kGlyphsFragmentShader, kImageFragmentShader};
   for (int f = 0; f < kFamilies; ++f) {
     auto program = build_program(names[f], kVertexShader, sources[f]);
     if (!program) return program.error();
@@ -104,9 +112,10 @@ Status OverlayBatch::init(int reserve_vertices) {
 
 void OverlayBatch::push(const Eigen::Vector2f& p, Rgba c, const Eigen::Vector2f& uv,
                         ShapeKind kind, float inner) {
-  const Family family = kind == ShapeKind::kText ? kGlyphs
+  const Family family = kind == ShapeKind::kText     ? kGlyphs
                         : kind == ShapeKind::kPoster ? kImage
-                                                      : kShapes;
+                        : kind == ShapeKind::kSolid  ? kFlat
+                                                     : kShapes;
   if (runs_.empty() || runs_.back().family != family)
     runs_.push_back(Run{family, vertices_.size(), 0});
   ++runs_.back().count;
@@ -193,7 +202,7 @@ Status OverlayBatch::draw(std::size_t first, std::size_t count,
     if (bound != run.family) {
       glUseProgram(p.program.id());
       glUniformMatrix4fv(p.u_wall_to_clip, 1, GL_FALSE, wall_to_clip.data());
-      if (run.family != kShapes) {
+      if (run.family == kGlyphs || run.family == kImage) {
         glBindTexture(GL_TEXTURE_2D, run.family == kGlyphs ? atlas : poster);
         glUniform1i(p.u_texture, 0);
       }

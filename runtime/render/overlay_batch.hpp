@@ -1,8 +1,8 @@
 // OverlayBatch: everything flat on the wall (route, glow, markers, panels, text, the poster,
 // the test pattern) as one stream of triangles in world metres, uploaded once per frame. Each
-// vertex carries its colour and a shape kind: solid, anti-aliased line, anti-aliased
-// disc/ring and soft glow are computed in one texture-free shader; text (glyph atlas coverage)
-// and the poster have their own. The stream is cut into runs of one shader, drawn in the order
+// vertex carries its colour and a shape kind: solid fills (panels) have a shader that only
+// passes the colour through; anti-aliased lines, discs/rings and the soft glow share one
+// texture-free shader; text (glyph atlas coverage) and the poster have their own. The stream is cut into runs of one shader, drawn in the order
 // they were appended. (One shader with a branch per kind was 5x slower on llvmpipe, which
 // evaluates both sides of a branch: every panel pixel paid for two trilinear texture fetches.)
 // Capacity is reserved up front; a frame that stays inside it does not allocate.
@@ -61,7 +61,7 @@ class OverlayBatch {
               GLuint atlas_texture, GLuint poster_texture);
 
  private:
-  enum Family : std::uint8_t { kShapes, kGlyphs, kImage, kFamilies };
+  enum Family : std::uint8_t { kFlat, kShapes, kGlyphs, kImage, kFamilies };
   struct Run {
     Family family;
     std::size_t first, count;
