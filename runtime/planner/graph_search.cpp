@@ -21,6 +21,31 @@ GraphSearch::GraphSearch(const motion::MotionDatabase& db, SearchCosts costs)
   via_.assign(n, kNatural);
   stamp_.assign(n, 0);
   heap_.reserve(n + db.all_transitions().size() + 1);
+  stray_.assign(n, 0.0f);
+  stray_prefix_.assign(n + 1, 0.0);
+  // Where the run of natural frames after a jump ends, for every possible jump destination.
+  run_end_.resize(n);
+  for (std::uint32_t f = 0; f < n; ++f) {
+    std::uint32_t e = f;
+    for (int i = 1; i < costs_.min_frames_after_jump; ++i) {
+      auto next = db.next_frame(e);
+      if (!next) break;
+      e = *next;
+    }
+    run_end_[f] = e;
+  }
+}
+
+// The stray cost of every frame for this segment, and its running sum (a run's cost is then a
+// difference of two sums: runs are consecutive frames).
+void GraphSearch::prepare_stray(const BoardSegment* segment) {
+  if (segment == nullptr && !stray_active_) return;
+  stray_active_ = segment != nullptr;
+  auto tips = db_->fingertip_board_m();
+  for (std::size_t f = 0; f < stray_.size(); ++f) {
+    stray_[f] = segment ? costs_.stray_weight_per_m * segment->distance(motion::to_eigen(tips[f])) * dt_s_ : 0.0f;
+    stray_prefix_[f + 1] = stray_prefix_[f] + stray_[f];
+  }
 }
 
 void GraphSearch::push(Item item) {
@@ -35,9 +60,8 @@ GraphSearch::Item GraphSearch::pop() {
   return top;
 }
 
-float GraphSearch::stray_cost(std::uint32_t frame, const BoardSegment* segment) const {
-  if (segment == nullptr) return 0.0f;
-  return costs_.stray_weight_per_m * segment->distance(motion::to_eigen(db_->fingertip_board_m()[frame])) * dt_s_;
+float GraphSearch::run_cost(std::uint32_t first, std::uint32_t last) const {
+  return static_cast<float>(last - first + 1) * dt_s_ + static_cast<float>(stray_prefix_[last + 1] - stray_prefix_[first]);
 }
 
 void GraphSearch::relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via) {
@@ -52,17 +76,10 @@ void GraphSearch::relax(std::uint32_t from, std::uint32_t to, float edge_cost, s
 
 // A jump to t.to_frame and the natural frames after it, as one edge to the run's last frame
 // (or to the goal, when the run passes it).
-void GraphSearch::relax_jump(std::uint32_t from, const motion::TransitionRecord& t, std::uint32_t goal,
-                             const BoardSegment* segment) {
-  std::uint32_t n = t.to_frame;
-  float c = dt_s_ + costs_.jump_cost_s + costs_.jump_cost_per_m * t.distance_m + stray_cost(n, segment);
-  for (int i = 1; i < costs_.min_frames_after_jump && n != goal; ++i) {
-    auto next = db_->next_frame(n);
-    if (!next) break;
-    n = *next;
-    c += dt_s_ + stray_cost(n, segment);
-  }
-  relax(from, n, c, t.to_frame);
+void GraphSearch::relax_jump(std::uint32_t from, const motion::TransitionRecord& t, std::uint32_t goal) {
+  std::uint32_t first = t.to_frame;
+  std::uint32_t last = (goal >= first && goal <= run_end_[first]) ? goal : run_end_[first];
+  relax(from, last, costs_.jump_cost_s + costs_.jump_cost_per_m * t.distance_m + run_cost(first, last), first);
 }
 
 bool GraphSearch::build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames,
@@ -86,6 +103,7 @@ bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegmen
                          std::vector<std::uint32_t>& path) {
   path.clear();
   if (from >= db_->frame_count() || to >= db_->frame_count()) return false;
+  prepare_stray(segment);
   ++search_id_;
   expanded_ = 0;
   heap_.clear();
@@ -103,8 +121,8 @@ bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegmen
       found = true;
       break;
     }
-    if (auto next = db_->next_frame(item.frame)) relax(item.frame, *next, dt_s_ + stray_cost(*next, segment), kNatural);
-    for (const motion::TransitionRecord& t : db_->transitions(item.frame)) relax_jump(item.frame, t, to, segment);
+    if (auto next = db_->next_frame(item.frame)) relax(item.frame, *next, dt_s_ + stray_[*next], kNatural);
+    for (const motion::TransitionRecord& t : db_->transitions(item.frame)) relax_jump(item.frame, t, to);
   }
   if (!found || !build_path(from, to, max_frames, path)) {
     path.clear();

@@ -8,7 +8,9 @@
 // one starts (back-to-back jumps make the blended pose drift).
 //   + stray_weight · |fingertip − segment| · dt   when a segment is set: how far the fingertip
 //                                             strays from the leg on the way
-// All buffers are sized once for the database; search() allocates nothing.
+// All buffers are sized once for the database; search() allocates nothing. A search with a
+// segment first computes every frame's stray cost (one pass over the fingertips), so a jump's
+// run costs O(1).
 #pragma once
 
 #include <cstdint>
@@ -24,7 +26,7 @@ namespace kiosk::planner {
 struct SearchCosts {
   float jump_cost_s = 0.1f;
   float jump_cost_per_m = 2.0f;
-  float stray_weight_per_m = 20.0f;
+  float stray_weight_per_m = 60.0f;
   int min_frames_after_jump = 8;
 };
 
@@ -46,9 +48,10 @@ class GraphSearch {
     std::uint32_t frame;
   };
   void relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via);
-  void relax_jump(std::uint32_t from, const motion::TransitionRecord& t, std::uint32_t goal, const BoardSegment* segment);
+  void relax_jump(std::uint32_t from, const motion::TransitionRecord& t, std::uint32_t goal);
+  void prepare_stray(const BoardSegment* segment);
+  float run_cost(std::uint32_t first, std::uint32_t last) const;
   bool build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
-  float stray_cost(std::uint32_t frame, const BoardSegment* segment) const;
   void push(Item item);
   Item pop();
 
@@ -60,6 +63,10 @@ class GraphSearch {
   std::vector<std::uint32_t> via_;  // the jump's destination frame when reached by a jump run
   std::vector<std::uint32_t> stamp_;
   std::vector<Item> heap_;
+  std::vector<std::uint32_t> run_end_;  // last frame of the run after a jump to each frame
+  std::vector<float> stray_;            // stray cost per frame for the current segment
+  std::vector<double> stray_prefix_;    // running sum of stray_ (prefix[f] = sum below f)
+  bool stray_active_ = true;
   std::uint32_t search_id_ = 0;
   std::uint32_t expanded_ = 0;
 };

@@ -20,7 +20,7 @@ namespace kiosk::planner {
 
 struct PoseQueryWeights {
   float alpha = 1.0f;  // per metre of fingertip distance to the point
-  float beta = 0.3f;   // per metre of visitor distance on the floor
+  float beta = 0.1f;   // per metre of visitor distance on the floor
 };
 
 class PoseQuery {

@@ -99,12 +99,18 @@ void VariantMetrics::add_pointing(const planner::GuidePlayer& player) {
   ++pointing_ticks_;
   if (tip_uvn.z() <= kPointingMaxN) ++touching_ticks_;
   fingertip_error_mm_.push_back(player.legs()[out.leg].distance(tip_uvn) * 1000.0);
+  if (getenv("EVAL_DEBUG") && fingertip_error_mm_.back() > 30) {
+    Eigen::Vector3f cap = out.captured_fingertip_world_m;
+    fprintf(stderr, "err %.0f w %.2f tip n %.3f cap n %.3f cap-target %.3f frame %u contact %d leg %d\n", fingertip_error_mm_.back(), out.correction_weight, tip_uvn.z(), cap.z(), (cap - out.target_world_m).norm(), out.frame, int(db_->in_contact(out.frame)), out.leg);
+  }
   // The arm's length with the hand as it is: shoulder-elbow + elbow-wrist + wrist-fingertip.
   const auto& j = arm_.joints;
   int s = arm_.shoulder_index;
   const auto& p = out.model_positions_m;
   float length = (p[j[s + 1]] - p[j[s]]).norm() + (p[j[s + 2]] - p[j[s + 1]]).norm() + (out.fingertip_world_m - p[j[s + 2]]).norm();
-  if ((out.fingertip_world_m - p[j[s]]).norm() >= kOverextended * length) ++overextended_ticks_;
+  float ratio = (out.fingertip_world_m - p[j[s]]).norm() / length;
+  reach_ratio_.push_back(ratio);
+  if (ratio >= kOverextended) ++overextended_ticks_;
 }
 
 void VariantMetrics::add_speed(const planner::TickOutput& out) {
@@ -187,11 +193,13 @@ nlohmann::json VariantMetrics::report(double captured_p99) const {
   Percentiles err = percentiles(fingertip_error_mm_);
   Percentiles plan = percentiles(plan_ms_);
   Percentiles peaks = percentiles(transition_peaks_);
+  Percentiles reach = percentiles(reach_ratio_);
   double travel = 0;
   for (double t : root_travel_far_m_) travel += t;
   if (!root_travel_far_m_.empty()) travel /= static_cast<double>(root_travel_far_m_.size());
   return {
       {"fingertip_error_mm", {{"median", err.median}, {"p95", err.p95}, {"max", err.max}}},
+      {"reach_ratio", {{"median", reach.median}, {"p95", reach.p95}, {"max", reach.max}}},
       {"overextended_share", pointing_ticks_ ? double(overextended_ticks_) / double(pointing_ticks_) : 0.0},
       {"joint_limit_violations", limit_elbow_ + limit_wrist_ + limit_neck_},
       {"joint_limit_violations_by_joint", {{"elbow", limit_elbow_}, {"wrist", limit_wrist_}, {"neck", limit_neck_}}},
