@@ -1,0 +1,147 @@
+// The planner on the default content: eq. (1), the graph search's paths, the full method's
+// fingertip on the route, the wall, bad input, and no heap allocation while it plays.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "default_content.hpp"
+#include "planner/graph_search.hpp"
+#include "planner/guide_player.hpp"
+#include "planner/pose_query.hpp"
+
+// Counts every heap allocation of the process while `counting` is set. (GCC cannot see that the
+// replaced new and delete below are a matching pair.)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (counting) ++allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace kiosk::planner {
+namespace {
+
+using testing::default_content;
+using testing::route_to;
+
+const Eigen::Vector3f kVisitor(0.6f, 0.0f, 1.5f);
+
+std::unique_ptr<GuidePlayer> make_player(Variant variant) {
+  PlayerSettings settings;
+  settings.variant = variant;
+  return GuidePlayer::create(default_content().motion, settings).value();
+}
+
+TEST(PoseQuery, FindsTheCheapestContactFrame) {
+  const auto& db = default_content().motion;
+  PoseQuery query(db);
+  ASSERT_FALSE(query.empty());
+  EXPECT_TRUE(query.contact_only());
+  Eigen::Vector3f point(0.3f, 0.5f, 0.0f);
+  std::uint32_t best = query.find(point, kVisitor);
+  for (std::uint32_t f : query.candidates()) EXPECT_LE(query.cost(best, point, kVisitor), query.cost(f, point, kVisitor));
+  EXPECT_LT((motion::to_eigen(db.fingertip_board_m()[best]) - point).norm(), 0.08f);
+}
+
+TEST(GraphSearch, PathsFollowTheGraphWithJumpsApart) {
+  const auto& db = default_content().motion;
+  GraphSearch search(db);
+  auto frames = db.explain_state()->graph_frames;
+  std::vector<std::uint32_t> path;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::uint32_t from = frames[(trial * 7919) % frames.size()], to = frames[(trial * 104729 + 13) % frames.size()];
+    ASSERT_TRUE(search.search(from, to, nullptr, 100000, path)) << from << " -> " << to;
+    ASSERT_EQ(path.front(), from);
+    ASSERT_EQ(path.back(), to);
+    int since_jump = 1000;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      bool natural = db.next_frame(path[i - 1]) == path[i];
+      bool jump = false;
+      for (const auto& t : db.transitions(path[i - 1])) jump = jump || t.to_frame == path[i];
+      ASSERT_TRUE(natural || jump) << "step " << path[i - 1] << " -> " << path[i] << " is not an edge";
+      if (!natural) {
+        EXPECT_GE(since_jump, SearchCosts{}.min_frames_after_jump) << "jumps too close";
+        since_jump = 0;
+      }
+      ++since_jump;
+    }
+  }
+}
+
+TEST(GuidePlayer, FullMethodKeepsTheFingertipOnTheRouteAndOutOfTheWall) {
+  auto player = make_player(Variant::kFull);
+  int traced = 0, on_route = 0;
+  for (std::uint32_t dest = 0; dest < 6; ++dest) {
+    auto legs = route_to(dest);
+    ASSERT_FALSE(legs.empty());
+    ASSERT_TRUE(player->start_route(legs, kVisitor));
+    for (int tick = 0; tick < 60 * 30 && player->explaining(); ++tick) {
+      player->plan_ahead();
+      player->tick(kVisitor);
+      const TickOutput& out = player->output();
+      for (const auto& p : out.model_positions_m) ASSERT_GE(p.z(), -0.001f) << "behind the wall";
+      if (out.phase != Phase::kTrace) continue;
+      Eigen::Vector3f tip = out.fingertip_world_m;
+      tip.y() -= default_content().motion.board().lower_edge_m;
+      ++traced;
+      if (legs[out.leg].distance(tip) < 0.015f) ++on_route;
+    }
+    EXPECT_FALSE(player->explaining()) << "the explanation ends";
+  }
+  ASSERT_GT(traced, 100);
+  EXPECT_GT(on_route, traced * 9 / 10) << on_route << " of " << traced << " trace ticks within 15 mm";
+}
+
+TEST(GuidePlayer, IkOnlyStaysWhereItStands) {
+  auto player = make_player(Variant::kIkOnly);
+  ASSERT_TRUE(player->start_route(route_to(3), kVisitor));
+  player->tick(kVisitor);
+  player->tick(kVisitor);
+  Eigen::Vector3f start = player->output().root_position_m;
+  while (player->explaining()) {
+    player->plan_ahead();
+    player->tick(kVisitor);
+    EXPECT_LT((player->output().root_position_m - start).norm(), 1e-4f);
+  }
+}
+
+TEST(GuidePlayer, RefusesAnEmptyRouteAndANonFiniteVisitor) {
+  auto player = make_player(Variant::kFull);
+  EXPECT_FALSE(player->start_route({}, kVisitor));
+  EXPECT_FALSE(player->start_route(route_to(1), Eigen::Vector3f(NAN, 0, 1)));
+  // A visitor lost mid-route keeps the last position.
+  ASSERT_TRUE(player->start_route(route_to(1), kVisitor));
+  for (int i = 0; i < 30; ++i) player->tick(Eigen::Vector3f(NAN, NAN, NAN));
+  EXPECT_TRUE(player->output().fingertip_world_m.allFinite());
+}
+
+TEST(GuidePlayer, NoHeapAllocationOverAThousandTicks) {
+  auto player = make_player(Variant::kFull);
+  auto legs_a = route_to(2), legs_b = route_to(5);
+  ASSERT_TRUE(player->start_route(legs_a, kVisitor));  // warm: first use of every buffer
+  for (int i = 0; i < 200; ++i) {
+    player->plan_ahead();
+    player->tick(kVisitor);
+  }
+  allocations = 0;
+  counting = true;
+  for (int i = 0; i < 1000; ++i) {
+    if (!player->explaining()) (void)player->start_route(i % 2 ? legs_a : legs_b, kVisitor);
+    player->plan_ahead();
+    player->tick(kVisitor);
+  }
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+}
+
+}  // namespace
+}  // namespace kiosk::planner
