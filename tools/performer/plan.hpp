@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "performer/body.hpp"
+#include "performer/gaze.hpp"
 #include "performer/timing.hpp"
 
 namespace kiosk::performer {
@@ -53,8 +54,7 @@ struct TakePlan {
   Channel<double> pointing{0.0};   // hand shape: 0 relaxed, 1 index extended
   Channel<double> on_board{0.0};   // 1 while the target is on the board (finger angled into it)
 
-  Channel<Vec3> gaze_target{Vec3(0.6, 1.35, 0)};  // a world point on the board or in the room
-  Channel<double> gaze_visitor{0.0};              // 0 gaze_target, 1 the visitor's face
+  GazePlan gaze;                                  // head gaze shifts (points or the visitor)
   Channel<double> bow_rad{0.0};                   // trunk flexion
   Channel<double> nod_rad{0.0};                   // extra head flexion
   Channel<double> left_gesture{0.0};              // 0 relaxed, 1 open hand toward the visitor
@@ -64,6 +64,8 @@ struct TakePlan {
   Channel<double> pelvis_yaw{0.0};
 
   Channel<Vec3> visitor_root{Vec3(0.6, 0.95, 1.5)};  // the visitor's hips
+  // The visitor's eyes above their hips; 0.62 m for an adult.
+  Vec3 visitor_face(double t) const { return visitor_root.at(t) + Vec3(0, 0.62, 0); }
 
   // Per-take style: small differences of one performer between takes.
   double sway_phase = 0, breath_period_s = 4.0, elbow_swivel = 0.5, height_jitter = 0;

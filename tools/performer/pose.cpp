@@ -84,7 +84,7 @@ Vec3 swing_between(const Vec3& s, const Vec3& from, const Vec3& to, double blend
 // shoulder-to-wrist axis from one frame to the next.
 Vec3 elbow_pole(const Quat& chest, const Vec3& shoulder_to_wrist, double swivel) {
   const Vec3 d = chest.conjugate() * shoulder_to_wrist.normalized();
-  return chest * Vec3(-swivel, -1, -1.5 * std::max(0.0, -d.y())).normalized();
+  return chest * Vec3(-swivel, -1, -1.25 * std::max(0.0, -d.y())).normalized();
 }
 
 // World rotation of the right forearm (bone along local −y, elbow hinge along local −x).
@@ -174,7 +174,7 @@ void PoseSolver::solve_trunk(const TakePlan& plan, double t) {
     const Vec3 d = q - pos_[kHips];
     return std::atan2(d.dot(left), d.dot(fwd));
   };
-  const double w_vis = plan.gaze_visitor.at(t);
+  const double w_vis = plan.gaze.visitor_weight(t);
   const Vec3 visitor = plan.visitor_root.at(t);
   // The torso opens toward the listener while talking to them and turns toward the map while
   // pointing; at most ~26° of the 35° trunk rotation range.
@@ -190,14 +190,11 @@ void PoseSolver::solve_trunk(const TakePlan& plan, double t) {
 
 void PoseSolver::solve_head(const TakePlan& plan, double t) {
   set_local(kNeck, Quat::Identity());
-  const double w = plan.gaze_visitor.at(t);
-  const Vec3 face = plan.visitor_root.at(t) + Vec3(0, 0.62, 0);
-  const Vec3 target = (1 - w) * plan.gaze_target.at(t) + w * face;
   const Vec3 eye = pos_[kNeck] + rot_[kChest] * Vec3(0, 0.11, 0.06);
-  const Vec3 d = rot_[kChest].conjugate() * (target - eye);
+  const GazeAngles g = plan.gaze.angles(t, {eye, rot_[kChest], plan.visitor_face(t)});
   // Neck rotation 70° each side, flexion 45°, extension 55°: stay inside with a margin.
-  const double yaw = std::clamp(std::atan2(d.x(), d.z()), -1.1, 1.1);
-  const double pitch = std::clamp(std::atan2(-d.y(), std::hypot(d.x(), d.z())) + plan.nod_rad.at(t), -0.6, 0.65);
+  const double yaw = std::clamp(g.yaw, -1.1, 1.1);
+  const double pitch = std::clamp(g.pitch + plan.nod_rad.at(t), -0.6, 0.65);
   set_local(kNeck, rot_y(0.4 * yaw) * rot_x(0.4 * pitch));
   set_local(kHead, rot_y(0.6 * yaw) * rot_x(0.6 * pitch));
   set_local(kHeadEnd, Quat::Identity());

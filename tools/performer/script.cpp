@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "performer/gaze.hpp"
 #include "performer/stepping.hpp"
 
 namespace kiosk::performer {
@@ -37,17 +38,17 @@ class Planner {
     return board_.to_world(u, v, rng_contact_offset_);
   }
 
-  // Gaze.
-  void look_at(const Vec3& p, double lead_s = 0.25) {
-    plan_.gaze_visitor.move(t_ - lead_s, t_ - lead_s + 0.3, 0.0);
-    plan_.gaze_target.move(t_ - lead_s, t_ - lead_s + 0.3, p);
-  }
+  // Gaze: every shift goes through shift_gaze (human head timing, one shift at a time).
+  double shift_gaze(double t0, const GazeTarget& to, double min_duration_s = 0);
+  void look_at(const Vec3& p, double lead_s = 0.25) { shift_gaze(t_ - lead_s, {p, false}); }
+  double look_at_visitor(double t0) { return shift_gaze(t0, {gaze_point_, true}); }
   void glance_visitor(double hold_s) {
-    plan_.gaze_visitor.move(t_, t_ + 0.3, 1.0);
-    t_ += hold_s;
-    plan_.gaze_visitor.move(t_, t_ + 0.3, 0.0);
-    t_ += 0.3;
+    const double there = look_at_visitor(t_);
+    t_ = std::max(t_ + hold_s, there);
+    shift_gaze(t_, {gaze_point_, false});
+    t_ += 0.3;  // the hand may move again while the head is still turning back
   }
+  Vec3 eye_at() const { return stance_.centre + Vec3(0, 0.936 * body_.height_m, 0); }  // Drillis & Contini
   void hold(double s) { t_ += s; }
 
   // Arm.
@@ -97,7 +98,20 @@ class Planner {
   double contact_start_ = 0;
   double rng_contact_offset_ = 0.004;
   double style_open_ = 0;
+  Vec3 gaze_point_{0.6, 1.35, 0};  // the last point (not the visitor) the gaze went to
 };
+
+// Starts at t0, or when the shift under way ends, and lasts gaze_shift_s of the turn (at
+// least min_duration_s). Returns the arrival time.
+double Planner::shift_gaze(double t0, const GazeTarget& to, double min_duration_s) {
+  const double start = std::max(t0, plan_.gaze.busy_until());
+  const GazeView view{eye_at(), body_frame(stance_.yaw), plan_.visitor_face(start)};
+  const double turn = turn_between(plan_.gaze.angles(start, view), view.toward(to));
+  const double end = start + std::max(gaze_shift_s(turn), min_duration_s);
+  plan_.gaze.shift(start, end, to);
+  if (!to.visitor) gaze_point_ = to.point;
+  return end;
+}
 
 void Planner::step_if_needed(const std::vector<Vec3>& points) {
   if (stance_reaches(body_, stance_, points, kStepReachFraction)) return;
@@ -114,7 +128,11 @@ void Planner::step_if_needed(const std::vector<Vec3>& points) {
 void Planner::reach(const Vec3& q, bool board_point) {
   const Vec3 shoulder = right_shoulder_at(body_, stance_);
   const Vec3 from = arm_out_ ? arm_at_ : shoulder + Vec3(0, -0.55, 0);
-  const double dist = (q - from).norm();
+  // From rest the hand swings on an arc about the shoulder (pose.cpp): Fitts' distance is the
+  // arc's length, not the chord's.
+  const Vec3 a = from - shoulder, b = q - shoulder;
+  const double dist = arm_out_ ? (q - from).norm()
+                               : std::atan2(a.cross(b).norm(), a.dot(b)) * 0.5 * (a.norm() + b.norm());
   const double dur = fitts_duration_s(dist, kTargetWidthM, rng_.uniform(0.12, 0.18),
                                       rng_.uniform(0.10, 0.14));
   if (board_point && (q - shoulder).norm() > body_.comfortable_reach_m()) ++plan_.far_reaches;  // stretched
@@ -149,7 +167,8 @@ void Planner::trace(const Vec3& q) {
   Vec3 target = q;
   target.z() = board_.to_world(0, 0, rng_.uniform(0.002, 0.008)).z();
   plan_.arm_target.move(t_, t_ + dur, target);
-  plan_.gaze_target.move(t_, t_ + dur * 0.8, q);
+  // The eyes follow the finger along the leg (slowly: the leg is 0.1–0.3 m long).
+  shift_gaze(t_, {q, false}, dur * 0.8);
   t_ += dur;
   arm_at_ = target;
 }
@@ -233,7 +252,7 @@ void Planner::explain(double dur) {
     ++recap;
   }
   retract();
-  plan_.gaze_visitor.move(t_, t_ + 0.3, 1.0);
+  look_at_visitor(t_);
   if (end - t_ > 1.2) {
     plan_.nod_rad.move(t_ + 0.3, t_ + 0.6, 0.12);
     plan_.nod_rad.move(t_ + 0.6, t_ + 1.0, 0.0);
@@ -253,7 +272,7 @@ void Planner::idle(double dur) {
 
 void Planner::greet() {
   begin_state("greet");
-  plan_.gaze_visitor.move(t_, t_ + 0.35, 1.0);
+  look_at_visitor(t_);
   const double bow = rng_.uniform(0.15, 0.25);
   plan_.bow_rad.move(t_ + 0.3, t_ + 0.9, bow);
   plan_.nod_rad.move(t_ + 0.3, t_ + 0.9, 0.2);
@@ -266,7 +285,7 @@ void Planner::greet() {
 
 void Planner::listen(double dur) {
   begin_state("listen");
-  plan_.gaze_visitor.move(t_, t_ + 0.3, 1.0);
+  look_at_visitor(t_);
   const double end = t_ + dur;
   double t = t_ + rng_.uniform(0.5, 0.9);
   while (t + 0.8 < end) {  // listener nods
@@ -297,7 +316,7 @@ void Planner::point_space() {
 
 void Planner::farewell() {
   begin_state("farewell");
-  plan_.gaze_visitor.move(t_, t_ + 0.3, 1.0);
+  look_at_visitor(t_);
   const double bow = rng_.uniform(0.2, 0.3);
   plan_.bow_rad.move(t_ + 0.4, t_ + 1.1, bow);
   plan_.nod_rad.move(t_ + 0.4, t_ + 1.1, 0.15);

@@ -32,6 +32,11 @@ inline double fitts_duration_s(double distance_m, double target_width_m, double 
   return a_s + b_s_per_bit * id;
 }
 
+// A head gaze shift (eyes leading, head following with a minimum-jerk-like profile) takes
+// about 0.3–0.6 s for 60° and peaks near 5–8 rad/s for large shifts (human-motion.md, "gaze"):
+// 0.25 s plus 4 ms per degree.
+inline double gaze_shift_s(double angle_rad) { return 0.25 + 0.004 * std::abs(angle_rad) * 180 / M_PI; }
+
 // Deterministic randomness: std::mt19937_64 with explicit formulas (uniform from the raw bits,
 // normals by Box–Muller), because std:: distributions differ between standard libraries.
 class Rng {
