@@ -47,6 +47,26 @@ TEST_F(DefaultSet, CheckMeetsTheTargets) {
   EXPECT_TRUE(fs::file_size(dir_ + "/sheet.png") > 10000);
 }
 
+// Human joint speeds (human-motion.md): no joint flips between frames (≤ 12 rad/s anywhere),
+// head turns with human timing (p99 ≤ 5 rad/s for head and neck), the pointing arm moves at
+// reaching speeds (p99 ≤ 6 rad/s for shoulder, elbow and wrist).
+TEST_F(DefaultSet, JointSpeedsAreHuman) {
+  ASSERT_EQ(check_.status, 0) << check_.out;
+  const auto j = nlohmann::json::parse(check_.out);
+  const auto& p99 = j["joint_speed_p99_rad_s"];
+  const auto& max = j["joint_speed_max_rad_s"];
+  ASSERT_TRUE(p99.contains("Head") && max.contains("RightWrist")) << p99.dump();
+  EXPECT_FALSE(max.contains("RightIndex3_end"));  // end sites carry no rotation
+  EXPECT_LE(j["joint_speed_max_overall_rad_s"].get<double>(), 12.0) << j["joint_speed_worst_at"];
+  for (const auto& [joint, v] : max.items()) EXPECT_LE(v.get<double>(), 12.0) << joint;
+  for (const char* joint : {"Head", "Neck"}) EXPECT_LE(p99[joint].get<double>(), 5.0) << joint;
+  for (const char* side : {"Left", "Right"})
+    for (const char* joint : {"Shoulder", "Elbow", "Wrist"}) {
+      const std::string name = std::string(side) + joint;
+      EXPECT_LE(p99[name].get<double>(), 6.0) << name;
+    }
+}
+
 TEST_F(DefaultSet, LoadsThroughTheDatasetLibrary) {
   auto d = dataset::load_dataset(dir_ + "/dataset.toml");
   ASSERT_TRUE(d) << d.error().message;
