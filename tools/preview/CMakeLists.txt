@@ -1,5 +1,7 @@
-# preview: render a capture clip as the projected guide over the map poster (first step of
-# issue 7's preview; the planner-driven route explanation comes with issue 6).
+# preview: a planned route explanation (or a raw BVH clip) rendered as the projected guide over
+# the map poster, to PNG frames, a contact sheet and an MP4 (issue 7).
 kiosk_add_program(preview
-  SOURCES main.cpp clip_stage.cpp frame_output.cpp
-  LIBS kiosk_render kiosk_image_io kiosk_display_offscreen kiosk_capture)
+  SOURCES main.cpp options.cpp gl_stage.cpp poster_image.cpp frame_output.cpp panels.cpp
+          clip_stage.cpp bvh_preview.cpp
+          route_content.cpp route_playback.cpp route_overlay.cpp route_preview.cpp
+  LIBS kiosk_render kiosk_image_io kiosk_display_offscreen kiosk_capture kiosk_planner kiosk_map kiosk_motion)

@@ -1,0 +1,36 @@
+// The preview's command line: a BVH clip (--bvh) or a planned route explanation (--motion,
+// --map, --from, --to), and what both share (size, frame step, output folder, poster).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clip_stage.hpp"
+#include "core/result.hpp"
+#include "planner/variant.hpp"
+
+namespace kiosk::preview {
+
+struct Options {
+  // Shared.
+  std::string out, poster;
+  int width = 960, height = 540, every = 1, max_frames = 0;
+  // --bvh mode.
+  std::string bvh;
+  StageOptions stage;
+  // Route mode.
+  std::string motion, map, from = "here", to;
+  std::optional<Eigen::Vector2f> visitor_xz;        // default: board centre, 1.5 m out
+  std::vector<planner::Variant> variants{planner::Variant::kFull};  // "all": the three, paper order
+
+  bool route_mode() const { return bvh.empty(); }
+};
+
+extern const char* const kUsage;
+
+// Errors name the option and say what is missing or wrong, followed by the usage.
+Result<Options> parse_options(int argc, char** argv);
+
+}  // namespace kiosk::preview

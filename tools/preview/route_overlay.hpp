@@ -1,0 +1,38 @@
+// The overlays of one tick of a route explanation, on the renderer's plain inputs: the whole
+// route faint; the legs explained so far solid, the current one revealed as far as the
+// fingertip has traced it; a glow at the pointed spot while tracing; "you are here" (the
+// map's here node) and the destination (its marker position; the start too when it is a
+// destination); the current leg's sentence as EN/JA subtitles; and a panel label in the
+// list's place left of the board (the list itself is only shown during selection).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "render/overlays.hpp"
+#include "route_content.hpp"
+#include "route_playback.hpp"
+
+namespace kiosk::preview {
+
+class RouteOverlay {
+ public:
+  explicit RouteOverlay(const RouteContent& content);
+
+  // The scene points into this object and into `content`: valid until the next call.
+  render::OverlayScene scene(const PlayedTick& tick, const std::string& panel_label);
+  // Every string the overlays can show, for Renderer::prepare_text.
+  std::vector<std::string> strings() const;
+
+ private:
+  const RouteContent* content_;
+  std::vector<Eigen::Vector3f> route_;       // every leg's start, then the last end
+  std::vector<float> leg_length_m_;
+  std::vector<Eigen::Vector3f> traced_;      // legs 0..current
+  std::vector<render::Marker> markers_;
+  std::string route_title_;
+  std::vector<std::string> label_;           // the list's one item
+};
+
+}  // namespace kiosk::preview

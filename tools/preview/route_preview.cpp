@@ -1,0 +1,168 @@
+#include "route_preview.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "frame_output.hpp"
+#include "gl_stage.hpp"
+#include "panels.hpp"
+#include "poster_image.hpp"
+#include "route_content.hpp"
+#include "route_overlay.hpp"
+#include "route_playback.hpp"
+
+namespace kiosk::preview {
+namespace {
+
+int fail(const Error& e) { return std::fprintf(stderr, "preview: %s\n", e.message.c_str()), 1; }
+
+const char* panel_label(planner::Variant v) {
+  switch (v) {
+    case planner::Variant::kIkOnly: return "IK only";
+    case planner::Variant::kNoCorrection: return "no correction";
+    case planner::Variant::kFull: return "full";
+  }
+  return "";
+}
+
+// --poster, else mapc's poster.png beside the map blob, else the placeholder board.
+std::string poster_path(const Options& a) {
+  if (!a.poster.empty()) return a.poster;
+  const auto beside = std::filesystem::path(a.map).parent_path() / "poster.png";
+  return std::filesystem::exists(beside) ? beside.string() : std::string();
+}
+
+// The map's board, framed as the renderer's default stage frames it (an aligned projector).
+render::RendererConfig stage_config(const map::BoardRecord& b, int width, int height) {
+  render::RendererConfig config;
+  config.board.lower_left_wall_m = Eigen::Vector2d(0.0, b.lower_edge_m);
+  config.board.width_m = b.width_m, config.board.height_m = b.height_m;
+  config.calibration = render::default_stage_calibration(config.board, width, height);
+  config.layout = render::default_overlay_layout(config.board);
+  return config;
+}
+
+Eigen::Vector3f visitor_of(const Options& a, const map::BoardRecord& b) {
+  const Eigen::Vector2f xz = a.visitor_xz.value_or(Eigen::Vector2f(0.5f * b.width_m, 1.5f));
+  return {xz.x(), 0.0f, xz.y()};
+}
+
+void report_playback(const RouteContent& c, const Playback& p) {
+  std::fprintf(stderr, "%s -> %s: %zu legs", c.from_name().c_str(), c.to_name().c_str(), c.legs.size());
+  for (const PlayedVariant& v : p.variants) {
+    // Where the guide's root went (x along the wall, z out of it): tells "beside the board"
+    // from "in front of it" without looking.
+    Eigen::Vector3f lo = v.ticks[0].positions_m[0], hi = lo;
+    for (const PlayedTick& t : v.ticks) lo = lo.cwiseMin(t.positions_m[0]), hi = hi.cwiseMax(t.positions_m[0]);
+    std::fprintf(stderr, "; %s %.1f s, %zu jumps, root x %.2f..%.2f z %.2f..%.2f m",
+                 std::string(planner::variant_name(v.variant)).c_str(), v.explain_ticks / p.fps, v.jumps,
+                 lo.x(), hi.x(), lo.z(), hi.z());
+  }
+  std::fprintf(stderr, "\n");
+  if (c.segments.clamped_points > 0)
+    std::fprintf(stderr, "preview: %zu leg end(s) lay off the board and were clamped onto its edge\n",
+                 c.segments.clamped_points);
+}
+
+// The ticks to write: every N-th, at most max_frames.
+std::vector<std::size_t> ticks_to_write(std::size_t ticks, int every, int max_frames) {
+  std::vector<std::size_t> out;
+  for (std::size_t t = 0; t < ticks; t += static_cast<std::size_t>(every)) out.push_back(t);
+  if (max_frames > 0 && out.size() > static_cast<std::size_t>(max_frames)) out.resize(max_frames);
+  return out;
+}
+
+// About 12 evenly spaced frame indices out of `count`, first and last included.
+std::vector<bool> sheet_picks(std::size_t count, std::size_t want = 12) {
+  std::vector<bool> pick(count, false);
+  if (count == 0) return pick;
+  const std::size_t n = std::min(count, want);
+  for (std::size_t k = 0; k < n; ++k) pick[n == 1 ? 0 : k * (count - 1) / (n - 1)] = true;
+  return pick;
+}
+
+class FrameComposer {
+ public:
+  FrameComposer(GlStage& stage, RouteOverlay& overlay, const Eigen::Vector3f& visitor, std::size_t panels)
+      : stage_(&stage), overlay_(&overlay), frame_{int(panels) * stage.width(), stage.height(), {}} {
+    frame_.rgba.assign(static_cast<std::size_t>(frame_.width) * frame_.height * 4, 0);
+    const render::Homography& h = stage.renderer().homography();
+    const Eigen::Vector2d feet(visitor.x(), 0.04);
+    visitor_px_ = h.to_px(feet);
+    visitor_radius_px_ = (h.to_px(feet + Eigen::Vector2d(0.04, 0)) - visitor_px_).norm();
+  }
+
+  Status compose(const Playback& p, std::size_t tick) {
+    for (std::size_t i = 0; i < p.variants.size(); ++i) {
+      const PlayedTick& t = p.variants[i].ticks[tick];
+      render::RenderFrame frame;
+      const render::CharacterPose pose{t.positions_m, t.rotations};
+      frame.character = &pose;
+      frame.show_poster = true;
+      frame.overlays = overlay_->scene(t, panel_label(p.variants[i].variant));
+      if (Status s = stage_->draw(frame, panel_); !s) return s;
+      draw_visitor_marker(panel_, visitor_px_, visitor_radius_px_);
+      blit_panel(panel_, frame_, static_cast<int>(i) * stage_->width());
+    }
+    return {};
+  }
+  const render::Image& frame() const { return frame_; }
+
+ private:
+  GlStage* stage_;
+  RouteOverlay* overlay_;
+  render::Image panel_, frame_;
+  Eigen::Vector2d visitor_px_;
+  double visitor_radius_px_ = 0;
+};
+
+}  // namespace
+
+int run_route_preview(const Options& a) {
+  auto content = load_route(a.motion, a.map, a.from, a.to);
+  if (!content) return fail(content.error());
+  const map::BoardRecord& board = content->map.view().board();
+  const Eigen::Vector3f visitor = visitor_of(a, board);
+  auto played = play_route(*content, a.variants, visitor);
+  if (!played) return fail(played.error());
+  report_playback(*content, *played);
+
+  // The board spans about a third of the frame's width: a poster up to the frame's width is
+  // plenty (mip-mapped from there), and far cheaper to upload than mapc's 100 dpi original.
+  const std::string poster_file = poster_path(a);
+  auto poster = poster_or_placeholder(poster_file, std::max(256, a.width));
+  if (!poster) return fail(poster.error());
+  const render::BindPose bind{played->bind_positions_m, played->bind_rotations};
+  auto stage = GlStage::open(content->motion.skeleton(), stage_config(board, a.width, a.height), &bind,
+                             *poster, a.width, a.height);
+  if (!stage) return fail(stage.error());
+  RouteOverlay overlay(*content);
+  for (const std::string& s : overlay.strings()) stage->renderer().prepare_text(s);
+  std::filesystem::create_directories(a.out);
+
+  const auto ticks = ticks_to_write(played->tick_count(), a.every, a.max_frames);
+  const auto picks = sheet_picks(ticks.size());
+  const std::size_t panels = played->variants.size();
+  ContactSheet sheet(panels == 1 ? 4 : 2, std::min(a.width, 320) * static_cast<int>(panels));
+  FrameComposer composer(*stage, overlay, visitor, panels);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    if (Status s = composer.compose(*played, ticks[i]); !s) return fail(s.error());
+    if (Status s = render::write_png(frame_path(a.out, static_cast<int>(i)), composer.frame()); !s)
+      return fail(s.error());
+    if (picks[i]) sheet.add(composer.frame());
+    progress(static_cast<int>(i + 1), static_cast<int>(ticks.size()));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (Status s = sheet.write(a.out + "/contact.png"); !s) return fail(s.error());
+  std::fprintf(stderr, "wrote %zu frames (%zu panel(s) of %dx%d; %.1f frames/s with PNG writing) and %s/contact.png; "
+               "poster %s; %s\n", ticks.size(), panels, a.width, a.height, ticks.size() / std::max(seconds, 1e-9),
+               a.out.c_str(), poster_file.empty() ? "placeholder" : poster_file.c_str(),
+               encode_mp4(a.out, played->fps / a.every).c_str());
+  return 0;
+}
+
+}  // namespace kiosk::preview
