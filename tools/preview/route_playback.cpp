@@ -36,7 +36,7 @@ struct Lane {
   PlayedVariant played;
 };
 
-void record(Lane& lane) {
+void record(Lane& lane, std::span<const map::Leg> legs) {
   const planner::GuidePlayer& p = *lane.player;
   const planner::TickOutput& out = p.output();
   PlayedTick t;
@@ -47,6 +47,10 @@ void record(Lane& lane) {
   lane.tracker.update(out, p.explaining(), t);
   if (t.explaining) ++lane.played.explain_ticks;
   if (out.jumped) ++lane.played.jumps;
+  if (t.explaining && t.phase == planner::Phase::kTrace && t.leg >= 0 && t.leg < int(legs.size())) {
+    ++lane.played.trace_ticks;
+    lane.played.trace_distance_sum_m += distance_to(legs[t.leg], t.fingertip_m);
+  }
   lane.played.ticks.push_back(std::move(t));
 }
 
@@ -71,6 +75,11 @@ float progress_along(const map::Leg& leg, const Eigen::Vector3f& p) {
   return std::clamp((p.head<2>() - a).dot(d) / len2, 0.0f, 1.0f);
 }
 
+float distance_to(const map::Leg& leg, const Eigen::Vector3f& p) {
+  const Eigen::Vector3f a(leg.start_m.x_m, leg.start_m.y_m, 0), b(leg.end_m.x_m, leg.end_m.y_m, 0);
+  return (p - (a + progress_along(leg, p) * (b - a))).norm();
+}
+
 Result<Playback> play_route(const RouteContent& content, std::span<const planner::Variant> variants,
                             const Eigen::Vector3f& visitor, const PlaybackOptions& options) {
   std::vector<Lane> lanes;
@@ -89,7 +98,7 @@ Result<Playback> play_route(const RouteContent& content, std::span<const planner
     for (Lane& lane : lanes) {
       if (plan) lane.player->plan_ahead();
       lane.player->tick(visitor);
-      record(lane);
+      record(lane, content.legs);
     }
   };
   for (int i = 0; i < options.idle_before_ticks; ++i) tick_all(false);

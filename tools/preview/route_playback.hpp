@@ -36,6 +36,9 @@ struct PlayedVariant {
   std::vector<PlayedTick> ticks;
   int explain_ticks = 0;                           // ticks spent explaining
   std::size_t jumps = 0;                           // transitions taken
+  int trace_ticks = 0;                             // ticks spent tracing
+  double trace_distance_sum_m = 0;                 // fingertip to the traced leg, summed over them
+  double mean_trace_distance_m() const { return trace_ticks ? trace_distance_sum_m / trace_ticks : 0; }
 };
 
 struct Playback {
@@ -54,6 +57,8 @@ struct PlaybackOptions {
 
 // Parameter in [0, 1] of the point of `leg` (on the wall) nearest to `p`'s (x, y).
 float progress_along(const map::Leg& leg, const Eigen::Vector3f& p);
+// 3-D distance from `p` to `leg` (on the wall plane z = 0).
+float distance_to(const map::Leg& leg, const Eigen::Vector3f& p);
 
 Result<Playback> play_route(const RouteContent& content, std::span<const planner::Variant> variants,
                             const Eigen::Vector3f& visitor_world, const PlaybackOptions& options = {});

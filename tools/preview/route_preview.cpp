@@ -57,9 +57,9 @@ void report_playback(const RouteContent& c, const Playback& p) {
     // from "in front of it" without looking.
     Eigen::Vector3f lo = v.ticks[0].positions_m[0], hi = lo;
     for (const PlayedTick& t : v.ticks) lo = lo.cwiseMin(t.positions_m[0]), hi = hi.cwiseMax(t.positions_m[0]);
-    std::fprintf(stderr, "; %s %.1f s, %zu jumps, root x %.2f..%.2f z %.2f..%.2f m",
-                 std::string(planner::variant_name(v.variant)).c_str(), v.explain_ticks / p.fps, v.jumps,
-                 lo.x(), hi.x(), lo.z(), hi.z());
+    std::fprintf(stderr, "\n  %-13s %.1f s, %zu jumps, root x %.2f..%.2f z %.2f..%.2f m, fingertip %.1f cm from the leg"
+                 " while tracing (mean)", std::string(planner::variant_name(v.variant)).c_str(), v.explain_ticks / p.fps,
+                 v.jumps, lo.x(), hi.x(), lo.z(), hi.z(), 100 * v.mean_trace_distance_m());
   }
   std::fprintf(stderr, "\n");
   if (c.segments.clamped_points > 0)
