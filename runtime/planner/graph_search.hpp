@@ -26,7 +26,7 @@ namespace kiosk::planner {
 struct SearchCosts {
   float jump_cost_s = 0.1f;
   float jump_cost_per_m = 2.0f;
-  float stray_weight_per_m = 60.0f;
+  float stray_weight_per_m = 40.0f;
   int min_frames_after_jump = 8;
 };
 

@@ -111,14 +111,14 @@ void GuidePlayer::plan_ahead() {
     planner_.plan_next(timeline_);
 }
 
-// The explain graph frame nearest to `frame` by where the guide stands and where its hand is.
-std::uint32_t GuidePlayer::nearest_explain_frame(std::uint32_t frame) const {
+// The frame of `state`'s graph nearest to `frame` by where the guide stands and where its hand is.
+std::uint32_t GuidePlayer::nearest_frame(std::uint32_t frame, std::uint32_t state) const {
   Eigen::Vector3f root = motion::to_eigen(db_->guide_root_world_m()[frame]);
   Eigen::Vector3f tip = motion::to_eigen(db_->fingertip_board_m()[frame]);
-  const motion::StateView explain = *db_->explain_state();
-  std::uint32_t best = explain.graph_frames.front();
+  const motion::StateView view = db_->state(state);
+  std::uint32_t best = view.graph_frames.front();
   float best_cost = std::numeric_limits<float>::infinity();
-  for (std::uint32_t f : explain.graph_frames) {
+  for (std::uint32_t f : view.graph_frames) {
     float c = (motion::to_eigen(db_->guide_root_world_m()[f]) - root).norm() +
               0.5f * (motion::to_eigen(db_->fingertip_board_m()[f]) - tip).norm();
     if (c < best_cost) {
@@ -129,17 +129,28 @@ std::uint32_t GuidePlayer::nearest_explain_frame(std::uint32_t frame) const {
   return best;
 }
 
-// Idle: play on; at the end of a run, or now and then, take one of the graph's transitions.
-std::uint32_t GuidePlayer::idle_next(std::uint32_t frame) {
+std::uint32_t GuidePlayer::nearest_explain_frame(std::uint32_t frame) const {
+  return nearest_frame(frame, db_->explain_state()->index);
+}
+
+// One step of a walk on `frame`'s own graph: play on; at the end of a run, or now and then,
+// take one of the transitions.
+std::uint32_t GuidePlayer::walk(std::uint32_t frame) {
   auto jumps = db_->transitions(frame);
   auto next = db_->next_frame(frame);
-  bool in_idle = db_->in_graph(frame) && db_->frame_states()[frame] == idle_state_;
-  if (!in_idle) {
-    auto frames = db_->state(idle_state_).graph_frames;
-    return frames[next_random(rng_) % frames.size()];
-  }
   if (!jumps.empty() && (!next || next_random(rng_) % 60 == 0)) return jumps[next_random(rng_) % jumps.size()].to_frame;
   return next ? *next : frame;
+}
+
+// Idle: walk the idle graph. Coming from another state, first play on in that state's graph
+// until the hand is away from the board, then go to the nearest idle frame: the hand never
+// drops from the board in a blend.
+std::uint32_t GuidePlayer::idle_next(std::uint32_t frame) {
+  bool in_graph = db_->in_graph(frame);
+  if (in_graph && db_->frame_states()[frame] == idle_state_) return walk(frame);
+  bool hand_at_board = db_->fingertip_board_m()[frame].z < settings_.correction.away_m;
+  if (in_graph && hand_at_board) return walk(frame);
+  return nearest_frame(frame, idle_state_);
 }
 
 TimelineEntry GuidePlayer::next_entry() {

@@ -84,6 +84,8 @@ class GuidePlayer {
   TimelineEntry next_entry();
   std::uint32_t idle_next(std::uint32_t frame);
   std::uint32_t nearest_explain_frame(std::uint32_t frame) const;
+  std::uint32_t nearest_frame(std::uint32_t frame, std::uint32_t state) const;
+  std::uint32_t walk(std::uint32_t frame);
   void begin_blend(std::uint32_t frame, float halflife_s);
   void correct_fingertip(const TimelineEntry& entry);
   void turn_head(const TimelineEntry& entry, const Eigen::Vector3f& visitor_world);

@@ -44,11 +44,14 @@ Percentiles percentiles(std::vector<double> v) {
   return p;
 }
 
+// The data's own peak over the same window the transitions are judged on: for each run of
+// kTransitionWindow + 1 natural frames of the explain graph, the largest per-joint speed in it.
+// Comparing like with like, a ratio of 1 means transitions are as fast as the captured motion.
 double captured_speed_p99(const motion::MotionDatabase& db) {
   std::vector<Eigen::Quaternionf> a(db.joint_count()), b(db.joint_count());
-  std::vector<double> speeds;
   auto explain = db.explain_state();
   if (!explain) return 0;
+  std::vector<double> frame_peak(db.frame_count(), -1.0);  // -1: no natural successor
   for (std::uint32_t f : explain->graph_frames) {
     auto next = db.next_frame(f);
     if (!next) continue;
@@ -58,9 +61,19 @@ double captured_speed_p99(const motion::MotionDatabase& db) {
     for (int j = 0; j < db.joint_count(); ++j)
       if (!db.skeleton().is_end_site[j])
         peak = std::max(peak, double(planner::quat_to_rotation_vector(b[j] * a[j].conjugate()).norm()) * db.fps());
-    speeds.push_back(peak);
+    frame_peak[f] = peak;
   }
-  return percentiles(speeds).p99;
+  std::vector<double> windows;
+  for (std::uint32_t f = 0; f + kTransitionWindow < db.frame_count(); ++f) {
+    double peak = 0;
+    bool natural = true;
+    for (int k = 0; k <= kTransitionWindow && natural; ++k) {
+      natural = frame_peak[f + k] >= 0;
+      peak = std::max(peak, frame_peak[f + k]);
+    }
+    if (natural) windows.push_back(peak);
+  }
+  return percentiles(windows).p99;
 }
 
 std::vector<int> foot_joints(const Skeleton& s) {
@@ -99,10 +112,6 @@ void VariantMetrics::add_pointing(const planner::GuidePlayer& player) {
   ++pointing_ticks_;
   if (tip_uvn.z() <= kPointingMaxN) ++touching_ticks_;
   fingertip_error_mm_.push_back(player.legs()[out.leg].distance(tip_uvn) * 1000.0);
-  if (getenv("EVAL_DEBUG") && fingertip_error_mm_.back() > 30) {
-    Eigen::Vector3f cap = out.captured_fingertip_world_m;
-    fprintf(stderr, "err %.0f w %.2f tip n %.3f cap n %.3f cap-target %.3f frame %u contact %d leg %d\n", fingertip_error_mm_.back(), out.correction_weight, tip_uvn.z(), cap.z(), (cap - out.target_world_m).norm(), out.frame, int(db_->in_contact(out.frame)), out.leg);
-  }
   // The arm's length with the hand as it is: shoulder-elbow + elbow-wrist + wrist-fingertip.
   const auto& j = arm_.joints;
   int s = arm_.shoulder_index;
@@ -115,14 +124,10 @@ void VariantMetrics::add_pointing(const planner::GuidePlayer& player) {
 
 void VariantMetrics::add_speed(const planner::TickOutput& out) {
   double peak = 0;
-  int pj = -1;
   if (have_last_)
     for (int j = 0; j < db_->joint_count(); ++j)
-      if (!db_->skeleton().is_end_site[j]) {
-        double sp = double(planner::quat_to_rotation_vector(out.local_rotations[j] * last_local_[j].conjugate()).norm()) * db_->fps();
-        if (sp > peak) { peak = sp; pj = j; }
-      }
-  if (getenv("EVAL_DEBUG") && peak > 30) fprintf(stderr, "fast %.1f %s phase %d leg %d since %d frame %u w %.2f\n", peak, db_->skeleton().names[pj].c_str(), int(out.phase), out.leg, ticks_since_jump_, out.frame, out.correction_weight);
+      if (!db_->skeleton().is_end_site[j])
+        peak = std::max(peak, double(planner::quat_to_rotation_vector(out.local_rotations[j] * last_local_[j].conjugate()).norm()) * db_->fps());
   std::copy(out.local_rotations.begin(), out.local_rotations.end(), last_local_.begin());
   have_last_ = true;
   if (out.jumped) {

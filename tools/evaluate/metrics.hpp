@@ -18,8 +18,8 @@ struct Percentiles {
 };
 Percentiles percentiles(std::vector<double> values);
 
-// Peak joint angular speed of the captured data: p99 over the explain state's natural frame
-// pairs of the largest per-joint angular speed (rad/s), end sites excluded.
+// Peak joint angular speed of the captured data (rad/s, end sites excluded), taken over the same
+// window after a jump that transitions are judged on, p99 over the explain state's natural runs.
 double captured_speed_p99(const motion::MotionDatabase& db);
 
 // Feet of the skeleton: joints whose names say foot, ankle or toe (not end sites).
