@@ -78,6 +78,18 @@ void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, c
   }
 }
 
+// The README's table: one line per variant.
+void print_table(const nlohmann::json& report) {
+  std::printf("%-14s %10s %8s %9s %10s %6s %7s %10s %9s\n", "variant", "tip med mm", "p95 mm", "over-ext",
+              "travel m", "wall", "limits", "speed x", "slide cm");
+  for (const auto& [name, v] : report["variants"].items())
+    std::printf("%-14s %10.1f %8.1f %9.3f %10.2f %6d %7d %10.2f %9.2f\n", name.c_str(),
+                v["fingertip_error_mm"]["median"].get<double>(), v["fingertip_error_mm"]["p95"].get<double>(),
+                v["overextended_share"].get<double>(), v["root_travel_far_m"].get<double>(),
+                v["wall_penetrations"].get<int>(), v["joint_limit_violations"].get<int>(),
+                v["transition_speed_ratio"].get<double>(), v["foot_slide_max_cm"].get<double>());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,12 +122,12 @@ int main(int argc, char** argv) {
       for (const auto& visitor : visitors) run_case(**player, metrics, segments, visitor);
     }
     report["variants"][name] = metrics.report(captured_p99);
-    std::fprintf(stderr, "%-14s %s\n", name.c_str(), report["variants"][name].dump().c_str());
   }
-  if (!args.json.empty()) {
-    if (Status s = write_file_atomic(args.json, report.dump(2) + "\n"); !s) return usage(s.error().message.c_str());
-  } else {
+  if (args.json.empty()) {
     std::cout << report.dump(2) << "\n";
+    return 0;
   }
+  if (Status s = write_file_atomic(args.json, report.dump(2) + "\n"); !s) return usage(s.error().message.c_str());
+  print_table(report);
   return 0;
 }
