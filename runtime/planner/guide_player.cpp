@@ -4,18 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "core/random.hpp"
 #include "planner/arm_ik.hpp"
 
 namespace kiosk::planner {
 namespace {
 
-// splitmix64: a small, portable, deterministic generator for the idle walk.
-std::uint64_t next_random(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
 
 // The idle state's graph when the data has one, else the explain state's.
 std::uint32_t pick_idle_state(const motion::MotionDatabase& db) {
@@ -138,7 +132,7 @@ std::uint32_t GuidePlayer::nearest_explain_frame(std::uint32_t frame) const {
 std::uint32_t GuidePlayer::walk(std::uint32_t frame) {
   auto jumps = db_->transitions(frame);
   auto next = db_->next_frame(frame);
-  if (!jumps.empty() && (!next || next_random(rng_) % 60 == 0)) return jumps[next_random(rng_) % jumps.size()].to_frame;
+  if (!jumps.empty() && (!next || splitmix64_next(rng_) % 60 == 0)) return jumps[splitmix64_next(rng_) % jumps.size()].to_frame;
   return next ? *next : frame;
 }
 

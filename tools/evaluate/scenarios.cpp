@@ -1,20 +1,14 @@
 #include "scenarios.hpp"
 
+#include "core/random.hpp"
 #include "map/route_finder.hpp"
 
 namespace kiosk::evaluate {
 namespace {
 
-// splitmix64, so a seed gives the same cases with any standard library.
-std::uint64_t next_random(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
 
 float uniform(std::uint64_t& state, float lo, float hi) {
-  return lo + (hi - lo) * static_cast<float>(next_random(state) >> 40) / static_cast<float>(1ull << 24);
+  return lo + (hi - lo) * static_cast<float>(splitmix64_next(state) >> 40) / static_cast<float>(1ull << 24);
 }
 
 }  // namespace
@@ -28,9 +22,9 @@ Result<std::vector<RouteCase>> make_routes(const map::MapView& map, int count, s
   std::vector<RouteCase> cases;
   std::uint64_t state = seed * 7919 + 1;
   for (int attempt = 0; static_cast<int>(cases.size()) < count && attempt < count * 20; ++attempt) {
-    bool from_here = cases.empty() || next_random(state) % 4 == 0;
-    std::uint32_t from = static_cast<std::uint32_t>(next_random(state) % destinations.size());
-    std::uint32_t to = static_cast<std::uint32_t>(next_random(state) % destinations.size());
+    bool from_here = cases.empty() || splitmix64_next(state) % 4 == 0;
+    std::uint32_t from = static_cast<std::uint32_t>(splitmix64_next(state) % destinations.size());
+    std::uint32_t to = static_cast<std::uint32_t>(splitmix64_next(state) % destinations.size());
     if (!from_here && from == to) continue;
     std::uint32_t from_node = from_here ? map.here_node() : destinations[from].node;
     if (!finder.find(from_node, destinations[to].node, route)) continue;
