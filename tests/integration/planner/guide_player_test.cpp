@@ -52,7 +52,7 @@ TEST(PoseQuery, FindsTheCheapestContactFrame) {
   EXPECT_LT((motion::to_eigen(db.fingertip_board_m()[best]) - point).norm(), 0.08f);
 }
 
-TEST(GraphSearch, PathsFollowTheGraphWithJumpsApart) {
+TEST(GraphSearch, PathsFollowTheGraphWithJumpsApartUnlessARunEnds) {
   const auto& db = default_content().motion;
   GraphSearch search(db);
   auto frames = db.explain_state()->graph_frames;
@@ -69,7 +69,9 @@ TEST(GraphSearch, PathsFollowTheGraphWithJumpsApart) {
       for (const auto& t : db.transitions(path[i - 1])) jump = jump || t.to_frame == path[i];
       ASSERT_TRUE(natural || jump) << "step " << path[i - 1] << " -> " << path[i] << " is not an edge";
       if (!natural) {
-        EXPECT_GE(since_jump, SearchCosts{}.min_frames_after_jump) << "jumps too close";
+        // Only the end of a captured run (no next frame) may force an earlier jump.
+        bool run_ended = !db.next_frame(path[i - 1]).has_value();
+        EXPECT_TRUE(since_jump >= SearchCosts{}.min_frames_after_jump || run_ended) << "jumps too close";
         since_jump = 0;
       }
       ++since_jump;
