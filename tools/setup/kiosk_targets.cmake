@@ -58,6 +58,11 @@ function(kiosk_add_fuzz name)
       COMMAND sh -c "exec \"$0\" -max_total_time=\${FUZZ_SECONDS:-10} -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \"$1\" \"$2\""
               $<TARGET_FILE:${target}> ${corpus} ${F_SEEDS})
     set_tests_properties(${target} PROPERTIES LABELS fuzz-smoke)
+    # fuzz_all builds every fuzz target and only what they need (./dev test and ./dev fuzz).
+    if(NOT TARGET fuzz_all)
+      add_custom_target(fuzz_all)
+    endif()
+    add_dependencies(fuzz_all ${target})
   else()
     add_executable(${target} ${F_SOURCE} ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
     target_link_libraries(${target} PRIVATE ${F_LIBS} kiosk_options)
