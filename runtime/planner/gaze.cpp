@@ -63,7 +63,7 @@ Eigen::Quaternionf Gaze::limit_to_neck_range(const Eigen::Quaternionf& turn, con
   return Eigen::Quaternionf::Identity().slerp(lo, turn);
 }
 
-void Gaze::apply(const Eigen::Vector3f& target_world, float weight, float dt_s, std::span<Eigen::Quaternionf> local,
+void Gaze::apply(const Eigen::Vector3f& target_world, float dt_s, std::span<Eigen::Quaternionf> local,
                  std::span<const Eigen::Vector3f> model_positions, std::span<const Eigen::Quaternionf> model_rotations) {
   if (head_ < 0) return;
   if (!point_valid_) {
@@ -75,7 +75,7 @@ void Gaze::apply(const Eigen::Vector3f& target_world, float weight, float dt_s, 
   decay_critical(offset, point_velocity_, settings_.halflife_s, dt_s);
   point_ = target_world + offset;
   float rate = settings_.blend_rate_per_s * dt_s;
-  weight_ += std::clamp(std::clamp(weight, 0.0f, 1.0f) - weight_, -rate, rate);
+  weight_ += std::clamp(std::clamp(settings_.weight, 0.0f, 1.0f) - weight_, -rate, rate);
 
   Eigen::Vector3f to_target = point_ - model_positions[head_];
   if (to_target.norm() < 1e-3f) return;

@@ -23,6 +23,7 @@ struct GazeSettings {
   float halflife_s = 0.12f;      // of the gaze point's spring
   float blend_rate_per_s = 4.0f; // how fast the gaze weight follows its goal
   float max_speed_rad_s = 4.0f;  // of the added turn (a fast head turn is 5–8 rad/s)
+  float weight = 0.85f;          // how much of the turn toward the gaze point is added
 };
 
 class Gaze {
@@ -33,9 +34,9 @@ class Gaze {
   void init(const motion::MotionDatabase& db, GazeSettings settings = {});
   bool enabled() const { return head_ >= 0; }
 
-  // Turns neck and head toward `target_world` with `weight` (0..1, smoothed here). Reads and
+  // Turns neck and head toward `target_world` (settings.weight, smoothed in). Reads and
   // writes local rotations; `model_rotations` / `model_positions` must be this pose's FK.
-  void apply(const Eigen::Vector3f& target_world, float weight, float dt_s, std::span<Eigen::Quaternionf> local,
+  void apply(const Eigen::Vector3f& target_world, float dt_s, std::span<Eigen::Quaternionf> local,
              std::span<const Eigen::Vector3f> model_positions, std::span<const Eigen::Quaternionf> model_rotations);
 
   // Where the face points for a head rotation (model space).

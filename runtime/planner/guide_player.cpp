@@ -211,7 +211,7 @@ void GuidePlayer::turn_head(const TimelineEntry& entry, const Eigen::Vector3f& v
   bool pointing = entry.phase == Phase::kTrace;
   out_.gaze_target_world_m = pointing ? out_.target_world_m : visitor_eyes;
   // Looks at the visitor between legs and when idle; at the spot while tracing.
-  gaze_.apply(out_.gaze_target_world_m, 0.85f, dt_s_, local_, model_positions_, model_rotations_);
+  gaze_.apply(out_.gaze_target_world_m, dt_s_, local_, model_positions_, model_rotations_);
 }
 
 void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {

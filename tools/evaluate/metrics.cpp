@@ -15,7 +15,7 @@ constexpr float kOverextended = 0.98f;     // shoulder-to-fingertip share of the
 constexpr float kWallTolerance = 0.001f;   // behind the wall plane by more than this
 constexpr int kTransitionWindow = 10;      // ticks after a jump that count as "at the transition"
 constexpr float kPlantedSpeed = 0.05f;     // m/s: a foot slower than this is planted
-constexpr float kPlantedHeight = 0.04f;    // m above the foot's lowest height seen
+constexpr float kPlantedMaxHeight = 0.19f; // m: a foot joint (ankle, toe) higher than this is in the air
 // Joint ranges (human-motion.md) with 5° tolerance: elbow flexion 145°, wrist 80°, and the
 // head's rotation on the chest away from the rest pose (upright, head straight) 70°.
 constexpr double kElbowMaxDeg = 150, kWristMaxDeg = 85, kNeckMaxDeg = 75;
@@ -146,7 +146,7 @@ void VariantMetrics::add_feet(const planner::TickOutput& out) {
   for (std::size_t i = 0; i < feet_.size(); ++i) {
     Eigen::Vector3f p = out.model_positions_m[feet_[i]];
     Eigen::Vector2f step(p.x() - last_foot_[i].x(), p.z() - last_foot_[i].z());
-    bool slow = have_last_ && step.norm() * db_->fps() < kPlantedSpeed && p.y() < kPlantedHeight + 0.15f;
+    bool slow = have_last_ && step.norm() * db_->fps() < kPlantedSpeed && p.y() < kPlantedMaxHeight;
     if (slow && !planted_[i]) plant_position_[i] = p;
     if (slow) {
       Eigen::Vector2f slide(p.x() - plant_position_[i].x(), p.z() - plant_position_[i].z());
