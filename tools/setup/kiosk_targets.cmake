@@ -48,6 +48,12 @@ endfunction()
 function(kiosk_add_fuzz name)
   cmake_parse_arguments(F "" "SOURCE;SEEDS" "LIBS" ${ARGN})
   set(target fuzz_${name})
+  # A seed folder that is not in the repository (e.g. ignored files) would pass the replay
+  # silently and stop libFuzzer: refuse it here.
+  file(GLOB seed_files ${F_SEEDS}/*)
+  if(NOT seed_files)
+    message(FATAL_ERROR "fuzz target ${name}: no seed files in ${F_SEEDS}")
+  endif()
   if(KIOSK_FUZZ)
     add_executable(${target} ${F_SOURCE})
     target_link_libraries(${target} PRIVATE ${F_LIBS} kiosk_options)

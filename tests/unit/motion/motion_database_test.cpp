@@ -168,7 +168,7 @@ TEST(MotionDatabase, WritesFuzzSeedsOnRequest) {
     o.distance.align_2d = variant == 1;
     auto c = mgc::compile(set, o);
     ASSERT_TRUE(c.ok()) << c.error().message;
-    ASSERT_TRUE(write_file_atomic(std::string(dir) + "/tiny_" + std::to_string(variant) + ".blob", c->blob).ok());
+    ASSERT_TRUE(write_file_atomic(std::string(dir) + "/tiny_" + std::to_string(variant) + ".bin", c->blob).ok());
   }
 }
 
