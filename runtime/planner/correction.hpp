@@ -18,8 +18,8 @@ namespace kiosk::planner {
 struct CorrectionSettings {
   float contact_m = 0.03f;       // n at or below this: touching, full weight
   float away_m = 0.15f;          // n at or above this: hand away from the board, no weight
-  float near_m = 0.30f;          // in-plane distance to the target with full weight
-  float far_m = 0.60f;           // ... and with none
+  float near_m = 0.45f;          // in-plane distance to the target with full weight
+  float far_m = 0.80f;           // ... and with none
   float max_lag = 0.2f;          // how far (fraction of the leg) the target may lag the time
   float weight_rate_per_s = 8.0f;
   float wall_min_z_m = 0.003f;   // the fingertip's closest approach to the wall plane
