@@ -41,7 +41,6 @@ class Gaze {
 
   // Where the face points for a head rotation (model space).
   Eigen::Vector3f face_forward(const Eigen::Quaternionf& head_rotation) const { return head_rotation * forward_local_; }
-  int head_joint() const { return head_; }
 
  private:
   GazeSettings settings_;

@@ -105,7 +105,6 @@ bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegmen
   if (from >= db_->frame_count() || to >= db_->frame_count()) return false;
   prepare_stray(segment);
   ++search_id_;
-  expanded_ = 0;
   heap_.clear();
   stamp_[from] = search_id_;
   cost_[from] = 0.0f;
@@ -116,7 +115,6 @@ bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegmen
   while (!heap_.empty()) {
     Item item = pop();
     if (item.cost > cost_[item.frame]) continue;  // a stale entry
-    ++expanded_;
     if (item.frame == to) {
       found = true;
       break;

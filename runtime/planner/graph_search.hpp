@@ -40,8 +40,6 @@ class GraphSearch {
   bool search(std::uint32_t from, std::uint32_t to, const BoardSegment* segment, std::size_t max_frames,
               std::vector<std::uint32_t>& path);
 
-  std::uint32_t last_expanded() const { return expanded_; }
-
  private:
   struct Item {
     float cost;
@@ -68,7 +66,6 @@ class GraphSearch {
   std::vector<double> stray_prefix_;    // running sum of stray_ (prefix[f] = sum below f)
   bool stray_active_ = true;
   std::uint32_t search_id_ = 0;
-  std::uint32_t expanded_ = 0;
 };
 
 }  // namespace kiosk::planner

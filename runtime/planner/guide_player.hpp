@@ -77,7 +77,6 @@ class GuidePlayer {
   const ArmChain& arm() const { return arm_; }
   std::uint32_t neutral_frame() const { return neutral_frame_; }
   const motion::MotionDatabase& database() const { return *db_; }
-  Variant variant() const { return settings_.variant; }
 
  private:
   GuidePlayer(const motion::MotionDatabase& db, PlayerSettings settings);

@@ -40,8 +40,6 @@ class Inertializer {
   // Advances the offsets by dt and adds them to the destination's pose, in place.
   void apply(float dt_s, Eigen::Vector3f& root_position, std::span<Eigen::Quaternionf> rotations);
 
-  bool active() const { return active_; }
-
  private:
   float halflife_s_ = 0.1f;
   bool active_ = false;

@@ -42,11 +42,11 @@ bool LegPlanner::plan_next(std::vector<TimelineEntry>& timeline) {
 
 void LegPlanner::plan_graph_leg(std::size_t leg, std::vector<TimelineEntry>& timeline) {
   const BoardSegment& segment = legs_[leg];
-  last_start_ = query_.find({segment.start_uv.x(), segment.start_uv.y(), 0.0f}, visitor_world_);
-  last_end_ = query_.find({segment.end_uv.x(), segment.end_uv.y(), 0.0f}, visitor_world_);
-  append_path(last_frame_, last_start_, nullptr, Phase::kApproach, leg, false, timeline);
-  append_path(last_start_, last_end_, &segment, Phase::kTrace, leg, true, timeline);
-  last_frame_ = last_end_;
+  std::uint32_t t_start = query_.find({segment.start_uv.x(), segment.start_uv.y(), 0.0f}, visitor_world_);
+  std::uint32_t t_end = query_.find({segment.end_uv.x(), segment.end_uv.y(), 0.0f}, visitor_world_);
+  append_path(last_frame_, t_start, nullptr, Phase::kApproach, leg, false, timeline);
+  append_path(t_start, t_end, &segment, Phase::kTrace, leg, true, timeline);
+  last_frame_ = t_end;
 }
 
 // The path's frames go onto the timeline with a time-based progress through the phase. When
@@ -86,7 +86,6 @@ void LegPlanner::plan_ik_leg(std::size_t leg, std::vector<TimelineEntry>& timeli
   append_hold(neutral_frame_, Phase::kApproach, leg, std::max(1, static_cast<int>(std::lround(reach_s * fps))), timeline);
   append_hold(neutral_frame_, Phase::kTrace, leg, std::max(2, static_cast<int>(std::lround(trace_s * fps))), timeline);
   ik_hand_uv_ = segment.end_uv;
-  last_start_ = last_end_ = neutral_frame_;
 }
 
 }  // namespace kiosk::planner

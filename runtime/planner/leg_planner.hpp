@@ -47,10 +47,6 @@ class LegPlanner {
   std::size_t planned_legs() const { return next_leg_; }
   std::span<const BoardSegment> legs() const { return legs_; }
 
-  // Frames chosen by eq. (1) for the last planned leg (for tests and the evaluation).
-  std::uint32_t last_start_frame() const { return last_start_; }
-  std::uint32_t last_end_frame() const { return last_end_; }
-
  private:
   void plan_graph_leg(std::size_t leg, std::vector<TimelineEntry>& timeline);
   void plan_ik_leg(std::size_t leg, std::vector<TimelineEntry>& timeline);
@@ -70,8 +66,6 @@ class LegPlanner {
   std::size_t next_leg_ = 0;
   std::uint32_t last_frame_ = 0;
   std::uint32_t neutral_frame_ = 0;
-  std::uint32_t last_start_ = 0;
-  std::uint32_t last_end_ = 0;
 };
 
 }  // namespace kiosk::planner
