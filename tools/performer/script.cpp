@@ -78,6 +78,7 @@ class Planner {
   // States.
   void idle(double dur);
   void greet();
+  void bow(double start, double down_s, double up_start, double up_s, double depth_rad, double nod_rad);
   void listen(double dur);
   void explain(double dur);
   void point_space();
@@ -270,14 +271,18 @@ void Planner::idle(double dur) {
   t_ = end;
 }
 
+// A bow with a nod: down from `start` over down_s, back up from up_start over up_s.
+void Planner::bow(double start, double down_s, double up_start, double up_s, double depth_rad, double nod_rad) {
+  plan_.bow_rad.move(start, start + down_s, depth_rad);
+  plan_.nod_rad.move(start, start + down_s, nod_rad);
+  plan_.bow_rad.move(up_start, up_start + up_s, 0.0);
+  plan_.nod_rad.move(up_start, up_start + up_s, 0.0);
+}
+
 void Planner::greet() {
   begin_state("greet");
   look_at_visitor(t_);
-  const double bow = rng_.uniform(0.15, 0.25);
-  plan_.bow_rad.move(t_ + 0.3, t_ + 0.9, bow);
-  plan_.nod_rad.move(t_ + 0.3, t_ + 0.9, 0.2);
-  plan_.bow_rad.move(t_ + 1.1, t_ + 1.8, 0.0);
-  plan_.nod_rad.move(t_ + 1.1, t_ + 1.8, 0.0);
+  bow(t_ + 0.3, 0.6, t_ + 1.1, 0.7, rng_.uniform(0.15, 0.25), 0.2);
   plan_.left_gesture.move(t_ + 1.6, t_ + 2.1, rng_.uniform(0.5, 0.9));
   t_ += rng_.uniform(2.2, 2.8);
   plan_.left_gesture.move(t_ - 0.4, t_, 0.0);
@@ -317,11 +322,7 @@ void Planner::point_space() {
 void Planner::farewell() {
   begin_state("farewell");
   look_at_visitor(t_);
-  const double bow = rng_.uniform(0.2, 0.3);
-  plan_.bow_rad.move(t_ + 0.4, t_ + 1.1, bow);
-  plan_.nod_rad.move(t_ + 0.4, t_ + 1.1, 0.15);
-  plan_.bow_rad.move(t_ + 1.3, t_ + 2.0, 0.0);
-  plan_.nod_rad.move(t_ + 1.3, t_ + 2.0, 0.0);
+  bow(t_ + 0.4, 0.7, t_ + 1.3, 0.7, rng_.uniform(0.2, 0.3), 0.15);
   t_ += rng_.uniform(2.2, 2.7);
 }
 
