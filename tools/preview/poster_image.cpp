@@ -4,25 +4,6 @@
 #include <vector>
 
 namespace kiosk::preview {
-namespace {
-
-// 2x2 box filter (an odd last row or column is dropped).
-render::Image halve(const render::Image& in) {
-  render::Image out{in.width / 2, in.height / 2, {}};
-  out.rgba.resize(static_cast<std::size_t>(out.width) * out.height * 4);
-  for (int y = 0; y < out.height; ++y)
-    for (int x = 0; x < out.width; ++x)
-      for (int c = 0; c < 4; ++c) {
-        auto at = [&](int dx, int dy) {
-          return int(in.rgba[((static_cast<std::size_t>(2 * y + dy) * in.width) + 2 * x + dx) * 4 + c]);
-        };
-        out.rgba[(static_cast<std::size_t>(y) * out.width + x) * 4 + c] =
-            static_cast<std::uint8_t>((at(0, 0) + at(1, 0) + at(0, 1) + at(1, 1) + 2) / 4);
-      }
-  return out;
-}
-
-}  // namespace
 
 render::Image placeholder_poster() {
   render::Image img{600, 450, std::vector<std::uint8_t>(600 * 450 * 4, 255)};
@@ -36,10 +17,7 @@ render::Image placeholder_poster() {
 }
 
 Result<render::Image> load_poster(const std::string& path, int max_width_px) {
-  auto img = render::read_png(path);
-  if (!img) return img.error();
-  while (img->width > max_width_px && img->width >= 4 && img->height >= 4) *img = halve(*img);
-  return img;
+  return render::read_png_at_most(path, max_width_px);
 }
 
 Result<render::Image> poster_or_placeholder(const std::string& path, int max_width_px) {
