@@ -12,14 +12,11 @@
 #include <vector>
 
 #include "core/result.hpp"
+#include "input/line_event.hpp"
 
 namespace kiosk::hal {
 
-struct LineEvent {
-  std::int64_t timestamp_ns = 0;  // CLOCK_MONOTONIC (or the sim clock)
-  std::uint16_t line = 0;         // index into the board's line list
-  bool active = false;            // true: pressed / someone present (active level applied)
-};
+using LineEvent = input::LineEvent;
 
 class InputLines {
  public:

@@ -1,0 +1,142 @@
+#include "config/toml_reader.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace kiosk::config {
+namespace {
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string range_text(Range r) {
+  if (r.min > -1e300 && r.max < 1e300) return "between " + format_number(r.min) + " and " + format_number(r.max);
+  if (r.min > -1e300) return ">= " + format_number(r.min);
+  return "<= " + format_number(r.max);
+}
+
+}  // namespace
+
+// toml++ is built with exceptions here (Debian's default): they stop at this function.
+Result<toml::table> parse_toml(std::string_view text, const std::string& source_name) {
+  try {
+    return toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    return make_error(source_name + ":" + std::to_string(e.source().begin.line) + ":" +
+                      std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
+  }
+}
+
+const toml::node* TomlReader::find(std::string_view path) const {
+  return root_->at_path(path).node();
+}
+
+std::string TomlReader::full_key(std::string_view path) const {
+  return prefix_.empty() ? std::string(path) : prefix_ + "." + std::string(path);
+}
+
+void TomlReader::fail(const toml::node* where, std::string_view path, std::string_view what) {
+  if (error_) return;  // keep the first problem
+  std::string line = where && where->source().begin.line ? std::to_string(where->source().begin.line) : "?";
+  error_ = make_error(source_ + ":" + line + ": " + full_key(path) + ": " + std::string(what));
+}
+
+double TomlReader::number(std::string_view path, double fallback, Range range) {
+  const toml::node* n = find(path);
+  if (!n) return fallback;
+  std::optional<double> v = n->value<double>();  // integers convert too
+  if (!v || !n->is_number()) {
+    fail(n, path, "must be a number");
+    return fallback;
+  }
+  if (!std::isfinite(*v) || *v < range.min || *v > range.max) {
+    fail(n, path, "must be " + range_text(range) + " (is " + format_number(*v) + ")");
+    return fallback;
+  }
+  return *v;
+}
+
+double TomlReader::required_number(std::string_view path, Range range) {
+  if (!find(path)) {
+    fail(root_, path, "missing (a number is required)");
+    return range.min > -1e300 ? range.min : 0.0;
+  }
+  return number(path, 0.0, range);
+}
+
+std::string TomlReader::string(std::string_view path, std::string fallback, const std::vector<std::string>& allowed) {
+  const toml::node* n = find(path);
+  if (!n) return fallback;
+  if (!n->is_string()) {
+    fail(n, path, "must be a string");
+    return fallback;
+  }
+  std::string v = *n->value<std::string>();
+  if (allowed.empty()) return v;
+  for (const std::string& a : allowed)
+    if (a == v) return v;
+  std::string list;
+  for (const std::string& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+  fail(n, path, "is \"" + v + "\"; expected one of " + list);
+  return fallback;
+}
+
+bool TomlReader::boolean(std::string_view path, bool fallback) {
+  const toml::node* n = find(path);
+  if (!n) return fallback;
+  if (!n->is_boolean()) {
+    fail(n, path, "must be true or false");
+    return fallback;
+  }
+  return *n->value<bool>();
+}
+
+std::vector<double> TomlReader::numbers(std::string_view path, std::vector<double> fallback, std::size_t count) {
+  const toml::node* n = find(path);
+  if (!n) return fallback;
+  const toml::array* a = n->as_array();
+  if (!a || a->size() != count) {
+    fail(n, path, "must be an array of " + std::to_string(count) + " numbers");
+    return fallback;
+  }
+  std::vector<double> out;
+  for (const toml::node& e : *a) {
+    std::optional<double> v = e.value<double>();
+    if (!e.is_number() || !v || !std::isfinite(*v)) {
+      fail(&e, path, "must be an array of " + std::to_string(count) + " numbers");
+      return fallback;
+    }
+    out.push_back(*v);
+  }
+  return out;
+}
+
+std::vector<const toml::table*> TomlReader::tables(std::string_view path) {
+  std::vector<const toml::table*> out;
+  const toml::node* n = find(path);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) {
+    fail(n, path, "must be an array of tables ([[" + full_key(path) + "]])");
+    return out;
+  }
+  for (const toml::node& e : *a) {
+    if (!e.is_table()) {
+      fail(&e, path, "must be an array of tables ([[" + full_key(path) + "]])");
+      return {};
+    }
+    out.push_back(e.as_table());
+  }
+  return out;
+}
+
+TomlReader TomlReader::nested(const toml::table& table, std::string prefix) const {
+  TomlReader r(table, source_);
+  r.prefix_ = prefix_.empty() ? std::move(prefix) : prefix_ + "." + prefix;
+  return r;
+}
+
+}  // namespace kiosk::config

@@ -1,0 +1,63 @@
+// Reading checked values out of a parsed TOML document (toml++) with errors that name the
+// file, the line and the full key: "board.toml:14: depth.fx_px: must be > 0". Every config
+// reader (board.toml, scenarios) goes through this, so they all fail the same readable way.
+//
+//   TomlReader r(table, "board.toml");
+//   double fps = r.number("loop.fps", 30.0, {1, 240});
+//   if (!r.ok()) return r.error();        // the first problem found
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/result.hpp"
+
+namespace kiosk::config {
+
+struct Range {
+  double min = -1e300;
+  double max = 1e300;
+};
+
+class TomlReader {
+ public:
+  TomlReader(const toml::table& root, std::string source_name) : root_(&root), source_(std::move(source_name)) {}
+
+  // Values by dotted path ("display.width_px"); `fallback` when the key is absent; a value of
+  // the wrong type or outside `range` is an error (remembered; the fallback is returned).
+  double number(std::string_view path, double fallback, Range range = {});
+  double required_number(std::string_view path, Range range = {});
+  std::string string(std::string_view path, std::string fallback, const std::vector<std::string>& allowed = {});
+  bool boolean(std::string_view path, bool fallback);
+  // A fixed-length array of numbers ([x, y, z]); `fallback` when absent.
+  std::vector<double> numbers(std::string_view path, std::vector<double> fallback, std::size_t count);
+  // The tables of an array of tables ([[input.line]]), empty when absent.
+  std::vector<const toml::table*> tables(std::string_view path);
+
+  // A reader for a sub-table (an element of an array of tables), reporting as "prefix.key";
+  // check its ok() too.
+  TomlReader nested(const toml::table& table, std::string prefix) const;
+
+  void fail(const toml::node* where, std::string_view path, std::string_view what);
+  bool ok() const { return !error_; }
+  Error error() const { return error_ ? *error_ : Error{}; }
+  const std::string& source() const { return source_; }
+
+ private:
+  const toml::node* find(std::string_view path) const;
+  std::string full_key(std::string_view path) const;
+
+  const toml::table* root_;
+  std::string source_;
+  std::string prefix_;
+  std::optional<Error> error_;
+};
+
+// Parses `text`; a syntax error names source:line:column.
+Result<toml::table> parse_toml(std::string_view text, const std::string& source_name);
+
+}  // namespace kiosk::config
