@@ -5,8 +5,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/result.hpp"
@@ -21,6 +23,7 @@ struct LinePress {
   double hold_s = 0.12;  // presence events use a long hold, or set_active below
   int chatter = 0;
   double chatter_ms = 1.5;
+  int source_line = 0;   // where it stands in the scenario file (for errors found later)
 };
 
 // A level change of a line (e.g. presence on at 3 s, off at 40 s).
@@ -28,6 +31,9 @@ struct LineLevel {
   double at_s = 0;
   std::string line;
   bool active = true;
+  int chatter = 0;          // optional bounces at the change, as for a press
+  double chatter_ms = 1.5;
+  int source_line = 0;
 };
 
 // A person's floor position (world x, z in metres) at times; linear in between. Before the
@@ -41,14 +47,26 @@ struct Person {
   std::string name;           // "visitor", "passer-by"
   float height_m = 1.70f;
   std::vector<PathKey> path;  // sorted by at_s
+  int source_line = 0;
 };
 
 struct AudioClip {
   double at_s = 0;
   std::filesystem::path wav;  // 16 kHz mono 16-bit PCM WAV (relative paths: to the scenario file)
+  int source_line = 0;
+};
+
+// The static room the depth camera sees besides the people: the floor (y = 0) and the wall
+// (z = 0) always; side walls and a back wall when given (0 = none).
+struct Room {
+  bool side_walls = false;
+  float side_wall_x_min_m = -3.0f;
+  float side_wall_x_max_m = 4.0f;
+  float back_wall_z_m = 0.0f;
 };
 
 struct Scenario {
+  std::string source_name;  // the file it came from, as errors name it
   std::string name;
   double duration_s = 60;
   std::vector<LinePress> presses;
@@ -56,7 +74,12 @@ struct Scenario {
   std::vector<Person> people;
   std::vector<AudioClip> audio;
   float noise_floor_dbfs = -60;  // the sim microphone's noise floor between and under clips
+  Room room;
+  std::uint64_t seed = 1;        // depth noise and microphone noise
 };
+
+// A person's floor position at t_s, or false when they are not in the room then.
+bool person_floor_at(const Person& person, double t_s, Eigen::Vector2f* floor_xz_m);
 
 // Reads and checks a scenario; errors name the file, the line and the key.
 Result<Scenario> load_scenario(const std::filesystem::path& file);

@@ -1,0 +1,7 @@
+# kiosk_hal_sim: the simulated board's backends (input lines, depth camera, microphone,
+# speaker), all played from a scenario file (README.md).
+add_library(kiosk_hal_sim scenario.cpp scenario_reader.cpp sim_input_lines.cpp body_model.cpp
+            sim_depth_source.cpp gaussian_table.cpp sim_audio.cpp)
+# Users include "sim/scenario.hpp", "sim/sim_depth_source.hpp", ...
+target_include_directories(kiosk_hal_sim PUBLIC ${PROJECT_SOURCE_DIR}/hal/include ${PROJECT_SOURCE_DIR}/hal)
+target_link_libraries(kiosk_hal_sim PUBLIC kiosk_core kiosk_tracking Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)

@@ -1,0 +1,149 @@
+#include "tracking/tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kiosk::tracking {
+namespace {
+
+constexpr std::uint8_t kForeground = 1;
+constexpr std::uint8_t kPerson = 2;
+
+std::size_t pixel_count(const DepthIntrinsics& in) {
+  return static_cast<std::size_t>(in.width_px) * static_cast<std::size_t>(in.height_px);
+}
+
+float median(std::span<float> values) {
+  auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+}  // namespace
+
+Result<Tracker> Tracker::create(const TrackerSettings& settings, const DepthIntrinsics& intrinsics,
+                                const SensorPose& pose) {
+  if (Status s = validate(settings); !s) return s.error();
+  if (intrinsics.width_px < 2 || intrinsics.height_px < 2 || intrinsics.width_px > 4096 || intrinsics.height_px > 4096 ||
+      !(intrinsics.fx_px > 0) || !(intrinsics.fy_px > 0))
+    return make_error("tracking: depth intrinsics " + std::to_string(intrinsics.width_px) + " x " +
+                      std::to_string(intrinsics.height_px) + " px: not a camera");
+  return Tracker(settings, intrinsics, pose);
+}
+
+Tracker::Tracker(const TrackerSettings& s, const DepthIntrinsics& in, const SensorPose& pose)
+    : settings_(s),
+      intrinsics_(in),
+      camera_world_m_(pose.camera_to_world.translation()),
+      filter_x_(s.smoothing_min_cutoff_hz, s.smoothing_beta_per_m, s.smoothing_derivative_cutoff_hz),
+      filter_z_(s.smoothing_min_cutoff_hz, s.smoothing_beta_per_m, s.smoothing_derivative_cutoff_hz),
+      presence_(s.presence_on_s, s.presence_off_s) {
+  const std::size_t n = pixel_count(in);
+  ray_world_.resize(n);
+  const Eigen::Matrix3f r = pose.camera_to_world.linear();
+  for (int v = 0; v < in.height_px; ++v)
+    for (int u = 0; u < in.width_px; ++u)
+      ray_world_[static_cast<std::size_t>(v) * static_cast<std::size_t>(in.width_px) + static_cast<std::size_t>(u)] =
+          r * Eigen::Vector3f((static_cast<float>(u) - in.cx_px) / in.fx_px, (static_cast<float>(v) - in.cy_px) / in.fy_px, 1.0f);
+  background_.allocate(n, s);
+  blobs_.allocate(in.width_px, in.height_px, s.max_blobs);
+  mask_.assign(n, 0);
+  point_x_m_.assign(n, 0.0f);
+  point_z_m_.assign(n, 0.0f);
+  blob_first_.assign(static_cast<std::size_t>(s.max_blobs), 0);
+  blob_fill_.assign(static_cast<std::size_t>(s.max_blobs), 0);
+  people_.assign(static_cast<std::size_t>(s.max_blobs), PersonBlob{});
+}
+
+// Foreground: valid, nearer than the background allows, and above the floor.
+void Tracker::mark_foreground(std::span<const std::uint16_t> depth_mm) {
+  const float camera_y = camera_world_m_.y();
+  const float min_height = settings_.min_foreground_height_m;
+  for (std::size_t i = 0; i < depth_mm.size(); ++i) {
+    const std::uint16_t d = depth_mm[i];
+    const bool nearer = d != 0 && d < background_.foreground_below_mm(i);
+    mask_[i] = nearer && camera_y + 0.001f * static_cast<float>(d) * ray_world_[i].y() > min_height ? kForeground : 0;
+  }
+}
+
+Eigen::Vector2f Tracker::blob_floor_position(std::size_t first, std::size_t count) {
+  Eigen::Vector2f xz(median({point_x_m_.data() + first, count}), median({point_z_m_.data() + first, count}));
+  Eigen::Vector2f away = xz - Eigen::Vector2f(camera_world_m_.x(), camera_world_m_.z());
+  if (away.norm() > 1e-3f) xz += settings_.body_half_depth_m * away.normalized();
+  return xz;
+}
+
+void Tracker::locate_people(std::span<const std::uint16_t> depth_mm, std::span<const Blob> blobs) {
+  std::size_t offset = 0;
+  for (std::size_t k = 0; k < blobs.size(); ++k) {
+    blob_first_[k] = offset;
+    blob_fill_[k] = 0;
+    offset += static_cast<std::size_t>(blobs[k].pixel_count);
+  }
+  for (std::int32_t p : blobs_.foreground_pixels()) {
+    const auto i = static_cast<std::size_t>(p);
+    const int k = blobs_.blob_of(i);
+    if (k < 0) continue;
+    mask_[i] = kPerson;
+    const Eigen::Vector3f point = camera_world_m_ + 0.001f * static_cast<float>(depth_mm[i]) * ray_world_[i];
+    if (point.y() < settings_.min_point_height_m) continue;
+    const std::size_t at = blob_first_[static_cast<std::size_t>(k)] + blob_fill_[static_cast<std::size_t>(k)]++;
+    point_x_m_[at] = point.x();
+    point_z_m_[at] = point.z();
+  }
+  people_count_ = 0;
+  for (std::size_t k = 0; k < blobs.size(); ++k) {
+    if (blob_fill_[k] == 0) continue;
+    PersonBlob& person = people_[people_count_++];
+    person.floor_xz_m = blob_floor_position(blob_first_[k], blob_fill_[k]);
+    person.pixel_count = blobs[k].pixel_count;
+    person.in_zone = settings_.zone.contains(person.floor_xz_m.x(), person.floor_xz_m.y());
+  }
+}
+
+// The visitor: in the zone and nearest the board; smoothed, and restarted on a jump.
+void Tracker::follow_visitor(std::int64_t timestamp_ns) {
+  const PersonBlob* visitor = nullptr;
+  for (std::size_t k = 0; k < people_count_; ++k)
+    if (people_[k].in_zone && (!visitor || people_[k].floor_xz_m.y() < visitor->floor_xz_m.y())) visitor = &people_[k];
+  VisitorEstimate& e = estimate_;
+  e.seen = visitor != nullptr;
+  e.people_seen = static_cast<int>(people_count_);
+  e.blob_pixels = visitor ? visitor->pixel_count : 0;
+  if (visitor) {
+    const Eigen::Vector2f raw = visitor->floor_xz_m;
+    const Eigen::Vector2f last(e.position_world_m.x(), e.position_world_m.z());
+    if (!was_seen_ || (raw - last).norm() > settings_.switch_distance_m) {
+      filter_x_.reset();
+      filter_z_.reset();
+    }
+    const float dt_s = static_cast<float>(timestamp_ns - last_timestamp_ns_) * 1e-9f;
+    e.raw_position_world_m = Eigen::Vector3f(raw.x(), 0.0f, raw.y());
+    e.position_world_m = Eigen::Vector3f(filter_x_.update(raw.x(), dt_s), 0.0f, filter_z_.update(raw.y(), dt_s));
+  }
+  was_seen_ = e.seen;
+  e.present = presence_.update(e.seen, timestamp_ns);
+}
+
+const VisitorEstimate& Tracker::update(const DepthImageView& frame) {
+  estimate_.timestamp_ns = frame.timestamp_ns;
+  const bool fits = frame.depth_mm.size() == pixel_count(intrinsics_) && frame.intrinsics.width_px == intrinsics_.width_px;
+  if (!fits) ++rejected_frames_;
+  if (fits && !background_.ready()) {
+    background_.learn(frame.depth_mm);
+  } else if (fits) {
+    mark_foreground(frame.depth_mm);
+    const auto blobs = blobs_.find(mask_, frame.depth_mm, static_cast<int>(settings_.neighbour_jump_mm),
+                                   settings_.min_blob_pixels);
+    locate_people(frame.depth_mm, blobs);
+    background_.update(frame.depth_mm, mask_, kPerson);
+  } else {
+    people_count_ = 0;
+  }
+  estimate_.background_ready = background_.ready();
+  if (estimate_.background_ready || !fits) follow_visitor(frame.timestamp_ns);
+  last_timestamp_ns_ = frame.timestamp_ns;
+  return estimate_;
+}
+
+}  // namespace kiosk::tracking
