@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <string>
 
 #include "core/random.hpp"
 #include "planner/arm_ik.hpp"
@@ -10,6 +12,12 @@
 namespace kiosk::planner {
 namespace {
 
+// One-shot gestures: entered at the start of a captured run, so they are seen from the start.
+constexpr std::string_view kGestureStates[] = {"greet", "farewell"};
+
+bool is_gesture(std::string_view state_name) {
+  return std::find(std::begin(kGestureStates), std::end(kGestureStates), state_name) != std::end(kGestureStates);
+}
 
 // The idle state's graph when the data has one, else the explain state's.
 std::uint32_t pick_idle_state(const motion::MotionDatabase& db) {
@@ -53,6 +61,7 @@ GuidePlayer::GuidePlayer(const motion::MotionDatabase& db, PlayerSettings settin
   inertializer_.reset(db.joint_count());
   gaze_.init(db, settings.gaze);
   idle_state_ = pick_idle_state(db);
+  set_state_ = idle_state_;
   neutral_frame_ = pick_neutral_frame(db, idle_state_);
 }
 
@@ -105,26 +114,59 @@ void GuidePlayer::plan_ahead() {
     planner_.plan_next(timeline_);
 }
 
-// The frame of `state`'s graph nearest to `frame` by where the guide stands and where its hand is.
-std::uint32_t GuidePlayer::nearest_frame(std::uint32_t frame, std::uint32_t state) const {
-  Eigen::Vector3f root = motion::to_eigen(db_->guide_root_world_m()[frame]);
-  Eigen::Vector3f tip = motion::to_eigen(db_->fingertip_board_m()[frame]);
+Status GuidePlayer::play_state(std::string_view state_name) {
+  auto state = db_->find_state(state_name);
+  if (!state) return make_error(db_->name() + ": no state \"" + std::string(state_name) + "\" to play");
+  if (state->graph_frames.empty())
+    return make_error(db_->name() + ": state \"" + std::string(state_name) + "\" has no motion graph to play");
+  set_state_ = state->index;
+  return {};
+}
+
+std::string_view GuidePlayer::current_state() const {
+  std::uint32_t frame = have_previous_ ? previous_frame_ : neutral_frame_;
+  std::uint32_t state = db_->frame_states()[frame];
+  return state < db_->state_count() ? db_->state(state).name : std::string_view{};
+}
+
+// How far apart two frames are: where the guide stands, and where its hand is.
+float GuidePlayer::pose_distance(std::uint32_t a, std::uint32_t b) const {
+  auto roots = db_->guide_root_world_m();
+  auto tips = db_->fingertip_board_m();
+  return (motion::to_eigen(roots[a]) - motion::to_eigen(roots[b])).norm() +
+         0.5f * (motion::to_eigen(tips[a]) - motion::to_eigen(tips[b])).norm();
+}
+
+// The first frame of a captured run of `state`: the frame before it does not lead into it.
+bool GuidePlayer::starts_run(std::uint32_t frame, std::uint32_t state) const {
+  if (frame == 0) return true;
+  return db_->frame_states()[frame - 1] != state || db_->next_frame(frame - 1) != frame;
+}
+
+// The frame of `state`'s graph nearest to `frame` (of the runs' first frames only, when asked
+// and there are any).
+std::uint32_t GuidePlayer::nearest_frame(std::uint32_t frame, std::uint32_t state, bool run_starts_only) const {
   const motion::StateView view = db_->state(state);
   std::uint32_t best = view.graph_frames.front();
   float best_cost = std::numeric_limits<float>::infinity();
   for (std::uint32_t f : view.graph_frames) {
-    float c = (motion::to_eigen(db_->guide_root_world_m()[f]) - root).norm() +
-              0.5f * (motion::to_eigen(db_->fingertip_board_m()[f]) - tip).norm();
-    if (c < best_cost) {
+    if (run_starts_only && !starts_run(f, state)) continue;
+    if (float c = pose_distance(frame, f); c < best_cost) {
       best_cost = c;
       best = f;
     }
   }
+  if (run_starts_only && !std::isfinite(best_cost)) return nearest_frame(frame, state, false);
   return best;
 }
 
 std::uint32_t GuidePlayer::nearest_explain_frame(std::uint32_t frame) const {
-  return nearest_frame(frame, db_->explain_state()->index);
+  return nearest_frame(frame, db_->explain_state()->index, false);
+}
+
+// Where the guide enters `state` coming from `frame`.
+std::uint32_t GuidePlayer::entry_frame(std::uint32_t frame, std::uint32_t state) const {
+  return nearest_frame(frame, state, is_gesture(db_->state(state).name));
 }
 
 // One step of a walk on `frame`'s own graph: play on; at the end of a run, or now and then,
@@ -136,15 +178,15 @@ std::uint32_t GuidePlayer::walk(std::uint32_t frame) {
   return next ? *next : frame;
 }
 
-// Idle: walk the idle graph. Coming from another state, first play on in that state's graph
-// until the hand is away from the board, then go to the nearest idle frame: the hand never
-// drops from the board in a blend.
-std::uint32_t GuidePlayer::idle_next(std::uint32_t frame) {
+// No route: walk the set state's graph. Coming from another state, first play on in that
+// state's graph until the hand is away from the board, then enter the set state: the hand
+// never drops from the board in a blend.
+std::uint32_t GuidePlayer::state_next(std::uint32_t frame) {
   bool in_graph = db_->in_graph(frame);
-  if (in_graph && db_->frame_states()[frame] == idle_state_) return walk(frame);
+  if (in_graph && db_->frame_states()[frame] == set_state_) return walk(frame);
   bool hand_at_board = db_->fingertip_board_m()[frame].z < settings_.correction.away_m;
   if (in_graph && hand_at_board) return walk(frame);
-  return nearest_frame(frame, idle_state_);
+  return entry_frame(frame, set_state_);
 }
 
 TimelineEntry GuidePlayer::next_entry() {
@@ -156,7 +198,7 @@ TimelineEntry GuidePlayer::next_entry() {
     return hold;
   }
   std::uint32_t from = have_previous_ ? previous_frame_ : neutral_frame_;
-  return {have_previous_ ? idle_next(from) : from, -1, Phase::kIdle, 0.0f};
+  return {have_previous_ ? state_next(from) : from, -1, Phase::kIdle, 0.0f};
 }
 
 void GuidePlayer::begin_blend(std::uint32_t frame, float halflife_s) {

@@ -1,10 +1,12 @@
-// The guide's motion, one tick at a time: plays the planned timeline (or the idle state's graph
-// when there is no route), blends jumps by inertialisation, corrects the fingertip onto the leg
-// by IK, turns the head, and hands out the final pose. Everything is allocated in create();
-// start_route(), plan_ahead() and tick() allocate nothing.
+// The guide's motion, one tick at a time: plays the planned timeline (or, when there is no
+// route, a walk on the graph of the behaviour state set by play_state(): idle by default),
+// blends jumps by inertialisation, corrects the fingertip onto the leg by IK, turns the head,
+// and hands out the final pose. Everything is allocated in create(); play_state(),
+// start_route(), plan_ahead() and tick() allocate nothing (but for the text of an error).
 //
 //   auto player = GuidePlayer::create(db, settings);
-//   player->start_route(legs, visitor);           // plans the first leg
+//   player->play_state("greet");                  // a visitor arrived
+//   player->start_route(legs, visitor);           // plans the first leg, from any state
 //   every tick: player->plan_ahead(); player->tick(visitor); use player->output()
 #pragma once
 
@@ -13,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "core/result.hpp"
@@ -67,8 +70,22 @@ class GuidePlayer {
   // Plans at most one more leg, when the timeline runs short. Call once per tick.
   void plan_ahead();
   void tick(const Eigen::Vector3f& visitor_world);
-  // Drops the route; the guide returns to idle.
+  // Drops the route; the guide returns to the state set by play_state().
   void stop_route();
+  // The behaviour state played when no route is: "idle" (attract), "greet", "listen",
+  // "farewell", ... (the motion blob's states). Entering it, the guide plays on until its hand
+  // is off the board, then goes to the nearest frame of the state's graph (for the one-shot
+  // gestures greet and farewell: the nearest first frame of a captured run, so the gesture is
+  // seen from its start), blended with state_change_halflife_s, and walks that graph. During a
+  // route it only sets the state the guide goes back to when the route ends. Setting the state
+  // already set changes nothing. An unknown state, or one without a motion graph, is an error
+  // naming it, and the player keeps what it plays.
+  Status play_state(std::string_view state_name);
+  // The name of the state of the frame playing now (the explain state during a route, the set
+  // state once it has been entered).
+  std::string_view current_state() const;
+  // The state set by play_state() (idle until then).
+  std::string_view set_state() const { return db_->state(set_state_).name; }
 
   bool explaining() const { return explaining_; }
   std::size_t planned_legs() const { return planner_.planned_legs(); }
@@ -81,9 +98,12 @@ class GuidePlayer {
  private:
   GuidePlayer(const motion::MotionDatabase& db, PlayerSettings settings);
   TimelineEntry next_entry();
-  std::uint32_t idle_next(std::uint32_t frame);
+  std::uint32_t state_next(std::uint32_t frame);
+  std::uint32_t entry_frame(std::uint32_t frame, std::uint32_t state) const;
   std::uint32_t nearest_explain_frame(std::uint32_t frame) const;
-  std::uint32_t nearest_frame(std::uint32_t frame, std::uint32_t state) const;
+  std::uint32_t nearest_frame(std::uint32_t frame, std::uint32_t state, bool run_starts_only) const;
+  bool starts_run(std::uint32_t frame, std::uint32_t state) const;
+  float pose_distance(std::uint32_t a, std::uint32_t b) const;
   std::uint32_t walk(std::uint32_t frame);
   void begin_blend(std::uint32_t frame, float halflife_s);
   void correct_fingertip(const TimelineEntry& entry);
@@ -105,6 +125,7 @@ class GuidePlayer {
   float dt_s_;
   float board_lower_edge_m_;
   std::uint32_t idle_state_ = 0;
+  std::uint32_t set_state_ = 0;   // what plays when no route does
   std::uint32_t neutral_frame_ = 0;
   std::uint64_t rng_;
 

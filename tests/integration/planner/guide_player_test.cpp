@@ -1,10 +1,13 @@
 // The planner on the default content: eq. (1), the graph search's paths, the full method's
-// fingertip on the route, the wall, bad input, and no heap allocation while it plays.
+// fingertip on the route, the wall, bad input, the behaviour states (play_state), and no heap
+// allocation while it plays.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <string>
+#include <string_view>
 
 #include "default_content.hpp"
 #include "planner/graph_search.hpp"
@@ -140,6 +143,112 @@ TEST(GuidePlayer, NoHeapAllocationOverAThousandTicks) {
     if (!player->explaining()) (void)player->start_route(i % 2 ? legs_a : legs_b, kVisitor);
     player->plan_ahead();
     player->tick(kVisitor);
+  }
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+}
+
+// Ticks until the state playing is `name`; how many ticks that took (or `limit`).
+int ticks_until_state(GuidePlayer& player, std::string_view name, int limit) {
+  int ticks = 0;
+  for (; ticks < limit && player.current_state() != name; ++ticks) {
+    player.plan_ahead();
+    player.tick(kVisitor);
+  }
+  return ticks;
+}
+
+TEST(GuidePlayerStates, GreetIsPlayedFromTheStartOfATakeWithinASecond) {
+  const auto& db = default_content().motion;
+  auto player = make_player(Variant::kFull);
+  EXPECT_EQ(ticks_until_state(*player, "idle", 30), 0) << "idle by default";
+  for (int i = 0; i < 45; ++i) player->tick(kVisitor);
+  ASSERT_TRUE(player->play_state("greet"));
+  EXPECT_EQ(player->set_state(), "greet");
+  ASSERT_LT(ticks_until_state(*player, "greet", 30), 30) << "greet within a second";
+  std::uint32_t first = player->output().frame;
+  EXPECT_TRUE(first == 0 || db.next_frame(first - 1) != first || db.frame_states()[first - 1] != db.frame_states()[first])
+      << "frame " << first << " is not the first of a run";
+  for (int i = 0; i < 90; ++i) {
+    player->tick(kVisitor);
+    EXPECT_EQ(player->current_state(), "greet");
+    EXPECT_TRUE(player->output().fingertip_world_m.allFinite());
+  }
+}
+
+TEST(GuidePlayerStates, EveryBehaviourStateIsEnteredWithinASecond) {
+  auto player = make_player(Variant::kFull);
+  for (const char* name : {"listen", "farewell", "greet", "idle"}) {
+    ASSERT_TRUE(player->play_state(name)) << name;
+    EXPECT_LT(ticks_until_state(*player, name, 30), 30) << name;
+  }
+}
+
+TEST(GuidePlayerStates, AnUnknownStateIsAnErrorNamingItAndChangesNothing) {
+  const auto& db = default_content().motion;
+  auto player = make_player(Variant::kFull);
+  ASSERT_TRUE(player->play_state("listen"));
+  ticks_until_state(*player, "listen", 30);
+  Status s = player->play_state("moonwalk");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("moonwalk"), std::string::npos) << s.error().message;
+  EXPECT_EQ(player->set_state(), "listen");
+  for (int i = 0; i < 30; ++i) player->tick(kVisitor);
+  EXPECT_EQ(player->current_state(), "listen");
+  for (std::uint32_t i = 0; i < db.state_count(); ++i)
+    if (db.state(i).graph_frames.empty()) {
+      EXPECT_FALSE(player->play_state(db.state(i).name)) << db.state(i).name;
+    }
+}
+
+TEST(GuidePlayerStates, ARouteAfterGreetPlaysAndEndsInTheStateLastSet) {
+  auto player = make_player(Variant::kFull);
+  ASSERT_TRUE(player->play_state("greet"));
+  ticks_until_state(*player, "greet", 30);
+  auto legs = route_to(3);
+  ASSERT_TRUE(player->start_route(legs, kVisitor));
+  int traced = 0, on_route = 0;
+  for (int tick = 0; tick < 60 * 30 && player->explaining(); ++tick) {
+    player->plan_ahead();
+    player->tick(kVisitor);
+    if (tick == 100) {
+      ASSERT_TRUE(player->play_state("listen"));  // while explaining: for afterwards
+    }
+    const TickOutput& out = player->output();
+    if (out.phase != Phase::kTrace) continue;
+    Eigen::Vector3f tip = out.fingertip_world_m;
+    tip.y() -= default_content().motion.board().lower_edge_m;
+    ++traced;
+    if (legs[out.leg].distance(tip) < 0.015f) ++on_route;
+  }
+  EXPECT_FALSE(player->explaining());
+  ASSERT_GT(traced, 10);
+  EXPECT_GT(on_route, traced * 9 / 10);
+  // Once the hand has left the board (it finishes what it was pointing at).
+  EXPECT_LT(ticks_until_state(*player, "listen", 150), 150) << "back to the state last set";
+  ASSERT_TRUE(player->play_state("farewell"));
+  ASSERT_TRUE(player->start_route(legs, kVisitor));
+  player->stop_route();
+  EXPECT_LT(ticks_until_state(*player, "farewell", 150), 150) << "a dropped route too";
+}
+
+TEST(GuidePlayerStates, NoHeapAllocationWhileStatesChange) {
+  auto player = make_player(Variant::kFull);
+  auto legs = route_to(4);
+  const char* states[] = {"greet", "listen", "farewell", "idle"};
+  ASSERT_TRUE(player->start_route(legs, kVisitor));  // warm
+  for (int i = 0; i < 200; ++i) {
+    player->plan_ahead();
+    player->tick(kVisitor);
+  }
+  allocations = 0;
+  counting = true;
+  for (int i = 0; i < 1500; ++i) {
+    if (i % 150 == 0) (void)player->play_state(states[(i / 150) % 4]);
+    if (i % 500 == 250 && !player->explaining()) (void)player->start_route(legs, kVisitor);
+    player->plan_ahead();
+    player->tick(kVisitor);
+    (void)player->current_state();
   }
   counting = false;
   EXPECT_EQ(allocations.load(), 0);
