@@ -50,9 +50,16 @@ Tracker::Tracker(const TrackerSettings& s, const DepthIntrinsics& in, const Sens
   mask_.assign(n, 0);
   point_x_m_.assign(n, 0.0f);
   point_z_m_.assign(n, 0.0f);
-  blob_first_.assign(static_cast<std::size_t>(s.max_blobs), 0);
-  blob_fill_.assign(static_cast<std::size_t>(s.max_blobs), 0);
-  people_.assign(static_cast<std::size_t>(s.max_blobs), PersonBlob{});
+  point_blob_.assign(n, 0);
+  sorted_x_m_.assign(n, 0.0f);
+  sorted_z_m_.assign(n, 0.0f);
+  const auto max_blobs = static_cast<std::size_t>(s.max_blobs);
+  blob_sum_xz_m_.assign(max_blobs, Eigen::Vector2f::Zero());
+  blob_points_.assign(max_blobs, 0);
+  person_of_blob_.assign(max_blobs, -1);
+  person_first_.assign(max_blobs, 0);
+  person_fill_.assign(max_blobs, 0);
+  people_.assign(max_blobs, PersonBlob{});
 }
 
 // Foreground: valid, nearer than the background allows, and above the floor.
@@ -66,20 +73,18 @@ void Tracker::mark_foreground(std::span<const std::uint16_t> depth_mm) {
   }
 }
 
-Eigen::Vector2f Tracker::blob_floor_position(std::size_t first, std::size_t count) {
-  Eigen::Vector2f xz(median({point_x_m_.data() + first, count}), median({point_z_m_.data() + first, count}));
+Eigen::Vector2f Tracker::floor_position(std::size_t first, std::size_t count) {
+  Eigen::Vector2f xz(median({sorted_x_m_.data() + first, count}), median({sorted_z_m_.data() + first, count}));
   Eigen::Vector2f away = xz - Eigen::Vector2f(camera_world_m_.x(), camera_world_m_.z());
   if (away.norm() > 1e-3f) xz += settings_.body_half_depth_m * away.normalized();
   return xz;
 }
 
-void Tracker::locate_people(std::span<const std::uint16_t> depth_mm, std::span<const Blob> blobs) {
-  std::size_t offset = 0;
-  for (std::size_t k = 0; k < blobs.size(); ++k) {
-    blob_first_[k] = offset;
-    blob_fill_[k] = 0;
-    offset += static_cast<std::size_t>(blobs[k].pixel_count);
-  }
+// Every point above min_point_height_m of a kept blob, with its blob, and each blob's mean.
+void Tracker::collect_points(std::span<const std::uint16_t> depth_mm, std::size_t blob_count) {
+  std::fill_n(blob_sum_xz_m_.begin(), blob_count, Eigen::Vector2f::Zero());
+  std::fill_n(blob_points_.begin(), blob_count, 0);
+  point_count_ = 0;
   for (std::int32_t p : blobs_.foreground_pixels()) {
     const auto i = static_cast<std::size_t>(p);
     const int k = blobs_.blob_of(i);
@@ -87,16 +92,58 @@ void Tracker::locate_people(std::span<const std::uint16_t> depth_mm, std::span<c
     mask_[i] = kPerson;
     const Eigen::Vector3f point = camera_world_m_ + 0.001f * static_cast<float>(depth_mm[i]) * ray_world_[i];
     if (point.y() < settings_.min_point_height_m) continue;
-    const std::size_t at = blob_first_[static_cast<std::size_t>(k)] + blob_fill_[static_cast<std::size_t>(k)]++;
-    point_x_m_[at] = point.x();
-    point_z_m_[at] = point.z();
+    const auto blob = static_cast<std::size_t>(k);
+    blob_sum_xz_m_[blob] += Eigen::Vector2f(point.x(), point.z());
+    ++blob_points_[blob];
+    point_blob_[point_count_] = static_cast<std::uint8_t>(k);
+    point_x_m_[point_count_] = point.x();
+    point_z_m_[point_count_++] = point.z();
   }
-  people_count_ = 0;
+}
+
+// One person is often several blobs (an arm apart from the body by a depth edge, someone split
+// by a nearer person): blobs whose mean floor positions are closer than merge_distance_m join
+// the larger one. Fills person_of_blob_; returns the number of people.
+std::size_t Tracker::group_blobs(std::size_t blob_count) {
+  std::size_t people = 0;
+  for (std::size_t k = 0; k < blob_count; ++k) {
+    person_of_blob_[k] = -1;
+    if (blob_points_[k] == 0) continue;
+    const Eigen::Vector2f mean = blob_sum_xz_m_[k] / static_cast<float>(blob_points_[k]);
+    blob_sum_xz_m_[k] = mean;
+    for (std::size_t j = 0; j < k && person_of_blob_[k] < 0; ++j)
+      if (person_of_blob_[j] >= 0 && (blob_sum_xz_m_[j] - mean).norm() < settings_.merge_distance_m)
+        person_of_blob_[k] = person_of_blob_[j];
+    if (person_of_blob_[k] < 0) person_of_blob_[k] = static_cast<std::int32_t>(people++);
+  }
+  return people;
+}
+
+void Tracker::locate_people(std::span<const std::uint16_t> depth_mm, std::span<const Blob> blobs) {
+  collect_points(depth_mm, blobs.size());
+  people_count_ = group_blobs(blobs.size());
+  for (std::size_t q = 0; q < people_count_; ++q) people_[q] = PersonBlob{};
+  std::fill_n(person_fill_.begin(), people_count_, 0);
   for (std::size_t k = 0; k < blobs.size(); ++k) {
-    if (blob_fill_[k] == 0) continue;
-    PersonBlob& person = people_[people_count_++];
-    person.floor_xz_m = blob_floor_position(blob_first_[k], blob_fill_[k]);
-    person.pixel_count = blobs[k].pixel_count;
+    if (person_of_blob_[k] < 0) continue;
+    const auto q = static_cast<std::size_t>(person_of_blob_[k]);
+    people_[q].pixel_count += blobs[k].pixel_count;
+    person_fill_[q] += blob_points_[k];
+  }
+  for (std::size_t q = 0, offset = 0; q < people_count_; ++q) {
+    person_first_[q] = offset;
+    offset += person_fill_[q];
+    person_fill_[q] = 0;
+  }
+  for (std::size_t n = 0; n < point_count_; ++n) {
+    const auto q = static_cast<std::size_t>(person_of_blob_[point_blob_[n]]);
+    const std::size_t at = person_first_[q] + person_fill_[q]++;
+    sorted_x_m_[at] = point_x_m_[n];
+    sorted_z_m_[at] = point_z_m_[n];
+  }
+  for (std::size_t q = 0; q < people_count_; ++q) {
+    PersonBlob& person = people_[q];
+    person.floor_xz_m = floor_position(person_first_[q], person_fill_[q]);
     person.in_zone = settings_.zone.contains(person.floor_xz_m.x(), person.floor_xz_m.y());
   }
 }

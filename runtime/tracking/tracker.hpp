@@ -21,7 +21,7 @@
 
 namespace kiosk::tracking {
 
-// A person the camera sees in this frame.
+// A person the camera sees in this frame (one or more blobs).
 struct PersonBlob {
   Eigen::Vector2f floor_xz_m = Eigen::Vector2f::Zero();  // world floor position
   int pixel_count = 0;
@@ -57,7 +57,9 @@ class Tracker {
   Tracker(const TrackerSettings& settings, const DepthIntrinsics& intrinsics, const SensorPose& pose);
   void mark_foreground(std::span<const std::uint16_t> depth_mm);
   void locate_people(std::span<const std::uint16_t> depth_mm, std::span<const Blob> blobs);
-  Eigen::Vector2f blob_floor_position(std::size_t first, std::size_t count);
+  void collect_points(std::span<const std::uint16_t> depth_mm, std::size_t blob_count);
+  std::size_t group_blobs(std::size_t blob_count);
+  Eigen::Vector2f floor_position(std::size_t first, std::size_t count);
   void follow_visitor(std::int64_t timestamp_ns);
 
   TrackerSettings settings_;
@@ -67,8 +69,14 @@ class Tracker {
   BackgroundModel background_;
   BlobFinder blobs_;
   std::vector<std::uint8_t> mask_;          // 0 background, 1 foreground, 2 in a person's blob
-  std::vector<float> point_x_m_, point_z_m_;  // points per blob, blob after blob
-  std::vector<std::size_t> blob_first_, blob_fill_;
+  std::vector<float> point_x_m_, point_z_m_;   // the frame's points above min_point_height_m
+  std::vector<std::uint8_t> point_blob_;       // ... and their blobs
+  std::size_t point_count_ = 0;
+  std::vector<float> sorted_x_m_, sorted_z_m_;  // the same points, person after person
+  std::vector<Eigen::Vector2f> blob_sum_xz_m_;  // per blob: sum, then mean of its points
+  std::vector<std::size_t> blob_points_;
+  std::vector<std::int32_t> person_of_blob_;
+  std::vector<std::size_t> person_first_, person_fill_;
   std::vector<PersonBlob> people_;
   std::size_t people_count_ = 0;
   OneEuroFilter filter_x_, filter_z_;

@@ -18,6 +18,7 @@ Status validate(const TrackerSettings& s) {
   if (!(s.background_reveal_share >= 0 && s.background_reveal_share <= 1)) return bad("background_reveal_share", "must be in [0, 1]");
   if (!(s.foreground_min_mm > 0)) return bad("foreground_min_mm", "must be > 0");
   if (!(s.neighbour_jump_mm > 0)) return bad("neighbour_jump_mm", "must be > 0");
+  if (!(s.merge_distance_m >= 0)) return bad("merge_distance_m", "must be >= 0");
   if (s.max_blobs < 1 || s.max_blobs > 256) return bad("max_blobs", "must be in [1, 256]");
   if (!(s.smoothing_min_cutoff_hz > 0) || !(s.smoothing_derivative_cutoff_hz > 0) || !(s.smoothing_beta_per_m >= 0))
     return bad("smoothing", "cutoffs must be > 0 and beta >= 0");

@@ -37,8 +37,9 @@ struct TrackerSettings {
   // Blobs and their floor position.
   float neighbour_jump_mm = 100.0f;     // neighbours further apart in depth are different blobs
   float min_point_height_m = 0.3f;      // only points above this make the floor position
-  float body_half_depth_m = 0.09f;      // the camera sees the front: the body axis is this behind
+  float body_half_depth_m = 0.065f;     // the camera sees the front: the body axis is this behind
   int max_blobs = 16;                   // the largest ones are kept
+  float merge_distance_m = 0.35f;       // blobs whose mean floor positions are closer are one person
 
   // Smoothing (one-euro filter, Casiez et al. 2012) and target switches.
   float smoothing_min_cutoff_hz = 1.0f;
