@@ -15,26 +15,32 @@ namespace kiosk::tracking {
 
 class BackgroundModel {
  public:
-  void allocate(std::size_t pixel_count, const TrackerSettings& settings);
+  // cap_mm: per pixel, readings at or beyond it are never foreground (they are floor: below
+  // min_foreground_height_m); 0 means never foreground.
+  void allocate(std::span<const std::uint16_t> cap_mm, const TrackerSettings& settings);
   bool ready() const { return learned_frames_ >= learn_frames_; }
 
   // During learning: accumulates a frame.
   void learn(std::span<const std::uint16_t> depth_mm);
   // After learning: the nearest reading that is still background at pixel i (readings below
-  // it are foreground); 65535 where the background is unknown (never a valid reading).
+  // it are foreground); the cap where the background is unknown (never a valid reading).
   std::uint16_t foreground_below_mm(std::size_t i) const { return limit_mm_[i]; }
-  // Pulls the background toward the reading wherever mask[i] != person (nobody there).
-  void update(std::span<const std::uint16_t> depth_mm, std::span<const std::uint8_t> mask, std::uint8_t person);
+  // Pulls the background toward the reading wherever mask[i] != person (nobody there). One
+  // row in kUpdateRowStride is updated per call, in turn, each by the stride's share.
+  static constexpr int kUpdateRowStride = 4;
+  void update(int width_px, std::span<const std::uint16_t> depth_mm, std::span<const std::uint8_t> mask, std::uint8_t person);
 
  private:
   void set_background(std::size_t i, float mm);
 
   std::vector<float> background_mm_;  // 0: unknown
   std::vector<std::uint16_t> limit_mm_;
+  std::vector<std::uint16_t> cap_mm_;
   std::vector<std::uint32_t> learn_sum_mm_;
   std::vector<std::uint16_t> learn_count_;
   int learn_frames_ = 0;
   int learned_frames_ = 0;
+  int update_phase_ = 0;
   float update_share_ = 0, reveal_share_ = 0, min_mm_ = 0, per_m2_mm_ = 0;
 };
 

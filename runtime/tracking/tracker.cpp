@@ -6,17 +6,39 @@
 namespace kiosk::tracking {
 namespace {
 
-constexpr std::uint8_t kForeground = 1;
 constexpr std::uint8_t kPerson = 2;
 
 std::size_t pixel_count(const DepthIntrinsics& in) {
   return static_cast<std::size_t>(in.width_px) * static_cast<std::size_t>(in.height_px);
 }
 
+constexpr std::size_t kMedianSamples = 4096;
+
+// The median of values, of every k-th of them when there are more than kMedianSamples (the
+// values are reordered).
 float median(std::span<float> values) {
+  if (values.size() > kMedianSamples) {
+    const std::size_t stride = values.size() / kMedianSamples + 1;
+    std::size_t kept = 0;
+    for (std::size_t j = 0; j < values.size(); j += stride) values[kept++] = values[j];
+    values = values.first(kept);
+  }
   auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
   std::nth_element(values.begin(), mid, values.end());
   return *mid;
+}
+
+// Per pixel, the depth beyond which a reading is below min_height_m (floor): never foreground.
+std::vector<std::uint16_t> floor_caps_mm(const Eigen::Vector3f& camera_world_m, std::span<const Eigen::Vector3f> rays,
+                                         float min_height_m) {
+  std::vector<std::uint16_t> caps(rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    // camera_y + depth * ray_y > min_height  <=>  depth < (min_height - camera_y) / ray_y when ray_y < 0
+    const float ray_y = rays[i].y();
+    const float cap_m = ray_y < 0 ? (min_height_m - camera_world_m.y()) / ray_y : (camera_world_m.y() > min_height_m ? 65.535f : 0.0f);
+    caps[i] = static_cast<std::uint16_t>(std::clamp(cap_m * 1000.0f, 0.0f, 65535.0f));
+  }
+  return caps;
 }
 
 }  // namespace
@@ -45,7 +67,7 @@ Tracker::Tracker(const TrackerSettings& s, const DepthIntrinsics& in, const Sens
     for (int u = 0; u < in.width_px; ++u)
       ray_world_[static_cast<std::size_t>(v) * static_cast<std::size_t>(in.width_px) + static_cast<std::size_t>(u)] =
           r * Eigen::Vector3f((static_cast<float>(u) - in.cx_px) / in.fx_px, (static_cast<float>(v) - in.cy_px) / in.fy_px, 1.0f);
-  background_.allocate(n, s);
+  background_.allocate(floor_caps_mm(camera_world_m_, ray_world_, s.min_foreground_height_m), s);
   blobs_.allocate(in.width_px, in.height_px, s.max_blobs);
   mask_.assign(n, 0);
   point_x_m_.assign(n, 0.0f);
@@ -62,14 +84,11 @@ Tracker::Tracker(const TrackerSettings& s, const DepthIntrinsics& in, const Sens
   people_.assign(max_blobs, PersonBlob{});
 }
 
-// Foreground: valid, nearer than the background allows, and above the floor.
+// Foreground: valid, nearer than the background allows, and above the floor (in the limit).
 void Tracker::mark_foreground(std::span<const std::uint16_t> depth_mm) {
-  const float camera_y = camera_world_m_.y();
-  const float min_height = settings_.min_foreground_height_m;
   for (std::size_t i = 0; i < depth_mm.size(); ++i) {
     const std::uint16_t d = depth_mm[i];
-    const bool nearer = d != 0 && d < background_.foreground_below_mm(i);
-    mask_[i] = nearer && camera_y + 0.001f * static_cast<float>(d) * ray_world_[i].y() > min_height ? kForeground : 0;
+    mask_[i] = static_cast<std::uint8_t>((d != 0) & (d < background_.foreground_below_mm(i)));
   }
 }
 
@@ -183,7 +202,7 @@ const VisitorEstimate& Tracker::update(const DepthImageView& frame) {
     const auto blobs = blobs_.find(mask_, frame.depth_mm, static_cast<int>(settings_.neighbour_jump_mm),
                                    settings_.min_blob_pixels);
     locate_people(frame.depth_mm, blobs);
-    background_.update(frame.depth_mm, mask_, kPerson);
+    background_.update(intrinsics_.width_px, frame.depth_mm, mask_, kPerson);
   } else {
     people_count_ = 0;
   }
