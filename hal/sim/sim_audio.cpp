@@ -12,7 +12,13 @@ namespace {
 
 constexpr std::int64_t kNsPerSecond = 1'000'000'000;
 
-std::int16_t saturate(float v) { return static_cast<std::int16_t>(std::clamp(v, -32768.0f, 32767.0f)); }
+// The sample nearest to t_ns on a clock of rate_hz that starts at 0 (no overflow for years).
+std::int64_t nearest_sample(std::int64_t t_ns, int rate_hz) {
+  if (t_ns <= 0) return 0;
+  return t_ns / kNsPerSecond * rate_hz + (t_ns % kNsPerSecond * rate_hz + kNsPerSecond / 2) / kNsPerSecond;
+}
+
+std::int16_t saturate(float v) { return static_cast<std::int16_t>(std::lround(std::clamp(v, -32768.0f, 32767.0f))); }
 
 Result<std::vector<std::int16_t>> read_clip(const AudioClip& clip) {
   auto wav = read_wav(clip.wav.string());
@@ -50,7 +56,7 @@ std::int16_t SimAudioSource::sample_at(std::int64_t n) const {
 
 Result<std::size_t> SimAudioSource::read(std::int64_t now_ns, std::int64_t /*deadline_ns*/,
                                          std::span<std::int16_t> out, std::int64_t* first_sample_ns) {
-  const std::int64_t end = std::max<std::int64_t>(0, now_ns) / 1000 * kCaptureRateHz / 1'000'000;
+  const std::int64_t end = nearest_sample(now_ns, kCaptureRateHz);  // samples before now_ns
   const auto n = static_cast<std::size_t>(std::clamp<std::int64_t>(end - next_sample_, 0, static_cast<std::int64_t>(out.size())));
   if (first_sample_ns) *first_sample_ns = next_sample_ * (kNsPerSecond / kCaptureRateHz);
   for (std::size_t i = 0; i < n; ++i) out[i] = sample_at(next_sample_ + static_cast<std::int64_t>(i));
@@ -58,9 +64,7 @@ Result<std::size_t> SimAudioSource::read(std::int64_t now_ns, std::int64_t /*dea
   return n;
 }
 
-std::int64_t SimAudioSink::sample_index(std::int64_t t_ns) const {
-  return std::max<std::int64_t>(0, t_ns) / 1000 * rate_hz_ / 1'000'000;
-}
+std::int64_t SimAudioSink::sample_index(std::int64_t t_ns) const { return nearest_sample(t_ns, rate_hz_); }
 
 Status SimAudioSink::play(std::int64_t start_ns, std::span<const std::int16_t> samples) {
   const auto first = static_cast<std::size_t>(sample_index(start_ns));
