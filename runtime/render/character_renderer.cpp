@@ -6,6 +6,9 @@
 #include "render/character_shaders.hpp"
 
 namespace kiosk::render {
+namespace {
+constexpr float kIdentity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+}  // namespace
 
 Status CharacterRenderer::init_pass(Pass& pass, const char* name, const char* fragment_source) {
   auto program = build_program(name, kCharacterVertexShader, fragment_source);
@@ -13,6 +16,7 @@ Status CharacterRenderer::init_pass(Pass& pass, const char* name, const char* fr
   pass.program.reset(*program);
   pass.u_wall_to_clip = glGetUniformLocation(*program, "u_wall_to_clip");
   pass.u_outline_m = glGetUniformLocation(*program, "u_outline_m");
+  pass.u_model_pre = glGetUniformLocation(*program, "u_model_pre");
   const GLuint block = glGetUniformBlockIndex(*program, "Joints");
   if (block == GL_INVALID_INDEX) return make_error(std::string(name) + ": uniform block Joints not found");
   glUniformBlockBinding(*program, block, 0);
@@ -52,6 +56,8 @@ Status CharacterRenderer::init(const MannequinMesh& mesh) {
                mesh.indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   index_count_ = static_cast<GLsizei>(mesh.indices.size());
+  mouth_ = mesh.mouth;
+  body_index_count_ = mouth_.joint >= 0 ? static_cast<GLsizei>(mouth_.first_index) : index_count_;
 
   glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.create());
   glBufferData(GL_UNIFORM_BUFFER, kMaxSkinJoints * 16 * sizeof(float), nullptr, GL_DYNAMIC_DRAW);
@@ -87,6 +93,29 @@ void CharacterRenderer::upload_skin(const CharacterPose& pose) {
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_.id());
 }
 
+// The body, then the mouth with its opening applied before skinning.
+void CharacterRenderer::draw_fill(const CharacterPose& pose, const std::array<float, 16>& wall_to_clip,
+                                  const CharacterStyle& style) {
+  glUseProgram(fill_.program.id());
+  glUniformMatrix4fv(fill_.u_wall_to_clip, 1, GL_FALSE, wall_to_clip.data());
+  glUniform1f(fill_.u_outline_m, 0.0f);
+  glUniform3fv(u_rim_rgb_, 1, style.rim_rgb);
+  glUniform1f(u_rim_strength_, style.rim_strength);
+  glUniform1f(u_shadow_level_, style.shadow_level);
+  const Eigen::Vector3f light =
+      Eigen::Vector3f(style.light_dir_world[0], style.light_dir_world[1], style.light_dir_world[2])
+          .normalized();
+  glUniform3fv(u_light_dir_, 1, light.data());
+  glCullFace(GL_BACK);
+  glUniformMatrix4fv(fill_.u_model_pre, 1, GL_FALSE, kIdentity);
+  glDrawElements(GL_TRIANGLES, body_index_count_, GL_UNSIGNED_INT, nullptr);
+  if (body_index_count_ == index_count_) return;
+  const Eigen::Matrix4f mouth = mouth_matrix(mouth_, pose.mouth_open);
+  glUniformMatrix4fv(fill_.u_model_pre, 1, GL_FALSE, mouth.data());
+  glDrawElements(GL_TRIANGLES, index_count_ - body_index_count_, GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(std::size_t{mouth_.first_index} * sizeof(std::uint32_t)));
+}
+
 Status CharacterRenderer::draw(const CharacterPose& pose, const std::array<float, 16>& wall_to_clip,
                                bool mirrored, const CharacterStyle& style) {
   if (pose.joint_positions_world.size() != rest_positions_.size() ||
@@ -102,25 +131,15 @@ Status CharacterRenderer::draw(const CharacterPose& pose, const std::array<float
   glEnable(GL_CULL_FACE);
   glFrontFace(mirrored ? GL_CW : GL_CCW);
   // Fill first, so that the outline hull only shades the rim the body leaves uncovered.
-  glUseProgram(fill_.program.id());
-  glUniformMatrix4fv(fill_.u_wall_to_clip, 1, GL_FALSE, wall_to_clip.data());
-  glUniform1f(fill_.u_outline_m, 0.0f);
-  glUniform3fv(u_rim_rgb_, 1, style.rim_rgb);
-  glUniform1f(u_rim_strength_, style.rim_strength);
-  glUniform1f(u_shadow_level_, style.shadow_level);
-  const Eigen::Vector3f light =
-      Eigen::Vector3f(style.light_dir_world[0], style.light_dir_world[1], style.light_dir_world[2])
-          .normalized();
-  glUniform3fv(u_light_dir_, 1, light.data());
-  glCullFace(GL_BACK);
-  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  draw_fill(pose, wall_to_clip, style);
   if (style.outline_width_m > 0) {
     glUseProgram(outline_.program.id());
     glUniformMatrix4fv(outline_.u_wall_to_clip, 1, GL_FALSE, wall_to_clip.data());
+    glUniformMatrix4fv(outline_.u_model_pre, 1, GL_FALSE, kIdentity);
     glUniform1f(outline_.u_outline_m, style.outline_width_m);
     glUniform3fv(u_outline_rgb_, 1, style.outline_rgb);
     glCullFace(GL_FRONT);
-    glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, body_index_count_, GL_UNSIGNED_INT, nullptr);  // the mouth has none
   }
   glBindVertexArray(0);
   glDisable(GL_CULL_FACE);

@@ -1,7 +1,8 @@
 // Draws the skinned mannequin so that it reads as projected light on a printed map: a solid
 // fill per body part, soft (half-Lambert) shading from a key light above-left, a rim light
 // along the silhouette and a dark outline (an inverted hull: back faces pushed out along their
-// normals), all in world metres through the wall -> projector matrix.
+// normals), all in world metres through the wall -> projector matrix. The mouth (the mesh's
+// last triangles) is drawn after the body with its height scaled by CharacterPose::mouth_open.
 #pragma once
 
 #include <GLES3/gl3.h>
@@ -22,6 +23,7 @@ namespace kiosk::render {
 struct CharacterPose {
   std::span<const Eigen::Vector3f> joint_positions_world;
   std::span<const Eigen::Quaternionf> joint_rotations_world;
+  float mouth_open = 0.0f;  // 0 closed .. 1 wide open (runtime/voice: mouth_openness)
 };
 
 struct CharacterStyle {
@@ -50,14 +52,18 @@ class CharacterRenderer {
 
   struct Pass {
     GlProgram program;
-    GLint u_wall_to_clip = -1, u_outline_m = -1;
+    GLint u_wall_to_clip = -1, u_outline_m = -1, u_model_pre = -1;
   };
+  void draw_fill(const CharacterPose& pose, const std::array<float, 16>& wall_to_clip,
+                 const CharacterStyle& style);
   Status init_pass(Pass& pass, const char* name, const char* fragment_source);
 
   Pass fill_, outline_;
   GlVertexArray vao_;
   GlBuffer vertices_, indices_, joints_ubo_;
   GLsizei index_count_ = 0;
+  GLsizei body_index_count_ = 0;  // everything but the mouth, which ends the index buffer
+  MannequinMouth mouth_;
   GLint u_outline_rgb_ = -1;
   GLint u_rim_rgb_ = -1, u_rim_strength_ = -1, u_shadow_level_ = -1, u_light_dir_ = -1;
   std::vector<Eigen::Vector3f> rest_positions_;

@@ -1,5 +1,6 @@
 // GLSL ES 3.00 sources of the character: linear-blend skinning from a uniform block of joint
 // matrices (std140, kMaxSkinJoints), world -> projector clip through the wall homography,
+// a model-space pre-transform (identity, or the mouth's opening for the mouth's draw),
 // half-Lambert key light + fill per body-part colour, a rim term from the view direction (the
 // orthographic view looks along -z, so the rim is where the normal turns away from +z), and
 // an outline pass that extrudes along the normal and writes a flat colour.
@@ -12,6 +13,7 @@ inline constexpr int kMaxSkinJoints = 128;
 inline constexpr const char* kCharacterVertexShader = R"(#version 300 es
 layout(std140) uniform Joints { mat4 u_skin[128]; };
 uniform mat4 u_wall_to_clip;
+uniform mat4 u_model_pre;
 uniform float u_outline_m;
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -26,7 +28,7 @@ void main() {
   if (a_weights.z > 0.0) skin += u_skin[a_joints.z] * a_weights.z;
   if (a_weights.w > 0.0) skin += u_skin[a_joints.w] * a_weights.w;
   vec3 n = normalize(mat3(skin) * a_normal);
-  vec3 p = (skin * vec4(a_position, 1.0)).xyz + n * (u_outline_m * a_colour.a);
+  vec3 p = (skin * (u_model_pre * vec4(a_position, 1.0))).xyz + n * (u_outline_m * a_colour.a);
   v_normal = n;
   v_colour = a_colour.rgb;
   gl_Position = u_wall_to_clip * vec4(p, 1.0);

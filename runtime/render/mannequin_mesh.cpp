@@ -96,6 +96,14 @@ BoneShape scaled(BoneShape s, float k) {
   return {s.side_start_m * k, s.depth_start_m * k, s.side_end_m * k, s.depth_end_m * k};
 }
 
+// Where the head was built: the mouth goes on its face once every bone is in the mesh.
+struct HeadFrame {
+  int joint = -1;
+  Eigen::Vector3f centre, up, side, depth;
+  float lower_axial_m = 0;  // the lower cap's radius along up
+  float depth_m = 0;        // the face's distance from the centre at the cap's start
+};
+
 struct Builder {
   const Skeleton& sk;
   const MannequinOptions& opt;
@@ -103,6 +111,7 @@ struct Builder {
   float floor_y = 0, scale = 1;
   bool has_fingers = false;
   Eigen::Vector3f forward = Eigen::Vector3f::UnitZ();
+  HeadFrame face;
 
   Emitter emitter(int joint, BodyPart part) {
     float rgb[3];
@@ -119,6 +128,7 @@ struct Builder {
   }
   void bone(int parent, int child);
   void head(int joint, const Eigen::Vector3f& top);
+  void mouth();
   void pointing_hand(int joint, const Eigen::Vector3f& a, const Eigen::Vector3f& b);
 };
 
@@ -158,6 +168,7 @@ void Builder::head(int joint, const Eigen::Vector3f& top) {
             half_height - 0.01f * scale, half_height - 0.01f * scale};
   cross_axes(up, forward, c.side_axis, c.depth_axis);
   emitter(joint, BodyPart::kHead).capsule(c, opt.torso_segments + 2, 5);
+  face = {joint, centre, up, c.side_axis, c.depth_axis, c.axial_start, shape.depth_start_m};
   // Eyes, so that the direction the guide looks in reads from across the room.
   Emitter eyes = emitter(joint, BodyPart::kHead);
   const std::uint8_t dark[4] = {40, 32, 30, 0};  // no outline around the eyes
@@ -169,6 +180,29 @@ void Builder::head(int joint, const Eigen::Vector3f& top) {
     Capsule e{p, p + c.depth_axis * 1e-4f, c.side_axis, up, {r, r, r, r}, r, r};
     eyes.capsule(e, opt.small_segments, 2);
   }
+}
+
+// The mouth, last in the index buffer: a flat dark ellipsoid half sunk into the face, 4.5 cm
+// below the head's centre (the eyes are 1.2 cm above it), 4.4 cm wide and 2.8 cm tall wide open.
+void Builder::mouth() {
+  if (face.joint < 0) return;
+  const float below = 0.045f * scale, half_width = 0.022f * scale, half_height = 0.014f * scale;
+  const float half_depth = 0.006f * scale;
+  // The face's depth at that height on the ellipsoidal lower cap (its cylinder is 1 cm tall).
+  const float k = std::clamp((below - 0.01f * scale) / face.lower_axial_m, 0.0f, 0.95f);
+  const float surface = face.depth_m * std::sqrt(1.0f - k * k);
+  const Eigen::Vector3f p = face.centre - face.up * below + face.depth * (surface - 0.3f * half_depth);
+  mesh.mouth.joint = face.joint;
+  mesh.mouth.upper_lip_model = p + face.up * half_height;
+  mesh.mouth.up_model = face.up;
+  mesh.mouth.first_index = static_cast<std::uint32_t>(mesh.indices.size());
+  Emitter lips = emitter(face.joint, BodyPart::kHead);
+  const std::uint8_t dark[4] = {70, 22, 28, 0};  // no outline around the mouth
+  std::copy(dark, dark + 4, lips.colour);
+  Capsule m{p - face.depth * 1e-4f, p, face.side, face.up,
+            {half_width, half_height, half_width, half_height}, half_depth, half_depth};
+  lips.capsule(m, opt.limb_segments + 2, 2);
+  mesh.mouth.index_count = static_cast<std::uint32_t>(mesh.indices.size()) - mesh.mouth.first_index;
 }
 
 // A hand bone with no finger joints (e.g. Bandai-Namco: Hand -> End Site): a palm on the first
@@ -239,7 +273,19 @@ Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinO
   for (int j = 1; j < n; ++j)
     builder.has_fingers |= classify_bone(skeleton, skeleton.parents[j], j) == BodyPart::kFinger;
   for (int j = 1; j < n; ++j) builder.bone(skeleton.parents[j], j);
+  builder.mouth();
   return mesh;
+}
+
+Eigen::Matrix4f mouth_matrix(const MannequinMouth& mouth, float openness) {
+  const float open = std::clamp(openness, 0.0f, 1.0f);
+  const float height = mouth.closed_fraction + (1.0f - mouth.closed_fraction) * open;
+  const Eigen::Vector3f& u = mouth.up_model;
+  const Eigen::Matrix3f scale = Eigen::Matrix3f::Identity() + (height - 1.0f) * u * u.transpose();
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.topLeftCorner<3, 3>() = scale;
+  m.topRightCorner<3, 1>() = mouth.upper_lip_model - scale * mouth.upper_lip_model;
+  return m;
 }
 
 }  // namespace kiosk::render

@@ -1,6 +1,7 @@
 // The mannequin: a closed, smooth-shaded body generated from a skeleton's rest pose — a
-// tapered capsule (elliptical cross-section) per bone, an ellipsoid head with eyes, palms, and
-// an index finger (from the finger joints, or on the hand bone when the skeleton has none).
+// tapered capsule (elliptical cross-section) per bone, an ellipsoid head with eyes and a mouth,
+// palms, and an index finger (from the finger joints, or on the hand bone when the skeleton has
+// none).
 // Proportions follow the skeleton's bone lengths; thicknesses scale with its standing height.
 // Each vertex moves with the joint that owns its bone (rigid skinning, weights kept general:
 // 4 joints per vertex), so the GPU skins it with one matrix per joint.
@@ -26,6 +27,17 @@ struct MannequinVertex {
                             // A scales the outline width (thin parts get a thinner outline)
 };
 
+// The mouth: a dark flattened ellipsoid on the face below the eyes, moving with the head joint.
+// Its triangles are the last `index_count` indices; the renderer draws them with their height
+// scaled about the upper lip by the pose's mouth_open (mouth_matrix), so the lower lip drops.
+struct MannequinMouth {
+  int joint = -1;                                        // the head joint; -1: no head, no mouth
+  Eigen::Vector3f upper_lip_model = Eigen::Vector3f::Zero();  // the pivot, bind pose, model space
+  Eigen::Vector3f up_model = Eigen::Vector3f::UnitY();        // the head's up, bind pose
+  std::uint32_t first_index = 0, index_count = 0;
+  float closed_fraction = 0.2f;  // height when closed, as a fraction of the height wide open
+};
+
 struct MannequinMesh {
   std::vector<MannequinVertex> vertices;
   std::vector<std::uint32_t> indices;             // triangles, counter-clockwise seen from outside
@@ -33,6 +45,7 @@ struct MannequinMesh {
   std::vector<Eigen::Vector3f> rest_positions_model;
   std::vector<Eigen::Quaternionf> rest_rotations_model;
   float standing_height_m = 0;                    // feet to crown in the rest pose
+  MannequinMouth mouth;
   int triangle_count() const { return static_cast<int>(indices.size() / 3); }
 };
 
@@ -58,5 +71,10 @@ struct BindPose {
 // height.
 Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinOptions& options = {},
                                       const BindPose* bind = nullptr);
+
+// The model-space transform of the mouth's vertices for an openness in 0..1 (clamped): a scale
+// along the head's up axis about the upper lip, from closed_fraction (0) to 1 (wide open).
+// Column-major, applied before skinning.
+Eigen::Matrix4f mouth_matrix(const MannequinMouth& mouth, float openness);
 
 }  // namespace kiosk::render
