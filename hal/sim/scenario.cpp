@@ -13,6 +13,14 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::int64_t kMaxChatter = 100;
+constexpr double kMaxTimeS = 1e6;  // 11.6 days: far beyond any visit, far within int64 ns
+
+// A time key: >= 0 and not absurdly large (it becomes int64 nanoseconds).
+bool check_time(TomlReader& r, const toml::table& t, const std::string& prefix, const char* key, double value) {
+  if (value < 0) return r.fail(*t.get(key), prefix + key, "must be >= 0");
+  if (value > kMaxTimeS) return r.fail(*t.get(key), prefix + key, "must be <= 1000000");
+  return true;
+}
 
 bool read_header(TomlReader& r, const toml::table& root, Scenario& s) {
   const toml::node* n = root.get("scenario");
@@ -26,6 +34,7 @@ bool read_header(TomlReader& r, const toml::table& root, Scenario& s) {
       !r.number(*t, "scenario.", "duration_s", s.duration_s, false) ||
       !r.number(*t, "scenario.", "noise_floor_dbfs", noise, false) || !r.integer(*t, "scenario.", "seed", seed, false))
     return false;
+  if (!check_time(r, *t, "scenario.", "duration_s", s.duration_s)) return false;
   if (s.duration_s <= 0) return r.fail(*t->get("duration_s"), "scenario.duration_s", "must be > 0");
   if (noise > 0 || noise < -140) return r.fail(*t->get("noise_floor_dbfs"), "scenario.noise_floor_dbfs", "must be in [-140, 0]");
   s.noise_floor_dbfs = static_cast<float>(noise);
@@ -38,7 +47,7 @@ bool read_chatter(TomlReader& r, const toml::table& t, const char* what, int& ch
   std::int64_t n = chatter;
   if (!r.integer(t, prefix, "chatter", n, false) || !r.number(t, prefix, "chatter_ms", chatter_ms, false)) return false;
   if (n < 0 || n > kMaxChatter) return r.fail(*t.get("chatter"), prefix + "chatter", "must be in [0, 100]");
-  if (chatter_ms <= 0) return r.fail(*t.get("chatter_ms"), prefix + "chatter_ms", "must be > 0");
+  if (chatter_ms <= 0 || chatter_ms > 1000) return r.fail(*t.get("chatter_ms"), prefix + "chatter_ms", "must be in (0, 1000]");
   chatter = static_cast<int>(n);
   return true;
 }
@@ -50,7 +59,7 @@ bool read_press(TomlReader& r, const toml::table& t, Scenario& s) {
       !r.number(t, "press.", "at_s", p.at_s, true) || !r.string(t, "press.", "line", p.line, true) ||
       !r.number(t, "press.", "hold_s", p.hold_s, false) || !read_chatter(r, t, "press", p.chatter, p.chatter_ms))
     return false;
-  if (p.at_s < 0) return r.fail(*t.get("at_s"), "press.at_s", "must be >= 0");
+  if (!check_time(r, t, "press.", "at_s", p.at_s) || !check_time(r, t, "press.", "hold_s", p.hold_s)) return false;
   if (p.hold_s <= 0) return r.fail(*t.get("hold_s"), "press.hold_s", "must be > 0");
   if (2.0 * p.chatter * p.chatter_ms >= p.hold_s * 1000.0)
     return r.fail(*t.get("chatter"), "press.chatter", "the bounces (2 x chatter x chatter_ms) outlast hold_s");
@@ -65,7 +74,7 @@ bool read_level(TomlReader& r, const toml::table& t, Scenario& s) {
       !r.number(t, "level.", "at_s", l.at_s, true) || !r.string(t, "level.", "line", l.line, true) ||
       !r.boolean(t, "level.", "active", l.active, false) || !read_chatter(r, t, "level", l.chatter, l.chatter_ms))
     return false;
-  if (l.at_s < 0) return r.fail(*t.get("at_s"), "level.at_s", "must be >= 0");
+  if (!check_time(r, t, "level.", "at_s", l.at_s)) return false;
   s.levels.push_back(std::move(l));
   return true;
 }
@@ -78,7 +87,9 @@ bool read_path_key(TomlReader& r, const toml::node& n, Person& p) {
   if (!r.only_keys(*t, "person.path.", {"at_s", "x", "z"}) || !r.number(*t, "person.path.", "at_s", k.at_s, true) ||
       !r.number(*t, "person.path.", "x", x, true) || !r.number(*t, "person.path.", "z", z, true))
     return false;
-  if (k.at_s < 0) return r.fail(*t->get("at_s"), "person.path.at_s", "must be >= 0");
+  if (!check_time(r, *t, "person.path.", "at_s", k.at_s)) return false;
+  if (std::abs(x) > 1000) return r.fail(*t->get("x"), "person.path.x", "must be within 1000 m of the origin");
+  if (std::abs(z) > 1000) return r.fail(*t->get("z"), "person.path.z", "must be within 1000 m of the origin");
   if (!p.path.empty() && k.at_s <= p.path.back().at_s) {
     std::ostringstream os;
     os << "keys must be sorted: " << k.at_s << " is not after " << p.path.back().at_s;
@@ -116,7 +127,7 @@ bool read_audio(TomlReader& r, const toml::table& t, const fs::path& base_dir, S
   if (!r.only_keys(t, "audio.", {"at_s", "wav"}) || !r.number(t, "audio.", "at_s", c.at_s, true) ||
       !r.string(t, "audio.", "wav", wav, true))
     return false;
-  if (c.at_s < 0) return r.fail(*t.get("at_s"), "audio.at_s", "must be >= 0");
+  if (!check_time(r, t, "audio.", "at_s", c.at_s)) return false;
   c.wav = fs::path(wav).is_absolute() ? fs::path(wav) : (base_dir / wav).lexically_normal();
   std::error_code ec;
   if (wav.empty() || !fs::is_regular_file(c.wav, ec)) return r.fail(*t.get("wav"), "audio.wav", "no such file: " + c.wav.string());
@@ -136,6 +147,8 @@ bool read_room(TomlReader& r, const toml::table& root, Room& room) {
     return false;
   room.side_walls = t->contains("side_wall_x_min_m") || t->contains("side_wall_x_max_m");
   if (x_min >= x_max) return r.fail(*t, "room.side_wall_x_max_m", "must be greater than side_wall_x_min_m");
+  if (std::abs(x_min) > 1000 || std::abs(x_max) > 1000 || back > 1000)
+    return r.fail(*t, "room", "walls must be within 1000 m of the origin");
   if (back < 0) return r.fail(*t->get("back_wall_z_m"), "room.back_wall_z_m", "must be >= 0 (0: no back wall)");
   room.side_wall_x_min_m = static_cast<float>(x_min);
   room.side_wall_x_max_m = static_cast<float>(x_max);

@@ -37,7 +37,7 @@ PixelRect project_box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, cons
     const float u = in.fx_px * c.x() / c.z() + in.cx_px, v = in.fy_px * c.y() / c.z() + in.cy_px;
     u_min = std::min(u_min, u), u_max = std::max(u_max, u), v_min = std::min(v_min, v), v_max = std::max(v_max, v);
   }
-  auto clamp_to = [](float x, int n) { return std::clamp(static_cast<int>(x), 0, n); };
+  auto clamp_to = [](float x, int n) { return static_cast<int>(std::clamp(x, 0.0f, static_cast<float>(n))); };
   return {clamp_to(std::floor(u_min) - 1, in.width_px), clamp_to(std::ceil(u_max) + 2, in.width_px),
           clamp_to(std::floor(v_min) - 1, in.height_px), clamp_to(std::ceil(v_max) + 2, in.height_px)};
 }

@@ -63,6 +63,10 @@ TEST(Scenario, NegativeTimeNamesFileLineAndKey) {
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[level]]\nat_s = -0.5\nline = \"presence\"\n"),
             "s.toml:4: level.at_s: must be >= 0");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\nduration_s = 0\n"), "s.toml:3: scenario.duration_s: must be > 0");
+  EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[person]]\npath = [{at_s = -2, x = 0, z = 1}]\n"),
+            "s.toml:4: person.path.at_s: must be >= 0");
+  EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[audio]]\nat_s = 1e300\nwav = \"a.wav\"\n"),
+            "s.toml:4: audio.at_s: must be <= 1000000");
 }
 
 TEST(Scenario, UnsortedPathKeysAreRefused) {
