@@ -50,12 +50,14 @@ Status ContactSheet::write(const std::string& path) const {
   return render::write_png(path, sheet);
 }
 
-std::string encode_mp4(const std::string& dir, double fps) {
+std::string encode_mp4(const std::string& dir, double fps, const std::string& audio_wav) {
   if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) return "ffmpeg not installed: no MP4";
   const std::string out = dir + "/preview.mp4";
+  const std::string audio_in = audio_wav.empty() ? "" : " -i '" + audio_wav + "'";
+  const std::string audio_out = audio_wav.empty() ? "" : " -c:a aac -b:a 96k -shortest";
   const std::string cmd = "ffmpeg -y -loglevel error -framerate " + std::to_string(fps) + " -i '" +
-                          dir + "/frame_%05d.png' -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" +
-                          out + "'";
+                          dir + "/frame_%05d.png'" + audio_in +
+                          " -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'" + audio_out + " '" + out + "'";
   return std::system(cmd.c_str()) == 0 ? "wrote " + out : "ffmpeg failed: " + cmd;
 }
 

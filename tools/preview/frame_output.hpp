@@ -24,8 +24,9 @@ class ContactSheet {
   std::vector<render::Image> thumbs_;
 };
 
-// Runs ffmpeg on DIR/frame_%05d.png if ffmpeg is on PATH; says what happened.
-std::string encode_mp4(const std::string& dir, double fps);
+// Runs ffmpeg on DIR/frame_%05d.png if ffmpeg is on PATH, with `audio_wav` muxed in as AAC
+// when given (as long as the frames); says what happened.
+std::string encode_mp4(const std::string& dir, double fps, const std::string& audio_wav = {});
 
 void progress(int done, int total);
 

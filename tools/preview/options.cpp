@@ -9,6 +9,7 @@ namespace kiosk::preview {
 const char* const kUsage =
     "usage: preview --motion M --map P --from A --to B [--visitor X,Z]\n"
     "               [--variant full|no-correction|ik-only|all] [--poster PNG]\n"
+    "               [--voice NAME|none] [--rate WPM]\n"
     "               [--size WxH] [--every N] [--max-frames N] --out DIR\n"
     "       preview --bvh FILE [--poster PNG] [--at X,Z] [--yaw DEG] [--scale S]\n"
     "               [--size WxH] [--every N] [--max-frames N] --out DIR\n"
@@ -50,6 +51,8 @@ Result<Options> parse_options(int argc, char** argv) {
       if (!variants) return bad("--variant " + v + ": not full, no-correction, ik-only or all");
       a.variants = *variants, route_option = true;
     }
+    else if (k == "--voice") a.voice = v, route_option = true;
+    else if (k == "--rate") a.rate_wpm = std::atoi(c), route_option = true;
     else if (k == "--at" && std::sscanf(c, "%f,%f", &a.stage.at_xz.x(), &a.stage.at_xz.y()) == 2) {}
     else if (k == "--yaw") a.stage.yaw_deg = std::strtof(c, nullptr);
     else if (k == "--scale") a.stage.scale = std::strtod(c, nullptr);
@@ -59,7 +62,7 @@ Result<Options> parse_options(int argc, char** argv) {
     else return bad("bad option " + k + " " + v);
   }
   if (a.out.empty()) return bad("--out is required");
-  if (!a.bvh.empty() && route_option) return bad("--bvh plays a clip: it takes no --motion/--map/--from/--to/--variant");
+  if (!a.bvh.empty() && route_option) return bad("--bvh plays a clip: it takes no --motion/--map/--from/--to/--variant/--voice/--rate");
   if (a.route_mode() && (a.motion.empty() || a.map.empty() || a.to.empty()))
     return bad("--motion, --map and --to are required (or --bvh)");
   return a;

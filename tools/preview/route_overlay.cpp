@@ -31,7 +31,8 @@ RouteOverlay::RouteOverlay(const RouteContent& content) : content_(&content), la
   route_title_ = content.from_name() + " → " + content.to_name();
 }
 
-render::OverlayScene RouteOverlay::scene(const PlayedTick& tick, const std::string& panel_label) {
+render::OverlayScene RouteOverlay::scene(const PlayedTick& tick, const std::string& panel_label,
+                                         const render::Subtitles* subtitles) {
   render::OverlayScene s;
   s.route_world = route_;
   s.markers = markers_;
@@ -57,6 +58,7 @@ render::OverlayScene RouteOverlay::scene(const PlayedTick& tick, const std::stri
       s.glow = {tick.phase == planner::Phase::kTrace, tick.target_m, 1.0f};
     }
   }
+  if (subtitles != nullptr) s.subtitles = *subtitles;
   return s;
 }
 

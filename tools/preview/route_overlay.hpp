@@ -2,7 +2,7 @@
 // route faint; the legs explained so far solid, the current one revealed as far as the
 // fingertip has traced it; a glow at the pointed spot while tracing; "you are here" (the
 // map's here node) and the destination (its marker position; the start too when it is a
-// destination); the current leg's sentence as EN/JA subtitles; and a panel label in the
+// destination); the current leg's sentence (or what the voice says) as EN/JA subtitles; and a panel label in the
 // list's place left of the board (the list itself is only shown during selection).
 #pragma once
 
@@ -21,7 +21,10 @@ class RouteOverlay {
   explicit RouteOverlay(const RouteContent& content);
 
   // The scene points into this object and into `content`: valid until the next call.
-  render::OverlayScene scene(const PlayedTick& tick, const std::string& panel_label);
+  // `subtitles`: what the voice is saying (tools/preview/voice_track), or null for the leg's
+  // two sentences whole while it is explained.
+  render::OverlayScene scene(const PlayedTick& tick, const std::string& panel_label,
+                             const render::Subtitles* subtitles = nullptr);
   // Every string the overlays can show, for Renderer::prepare_text.
   std::vector<std::string> strings() const;
 

@@ -1,11 +1,14 @@
 #include "route_preview.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "core/wav.hpp"
 #include "frame_output.hpp"
 #include "gl_stage.hpp"
 #include "panels.hpp"
@@ -13,6 +16,7 @@
 #include "route_content.hpp"
 #include "route_overlay.hpp"
 #include "route_playback.hpp"
+#include "voice_track.hpp"
 
 namespace kiosk::preview {
 namespace {
@@ -95,14 +99,21 @@ class FrameComposer {
     visitor_radius_px_ = (h.to_px(feet + Eigen::Vector2d(0.04, 0)) - visitor_px_).norm();
   }
 
-  Status compose(const Playback& p, std::size_t tick) {
+  // `voices`: one track per variant, or empty (no voice: the legs' sentences as subtitles).
+  Status compose(const Playback& p, std::span<const VoiceTrack> voices, std::size_t tick) {
     for (std::size_t i = 0; i < p.variants.size(); ++i) {
       const PlayedTick& t = p.variants[i].ticks[tick];
       render::RenderFrame frame;
-      const render::CharacterPose pose{t.positions_m, t.rotations};
+      render::CharacterPose pose{t.positions_m, t.rotations};
+      render::Subtitles said;
+      if (!voices.empty()) {
+        const VoiceMoment m = voices[i].at(static_cast<double>(tick) / p.fps, t.explaining);
+        pose.mouth_open = m.mouth_open;
+        if (m.leg >= 0) said = {m.english, m.japanese};
+      }
       frame.character = &pose;
       frame.show_poster = true;
-      frame.overlays = overlay_->scene(t, panel_label(p.variants[i].variant));
+      frame.overlays = overlay_->scene(t, panel_label(p.variants[i].variant), voices.empty() ? nullptr : &said);
       if (Status s = stage_->draw(frame, panel_); !s) return s;
       draw_visitor_marker(panel_, visitor_px_, visitor_radius_px_);
       blit_panel(panel_, frame_, static_cast<int>(i) * stage_->width());
@@ -119,6 +130,71 @@ class FrameComposer {
   double visitor_radius_px_ = 0;
 };
 
+// The legs' English sentences, synthesised before anything plays (the appliance does this on a
+// worker thread when a route is chosen); none for --voice none.
+Result<voice::UtteranceSet> synthesise_voice(const Options& a, const RouteContent& c) {
+  if (a.voice == "none") return voice::UtteranceSet{};
+  auto synth = voice::VoiceSynth::create({a.voice, a.rate_wpm, 50});
+  if (!synth) return synth.error();
+  auto set = synth->synthesise_legs(c.legs);
+  if (!set) return set.error();
+  double audio_s = 0;
+  for (const voice::Utterance& u : set->utterances) audio_s += u.duration_s();
+  std::fprintf(stderr, "voice %s, %d wpm: %zu sentences, %.1f s of speech, synthesised in %.1f ms (%.4f x real time)\n",
+               a.voice.c_str(), a.rate_wpm, set->utterances.size(), audio_s, 1e3 * set->synth_wall_s,
+               set->synth_wall_s / std::max(audio_s, 1e-9));
+  return set;
+}
+
+std::vector<VoiceTrack> place_voice(const voice::UtteranceSet& set, const RouteContent& c, const Playback& p) {
+  std::vector<VoiceTrack> tracks;
+  if (set.utterances.empty()) return tracks;
+  for (const PlayedVariant& v : p.variants) tracks.emplace_back(set, c.legs, v, p.fps);
+  return tracks;
+}
+
+// The voice heard in the video: the full method's (the variants start their legs at different
+// ticks; each panel's mouth and subtitles follow its own track).
+std::size_t heard_track(const Playback& p) {
+  for (std::size_t i = 0; i < p.variants.size(); ++i)
+    if (p.variants[i].variant == planner::Variant::kFull) return i;
+  return 0;
+}
+
+// Plays the route; when a voice runs past the end, plays it again with that much more idle
+// after it (the planner is deterministic: the same ticks, more of them at the end).
+Result<Playback> play_with_voice(const Options& a, const RouteContent& c, const Eigen::Vector3f& visitor,
+                                 const voice::UtteranceSet& set) {
+  PlaybackOptions options;
+  auto played = play_route(c, a.variants, visitor, options);
+  if (!played) return played;
+  double end_s = 0;
+  for (const VoiceTrack& t : place_voice(set, c, *played)) end_s = std::max(end_s, t.end_s());
+  const int over = static_cast<int>(std::ceil((end_s + 0.5) * played->fps)) - static_cast<int>(played->tick_count());
+  if (over <= 0) return played;
+  options.idle_after_ticks += over;
+  return play_route(c, a.variants, visitor, options);
+}
+
+void report_voice(std::span<const VoiceTrack> tracks, const Playback& p) {
+  if (tracks.empty()) return;
+  const VoiceTrack& t = tracks[heard_track(p)];
+  std::fprintf(stderr, "voice (%s):", std::string(planner::variant_name(p.variants[heard_track(p)].variant)).c_str());
+  for (const PlacedSentence& s : t.sentences())
+    std::fprintf(stderr, " leg %d at %.2f s (explained from %.2f s);", s.leg + 1, s.start_s, s.leg_start_s);
+  std::fprintf(stderr, " ends at %.2f s of %.2f s\n", t.end_s(), p.tick_count() / p.fps);
+}
+
+// DIR/voice.wav: the heard track over the frames written; empty when there is no voice.
+Result<std::string> write_voice(const std::string& dir, std::span<const VoiceTrack> tracks, const Playback& p,
+                                double video_s) {
+  if (tracks.empty()) return std::string();
+  const VoiceTrack& t = tracks[heard_track(p)];
+  const std::string path = dir + "/voice.wav";
+  if (Status s = write_wav_atomic(path, t.rate_hz(), 1, t.mix(video_s)); !s) return s.error();
+  return path;
+}
+
 }  // namespace
 
 int run_route_preview(const Options& a) {
@@ -126,9 +202,13 @@ int run_route_preview(const Options& a) {
   if (!content) return fail(content.error());
   const map::BoardRecord& board = content->map.view().board();
   const Eigen::Vector3f visitor = visitor_of(a, board);
-  auto played = play_route(*content, a.variants, visitor);
+  auto voice = synthesise_voice(a, *content);
+  if (!voice) return fail(voice.error());
+  auto played = play_with_voice(a, *content, visitor, *voice);
   if (!played) return fail(played.error());
   report_playback(*content, *played);
+  const std::vector<VoiceTrack> voices = place_voice(*voice, *content, *played);
+  report_voice(voices, *played);
 
   // The board spans about a third of the frame's width: a poster up to the frame's width is
   // plenty (mip-mapped from there), and far cheaper to upload than mapc's 100 dpi original.
@@ -150,7 +230,7 @@ int run_route_preview(const Options& a) {
   FrameComposer composer(*stage, overlay, visitor, panels);
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < ticks.size(); ++i) {
-    if (Status s = composer.compose(*played, ticks[i]); !s) return fail(s.error());
+    if (Status s = composer.compose(*played, voices, ticks[i]); !s) return fail(s.error());
     if (Status s = render::write_png(frame_path(a.out, static_cast<int>(i)), composer.frame()); !s)
       return fail(s.error());
     if (picks[i]) sheet.add(composer.frame());
@@ -158,10 +238,13 @@ int run_route_preview(const Options& a) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (Status s = sheet.write(a.out + "/contact.png"); !s) return fail(s.error());
-  std::fprintf(stderr, "wrote %zu frames (%zu panel(s) of %dx%d; %.1f frames/s with PNG writing) and %s/contact.png; "
+  const double video_fps = played->fps / a.every;
+  auto wav = write_voice(a.out, voices, *played, static_cast<double>(ticks.size()) / video_fps);
+  if (!wav) return fail(wav.error());
+  std::fprintf(stderr, "wrote %zu frames (%zu panel(s) of %dx%d; %.1f frames/s with PNG writing), %s/contact.png%s; "
                "poster %s; %s\n", ticks.size(), panels, a.width, a.height, ticks.size() / std::max(seconds, 1e-9),
-               a.out.c_str(), poster_file.empty() ? "placeholder" : poster_file.c_str(),
-               encode_mp4(a.out, played->fps / a.every).c_str());
+               a.out.c_str(), wav->empty() ? "" : (" and " + *wav).c_str(),
+               poster_file.empty() ? "placeholder" : poster_file.c_str(), encode_mp4(a.out, video_fps, *wav).c_str());
   return 0;
 }
 

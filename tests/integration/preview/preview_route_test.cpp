@@ -1,9 +1,12 @@
 // tools/preview end to end on the default content: a short route rendered small and sparse
-// (320x180, every 10th tick) writes frames and a contact sheet; --variant all makes frames three
-// panels wide; an unknown destination and a map made for another board are refused by name.
+// (320x180, every 10th tick) writes frames, a contact sheet and the guide's voice (voice.wav as
+// long as the video, muxed into the MP4 as an audio stream); --variant all makes frames three
+// panels wide; --voice none is silent; an unknown destination, a map made for another board and
+// an unknown voice are refused by name.
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/wav.hpp"
 #include "render/image_io/png_image.hpp"
 
 namespace {
@@ -41,11 +45,50 @@ std::string out_dir(const std::string& name) {
   return dir;
 }
 
+bool have(const char* program) {
+  return std::system(("command -v " + std::string(program) + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+// The codec types of the streams in a media file, one per line ("video\naudio\n").
+std::string stream_types(const std::string& file) {
+  const std::string cmd = "ffprobe -v error -show_entries stream=codec_type -of csv=p=0 '" + file + "' 2>&1";
+  std::string out;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return out;
+  std::array<char, 256> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  pclose(pipe);
+  return out;
+}
+
 std::string route_args(const std::string& map, const std::string& to) {
   return "--motion " + kMotion + " --map " + map + " --from here --to " + to;
 }
 
-TEST(PreviewRoute, RendersARouteToFramesAndAContactSheet) {
+std::string frame_file(const std::string& dir, int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%05d.png", index);
+  return dir + name;
+}
+
+// The voice of the run in `out`: as long as the video, audible, and in the MP4.
+void expect_voice(const std::string& out, const std::string& output, int every) {
+  EXPECT_NE(output.find("voice en-us"), std::string::npos) << output;
+  int frames = 0;
+  while (std::filesystem::exists(frame_file(out, frames))) ++frames;
+  auto wav = kiosk::read_wav(out + "/voice.wav");
+  ASSERT_TRUE(wav) << wav.error().message;
+  EXPECT_EQ(wav->sample_rate, 22050);
+  EXPECT_EQ(wav->channels, 1);
+  EXPECT_NEAR(double(wav->frames()) / wav->sample_rate, frames * every / 30.0, 0.05);
+  int loud = 0;
+  for (std::int16_t s : wav->samples) loud += std::abs(int(s)) > 2000;
+  EXPECT_GT(loud, 1000) << "the voice is silent";
+  if (!have("ffmpeg") || !have("ffprobe")) return;  // no MP4 to check
+  EXPECT_EQ(stream_types(out + "/preview.mp4"), "video\naudio\n") << output;
+}
+
+TEST(PreviewRoute, RendersARouteToFramesAContactSheetAndTheVoice) {
   const std::string out = out_dir("library");
   const Ran r = run(route_args(kMap, "library") + " --size 320x180 --every 10 --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
@@ -60,6 +103,23 @@ TEST(PreviewRoute, RendersARouteToFramesAndAContactSheet) {
   ASSERT_TRUE(sheet) << sheet.error().message;
   EXPECT_GT(sheet->width, 320);
   EXPECT_GT(sheet->height, 180);
+  expect_voice(out, r.output, 10);
+}
+
+TEST(PreviewRoute, VoiceNoneIsSilent) {
+  const std::string out = out_dir("silent");
+  const Ran r = run(route_args(kMap, "library") + " --voice none --size 320x180 --every 30 --max-frames 2 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/voice.wav"));
+  if (have("ffprobe") && std::filesystem::exists(out + "/preview.mp4")) {
+    EXPECT_EQ(stream_types(out + "/preview.mp4"), "video\n");
+  }
+}
+
+TEST(PreviewRoute, RefusesAnUnknownVoiceByName) {
+  const Ran r = run(route_args(kMap, "library") + " --voice xx-nope --size 320x180 --out " + out_dir("bad-voice"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("xx-nope"), std::string::npos) << r.output;
 }
 
 TEST(PreviewRoute, AllVariantsSideBySideAreThreePanelsWide) {
