@@ -54,7 +54,7 @@ Result<std::unique_ptr<SimDepthSource>> SimDepthSource::create(const Scenario& s
                                                                const tracking::SensorPose& pose,
                                                                const SimDepthSettings& settings) {
   if (!valid_intrinsics(intrinsics))
-    return make_error(scenario.source_name + ": sim depth camera: intrinsics " + std::to_string(intrinsics.width_px) +
+    return make_error("sim depth camera: intrinsics " + std::to_string(intrinsics.width_px) +
                       " x " + std::to_string(intrinsics.height_px) + " px, fx " + std::to_string(intrinsics.fx_px) +
                       ": not a camera");
   std::unique_ptr<SimDepthSource> source(new SimDepthSource());
@@ -173,7 +173,7 @@ void SimDepthSource::render(double t_s, std::uint64_t frame_index, std::span<std
 
 Result<bool> SimDepthSource::read_frame(std::int64_t now_ns, std::int64_t /*deadline_ns*/, tracking::DepthImage& out) {
   if (out.depth_mm.size() != depth_m_.size())
-    return make_error(scenario_.source_name + ": sim depth camera: frame buffer has " +
+    return make_error("sim depth camera: frame buffer has " +
                       std::to_string(out.depth_mm.size()) + " pixels, the camera " + std::to_string(depth_m_.size()));
   out.intrinsics = intrinsics_;
   out.timestamp_ns = now_ns;
