@@ -5,6 +5,7 @@
 // an unknown voice are refused by name.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <cstdio>
@@ -81,9 +82,15 @@ void expect_voice(const std::string& out, const std::string& output, int every) 
   EXPECT_EQ(wav->sample_rate, 22050);
   EXPECT_EQ(wav->channels, 1);
   EXPECT_NEAR(double(wav->frames()) / wav->sample_rate, frames * every / 30.0, 0.05);
-  int loud = 0;
-  for (std::int16_t s : wav->samples) loud += std::abs(int(s)) > 2000;
-  EXPECT_GT(loud, 1000) << "the voice is silent";
+  // Silent through the ~1 s of idle, speaking once the first leg is explained.
+  auto loud_between = [&](double from_s, double to_s) {
+    int loud = 0;
+    for (std::size_t i = std::size_t(from_s * 22050); i < std::min(wav->samples.size(), std::size_t(to_s * 22050)); ++i)
+      loud += std::abs(int(wav->samples[i])) > 2000;
+    return loud;
+  };
+  EXPECT_EQ(loud_between(0.0, 0.95), 0) << "the voice starts before the first leg";
+  EXPECT_GT(loud_between(0.95, 2.0), 1000) << "the voice is silent when the first leg starts";
   if (!have("ffmpeg") || !have("ffprobe")) return;  // no MP4 to check
   EXPECT_EQ(stream_types(out + "/preview.mp4"), "video\naudio\n") << output;
 }
