@@ -78,6 +78,7 @@ Tracker::Tracker(const TrackerSettings& s, const DepthIntrinsics& in, const Sens
   const auto max_blobs = static_cast<std::size_t>(s.max_blobs);
   blob_sum_xz_m_.assign(max_blobs, Eigen::Vector2f::Zero());
   blob_points_.assign(max_blobs, 0);
+  blob_at_edge_.assign(max_blobs, 0);
   person_of_blob_.assign(max_blobs, -1);
   person_first_.assign(max_blobs, 0);
   person_fill_.assign(max_blobs, 0);
@@ -103,12 +104,16 @@ Eigen::Vector2f Tracker::floor_position(std::size_t first, std::size_t count) {
 void Tracker::collect_points(std::span<const std::uint16_t> depth_mm, std::size_t blob_count) {
   std::fill_n(blob_sum_xz_m_.begin(), blob_count, Eigen::Vector2f::Zero());
   std::fill_n(blob_points_.begin(), blob_count, 0);
+  std::fill_n(blob_at_edge_.begin(), blob_count, 0);
+  const auto width = static_cast<std::size_t>(intrinsics_.width_px);
   point_count_ = 0;
   for (std::int32_t p : blobs_.foreground_pixels()) {
     const auto i = static_cast<std::size_t>(p);
     const int k = blobs_.blob_of(i);
     if (k < 0) continue;
     mask_[i] = kPerson;
+    const std::size_t u = i % width;
+    if (u == 0 || u + 1 == width) blob_at_edge_[static_cast<std::size_t>(k)] = 1;
     const Eigen::Vector3f point = camera_world_m_ + 0.001f * static_cast<float>(depth_mm[i]) * ray_world_[i];
     if (point.y() < settings_.min_point_height_m) continue;
     const auto blob = static_cast<std::size_t>(k);
@@ -147,6 +152,7 @@ void Tracker::locate_people(std::span<const std::uint16_t> depth_mm, std::span<c
     if (person_of_blob_[k] < 0) continue;
     const auto q = static_cast<std::size_t>(person_of_blob_[k]);
     people_[q].pixel_count += blobs[k].pixel_count;
+    people_[q].at_image_edge = people_[q].at_image_edge || blob_at_edge_[k] != 0;
     person_fill_[q] += blob_points_[k];
   }
   for (std::size_t q = 0, offset = 0; q < people_count_; ++q) {
@@ -176,6 +182,7 @@ void Tracker::follow_visitor(std::int64_t timestamp_ns) {
   e.seen = visitor != nullptr;
   e.people_seen = static_cast<int>(people_count_);
   e.blob_pixels = visitor ? visitor->pixel_count : 0;
+  e.at_image_edge = visitor && visitor->at_image_edge;
   if (visitor) {
     const Eigen::Vector2f raw = visitor->floor_xz_m;
     const Eigen::Vector2f last(e.position_world_m.x(), e.position_world_m.z());

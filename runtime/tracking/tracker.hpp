@@ -26,6 +26,9 @@ struct PersonBlob {
   Eigen::Vector2f floor_xz_m = Eigen::Vector2f::Zero();  // world floor position
   int pixel_count = 0;
   bool in_zone = false;
+  // Part of them is outside the image (left or right border): the position is then biased
+  // toward the image centre, by up to ~20 cm where half the body is cut off.
+  bool at_image_edge = false;
 };
 
 struct VisitorEstimate {
@@ -37,6 +40,7 @@ struct VisitorEstimate {
   Eigen::Vector3f raw_position_world_m = Eigen::Vector3f::Zero();  // this frame's, unsmoothed
   int people_seen = 0;            // people anywhere in view
   int blob_pixels = 0;            // pixels of the visitor's blob (0 when not seen)
+  bool at_image_edge = false;     // the visitor is partly outside the image (PersonBlob)
   bool background_ready = false;  // false while the first frames are learnt
 };
 
@@ -75,6 +79,7 @@ class Tracker {
   std::vector<float> sorted_x_m_, sorted_z_m_;  // the same points, person after person
   std::vector<Eigen::Vector2f> blob_sum_xz_m_;  // per blob: sum, then mean of its points
   std::vector<std::size_t> blob_points_;
+  std::vector<std::uint8_t> blob_at_edge_;
   std::vector<std::int32_t> person_of_blob_;
   std::vector<std::size_t> person_first_, person_fill_;
   std::vector<PersonBlob> people_;

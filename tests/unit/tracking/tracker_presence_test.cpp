@@ -57,6 +57,7 @@ TEST(TrackerPresence, OfTwoPeopleTheOneNearestTheBoardIsTheVisitor) {
     EXPECT_NEAR(f.estimate.position_world_m.x(), 0.3f, 0.05f) << "t = " << f.t_s;
     EXPECT_NEAR(f.estimate.position_world_m.z(), 1.1f, 0.05f) << "t = " << f.t_s;
     EXPECT_TRUE(f.estimate.present);
+    EXPECT_FALSE(f.estimate.at_image_edge);
   });
 }
 
@@ -67,6 +68,17 @@ TEST(TrackerPresence, SomeoneOutsideTheZoneIsSeenButNotTheVisitor) {
     EXPECT_EQ(f.estimate.people_seen, 1) << "t = " << f.t_s;
     EXPECT_FALSE(f.estimate.seen) << "t = " << f.t_s;
     EXPECT_FALSE(f.estimate.present) << "t = " << f.t_s;
+  });
+}
+
+TEST(TrackerPresence, VisitorHalfOutOfTheImageIsSeenAndFlagged) {
+  // At z = 1.0 m the camera's view ends near x = -0.6 and x = 1.8.
+  const auto scenario = test::scene({test::walker({{1.0, {-0.7f, 1.0f}}, {4.0, {-0.7f, 1.0f}}})});
+  test::run_scene(scenario, 2.0, [&](const Frame& f) {
+    if (f.t_s < 1.5) return;
+    EXPECT_TRUE(f.estimate.seen) << "t = " << f.t_s;
+    EXPECT_TRUE(f.estimate.at_image_edge) << "t = " << f.t_s;
+    EXPECT_NEAR(f.estimate.position_world_m.x(), -0.7f, 0.2f);
   });
 }
 
