@@ -64,7 +64,8 @@ Eigen::Quaternionf Gaze::limit_to_neck_range(const Eigen::Quaternionf& turn, con
 }
 
 void Gaze::apply(const Eigen::Vector3f& target_world, float dt_s, std::span<Eigen::Quaternionf> local,
-                 std::span<const Eigen::Vector3f> model_positions, std::span<const Eigen::Quaternionf> model_rotations) {
+                 std::span<const Eigen::Vector3f> model_positions, std::span<const Eigen::Quaternionf> model_rotations,
+                 bool jumped) {
   if (head_ < 0) return;
   if (!point_valid_) {
     point_ = target_world;
@@ -86,7 +87,7 @@ void Gaze::apply(const Eigen::Vector3f& target_world, float dt_s, std::span<Eige
   // The added turn follows what is wanted at a bounded angular speed.
   Eigen::Vector3f change = quat_to_rotation_vector(wanted) - applied_;
   float max_change = settings_.max_speed_rad_s * dt_s;
-  if (change.norm() > max_change) change *= max_change / change.norm();
+  if (!jumped && change.norm() > max_change) change *= max_change / change.norm();
   applied_ += change;
   Eigen::Quaternionf turn = limit_to_neck_range(rotation_vector_to_quat(applied_), head_world, model_rotations[chest_]);
   // World-space turn D at a joint with parent rotation P: local' = P⁻¹·D·P·local.

@@ -36,8 +36,12 @@ class Gaze {
 
   // Turns neck and head toward `target_world` (settings.weight, smoothed in). Reads and
   // writes local rotations; `model_rotations` / `model_positions` must be this pose's FK.
+  // `jumped`: playback jumped this tick; the added turn then goes straight to what is wanted
+  // for the new frame (the transition's blend, applied afterwards, smooths it), so the head
+  // does not swing with the captured head and back at max_speed_rad_s.
   void apply(const Eigen::Vector3f& target_world, float dt_s, std::span<Eigen::Quaternionf> local,
-             std::span<const Eigen::Vector3f> model_positions, std::span<const Eigen::Quaternionf> model_rotations);
+             std::span<const Eigen::Vector3f> model_positions, std::span<const Eigen::Quaternionf> model_rotations,
+             bool jumped = false);
 
   // Where the face points for a head rotation (model space).
   Eigen::Vector3f face_forward(const Eigen::Quaternionf& head_rotation) const { return head_rotation * forward_local_; }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "planner/inertializer.hpp"
+
 namespace kiosk::planner {
 namespace {
 
@@ -33,6 +35,55 @@ GraphSearch::GraphSearch(const motion::MotionDatabase& db, SearchCosts costs)
       e = *next;
     }
     run_end_[f] = e;
+  }
+  prepare_jump_costs();
+}
+
+namespace {
+
+// A frame's local rotations and angular velocities (zero where no frame leads into it).
+struct FrameMotion {
+  std::vector<Eigen::Quaternionf> rotations;
+  std::vector<Eigen::Vector3f> velocities;
+};
+
+void frame_motion(const motion::MotionDatabase& db, std::uint32_t f, std::vector<Eigen::Quaternionf>& scratch,
+                  FrameMotion& out) {
+  db.decode_rotations(f, out.rotations);
+  bool led_into = f > 0 && db.next_frame(f - 1) == f;
+  if (led_into) db.decode_rotations(f - 1, scratch);
+  for (std::size_t j = 0; j < out.rotations.size(); ++j) {
+    out.velocities[j].setZero();
+    if (led_into) out.velocities[j] = quat_to_rotation_vector(out.rotations[j] * scratch[j].conjugate()) * db.fps();
+  }
+}
+
+}  // namespace
+
+// The fixed part of every transition's cost: duration-equivalent, joint distance, and how fast
+// the blend would move the joints (the rotation and velocity mismatch at the jump).
+void GraphSearch::prepare_jump_costs() {
+  auto edges = db_->all_transitions();
+  jump_cost_.assign(edges.size(), 0.0f);
+  std::size_t n = static_cast<std::size_t>(db_->joint_count());
+  FrameMotion a{std::vector<Eigen::Quaternionf>(n), std::vector<Eigen::Vector3f>(n)}, b = a;
+  std::vector<Eigen::Quaternionf> scratch(n);
+  const auto& end_site = db_->skeleton().is_end_site;
+  for (std::uint32_t f = 0; f < db_->frame_count(); ++f) {
+    auto out = db_->transitions(f);
+    if (out.empty()) continue;
+    frame_motion(*db_, f, scratch, a);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      frame_motion(*db_, out[k].to_frame, scratch, b);
+      float speed = 0;
+      for (std::size_t j = 0; j < n; ++j)
+        if (!end_site[j])
+          speed = std::max(speed, (a.velocities[j] - b.velocities[j]).norm() +
+                                      costs_.offset_speed_per_rad *
+                                          quat_to_rotation_vector(a.rotations[j] * b.rotations[j].conjugate()).norm());
+      jump_cost_[db_->first_transition(f) + k] = costs_.jump_cost_s + costs_.jump_cost_per_m * out[k].distance_m +
+                                                 costs_.jump_cost_per_rad_s * std::max(0.0f, speed - costs_.jump_free_speed_rad_s);
+    }
   }
 }
 
@@ -76,10 +127,10 @@ void GraphSearch::relax(std::uint32_t from, std::uint32_t to, float edge_cost, s
 
 // A jump to t.to_frame and the natural frames after it, as one edge to the run's last frame
 // (or to the goal, when the run passes it).
-void GraphSearch::relax_jump(std::uint32_t from, const motion::TransitionRecord& t, std::uint32_t goal) {
-  std::uint32_t first = t.to_frame;
+void GraphSearch::relax_jump(std::uint32_t from, std::uint32_t transition, std::uint32_t goal) {
+  std::uint32_t first = db_->all_transitions()[transition].to_frame;
   std::uint32_t last = (goal >= first && goal <= run_end_[first]) ? goal : run_end_[first];
-  relax(from, last, costs_.jump_cost_s + costs_.jump_cost_per_m * t.distance_m + run_cost(first, last), first);
+  relax(from, last, jump_cost_[transition] + run_cost(first, last), first);
 }
 
 bool GraphSearch::build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames,
@@ -120,7 +171,9 @@ bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegmen
       break;
     }
     if (auto next = db_->next_frame(item.frame)) relax(item.frame, *next, dt_s_ + stray_[*next], kNatural);
-    for (const motion::TransitionRecord& t : db_->transitions(item.frame)) relax_jump(item.frame, t, to);
+    std::uint32_t first = db_->first_transition(item.frame);
+    std::uint32_t count = static_cast<std::uint32_t>(db_->transitions(item.frame).size());
+    for (std::uint32_t k = 0; k < count; ++k) relax_jump(item.frame, first + k, to);
   }
   if (!found || !build_path(from, to, max_frames, path)) {
     path.clear();

@@ -3,6 +3,13 @@
 // transitions. Edge cost, in seconds-equivalent:
 //   dt                                        every frame played
 //   + jump_cost_s + jump_cost_per_m · d       a transition (d: its RMS joint distance)
+//   + jump_cost_per_rad_s · max(0, s − jump_free_speed_rad_s)
+//                                             s: the blend's estimated added joint speed, the
+//                                             largest over joints of |Δω| + offset_speed · |Δq|
+//                                             (rotation and angular-velocity mismatch between
+//                                             the frame left and the one landed on; the joint
+//                                             distance d, of positions, misses twists and the
+//                                             head, and velocity)
 // A transition is taken together with the min_frames_after_jump frames that follow its
 // destination, so two jumps are never closer than that: a blend must settle before the next
 // one starts (back-to-back jumps make the blended pose drift).
@@ -28,6 +35,9 @@ struct SearchCosts {
   float jump_cost_per_m = 2.0f;
   float stray_weight_per_m = 40.0f;
   int min_frames_after_jump = 8;
+  float jump_cost_per_rad_s = 0.1f;
+  float jump_free_speed_rad_s = 3.0f;
+  float offset_speed_per_rad = 6.4f;  // peak speed of a decaying offset per radian (0.08 s halflife)
 };
 
 class GraphSearch {
@@ -46,7 +56,8 @@ class GraphSearch {
     std::uint32_t frame;
   };
   void relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via);
-  void relax_jump(std::uint32_t from, const motion::TransitionRecord& t, std::uint32_t goal);
+  void relax_jump(std::uint32_t from, std::uint32_t transition, std::uint32_t goal);
+  void prepare_jump_costs();
   void prepare_stray(const BoardSegment* segment);
   float run_cost(std::uint32_t first, std::uint32_t last) const;
   bool build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
@@ -62,6 +73,7 @@ class GraphSearch {
   std::vector<std::uint32_t> stamp_;
   std::vector<Item> heap_;
   std::vector<std::uint32_t> run_end_;  // last frame of the run after a jump to each frame
+  std::vector<float> jump_cost_;        // per transition: the fixed part of its cost
   std::vector<float> stray_;            // stray cost per frame for the current segment
   std::vector<double> stray_prefix_;    // running sum of stray_ (prefix[f] = sum below f)
   bool stray_active_ = true;

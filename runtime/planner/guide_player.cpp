@@ -59,6 +59,7 @@ GuidePlayer::GuidePlayer(const motion::MotionDatabase& db, PlayerSettings settin
   model_positions_ = last_angular_velocity_;
   timeline_.reserve(settings.timeline_capacity);
   inertializer_.reset(db.joint_count());
+  inertializer_.set_speed_limit(settings.blend_max_speed_rad_s, settings.max_halflife_s);
   gaze_.init(db, settings.gaze);
   idle_state_ = pick_idle_state(db);
   set_state_ = idle_state_;
@@ -73,6 +74,10 @@ Result<std::unique_ptr<GuidePlayer>> GuidePlayer::create(const motion::MotionDat
   if (!chain) return make_error(db.name() + ": " + chain.error().message);
   std::unique_ptr<GuidePlayer> player(new GuidePlayer(db, settings));
   player->arm_ = *chain;
+  // The corrected arm blends at the set halflife: the IK puts both sides of a jump on the
+  // target, and a slower arm blend would carry the fingertip off the leg.
+  if (settings.variant != Variant::kNoCorrection)
+    for (int k = 0; k < chain->count; ++k) player->inertializer_.keep_halflife(chain->joints[k]);
   return player;
 }
 
@@ -213,9 +218,9 @@ void GuidePlayer::begin_blend(std::uint32_t frame, float halflife_s) {
     dest_root_velocity = now.root_position - before.root_position;
     dest_root_velocity /= dt_s_;
   }
-  inertializer_.set_halflife(halflife_s);
   inertializer_.begin({last_root_ + last_root_velocity_ * dt_s_, last_root_velocity_, last_local_, last_angular_velocity_},
                       {root_, dest_root_velocity, local_, dest_angular_velocity_});
+  inertializer_.set_halflife(halflife_s);
 }
 
 void GuidePlayer::forward_kinematics() {
@@ -248,12 +253,12 @@ ArmIkJob GuidePlayer::arm_job(const Eigen::Vector3f& target_world, float weight)
   return job;
 }
 
-void GuidePlayer::turn_head(const TimelineEntry& entry, const Eigen::Vector3f& visitor_world) {
+void GuidePlayer::turn_head(const TimelineEntry& entry, const Eigen::Vector3f& visitor_world, bool jumped) {
   Eigen::Vector3f visitor_eyes(visitor_world.x(), settings_.visitor_eye_height_m, visitor_world.z());
   bool pointing = entry.phase == Phase::kTrace;
   out_.gaze_target_world_m = pointing ? out_.target_world_m : visitor_eyes;
   // Looks at the visitor between legs and when idle; at the spot while tracing.
-  gaze_.apply(out_.gaze_target_world_m, dt_s_, local_, model_positions_, model_rotations_);
+  gaze_.apply(out_.gaze_target_world_m, dt_s_, local_, model_positions_, model_rotations_, jumped);
 }
 
 void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
@@ -268,7 +273,7 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   forward_kinematics();
   correct_fingertip(entry);
   forward_kinematics();
-  turn_head(entry, visitor_world);
+  turn_head(entry, visitor_world, jump);
   // Blending comes last, over the corrected pose: whatever jumps at a transition (the frame,
   // and the IK's answer for the new frame) starts from where the output was.
   if (jump) {

@@ -38,6 +38,9 @@ struct PlayerSettings {
   GazeSettings gaze;
   float transition_halflife_s = 0.08f;
   float state_change_halflife_s = 0.2f;
+  // A joint with a large offset at a jump decays more slowly (Inertializer::set_speed_limit).
+  float blend_max_speed_rad_s = 3.0f;
+  float max_halflife_s = 0.3f;
   float visitor_eye_height_m = 1.55f;  // where the guide looks when it looks at the visitor
   std::size_t timeline_capacity = 64 * 2 * 30 * 30;
   std::uint64_t seed = 1;              // the idle walk's choices
@@ -107,7 +110,7 @@ class GuidePlayer {
   std::uint32_t walk(std::uint32_t frame);
   void begin_blend(std::uint32_t frame, float halflife_s);
   void correct_fingertip(const TimelineEntry& entry);
-  void turn_head(const TimelineEntry& entry, const Eigen::Vector3f& visitor_world);
+  void turn_head(const TimelineEntry& entry, const Eigen::Vector3f& visitor_world, bool jumped);
   void forward_kinematics();
   void remember_output();
   void keep_arm_out_of_wall();

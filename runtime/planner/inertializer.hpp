@@ -32,21 +32,38 @@ class Inertializer {
  public:
   void reset(int joint_count);
   void set_halflife(float halflife_s) { halflife_s_ = halflife_s; }
+  // A joint with a large offset decays more slowly: its halflife is at least the one that keeps
+  // its offset's own angular speed at or below `max_speed_rad_s` (a decaying offset x0 peaks at
+  // 2·ln2/e · x0 / halflife), up to `max_halflife_s`. The root keeps the set halflife, so the
+  // feet do not slide. A max_speed_rad_s of 0 turns this off; so does keep_halflife(joint)
+  // for one joint.
+  void set_speed_limit(float max_speed_rad_s, float max_halflife_s) {
+    max_speed_rad_s_ = max_speed_rad_s;
+    max_halflife_s_ = max_halflife_s;
+  }
+  void keep_halflife(int joint) { speed_limited_[static_cast<std::size_t>(joint)] = false; }
 
   // At a jump: `source` is where the output was (pose and velocity), `destination` the new
   // frame. Offsets accumulate with any transition still decaying.
   void begin(const PoseState& source, const PoseState& destination);
 
+  bool active() const { return active_; }
   // Advances the offsets by dt and adds them to the destination's pose, in place.
   void apply(float dt_s, Eigen::Vector3f& root_position, std::span<Eigen::Quaternionf> rotations);
 
  private:
+  float joint_halflife(const Eigen::Vector3f& offset) const;
+
   float halflife_s_ = 0.1f;
+  float max_speed_rad_s_ = 0;
+  float max_halflife_s_ = 0;
   bool active_ = false;
   Eigen::Vector3f root_offset_ = Eigen::Vector3f::Zero();
   Eigen::Vector3f root_velocity_offset_ = Eigen::Vector3f::Zero();
   std::vector<Eigen::Vector3f> rotation_offsets_;  // rotation vectors
   std::vector<Eigen::Vector3f> angular_velocity_offsets_;
+  std::vector<float> joint_halflives_s_;  // per joint, set by begin()
+  std::vector<bool> speed_limited_;
 };
 
 }  // namespace kiosk::planner
