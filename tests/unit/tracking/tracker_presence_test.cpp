@@ -82,6 +82,30 @@ TEST(TrackerPresence, VisitorHalfOutOfTheImageIsSeenAndFlagged) {
   });
 }
 
+TEST(TrackerPresence, SomeoneLearntAsBackgroundIsFoundOnceTheyMoveAndComeBack) {
+  // Standing there from t = 0, the visitor is part of the learnt background; they step away
+  // at 2 s (the old spot is relearnt from the farther readings) and come back at 5 s.
+  const auto scenario = test::scene({test::walker({{0.0, {0.8f, 1.2f}},
+                                                   {2.0, {0.8f, 1.2f}},
+                                                   {3.0, {1.6f, 2.2f}},
+                                                   {4.0, {1.6f, 2.2f}},
+                                                   {5.0, {0.8f, 1.2f}},
+                                                   {8.0, {0.8f, 1.2f}}})});
+  test::run_scene(scenario, 7.9, [&](const Frame& f) {
+    if (f.t_s < 1.0) {
+      EXPECT_FALSE(f.estimate.seen) << "t = " << f.t_s;
+    }
+    if ((f.t_s > 3.6 && f.t_s < 4.0) || f.t_s > 5.6) {
+      Eigen::Vector2f truth;
+      ASSERT_TRUE(hal::sim::person_floor_at(scenario.people[0], f.t_s, &truth));
+      ASSERT_TRUE(f.estimate.seen) << "t = " << f.t_s;
+      EXPECT_EQ(f.estimate.people_seen, 1) << "t = " << f.t_s;
+      EXPECT_NEAR(f.estimate.position_world_m.x(), truth.x(), 0.05f) << "t = " << f.t_s;
+      EXPECT_NEAR(f.estimate.position_world_m.z(), truth.y(), 0.05f) << "t = " << f.t_s;
+    }
+  });
+}
+
 TEST(TrackerPresence, FrameOfTheWrongSizeIsCountedAndSeesNobody) {
   auto tracker = Tracker::create({}, DepthIntrinsics{}, test::board_sensor_pose());
   ASSERT_TRUE(tracker);
