@@ -61,8 +61,11 @@ CorrectionGoal FingertipCorrector::update(Variant variant, const TimelineEntry& 
   if (variant == Variant::kNoCorrection) wanted = 0;
   // ik-only's weight is its own reach profile while it explains; otherwise, and for the graph
   // variants, the weight changes at a bounded rate.
+  // While explaining, also bounded by the fingertip speed it adds; with no leg the hand is
+  // let go at the plain rate.
   float gap_m = (goal.target_uvn - captured_uvn).norm();
-  float rate = std::min(settings_.weight_rate_per_s, settings_.weight_max_tip_speed_m_s / std::max(gap_m, 1e-3f)) * dt_s;
+  float tip_rate = leg != nullptr ? settings_.weight_max_tip_speed_m_s / std::max(gap_m, 1e-3f) : settings_.weight_rate_per_s;
+  float rate = std::min(settings_.weight_rate_per_s, tip_rate) * dt_s;
   bool profile = variant == Variant::kIkOnly && leg != nullptr && entry.phase != Phase::kIdle;
   weight_ = profile ? wanted : weight_ + std::clamp(wanted - weight_, -rate, rate);
   goal.weight = weight_;

@@ -23,7 +23,8 @@ struct CorrectionSettings {
   float max_lag = 0.2f;          // how far (fraction of the leg) the target may lag the time
   float weight_rate_per_s = 8.0f;
   // ... and no faster than moves the corrected fingertip (weight × the captured fingertip's
-  // distance to the target) at this speed: a weight change moves the arm like a transition.
+  // distance to the target) at this speed while explaining: a weight change moves the arm like
+  // a transition.
   float weight_max_tip_speed_m_s = 0.6f;
   float wall_min_z_m = 0.003f;   // the fingertip's closest approach to the wall plane
 };

@@ -35,7 +35,7 @@ struct SearchCosts {
   float jump_cost_per_m = 2.0f;
   float stray_weight_per_m = 40.0f;
   int min_frames_after_jump = 8;
-  float jump_cost_per_rad_s = 0.1f;
+  float jump_cost_per_rad_s = 0.3f;
   float jump_free_speed_rad_s = 3.0f;
   float offset_speed_per_rad = 6.4f;  // peak speed of a decaying offset per radian (0.08 s halflife)
 };

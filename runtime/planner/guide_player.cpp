@@ -1,6 +1,7 @@
 #include "planner/guide_player.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -17,6 +18,14 @@ constexpr std::string_view kGestureStates[] = {"greet", "farewell"};
 
 bool is_gesture(std::string_view state_name) {
   return std::find(std::begin(kGestureStates), std::end(kGestureStates), state_name) != std::end(kGestureStates);
+}
+
+bool is_foot(const std::string& joint_name) {
+  std::string lower = joint_name;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* word : {"foot", "ankle", "toe"})
+    if (lower.find(word) != std::string::npos) return true;
+  return false;
 }
 
 // The idle state's graph when the data has one, else the explain state's.
@@ -78,6 +87,11 @@ Result<std::unique_ptr<GuidePlayer>> GuidePlayer::create(const motion::MotionDat
   // target, and a slower arm blend would carry the fingertip off the leg.
   if (settings.variant != Variant::kNoCorrection)
     for (int k = 0; k < chain->count; ++k) player->inertializer_.keep_halflife(chain->joints[k]);
+  // So do the legs and the hips: a planted foot must not slide while the root's offset decays.
+  const Skeleton& s = db.skeleton();
+  for (int j = 0; j < s.joint_count(); ++j)
+    if (is_foot(s.names[j]))
+      for (int k = j; k >= 0; k = s.parents[k]) player->inertializer_.keep_halflife(k);
   return player;
 }
 

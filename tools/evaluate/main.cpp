@@ -5,6 +5,7 @@
 //
 //   evaluate --motion M --map P [--routes N] [--visitors K] [--seed S] [--variant V|all] [--json out.json]
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -55,20 +56,29 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// This thread's CPU time: planning time that other processes on a shared machine do not inflate.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // One route for one visitor: play it to the end (or 90 s), then a second of idle.
 void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, const planner::RouteSegments& segments,
               const Eigen::Vector3f& visitor) {
   auto t0 = std::chrono::steady_clock::now();
+  double cpu0 = thread_cpu_s();
   if (!player.start_route(segments.segments, visitor)) return;
-  metrics.add_plan_seconds(seconds_since(t0));
+  metrics.add_plan_seconds(seconds_since(t0), thread_cpu_s() - cpu0);
   player.tick(visitor);
   metrics.begin_route(player);
   metrics.add_tick(player);
   for (int tick = 0; tick < 90 * 30 && player.explaining(); ++tick) {
     std::size_t planned = player.planned_legs();
     auto t = std::chrono::steady_clock::now();
+    double cpu = thread_cpu_s();
     player.plan_ahead();
-    if (player.planned_legs() > planned) metrics.add_plan_seconds(seconds_since(t));
+    if (player.planned_legs() > planned) metrics.add_plan_seconds(seconds_since(t), thread_cpu_s() - cpu);
     player.tick(visitor);
     metrics.add_tick(player);
   }

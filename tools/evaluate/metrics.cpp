@@ -197,6 +197,7 @@ void VariantMetrics::add_tick(const planner::GuidePlayer& player) {
 nlohmann::json VariantMetrics::report(double captured_p99) const {
   Percentiles err = percentiles(fingertip_error_mm_);
   Percentiles plan = percentiles(plan_ms_);
+  Percentiles plan_cpu = percentiles(plan_cpu_ms_);
   Percentiles peaks = percentiles(transition_peaks_);
   Percentiles reach = percentiles(reach_ratio_);
   double travel = 0;
@@ -213,6 +214,7 @@ nlohmann::json VariantMetrics::report(double captured_p99) const {
       {"transition_speed_ratio", captured_p99 > 0 ? peaks.p99 / captured_p99 : 0.0},
       {"foot_slide_max_cm", foot_slide_max_m_ * 100.0},
       {"plan_ms", {{"p50", plan.median}, {"p99", plan.p99}}},
+      {"plan_cpu_ms", {{"p50", plan_cpu.median}, {"p99", plan_cpu.p99}}},
       {"pointing_ticks", pointing_ticks_},
       {"touching_share", pointing_ticks_ ? double(touching_ticks_) / double(pointing_ticks_) : 0.0},
       {"transitions", transition_peaks_.size()},

@@ -32,7 +32,11 @@ class VariantMetrics {
   // Call at the start of each route with the player's first output after start_route().
   void begin_route(const planner::GuidePlayer& player);
   void add_tick(const planner::GuidePlayer& player);
-  void add_plan_seconds(double seconds) { plan_ms_.push_back(seconds * 1000.0); }
+  // Wall time and this thread's CPU time of one leg's planning.
+  void add_plan_seconds(double seconds, double cpu_seconds) {
+    plan_ms_.push_back(seconds * 1000.0);
+    plan_cpu_ms_.push_back(cpu_seconds * 1000.0);
+  }
   nlohmann::json report(double captured_speed_p99) const;
 
  private:
@@ -45,7 +49,7 @@ class VariantMetrics {
   planner::ArmChain arm_;
   std::vector<int> feet_;
   int head_ = -1, chest_ = 0;
-  std::vector<double> reach_ratio_, fingertip_error_mm_, plan_ms_, transition_peaks_, root_travel_far_m_;
+  std::vector<double> reach_ratio_, fingertip_error_mm_, plan_ms_, plan_cpu_ms_, transition_peaks_, root_travel_far_m_;
   std::size_t pointing_ticks_ = 0, touching_ticks_ = 0, overextended_ticks_ = 0;
   std::size_t wall_penetrations_ = 0, limit_elbow_ = 0, limit_wrist_ = 0, limit_neck_ = 0;
   double foot_slide_max_m_ = 0;
