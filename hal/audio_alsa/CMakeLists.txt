@@ -1,0 +1,11 @@
+# kiosk_audio_alsa: hal::AudioSource (capture, multichannel mixed down to 16 kHz mono) and
+# hal::AudioSink (playback) over ALSA. The mixdown is its own small library (pure functions),
+# used by tools that read multichannel WAV files too.
+add_library(kiosk_audio_alsa_mixdown mixdown.cpp)
+target_include_directories(kiosk_audio_alsa_mixdown PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kiosk_audio_alsa_mixdown PRIVATE kiosk_options)
+
+add_library(kiosk_audio_alsa alsa_capture.cpp alsa_playback.cpp)
+target_include_directories(kiosk_audio_alsa PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/hal/include)
+target_link_libraries(kiosk_audio_alsa PUBLIC kiosk_core kiosk_audio_alsa_mixdown Threads::Threads
+  PRIVATE PkgConfig::ALSA kiosk_options)

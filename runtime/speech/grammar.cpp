@@ -1,0 +1,174 @@
+#include "speech/grammar.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+
+#include "speech/grammar_words.hpp"
+#include "speech/speech_text.hpp"
+
+namespace kiosk::speech {
+
+namespace {
+
+struct Builder {
+  const PronunciationLookup& lookup;
+  Grammar grammar;
+  std::set<std::string> known_words;  // checked or added already
+  std::vector<std::string> garbage_alternatives;
+};
+
+// True when the word can be spoken: in the dictionary, or glued from pieces (then added).
+bool speakable(Builder& b, const std::string& word, const std::string& id) {
+  if (b.known_words.count(word) || b.lookup(word)) return b.known_words.insert(word), true;
+  std::string pieces;
+  auto phones = pronunciation_from_pieces(word, b.lookup, &pieces);
+  if (!phones) return false;
+  b.grammar.added_words.push_back({word, *phones});
+  b.grammar.warnings.push_back("destination '" + id + "': '" + word +
+                               "' is not in the dictionary; pronounced as " + pieces);
+  b.known_words.insert(word);
+  return true;
+}
+
+void add_destination(Builder& b, const DestinationSpeech& d, std::int32_t index) {
+  for (const std::string& text : d.texts) {
+    std::vector<std::string> words = speech_words(text);
+    if (words.empty()) continue;  // Japanese text: no English words
+    bool ok = true;
+    for (const std::string& w : words) {
+      if (speakable(b, w, d.id)) continue;
+      b.grammar.warnings.push_back("destination '" + d.id + "': '" + text + "' skipped: no pronunciation for '" + w + "'");
+      ok = false;
+      break;
+    }
+    if (!ok) continue;
+    auto same = std::find_if(b.grammar.phrases.begin(), b.grammar.phrases.end(),
+                             [&](const DestinationPhrase& p) { return p.words == words; });
+    if (same == b.grammar.phrases.end()) {
+      b.grammar.phrases.push_back({std::move(words), index});
+    } else if (same->destination != index) {
+      b.grammar.warnings.push_back("destination '" + d.id + "': '" + text + "' skipped: it names another destination too");
+    }
+  }
+}
+
+std::string alternatives(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : " | ") + item;
+  return out;
+}
+
+std::vector<std::string> filler_alternatives(Builder& b, GarbageKind kind) {
+  std::set<std::string> destination_words;
+  for (const DestinationPhrase& p : b.grammar.phrases) destination_words.insert(p.words.begin(), p.words.end());
+  std::vector<std::string> out;
+  if (kind == GarbageKind::words || kind == GarbageKind::words_and_phones) {
+    for (std::string_view w : filler_words()) {
+      std::string word(w);
+      if (!destination_words.count(word) && b.lookup(word)) out.push_back(word);
+    }
+  }
+  if (kind == GarbageKind::phones || kind == GarbageKind::words_and_phones) {
+    for (std::string_view phone : model_phones()) {
+      out.push_back(phone_word(phone));
+      b.grammar.added_words.push_back({out.back(), std::string(phone)});
+    }
+  }
+  return out;
+}
+
+// JSGF weights in plain decimals with enough digits: sphinxbase reads no exponents, and
+// std::to_string would print 1e-10 as 0.000000.
+std::string weight_text(double w) {
+  char text[80];
+  std::snprintf(text, sizeof text, "%.*f", w >= 1.0 ? 0 : std::min(60, 2 - int(std::floor(std::log10(w)))), w);
+  return text;
+}
+
+std::vector<std::string> to_strings(std::span<const std::string_view> words) {
+  return {words.begin(), words.end()};
+}
+
+std::string jsgf_text(Builder& b, const GrammarOptions& options) {
+  std::vector<std::string> names;
+  for (const DestinationPhrase& p : b.grammar.phrases) names.push_back(join_words(p.words));
+  const std::vector<std::string> fillers = filler_alternatives(b, options.garbage);
+  b.garbage_alternatives = fillers;
+  std::string top = "<request>";
+  if (!fillers.empty()) top = "<request> | <garbage>";
+  // The weight goes on every filler word: sphinxbase does not normalise the weights of a rule's
+  // alternatives and ignores them on the epsilon arcs of rule references, so a word's own
+  // weight is what gives each garbage word its cost (log weight x language weight).
+  std::vector<std::string> weighted;
+  for (const std::string& f : fillers) weighted.push_back("/" + weight_text(options.garbage_weight) + "/ " + f);
+  std::string text = "#JSGF V1.0;\ngrammar kiosk;\n";
+  text += "public <utterance> = " + top + ";\n";
+  text += "<request> = [please] [<prefix>] [the] <destination> [<suffix>];\n";
+  text += "<prefix> = " + alternatives(to_strings(carrier_prefixes())) + ";\n";
+  text += "<suffix> = " + alternatives(to_strings(carrier_suffixes())) + ";\n";
+  text += "<destination> = " + alternatives(names) + ";\n";
+  if (!fillers.empty()) text += "<garbage> = <filler>+;\n<filler> = " + alternatives(weighted) + ";\n";
+  return text;
+}
+
+}  // namespace
+
+std::string phone_word(std::string_view phone) {
+  std::string word = "ph_";
+  for (char c : phone) word.push_back(c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c);
+  return word;
+}
+
+std::optional<std::string> pronunciation_from_pieces(const std::string& word, const PronunciationLookup& lookup,
+                                                     std::string* pieces_out) {
+  // best[i]: fewest pieces spelling word[0, i); from[i]: where the last piece starts.
+  const std::size_t n = word.size();
+  constexpr int kNoWay = std::numeric_limits<int>::max();
+  std::vector<int> best(n + 1, kNoWay);
+  std::vector<std::size_t> from(n + 1, 0);
+  std::vector<std::string> phones(n + 1);
+  best[0] = 0;
+  for (std::size_t end = 1; end <= n; ++end) {
+    for (std::size_t start = 0; start < end; ++start) {
+      if (best[start] == kNoWay || best[start] + 1 >= best[end]) continue;
+      auto p = lookup(word.substr(start, end - start));
+      if (!p) continue;
+      best[end] = best[start] + 1;
+      from[end] = start;
+      phones[end] = *p;
+    }
+  }
+  if (best[n] == kNoWay || best[n] < 2) return std::nullopt;
+  std::string result, pieces;
+  for (std::size_t end = n; end > 0; end = from[end]) {
+    result = phones[end] + (result.empty() ? "" : " " + result);
+    pieces = word.substr(from[end], end - from[end]) + (pieces.empty() ? "" : "+" + pieces);
+  }
+  if (pieces_out) *pieces_out = pieces;
+  return result;
+}
+
+Result<Grammar> build_grammar(std::span<const DestinationSpeech> destinations, const PronunciationLookup& lookup,
+                              const GrammarOptions& options) {
+  Builder b{lookup, {}, {}};
+  for (std::size_t i = 0; i < destinations.size(); ++i) add_destination(b, destinations[i], std::int32_t(i));
+  if (b.grammar.phrases.empty()) return make_error("grammar: no destination has a phrase the dictionary can say");
+  std::stable_sort(b.grammar.phrases.begin(), b.grammar.phrases.end(),
+                   [](const DestinationPhrase& x, const DestinationPhrase& y) { return x.words.size() > y.words.size(); });
+  b.grammar.jsgf = jsgf_text(b, options);
+  std::set<std::string> request_words;
+  for (const DestinationPhrase& p : b.grammar.phrases) request_words.insert(p.words.begin(), p.words.end());
+  for (auto list : {carrier_prefixes(), carrier_suffixes()})
+    for (std::string_view carrier : list)
+      for (const std::string& w : speech_words(carrier)) request_words.insert(w);
+  request_words.insert({"please", "the"});
+  for (const std::string& w : b.garbage_alternatives)
+    if (!request_words.count(w)) b.grammar.garbage_words.push_back(w);
+  std::sort(b.grammar.garbage_words.begin(), b.grammar.garbage_words.end());
+  return std::move(b.grammar);
+}
+
+}  // namespace kiosk::speech

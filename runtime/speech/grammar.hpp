@@ -1,0 +1,76 @@
+// The recognition grammar (JSGF) generated from the map's destinations:
+//
+//   public <utterance> = <request> | <garbage>;
+//   <request> = [please] [<prefix>] [the] <destination> [<suffix>];
+//   <destination> = central library | library | books | ... ;   (names and speech aliases)
+//   <garbage> = <filler>+;   <filler> = /W/ hello | /W/ what | ...   (common words, a phone
+//                                                                   loop, or both)
+//
+// A JSGF grammar always returns some path; the garbage alternative gives out-of-grammar speech
+// a path that names no destination. Every word is lowercase ASCII; a word the dictionary lacks
+// gets a pronunciation glued from dictionary pieces ("eki" = "ek" + "i"), or the phrase is
+// skipped with a warning naming the destination. Pure: the dictionary comes in as a lookup.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/result.hpp"
+
+namespace kiosk::speech {
+
+// What a destination may be called: its id and the raw texts (English name, aliases).
+struct DestinationSpeech {
+  std::string id;
+  std::vector<std::string> texts;
+};
+
+// One spoken phrase of a destination, as grammar words.
+struct DestinationPhrase {
+  std::vector<std::string> words;
+  std::int32_t destination = -1;  // index into the DestinationSpeech list (= map destinations)
+};
+
+// A word added to the decoder's dictionary before the grammar is loaded.
+struct AddedWord {
+  std::string word;
+  std::string phones;  // "EH K AY"
+};
+
+enum class GarbageKind { none, words, phones, words_and_phones };
+
+struct GrammarOptions {
+  GarbageKind garbage = GarbageKind::phones;
+  // JSGF weight of every garbage word (a probability-like cost per word or phone of the loop):
+  // higher rejects more, and takes more in-grammar requests with it.
+  double garbage_weight = 1e-6;  // tuned on the "tune" split (README)
+};
+
+struct Grammar {
+  std::string jsgf;
+  std::vector<DestinationPhrase> phrases;  // longest first, for matching a hypothesis
+  std::vector<AddedWord> added_words;
+  std::vector<std::string> garbage_words;  // sorted: words only the garbage loop has
+  std::vector<std::string> warnings;       // "destination 'station': 'eki' built from pieces ek+i"
+};
+
+// The first pronunciation of a word in the decoder's dictionary, or nothing.
+using PronunciationLookup = std::function<std::optional<std::string>(const std::string& word)>;
+
+// Fails only when no destination has a speakable phrase.
+Result<Grammar> build_grammar(std::span<const DestinationSpeech> destinations,
+                              const PronunciationLookup& lookup, const GrammarOptions& options);
+
+// A pronunciation glued from the fewest dictionary pieces that spell `word`, or nothing.
+std::optional<std::string> pronunciation_from_pieces(const std::string& word,
+                                                     const PronunciationLookup& lookup,
+                                                     std::string* pieces_out = nullptr);
+
+// The word used in the grammar for a phone of the phone loop ("AA" -> "ph_aa").
+std::string phone_word(std::string_view phone);
+
+}  // namespace kiosk::speech

@@ -1,0 +1,119 @@
+#include "speech/recognizer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+
+namespace kiosk::speech {
+
+namespace {
+
+constexpr std::int64_t kNsPerSample = 1'000'000'000 / 16000;
+constexpr std::size_t kChunkSamples = 320;  // 20 ms: how often the detector is asked
+constexpr std::int32_t kMsPerFrame = 10;
+
+std::int64_t wall_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+std::int64_t thread_cpu_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return std::int64_t(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Recognizer>> Recognizer::create(const RecognizerConfig& config,
+                                                       std::span<const DestinationSpeech> destinations) {
+  auto words = SphinxDecoder::create(config);
+  if (!words) return words.error();
+  SphinxDecoder& w = **words;
+  auto grammar = build_grammar(destinations, [&w](const std::string& word) { return w.lookup(word); }, config.grammar);
+  if (!grammar) return grammar.error();
+  if (Status s = w.load_grammar(*grammar); !s) return s.error();
+  return std::unique_ptr<Recognizer>(new Recognizer(std::move(*words), std::move(*grammar), config));
+}
+
+Recognizer::Recognizer(std::unique_ptr<SphinxDecoder> words, Grammar grammar, const RecognizerConfig& config)
+    : words_(std::move(words)), grammar_(std::move(grammar)), rejection_(config.rejection) {}
+
+Recognizer::~Recognizer() = default;
+
+std::size_t Recognizer::feed(std::span<const std::int16_t> samples, std::int64_t first_sample_ns,
+                             std::vector<RecognitionResult>& out) {
+  const std::int64_t cpu0 = thread_cpu_ns();
+  const std::size_t before = out.size();
+  for (std::size_t at = 0; at < samples.size(); at += kChunkSamples) {
+    const auto chunk = samples.subspan(at, std::min(kChunkSamples, samples.size() - at));
+    words_->process(chunk);
+    next_sample_ns_ = first_sample_ns + std::int64_t(at + chunk.size()) * kNsPerSample;
+    const bool speech = words_->in_speech();
+    if (speech && !in_utterance_) {
+      in_utterance_ = true;
+      speech_start_ns_ = next_sample_ns_;
+    } else if (!speech && in_utterance_) {
+      out.push_back(end_utterance());
+    }
+  }
+  cpu_ns_ += thread_cpu_ns() - cpu0;
+  return out.size() - before;
+}
+
+std::optional<RecognitionResult> Recognizer::finish() {
+  if (!in_utterance_) return std::nullopt;
+  const std::int64_t cpu0 = thread_cpu_ns();
+  RecognitionResult r = end_utterance();
+  cpu_ns_ += thread_cpu_ns() - cpu0;
+  return r;
+}
+
+void Recognizer::reset() {
+  words_->end_utterance();
+  words_->start_utterance();
+  in_utterance_ = false;
+}
+
+UtteranceEvidence Recognizer::evidence(const std::vector<ScoredSegment>& segs) const {
+  std::vector<std::string> words;
+  std::vector<const ScoredSegment*> spoken;
+  for (const ScoredSegment& s : segs) {
+    if (s.word.empty()) continue;
+    words.push_back(s.word);
+    spoken.push_back(&s);
+  }
+  UtteranceEvidence e;
+  e.match = match_destination(grammar_.phrases, words);
+  for (const ScoredSegment* s : spoken)
+    if (std::binary_search(grammar_.garbage_words.begin(), grammar_.garbage_words.end(), s->word))
+      e.garbage_ms += (s->last_frame - s->first_frame + 1) * kMsPerFrame;
+  if (!spoken.empty()) e.speech_ms = (spoken.back()->last_frame - spoken.front()->first_frame + 1) * kMsPerFrame;
+  if (e.match.word_count > 0) {
+    const ScoredSegment* first = spoken[e.match.first_word];
+    const ScoredSegment* last = spoken[e.match.first_word + e.match.word_count - 1];
+    e.destination_ms = (last->last_frame - first->first_frame + 1) * kMsPerFrame;
+  }
+  return e;
+}
+
+RecognitionResult Recognizer::end_utterance() {
+  const std::int64_t t0 = wall_ns();
+  words_->end_utterance();
+  RecognitionResult r;
+  r.text = words_->hypothesis();
+  const UtteranceEvidence e = evidence(words_->segments());
+  r.verdict = judge(e, rejection_);
+  r.destination = r.verdict == Verdict::accepted ? e.match.destination : -1;
+  r.confidence = r.verdict == Verdict::accepted ? 1.0f : 0.0f;
+  r.speech_ms = e.speech_ms;
+  r.garbage_ms = e.garbage_ms;
+  r.speech_start_ns = speech_start_ns_;
+  r.decided_ns = next_sample_ns_;
+  words_->start_utterance();
+  in_utterance_ = false;
+  r.final_decode_ns = wall_ns() - t0;
+  return r;
+}
+
+}  // namespace kiosk::speech

@@ -1,0 +1,82 @@
+// Recognizer: pocketsphinx with the map's grammar, fed 16 kHz mono in chunks. Utterances are
+// cut by pocketsphinx's voice-activity detector (ps_get_in_speech, with a hangover of
+// vad_hangover_ms after the last speech frame); each one gives a RecognitionResult with the
+// destination it selects, or -1 when it was rejected (rejection.hpp: the grammar's garbage
+// path won, or the speech was too short). Not thread-safe: one thread feeds it (SpeechWorker's).
+// Allocates while decoding; keep it off the tick thread.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/result.hpp"
+#include "speech/grammar.hpp"
+#include "speech/rejection.hpp"
+#include "speech/sphinx_decoder.hpp"
+
+namespace kiosk::speech {
+
+struct RecognizerConfig {
+  std::string model_dir = "/usr/share/pocketsphinx/model/en-us/en-us";
+  std::string dictionary_path = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
+  GrammarOptions grammar;
+  RejectionThresholds rejection;
+  std::int32_t vad_hangover_ms = 250;  // silence after speech that ends an utterance
+  float vad_threshold = 2.0f;          // pocketsphinx -vad_threshold (log energy above the noise floor)
+};
+
+struct RecognitionResult {
+  std::int32_t destination = -1;  // index into map.destinations(), -1: rejected
+  Verdict verdict = Verdict::garbage;
+  std::string text;               // the decoder's words ("take me to the library")
+  float confidence = 0.0f;        // 1 accepted, 0 rejected (see rejection.hpp for why no posterior)
+  std::int32_t speech_ms = 0;
+  std::int32_t garbage_ms = 0;       // time in garbage-loop words
+  std::int64_t speech_start_ns = 0;  // stream time: when the detector heard speech start
+  std::int64_t decided_ns = 0;       // stream time of the sample that closed the utterance
+  std::int64_t final_decode_ns = 0;  // wall time of ending the utterance and reading the lattice
+};
+
+class Recognizer {
+ public:
+  // Loads the model and dictionary and sets the grammar built from `destinations`. Errors name
+  // the model path or the grammar problem.
+  static Result<std::unique_ptr<Recognizer>> create(const RecognizerConfig& config,
+                                                    std::span<const DestinationSpeech> destinations);
+  ~Recognizer();
+  Recognizer(const Recognizer&) = delete;
+  Recognizer& operator=(const Recognizer&) = delete;
+
+  // Feeds samples whose first one was captured at stream time first_sample_ns; every
+  // utterance that ended inside them is appended to `out`. Returns how many were appended.
+  std::size_t feed(std::span<const std::int16_t> samples, std::int64_t first_sample_ns,
+                   std::vector<RecognitionResult>& out);
+  // Ends an utterance in progress now (listening window closed, end of a file).
+  std::optional<RecognitionResult> finish();
+  // Drops an utterance in progress without a result.
+  void reset();
+
+  bool in_speech() const { return in_utterance_; }
+  // CPU time this thread spent in feed() and finish() so far (for the real-time factor).
+  double cpu_seconds() const { return double(cpu_ns_) * 1e-9; }
+  const Grammar& grammar() const { return grammar_; }
+
+ private:
+  Recognizer(std::unique_ptr<SphinxDecoder> words, Grammar grammar, const RecognizerConfig& config);
+  RecognitionResult end_utterance();
+  UtteranceEvidence evidence(const std::vector<ScoredSegment>& segments) const;
+
+  std::unique_ptr<SphinxDecoder> words_;
+  Grammar grammar_;
+  RejectionThresholds rejection_;
+  bool in_utterance_ = false;
+  std::int64_t speech_start_ns_ = 0;
+  std::int64_t next_sample_ns_ = 0;
+  std::int64_t cpu_ns_ = 0;
+};
+
+}  // namespace kiosk::speech

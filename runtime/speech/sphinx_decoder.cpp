@@ -1,0 +1,99 @@
+#include "speech/sphinx_decoder.hpp"
+
+#include <pocketsphinx.h>
+#include <sphinxbase/ckd_alloc.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "speech/recognizer.hpp"
+
+namespace kiosk::speech {
+
+namespace {
+
+constexpr std::int32_t kMsPerFrame = 10;
+
+std::string grammar_word(const char* w) {
+  if (!w || w[0] == '<' || w[0] == '[' || w[0] == '(') return {};
+  std::string s(w);
+  if (auto p = s.find('('); p != std::string::npos) s.resize(p);
+  return s;
+}
+
+}  // namespace
+
+struct SphinxDecoder::Handles {
+  cmd_ln_t* config = nullptr;
+  ps_decoder_t* ps = nullptr;
+  ~Handles() {
+    if (ps) ps_free(ps);
+    if (config) cmd_ln_free_r(config);
+  }
+};
+
+Result<std::unique_ptr<SphinxDecoder>> SphinxDecoder::create(const RecognizerConfig& c) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(fs::path(c.model_dir) / "mdef"))
+    return make_error(c.model_dir + ": not an acoustic model folder (no mdef; package pocketsphinx-en-us)");
+  if (!fs::exists(c.dictionary_path)) return make_error(c.dictionary_path + ": no such dictionary");
+  std::unique_ptr<SphinxDecoder> d(new SphinxDecoder);
+  d->h_ = std::make_unique<Handles>();
+  const std::string hangover = std::to_string(std::max(1, c.vad_hangover_ms / kMsPerFrame));
+  const std::string threshold = std::to_string(c.vad_threshold);
+  d->h_->config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", c.model_dir.c_str(), "-dict",
+                              c.dictionary_path.c_str(), "-logfn", "/dev/null", "-vad_postspeech", hangover.c_str(),
+                              "-vad_threshold", threshold.c_str(), "-bestpath", "no", nullptr);
+  if (!d->h_->config) return make_error(c.model_dir + ": pocketsphinx refused the configuration");
+  d->h_->ps = ps_init(d->h_->config);
+  if (!d->h_->ps) return make_error(c.model_dir + ": pocketsphinx could not load the model or " + c.dictionary_path);
+  return d;
+}
+
+SphinxDecoder::~SphinxDecoder() = default;
+
+std::optional<std::string> SphinxDecoder::lookup(const std::string& word) const {
+  char* p = ps_lookup_word(h_->ps, word.c_str());
+  if (!p) return std::nullopt;
+  std::string s(p);
+  ckd_free(p);
+  return s;
+}
+
+Status SphinxDecoder::load_grammar(const Grammar& g) {
+  for (std::size_t i = 0; i < g.added_words.size(); ++i) {
+    const AddedWord& w = g.added_words[i];
+    if (ps_add_word(h_->ps, w.word.c_str(), w.phones.c_str(), i + 1 == g.added_words.size()) < 0)
+      return make_error("grammar: the dictionary refused word '" + w.word + "' (" + w.phones + ")");
+  }
+  if (ps_set_jsgf_string(h_->ps, "kiosk", g.jsgf.c_str()) < 0 || ps_set_search(h_->ps, "kiosk") < 0)
+    return make_error("grammar: pocketsphinx refused the generated JSGF");
+  if (ps_start_utt(h_->ps) < 0) return make_error("pocketsphinx: could not start an utterance");
+  return {};
+}
+
+void SphinxDecoder::process(std::span<const std::int16_t> samples) {
+  ps_process_raw(h_->ps, samples.data(), samples.size(), FALSE, FALSE);
+}
+
+bool SphinxDecoder::in_speech() const { return ps_get_in_speech(h_->ps) != 0; }
+void SphinxDecoder::end_utterance() { ps_end_utt(h_->ps); }
+void SphinxDecoder::start_utterance() { ps_start_utt(h_->ps); }
+
+std::string SphinxDecoder::hypothesis() const {
+  int32 score = 0;
+  const char* hyp = ps_get_hyp(h_->ps, &score);
+  return hyp ? hyp : "";
+}
+
+std::vector<ScoredSegment> SphinxDecoder::segments() const {
+  std::vector<ScoredSegment> out;
+  for (ps_seg_t* seg = ps_seg_iter(h_->ps); seg; seg = ps_seg_next(seg)) {
+    ScoredSegment s{grammar_word(ps_seg_word(seg)), 0, 0};
+    ps_seg_frames(seg, &s.first_frame, &s.last_frame);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace kiosk::speech

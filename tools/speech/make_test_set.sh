@@ -1,0 +1,110 @@
+#!/bin/bash
+# make_test_set.sh LISTEN MAP.blob OUT_DIR [--reduced]
+#
+# Writes the synthetic speech test set for the map's destinations: WAV files (16 kHz mono,
+# espeak-ng + sox) and OUT_DIR/manifest.tsv (format: tools/speech/test_set.hpp). Every
+# destination phrase the grammar knows (listen --phrases) is said in carrier phrases by several
+# voices at several speeds, with a noise floor mixed in (digital silence breaks the decoder's
+# noise estimate), plus out-of-grammar phrases.
+#
+#   split "tune": voices en-us, en-us+f3; 140/175 wpm; 3 carriers; white/pink noise floor.
+#   split "held": voices en, en-us+m7, en-us+f4 (none of them tuned on); 130/160/190 wpm;
+#                 6 other carriers; other noise levels; other out-of-grammar phrases.
+# --reduced: only part of "held" (2 voices, 1 speed, 2 carriers a destination), for the test.
+# Generated at test time into the build folder; never committed.
+set -euo pipefail
+
+if [ $# -lt 3 ]; then echo "usage: make_test_set.sh LISTEN MAP.blob OUT_DIR [--reduced]" >&2; exit 2; fi
+LISTEN=$1 MAP=$2 OUT=$3 REDUCED=${4:-}
+for tool in espeak-ng sox soxi; do
+  command -v $tool >/dev/null || { echo "make_test_set.sh: $tool is missing (apt-get install espeak-ng sox)" >&2; exit 1; }
+done
+mkdir -p "$OUT/wav"
+JOBS=$OUT/jobs.tsv
+: > "$JOBS"
+
+TUNE_VOICES=(en-us en-us+f3) TUNE_SPEEDS=(140 175) TUNE_NOISE=("whitenoise 0.003" "pinknoise 0.01")
+TUNE_CARRIERS=("take me to the %s" "where is the %s" "%s")
+HELD_VOICES=(en en-us+m7 en-us+f4) HELD_SPEEDS=(130 160 190) HELD_NOISE=("whitenoise 0.005" "pinknoise 0.02")
+HELD_CARRIERS=("how do I get to the %s" "the %s, please" "I am looking for the %s" "can you show me the %s"
+               "%s please" "I want to go to %s")
+TUNE_OOG=("what time is it" "the weather is nice today" "hello how are you" "can I buy a ticket here"
+  "my phone is out of battery" "do you have free wifi" "I lost my wallet" "where did I leave my bike"
+  "is it going to rain tomorrow" "what is your name" "I am just looking around" "good morning"
+  "thank you very much" "can you speak japanese" "how much does it cost" "I want a coffee"
+  "tell me a joke" "what day is it today" "nice to meet you" "who made this machine" "I don't know"
+  "are you a robot" "see you later" "this is amazing")
+HELD_OOG=("where is my phone" "take me home" "what time does the shop close" "I like your voice"
+  "how old are you" "can I pay by card" "how do I get a taxi" "show me the menu" "I am looking for my friend"
+  "I need a doctor" "what is the password for the wifi" "can you help me please" "my name is john"
+  "it is very cold outside" "where can I find a taxi" "I want to buy a drink" "how long does it take"
+  "do you speak english" "excuse me" "what a beautiful day" "I have a question" "where is the exit"
+  "goodbye" "where is the bus stop")
+if [ "$REDUCED" = "--reduced" ]; then HELD_VOICES=(en en-us+m7) HELD_SPEEDS=(160); fi
+
+n=0
+job() {  # split expected voice speed noise text
+  n=$((n + 1))
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(printf 'wav/%s_%04d.wav' "$1" $n)" "$2" "$1" "$3" "$4" "$5" "$6" >> "$JOBS"
+}
+
+# destination phrases by id, in the grammar's order
+declare -A PHRASES
+while IFS=$'\t' read -r id words; do PHRASES[$id]+="${words}|"; done < <("$LISTEN" --map "$MAP" --phrases)
+IDS=$("$LISTEN" --map "$MAP" --phrases | cut -f1 | sort -u)
+
+destinations() {  # split per_voice_speed carriers...
+  local split=$1 count=$2; shift 2
+  local -n voices=${split^^}_VOICES speeds=${split^^}_SPEEDS noise=${split^^}_NOISE carriers=${split^^}_CARRIERS
+  for id in $IDS; do
+    IFS='|' read -r -a names <<< "${PHRASES[$id]}"
+    local k=0
+    for v in "${voices[@]}"; do for s in "${speeds[@]}"; do for ((c = 0; c < count; c++)); do
+      local carrier=${carriers[$(( (k + ${#id}) % ${#carriers[@]} ))]} name=${names[$((k % ${#names[@]}))]}
+      # shellcheck disable=SC2059
+      job "$split" "$id" "$v" "$s" "${noise[$((k % 2))]}" "$(printf "$carrier" "$name")"
+      k=$((k + 1))
+    done; done; done
+  done
+}
+
+out_of_grammar() {  # split repeats
+  local split=$1 repeats=$2
+  local -n voices=${split^^}_VOICES speeds=${split^^}_SPEEDS noise=${split^^}_NOISE phrases=${split^^}_OOG
+  local k=0
+  for p in "${phrases[@]}"; do for ((r = 0; r < repeats; r++)); do
+    job "$split" - "${voices[$((k % ${#voices[@]}))]}" "${speeds[$((k % ${#speeds[@]}))]}" "${noise[$((k % 2))]}" "$p"
+    k=$((k + 1))
+  done; done
+}
+
+if [ "$REDUCED" = "--reduced" ]; then
+  destinations held 2; out_of_grammar held 1
+else
+  destinations tune 3; out_of_grammar tune 2
+  destinations held 2; out_of_grammar held 2
+fi
+
+# One recording: synthesise, resample, trim the synthesiser's silence, pad 0.5 s / 1.0 s, mix in
+# the noise floor over the whole file; the line gets speech_end_s = duration - 1.0.
+make_one() {
+  IFS=$'\t' read -r file expected split voice speed noise text <<< "$1"
+  local out=$OUT/$file tmp=$OUT/$file.tmp
+  espeak-ng -v "$voice" -s "$speed" -w "$tmp.raw.wav" "$text"
+  sox "$tmp.raw.wav" -r 16000 -c 1 -b 16 -e signed-integer "$tmp.clean.wav" \
+    silence 1 0.01 0.3% reverse silence 1 0.01 0.3% reverse pad 0.5 1.0
+  read -r kind vol <<< "$noise"
+  sox "$tmp.clean.wav" "$tmp.noise.wav" synth "$kind" vol "$vol"
+  sox -m -v 1 "$tmp.clean.wav" -v 1 "$tmp.noise.wav" "$out"
+  local end
+  end=$(awk -v d="$(soxi -D "$out")" 'BEGIN { printf "%.3f", d - 1.0 }')
+  rm -f "$tmp".*
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$file" "$expected" "$split" "$voice" "$speed" "$noise" "$end" "$text" \
+    > "$out.line"
+}
+export -f make_one
+export OUT
+tr '\n' '\0' < "$JOBS" | xargs -0 -P 2 -I{} bash -c 'make_one "$1"' _ {}
+{ echo "# file	expected	split	voice	speed_wpm	noise	speech_end_s	text"
+  cut -f1 "$JOBS" | while read -r f; do cat "$OUT/$f.line"; rm -f "$OUT/$f.line"; done; } > "$OUT/manifest.tsv"
+echo "make_test_set.sh: $(( $(wc -l < "$OUT/manifest.tsv") - 1 )) recordings in $OUT"
