@@ -129,6 +129,7 @@ void VariantMetrics::add_speed(const planner::TickOutput& out) {
       if (!db_->skeleton().is_end_site[j])
         peak = std::max(peak, double(planner::quat_to_rotation_vector(out.local_rotations[j] * last_local_[j].conjugate()).norm()) * db_->fps());
   std::copy(out.local_rotations.begin(), out.local_rotations.end(), last_local_.begin());
+  if (have_last_) tick_peaks_.push_back(peak);
   have_last_ = true;
   if (out.jumped) {
     if (ticks_since_jump_ <= kTransitionWindow) transition_peaks_.push_back(current_peak_);
@@ -199,6 +200,11 @@ nlohmann::json VariantMetrics::report(double captured_p99) const {
   Percentiles plan = percentiles(plan_ms_);
   Percentiles plan_cpu = percentiles(plan_cpu_ms_);
   Percentiles peaks = percentiles(transition_peaks_);
+  // Every tick's window, jump or not (weight ramps and gaze turns between jumps count here).
+  std::vector<double> windows;
+  for (std::size_t i = 0; i + kTransitionWindow < tick_peaks_.size(); ++i)
+    windows.push_back(*std::max_element(tick_peaks_.begin() + i, tick_peaks_.begin() + i + kTransitionWindow + 1));
+  Percentiles all_windows = percentiles(windows);
   Percentiles reach = percentiles(reach_ratio_);
   double travel = 0;
   for (double t : root_travel_far_m_) travel += t;
@@ -212,6 +218,7 @@ nlohmann::json VariantMetrics::report(double captured_p99) const {
       {"wall_penetrations", wall_penetrations_},
       {"root_travel_far_m", travel},
       {"transition_speed_ratio", captured_p99 > 0 ? peaks.p99 / captured_p99 : 0.0},
+      {"speed_ratio_all_ticks", captured_p99 > 0 ? all_windows.p99 / captured_p99 : 0.0},
       {"foot_slide_max_cm", foot_slide_max_m_ * 100.0},
       {"plan_ms", {{"p50", plan.median}, {"p99", plan.p99}}},
       {"plan_cpu_ms", {{"p50", plan_cpu.median}, {"p99", plan_cpu.p99}}},

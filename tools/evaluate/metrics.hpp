@@ -50,6 +50,7 @@ class VariantMetrics {
   std::vector<int> feet_;
   int head_ = -1, chest_ = 0;
   std::vector<double> reach_ratio_, fingertip_error_mm_, plan_ms_, plan_cpu_ms_, transition_peaks_, root_travel_far_m_;
+  std::vector<double> tick_peaks_;  // peak joint speed of every tick
   std::size_t pointing_ticks_ = 0, touching_ticks_ = 0, overextended_ticks_ = 0;
   std::size_t wall_penetrations_ = 0, limit_elbow_ = 0, limit_wrist_ = 0, limit_neck_ = 0;
   double foot_slide_max_m_ = 0;
