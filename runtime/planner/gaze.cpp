@@ -63,6 +63,18 @@ Eigen::Quaternionf Gaze::limit_to_neck_range(const Eigen::Quaternionf& turn, con
   return Eigen::Quaternionf::Identity().slerp(lo, turn);
 }
 
+bool Gaze::keep_head_in_range(std::span<Eigen::Quaternionf> local,
+                              std::span<const Eigen::Quaternionf> model_rotations) const {
+  if (head_ < 0) return false;
+  Eigen::Quaternionf rel = model_rotations[chest_].conjugate() * model_rotations[head_];
+  float angle = Eigen::AngleAxisf(rel).angle();
+  if (angle <= settings_.max_angle_rad) return false;
+  Eigen::Quaternionf head_world = model_rotations[chest_] * Eigen::Quaternionf::Identity().slerp(settings_.max_angle_rad / angle, rel);
+  Eigen::Quaternionf parent_world = model_rotations[head_] * local[head_].conjugate();
+  local[head_] = (parent_world.conjugate() * head_world).normalized();
+  return true;
+}
+
 void Gaze::apply(const Eigen::Vector3f& target_world, float dt_s, std::span<Eigen::Quaternionf> local,
                  std::span<const Eigen::Vector3f> model_positions, std::span<const Eigen::Quaternionf> model_rotations,
                  bool jumped) {

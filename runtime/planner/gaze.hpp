@@ -43,6 +43,10 @@ class Gaze {
              std::span<const Eigen::Vector3f> model_positions, std::span<const Eigen::Quaternionf> model_rotations,
              bool jumped = false);
 
+  // After a transition's blend (which may turn the head further than apply() would): turns the
+  // head back into its range on the chest. True when it changed the pose (FK is then stale).
+  bool keep_head_in_range(std::span<Eigen::Quaternionf> local, std::span<const Eigen::Quaternionf> model_rotations) const;
+
   // Where the face points for a head rotation (model space).
   Eigen::Vector3f face_forward(const Eigen::Quaternionf& head_rotation) const { return head_rotation * forward_local_; }
 

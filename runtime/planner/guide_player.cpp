@@ -92,6 +92,7 @@ Result<std::unique_ptr<GuidePlayer>> GuidePlayer::create(const motion::MotionDat
   for (int j = 0; j < s.joint_count(); ++j)
     if (is_foot(s.names[j]))
       for (int k = j; k >= 0; k = s.parents[k]) player->inertializer_.keep_halflife(k);
+  if (auto neck = s.find("Neck")) player->inertializer_.keep_halflife(*neck);
   return player;
 }
 
@@ -296,6 +297,7 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   }
   inertializer_.apply(dt_s_, root_, local_);
   forward_kinematics();
+  if (inertializer_.active() && gaze_.keep_head_in_range(local_, model_rotations_)) forward_kinematics();
   keep_arm_out_of_wall();
   remember_output();
 
