@@ -106,7 +106,11 @@ std::string jsgf_text(Builder& b, const GrammarOptions& options) {
   for (const std::string& f : fillers) weighted.push_back("/" + weight_text(options.garbage_weight) + "/ " + f);
   std::string text = "#JSGF V1.0;\ngrammar kiosk;\n";
   text += "public <utterance> = " + top + ";\n";
-  text += "<request> = [please] [<prefix>] [the] <destination> [<suffix>];\n";
+  // With a garbage loop, the destination slot has it as an alternative too: a carrier phrase
+  // around something that is no destination ("where is my phone") then names nothing.
+  const bool slot = !fillers.empty() && options.garbage_in_destination_slot;
+  text += std::string("<request> = [please] [<prefix>] [the] ") + (slot ? "(<destination> | <garbage>)" : "<destination>") +
+          " [<suffix>];\n";
   text += "<prefix> = " + alternatives(to_strings(carrier_prefixes())) + ";\n";
   text += "<suffix> = " + alternatives(to_strings(carrier_suffixes())) + ";\n";
   text += "<destination> = " + alternatives(names) + ";\n";

@@ -1,7 +1,7 @@
 // The recognition grammar (JSGF) generated from the map's destinations:
 //
 //   public <utterance> = <request> | <garbage>;
-//   <request> = [please] [<prefix>] [the] <destination> [<suffix>];
+//   <request> = [please] [<prefix>] [the] (<destination> | <garbage>) [<suffix>];
 //   <destination> = central library | library | books | ... ;   (names and speech aliases)
 //   <garbage> = <filler>+;   <filler> = /W/ hello | /W/ what | ...   (common words, a phone
 //                                                                   loop, or both)
@@ -47,7 +47,8 @@ struct GrammarOptions {
   GarbageKind garbage = GarbageKind::phones;
   // JSGF weight of every garbage word (a probability-like cost per word or phone of the loop):
   // higher rejects more, and takes more in-grammar requests with it.
-  double garbage_weight = 1e-6;  // tuned on the "tune" split (README)
+  bool garbage_in_destination_slot = true;  // "(<destination> | <garbage>)" after the carrier
+  double garbage_weight = 1e-8;  // tuned on the "tune" split (README)
 };
 
 struct Grammar {

@@ -44,7 +44,7 @@ struct UtteranceEvidence {
 struct RejectionThresholds {
   std::int32_t min_speech_ms = 200;
   std::int32_t min_destination_ms = 150;
-  float max_garbage_share = 0.3f;  // garbage_ms / speech_ms
+  float max_garbage_share = 0.3f;  // garbage_ms / speech_ms; tuned with garbage_weight (README)
 };
 
 enum class Verdict { accepted, garbage, mostly_garbage, too_short, destination_too_short };

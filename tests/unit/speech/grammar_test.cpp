@@ -67,7 +67,7 @@ TEST(Grammar, JsgfHasCarrierPhrasesDestinationsAndGarbage) {
   EXPECT_FALSE(std::binary_search(g->garbage_words.begin(), g->garbage_words.end(), "the"));  // a carrier word
   EXPECT_EQ(j.rfind("#JSGF V1.0;\ngrammar kiosk;\n", 0), 0u);
   EXPECT_NE(j.find("public <utterance> = <request> | <garbage>;"), std::string::npos);
-  EXPECT_NE(j.find("<request> = [please] [<prefix>] [the] <destination> [<suffix>];"), std::string::npos);
+  EXPECT_NE(j.find("<request> = [please] [<prefix>] [the] (<destination> | <garbage>) [<suffix>];"), std::string::npos);
   EXPECT_NE(j.find("take me to"), std::string::npos);
   EXPECT_NE(j.find("where is"), std::string::npos);
   EXPECT_NE(j.find("<suffix> = please"), std::string::npos);
@@ -122,7 +122,7 @@ TEST(Grammar, PhoneLoopGarbageAddsOneWordPerPhone) {
   EXPECT_EQ(g->added_words.front().phones, "AA");
   EXPECT_NE(g->jsgf.find("ph_zh"), std::string::npos);
   EXPECT_EQ(g->garbage_words.size(), 39u);
-  EXPECT_NE(g->jsgf.find("/0.00000100/ ph_aa"), std::string::npos);  // the default weight, 1e-6
+  EXPECT_NE(g->jsgf.find("/0.0000000100/ ph_aa"), std::string::npos);  // the default weight, 1e-8
 }
 
 TEST(Grammar, UnknownWordIsGluedFromDictionaryPiecesWithAWarning) {

@@ -1,0 +1,7 @@
+# Speech benchmark: the full held-out synthetic set (tools/speech/make_test_set.sh, made once per
+# build folder) through the recognizer; accuracy, rejection, real-time factor and end of speech
+# -> destination latency as counters. Never asserts.
+kiosk_add_bench(speech SOURCES speech_bench.cpp LIBS kiosk_speech_eval kiosk_speech)
+if(TARGET bench_speech)
+  add_dependencies(bench_speech listen default_map)
+endif()
