@@ -9,15 +9,15 @@ namespace {
 
 TEST(SpscQueue, FullAndEmptyAreRefused) {
   SpscQueue<int, 4> q;
-  int v = 0;
-  EXPECT_FALSE(q.try_pop(v));
-  for (int i = 0; i < 4; ++i) EXPECT_TRUE(q.try_push(i));
-  EXPECT_FALSE(q.try_push(99));
+  EXPECT_FALSE(q.pop());
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(q.push(i));
+  EXPECT_FALSE(q.push(99));
   for (int i = 0; i < 4; ++i) {
-    ASSERT_TRUE(q.try_pop(v));
-    EXPECT_EQ(v, i);
+    auto v = q.pop();
+    ASSERT_TRUE(v);
+    EXPECT_EQ(*v, i);
   }
-  EXPECT_TRUE(q.empty());
+  EXPECT_EQ(q.size(), 0u);
 }
 
 TEST(SpscQueue, TwoThreadsPassEveryItemInOrder) {
@@ -25,16 +25,16 @@ TEST(SpscQueue, TwoThreadsPassEveryItemInOrder) {
   constexpr std::uint64_t kItems = 200000;
   std::thread producer([&] {
     for (std::uint64_t i = 0; i < kItems;)
-      if (q.try_push(i)) ++i;
+      if (q.push(i)) ++i;
   });
-  std::uint64_t expected = 0, v = 0;
+  std::uint64_t expected = 0;
   while (expected < kItems)
-    if (q.try_pop(v)) {
-      ASSERT_EQ(v, expected);
+    if (auto v = q.pop()) {
+      ASSERT_EQ(*v, expected);
       ++expected;
     }
   producer.join();
-  EXPECT_TRUE(q.empty());
+  EXPECT_EQ(q.size(), 0u);
 }
 
 }  // namespace

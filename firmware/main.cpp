@@ -1,0 +1,90 @@
+// guide-appliance: the kiosk program. Boots straight into the guide and runs visits.
+//
+//   guide-appliance --board board/sim/board.toml [--content DIR] [--scenario S]
+//                   [--frames-out DIR] [--frame-every N] [--report R.json] [--duration SECONDS] [--fast]
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "appliance.hpp"
+#include "clock/monotonic_clock.hpp"
+
+namespace {
+
+// As early as a program can note the time: the origin of first_frame_ms.
+const std::int64_t g_process_start_ns = kiosk::hal::MonotonicClock().now_ns();
+
+void usage() {
+  std::fprintf(stderr,
+               "usage: guide-appliance --board BOARD.toml [--content DIR] [--scenario SCENARIO.toml]\n"
+               "                       [--frames-out DIR] [--frame-every N] [--report REPORT.json]\n"
+               "                       [--duration SECONDS] [--fast]\n");
+}
+
+bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* name) -> const char* {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "guide-appliance: %s needs a value\n", name);
+        return nullptr;
+      }
+      return argv[++i];
+    };
+    const char* v = nullptr;
+    if (a == "--fast") o.fast = true;
+    else if (a == "--board" && (v = value("--board"))) o.board = v;
+    else if (a == "--content" && (v = value("--content"))) o.content = v;
+    else if (a == "--scenario" && (v = value("--scenario"))) o.scenario = v;
+    else if (a == "--frames-out" && (v = value("--frames-out"))) o.frames_out = v;
+    else if (a == "--report" && (v = value("--report"))) o.report = v;
+    else if (a == "--frame-every" && (v = value("--frame-every"))) o.frame_every = std::atoi(v);
+    else if (a == "--duration" && (v = value("--duration"))) {
+      char* end = nullptr;
+      double d = std::strtod(v, &end);
+      if (*end || !(d > 0)) {
+        std::fprintf(stderr, "guide-appliance: --duration: \"%s\" is not a positive number of seconds\n", v);
+        return false;
+      }
+      o.duration_s = d;
+    } else {
+      if (a == "--help" || a == "-h") return usage(), false;
+      if (!v) std::fprintf(stderr, "guide-appliance: unknown or incomplete option \"%s\"\n", a.c_str());
+      usage();
+      return false;
+    }
+  }
+  return true;
+}
+
+void on_signal(int) { kiosk::firmware::request_stop(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  kiosk::firmware::ApplianceOptions options;
+  if (!parse(argc, argv, options)) return 2;
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGINT, on_signal);
+  auto appliance = kiosk::firmware::Appliance::boot(options, g_process_start_ns);
+  if (!appliance) {
+    std::fprintf(stderr, "guide-appliance: %s\n", appliance.error().message.c_str());
+    return 1;
+  }
+  auto report = (*appliance)->run();
+  if (!report) {
+    std::fprintf(stderr, "guide-appliance: %s\n", report.error().message.c_str());
+    return 1;
+  }
+  if (!options.report.empty())
+    if (auto s = kiosk::firmware::write_report_json(*report, options.report, (*appliance)->content()); !s) {
+      std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
+      return 1;
+    }
+  std::fprintf(stderr, "guide-appliance: %llu ticks, first frame %.1f ms, %llu overruns, %llu heap allocations in ticks, %zu visits\n",
+               static_cast<unsigned long long>(report->ticks), report->first_frame_ms,
+               static_cast<unsigned long long>(report->overruns),
+               static_cast<unsigned long long>(report->heap_allocations_in_ticks), report->visits.size());
+  return 0;
+}

@@ -1,0 +1,5 @@
+# Unit tests of the appliance's logic: the guide state machine, the fixed-period loop, the
+# board config reader and the stage timer (firmware/).
+kiosk_add_test(firmware_test
+  SOURCES state_machine_test.cpp tick_loop_test.cpp board_config_test.cpp stage_timer_test.cpp
+  LIBS kiosk_firmware)
