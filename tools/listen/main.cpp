@@ -62,7 +62,10 @@ void print_selection(const Selection& s, const std::vector<DestinationSpeech>& d
     j["confidence"] = r ? r->confidence : 0.0f;
     j["rtf"] = s.rtf();
     j["verdict"] = r ? std::string(verdict_name(r->verdict)) : "silence";
-    j["utterances"] = s.utterances.size();
+    j["utterances"] = nlohmann::ordered_json::array();
+    for (const RecognitionResult& u : s.utterances)
+      j["utterances"].push_back({{"text", u.text}, {"verdict", std::string(verdict_name(u.verdict))},
+                                 {"speech_ms", u.speech_ms}, {"garbage_ms", u.garbage_ms}});
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
