@@ -76,6 +76,15 @@ struct RunReport {
   std::vector<Visit> visits;
   double tracking_max_us = 0;
   TrackingTruth tracking_truth;
+  struct SpeechEntry {
+    std::uint64_t tick = 0;
+    int destination = -1;  // -1: rejected
+    float confidence = 0;
+  };
+  std::vector<SpeechEntry> speech_events;
+  std::size_t sentences_spoken = 0;
+  bool voice_ready = false, speech_ready = false;
+  std::string speech_error;
   std::uint64_t tracking_frames = 0;
   std::uint64_t watchdog_pings = 0;
   double wall_s = 0;

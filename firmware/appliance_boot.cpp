@@ -92,6 +92,7 @@ Status make_runtime(ApplianceParts& p) {
   StateTimings timings{p.board.greet_s, p.board.select_timeout_s, p.board.confirm_timeout_s, p.board.farewell_s};
   p.machine = std::make_unique<GuideStateMachine>(timings, static_cast<int>(p.content.routes.size()));
   p.scene = std::make_unique<GuideScene>(p.content);
+  p.voice = std::make_unique<GuideVoice>(p.content);
 
   const double period_us = 1e6 / p.board.fps;
   // Budgets per stage (µs): the whole tick must fit in budget_share of the period.
@@ -100,6 +101,7 @@ Status make_runtime(ApplianceParts& p) {
   p.loop = std::make_unique<TickLoop>(*p.clock, static_cast<std::int64_t>(1e9 / p.board.fps));
   p.report.states.reserve(4096);
   p.report.visits.reserve(1024);
+  p.report.speech_events.reserve(1024);
   return {};
 }
 
@@ -129,6 +131,24 @@ void start_poster_loader(ApplianceParts& p) {
 }
 
 }  // namespace
+
+// After the first frame: the recogniser on its own thread, then its worker, published to the tick.
+void start_speech(ApplianceParts& p) {
+  if (!p.microphone || p.board.listen_mode == "off") return;
+  p.speech_boot = std::thread([&p] {
+    auto recognizer = speech::Recognizer::create({}, speech::destination_speech(p.content.map.view()));
+    if (!recognizer) {
+      p.speech_error = recognizer.error().message;
+      return;
+    }
+    p.speech = std::make_unique<speech::SpeechWorker>(std::move(*recognizer), *p.microphone, *p.clock);
+    if (Status s = p.speech->start(); !s) {
+      p.speech_error = s.error().message;
+      return;
+    }
+    p.speech_ready.store(true, std::memory_order_release);
+  });
+}
 
 Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& options, std::int64_t process_start_ns) {
   auto parts = std::make_unique<ApplianceParts>();

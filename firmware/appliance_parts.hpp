@@ -10,6 +10,9 @@
 #include "appliance.hpp"
 #include "frame_recorder.hpp"
 #include "guide_scene.hpp"
+#include "guide_voice.hpp"
+#include "speech/destination_speech.hpp"
+#include "speech/speech_worker.hpp"
 #include "hal/audio.hpp"
 #include "hal/clock.hpp"
 #include "hal/display.hpp"
@@ -38,6 +41,8 @@ struct ApplianceParts {
   ~ApplianceParts() {
     if (visitor) visitor->stop();
     if (poster_loader.joinable()) poster_loader.join();
+    if (speech_boot.joinable()) speech_boot.join();
+    if (speech) speech->stop();
   }
 
   ApplianceOptions options;
@@ -74,6 +79,14 @@ struct ApplianceParts {
   std::unique_ptr<render::Image> poster;
   bool poster_uploaded = false;
 
+  std::unique_ptr<GuideVoice> voice;
+  // Speech: the recogniser is made on speech_boot (pocketsphinx takes ~0.2 s to load) and the
+  // worker published through speech_ready; until then the kiosk is buttons only.
+  std::thread speech_boot;
+  std::unique_ptr<speech::SpeechWorker> speech;
+  std::atomic<bool> speech_ready{false};
+  std::string speech_error;
+
   RunReport report;
   std::int64_t duration_ns = 0;     // 0: forever
   std::int64_t start_ns = 0;        // the loop's first tick (clock time)
@@ -81,5 +94,8 @@ struct ApplianceParts {
   Eigen::Vector3f default_visitor = {0.6f, 0.0f, 1.5f};
   std::int64_t last_ping_real_ns = 0;
 };
+
+// Started after the first frame (appliance_boot.cpp): the recogniser and its worker.
+void start_speech(ApplianceParts& parts);
 
 }  // namespace kiosk::firmware

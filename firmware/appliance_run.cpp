@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 
 #include "alloc_counter.hpp"
 #include "appliance_parts.hpp"
 #include "clock/monotonic_clock.hpp"
 #include "sim/scenario.hpp"
+#include "sim/sim_audio.hpp"
 
 namespace kiosk::firmware {
 namespace {
@@ -24,6 +26,14 @@ double distance_to_leg(const map::Leg& leg, const Eigen::Vector3f& p) {
   return (a + t * ab - p).norm();
 }
 
+// The sim speaker's recording beside the frames, for the video.
+void save_voice(ApplianceParts& p) {
+  auto* sim_sink = dynamic_cast<hal::sim::SimAudioSink*>(p.speaker.get());
+  if (!sim_sink || p.options.frames_out.empty()) return;
+  if (Status s = sim_sink->save((p.options.frames_out / "voice.wav").string()); !s)
+    std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
+}
+
 }  // namespace
 
 void request_stop() { g_stop.store(true, std::memory_order_relaxed); }
@@ -37,10 +47,11 @@ class TickRunner {
 
  private:
   void read_inputs(std::int64_t now_ns, StateInputs& in);
-  void apply(const StateActions& actions, std::uint64_t tick);
-  Status draw();
+  void apply(const StateActions& actions, std::uint64_t tick, std::int64_t now_ns);
+  Status draw(std::int64_t now_ns);
   void note_progress();
   void check_tracking(double now_s);
+  void hear(StateInputs& in);
 
   ApplianceParts& p_;
   std::uint64_t tick_ = 0;
@@ -67,8 +78,11 @@ void TickRunner::read_inputs(std::int64_t now_ns, StateInputs& in) {
   }
 }
 
-void TickRunner::apply(const StateActions& a, std::uint64_t tick) {
-  if (a.stop_route) p_.player->stop_route();
+void TickRunner::apply(const StateActions& a, std::uint64_t tick, std::int64_t now_ns) {
+  if (a.stop_route) {
+    p_.player->stop_route();
+    p_.voice->stop(p_.speaker.get(), now_ns);
+  }
   if (!a.motion_state.empty()) (void)p_.player->play_state(a.motion_state);
   if (a.state_changed && p_.report.states.size() < p_.report.states.capacity())
     p_.report.states.push_back({tick, p_.machine->state()});
@@ -79,6 +93,7 @@ void TickRunner::apply(const StateActions& a, std::uint64_t tick) {
       if (p_.report.visits.size() < p_.report.visits.capacity())
         p_.report.visits.push_back({a.start_route_to, static_cast<int>(route.legs.size()), 0, false, tick});
       p_.was_explaining = true;
+      p_.voice->begin_route(a.start_route_to);
     }
   }
 }
@@ -100,6 +115,25 @@ void TickRunner::note_progress() {
   t.distance_max_mm = std::max(t.distance_max_mm, mm);
 }
 
+// Speech hand-off: tell the worker when to listen, take what it heard.
+void TickRunner::hear(StateInputs& in) {
+  if (!p_.speech_ready.load(std::memory_order_acquire)) return;
+  speech::SpeechWorker& w = *p_.speech;
+  w.set_push_to_talk(p_.talk_held);
+  w.set_presence(in.present);
+  // Always listening only while a request makes sense and the guide is not speaking itself
+  // (the sim has no echo, a real room does: there is no echo canceller yet).
+  w.set_always_listening(p_.board.listen_mode == "presence" && p_.machine->wants_speech() &&
+                         p_.machine->state() != GuideState::kExplain);
+  while (auto e = w.poll()) {
+    if (e->kind == speech::SpeechEvent::Kind::heard) in.heard_destination = e->destination;
+    if (e->kind == speech::SpeechEvent::Kind::heard || e->kind == speech::SpeechEvent::Kind::rejected)
+      if (p_.report.speech_events.size() < p_.report.speech_events.capacity())
+        p_.report.speech_events.push_back({tick_, e->kind == speech::SpeechEvent::Kind::heard ? e->destination : -1,
+                                           e->confidence});
+  }
+}
+
 void TickRunner::check_tracking(double now_s) {
   if (!p_.truth_person || !visitor_.present) return;
   Eigen::Vector2f now_xz, before_xz;
@@ -113,13 +147,14 @@ void TickRunner::check_tracking(double now_s) {
   t.error_max_cm = std::max(t.error_max_cm, cm);
 }
 
-Status TickRunner::draw() {
+Status TickRunner::draw(std::int64_t now_ns) {
   render::RenderFrame frame;
   const planner::TickOutput& out = p_.player->output();
-  const render::CharacterPose pose{out.model_positions_m, out.model_rotations};
+  const render::CharacterPose pose{out.model_positions_m, out.model_rotations, p_.voice->mouth_open(now_ns)};
   frame.character = &pose;
   frame.show_poster = p_.board.show_poster && p_.poster_uploaded;
-  SceneInputs in{p_.machine.get(), &out, p_.player->explaining(), {}, p_.talk_held};
+  SceneInputs in{p_.machine.get(), &out, p_.player->explaining(), p_.talk_held,
+                 p_.voice->ready(), p_.voice->subtitle_leg(), p_.voice->subtitle(now_ns)};
   frame.overlays = p_.scene->scene(in);
   if (Status s = p_.display->begin_frame(); !s) return s;
   const hal::DisplaySize size = p_.display->size();
@@ -150,6 +185,7 @@ Status TickRunner::tick(std::int64_t now_ns) {
   in.present = p_.presence_line || visitor_.present;
   in.passer_by = !in.present && visitor_.people_seen > 0;
   t.end(Stage::kTracking);
+  hear(in);
   t.end(Stage::kSpeech);
   in.explanation_done = p_.was_explaining && !p_.player->explaining();
   if (in.explanation_done) {
@@ -158,14 +194,15 @@ Status TickRunner::tick(std::int64_t now_ns) {
   }
   const StateActions& actions = p_.machine->step(in);
   if (actions.stop_route) p_.was_explaining = false;
-  apply(actions, tick_);
+  apply(actions, tick_, now_ns);
   t.end(Stage::kState);
   p_.player->plan_ahead();
   t.end(Stage::kPlanner);
   p_.player->tick(visitor_.present ? visitor_.position_world() : p_.default_visitor);
+  p_.voice->update(p_.player->output(), p_.player->explaining(), p_.speaker.get(), now_ns);
   note_progress();
   t.end(Stage::kPose);
-  if (Status s = draw(); !s) return s;
+  if (Status s = draw(now_ns); !s) return s;
   t.end(Stage::kRender);
   if (Status s = p_.display->present(); !s) return s;
   t.end(Stage::kPresent);
@@ -186,6 +223,8 @@ Result<RunReport> Appliance::run() {
   p.report.first_frame_ms = static_cast<double>(real_now_ns() - p.process_start_ns) * 1e-6;
   p.report.boot_ms.emplace_back("first_frame", p.report.first_frame_ms);
   p.notifier->ready("guide on the wall, attract");
+  p.voice->start_synthesis({});
+  start_speech(p);
   if (p.recorder) (void)p.recorder->capture(*p.display, 0);
   if (p.poster_loader.joinable()) p.poster_loader.join();
   if (p.poster) p.poster_uploaded = static_cast<bool>(p.renderer->set_poster(p.poster->rgba, p.poster->width, p.poster->height));
@@ -213,6 +252,8 @@ Result<RunReport> Appliance::run() {
   }
   p.notifier->stopping();
   p.visitor->stop();
+  if (p.speech) p.speech->stop();
+  save_voice(p);
   RunReport& r = p.report;
   r.ticks = ticks;
   r.overruns = p.loop->overruns();
@@ -221,6 +262,10 @@ Result<RunReport> Appliance::run() {
   for (std::size_t s = 0; s < kStageCount; ++s) r.stages[s] = p.timer->summary(static_cast<Stage>(s));
   r.tracking_max_us = p.visitor->max_track_us();
   r.tracking_frames = p.visitor->frames();
+  r.sentences_spoken = p.voice->sentences_spoken();
+  r.voice_ready = p.voice->ready();
+  r.speech_ready = p.speech_ready.load();
+  r.speech_error = p.speech_error;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

@@ -31,7 +31,11 @@ Status open_sim_backends(ApplianceParts& p, const hal::sim::Scenario& scenario) 
     if (!mic) return mic.error();
     p.microphone = std::move(*mic);
   }
-  if (p.board.audio_playback_backend == "sim") p.speaker = std::make_unique<hal::sim::SimAudioSink>(22050);
+  if (p.board.audio_playback_backend == "sim") {
+    auto sink = std::make_unique<hal::sim::SimAudioSink>(22050);  // espeak-ng's rate
+    sink->reserve_seconds(scenario.duration_s + 30);
+    p.speaker = std::move(sink);
+  }
   return {};
 }
 

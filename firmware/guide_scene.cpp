@@ -75,8 +75,8 @@ void GuideScene::route_overlay(const PlannedRoute& route, const SceneInputs& in,
   }
   traced_.push_back(route.polyline[leg + 1]);
   s.current_leg = {traced_, total_m > 0 ? done_m / total_m : 1.0f};
-  s.subtitles = {in.subtitle_en.empty() ? std::string_view(route.legs[leg].text_en) : in.subtitle_en,
-                 route.legs[leg].text_ja};
+  if (!in.voiced) s.subtitles = {route.legs[leg].text_en, route.legs[leg].text_ja};
+  else if (in.spoken_leg >= 0 && in.spoken_leg < n) s.subtitles = {in.spoken_en, route.legs[in.spoken_leg].text_ja};
   s.glow = {pose.phase == planner::Phase::kTrace, pose.target_world_m, std::clamp(pose.correction_weight * 1.5f, 0.3f, 1.0f)};
 }
 

@@ -21,8 +21,10 @@ struct SceneInputs {
   const GuideStateMachine* machine = nullptr;
   const planner::TickOutput* pose = nullptr;
   bool explaining = false;          // the player is on the route
-  std::string_view subtitle_en;     // overrides the leg's sentence (e.g. as far as it is spoken)
-  bool listening = false;           // the microphone is open: shown in the list's title
+  bool listening = false;           // push-to-talk is held: shown in the list's title
+  bool voiced = false;              // the guide speaks: subtitles follow its sentence, word by word
+  int spoken_leg = -1;              // the leg whose sentence is spoken (voiced)
+  std::string_view spoken_en;       // that sentence as far as it is spoken (voiced)
 };
 
 class GuideScene {
@@ -48,7 +50,7 @@ class GuideScene {
   std::vector<render::Marker> markers_;   // [0] you are here, [1] the destination (label set per route)
   std::vector<Eigen::Vector3f> traced_;
   std::vector<std::string> confirm_titles_;  // by destination
-  std::string list_title_ = "Where would you like to go?  (up / down, select)";
+  std::string list_title_ = "Where would you like to go?";
   std::string listening_title_ = "Listening...  say where you would like to go";
   std::string explaining_title_ = "The way to";
   std::vector<std::string> destination_title_;  // by destination: "The way to the Library"

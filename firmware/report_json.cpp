@@ -57,6 +57,14 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
                               {"error_mean_cm", r.tracking_truth.error_sum_cm / r.tracking_truth.samples},
                               {"error_max_cm", r.tracking_truth.error_max_cm}};
   j["watchdog_pings"] = r.watchdog_pings;
+  j["voice"] = {{"ready", r.voice_ready}, {"sentences_spoken", r.sentences_spoken}};
+  nlohmann::json heard = nlohmann::json::array();
+  for (const auto& e : r.speech_events)
+    heard.push_back({{"tick", e.tick},
+                     {"destination", e.destination >= 0 ? nlohmann::json(std::string(map.text(map.destinations()[static_cast<std::size_t>(e.destination)].id)))
+                                                        : nlohmann::json(nullptr)},
+                     {"confidence", e.confidence}});
+  j["speech"] = {{"ready", r.speech_ready}, {"error", r.speech_error}, {"heard", heard}};
   j["wall_s"] = r.wall_s;
   return write_file_atomic(file.string(), j.dump(2) + "\n");
 }

@@ -45,6 +45,8 @@ class SimAudioSink final : public AudioSink {
   int rate_hz() const override { return rate_hz_; }
   // Mixes the samples into the recording from start_ns on (overlaps add, saturating).
   Status play(std::int64_t start_ns, std::span<const std::int16_t> samples) override;
+  // Room for `seconds` of recording, so that play() does not allocate within it (the loop).
+  void reserve_seconds(double seconds) { samples_.reserve(static_cast<std::size_t>(seconds * rate_hz_)); }
   // Cuts everything after now_ns (what was playing and what was queued).
   void stop(std::int64_t now_ns) override;
 

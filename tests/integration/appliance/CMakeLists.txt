@@ -3,7 +3,7 @@
 # heap allocation in ticks), the systemd notify contract on a socket the test binds, and the
 # refusals of malformed board and scenario files.
 kiosk_add_test(appliance_test
-  SOURCES appliance_visit_test.cpp appliance_notify_test.cpp appliance_errors_test.cpp
+  SOURCES appliance_visit_test.cpp appliance_notify_test.cpp appliance_errors_test.cpp appliance_speech_test.cpp
   LIBS kiosk_core nlohmann_json::nlohmann_json
   LABELS integration)
 if(TARGET appliance_test)
