@@ -30,7 +30,7 @@ nlohmann::json* LibraryVisit::report_ = nullptr;
 TEST_F(LibraryVisit, RunsToTheEndAndWritesItsReport) {
   ASSERT_EQ(run_->exit_code, 0) << run_->output;
   ASSERT_FALSE(report_->is_discarded());
-  EXPECT_GE((*report_)["ticks"].get<int>(), 1000);
+  EXPECT_GE((*report_)["ticks"].get<int>(), 1000) << "a visit of 34 s is 1,020 ticks";
   EXPECT_EQ((*report_)["overruns"].get<int>(), 0) << "--fast never overruns its simulated clock";
   for (const char* key : {"first_frame_ms", "ticks", "overruns", "heap_allocations_in_ticks", "states", "stages", "visits"})
     EXPECT_TRUE(report_->contains(key)) << key;
