@@ -84,6 +84,7 @@ void GuideStateMachine::step_attract(const StateInputs& in) {
 void GuideStateMachine::step_greet(const StateInputs& in) {
   if (!in.present) return enter(GuideState::kAttract, in.now_s);
   if (any_button(in) || in.heard_destination >= 0 || in.now_s - entered_s_ >= timings_.greet_s) {
+    highlighted_ = 0;  // a new visitor starts at the top of the list
     enter(GuideState::kSelect, in.now_s);
     step_select(in);  // the press or the request that ended the greeting counts
   }

@@ -52,6 +52,9 @@ TEST(GuideStateMachine, AWholeVisitByButtons) {
   d.in.present = false, d.step();
   d.in.present = true, d.step();
   EXPECT_EQ(d.m.state(), GuideState::kGreet) << "a new visitor is";
+  d.run(3.1);
+  EXPECT_EQ(d.m.state(), GuideState::kSelect);
+  EXPECT_EQ(d.m.highlighted(), 0) << "and starts at the top of the list";
 }
 
 TEST(GuideStateMachine, TheVisitorLeavingMidExplanationStopsTheRoute) {

@@ -1,0 +1,5 @@
+kiosk_add_bench(appliance SOURCES appliance_bench.cpp LIBS kiosk_core nlohmann_json::nlohmann_json)
+if(TARGET bench_appliance)
+  target_compile_definitions(bench_appliance PRIVATE KIOSK_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  add_dependencies(bench_appliance guide-appliance default_motion default_map)
+endif()
