@@ -96,7 +96,7 @@ Status make_runtime(ApplianceParts& p) {
 
   const double period_us = 1e6 / p.board.fps;
   // Budgets per stage (µs): the whole tick must fit in budget_share of the period.
-  std::array<double, kStageCount> budgets{500, 200, 200, 200, 4000, 1500, period_us * 0.6, 5000};
+  std::array<double, kStageCount> budgets{500, 200, 200, 200, 4000, 1500, 2000, period_us * 0.6, 5000};
   p.timer = std::make_unique<StageTimer>(16384, budgets);
   p.loop = std::make_unique<TickLoop>(*p.clock, static_cast<std::int64_t>(1e9 / p.board.fps));
   p.report.states.reserve(4096);

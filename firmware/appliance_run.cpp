@@ -48,6 +48,7 @@ class TickRunner {
  private:
   void read_inputs(std::int64_t now_ns, StateInputs& in);
   void apply(const StateActions& actions, std::uint64_t tick, std::int64_t now_ns);
+  void start_route(const StateActions& actions, std::uint64_t tick);
   Status draw(std::int64_t now_ns);
   void note_progress();
   void check_tracking(double now_s);
@@ -86,6 +87,10 @@ void TickRunner::apply(const StateActions& a, std::uint64_t tick, std::int64_t n
   if (!a.motion_state.empty()) (void)p_.player->play_state(a.motion_state);
   if (a.state_changed && p_.report.states.size() < p_.report.states.capacity())
     p_.report.states.push_back({tick, p_.machine->state()});
+}
+
+// Planner stage: a new route plans its first leg here (the rest is planned ahead, leg by leg).
+void TickRunner::start_route(const StateActions& a, std::uint64_t tick) {
   if (a.start_route_to >= 0) {
     const PlannedRoute& route = p_.content.routes[static_cast<std::size_t>(a.start_route_to)];
     const Eigen::Vector3f at = visitor_.present ? visitor_.position_world() : p_.default_visitor;
@@ -196,12 +201,14 @@ Status TickRunner::tick(std::int64_t now_ns) {
   if (actions.stop_route) p_.was_explaining = false;
   apply(actions, tick_, now_ns);
   t.end(Stage::kState);
+  start_route(actions, tick_);
   p_.player->plan_ahead();
   t.end(Stage::kPlanner);
   p_.player->tick(visitor_.present ? visitor_.position_world() : p_.default_visitor);
-  p_.voice->update(p_.player->output(), p_.player->explaining(), p_.speaker.get(), now_ns);
   note_progress();
   t.end(Stage::kPose);
+  p_.voice->update(p_.player->output(), p_.player->explaining(), p_.speaker.get(), now_ns);
+  t.end(Stage::kVoice);
   if (Status s = draw(now_ns); !s) return s;
   t.end(Stage::kRender);
   if (Status s = p_.display->present(); !s) return s;

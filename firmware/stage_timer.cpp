@@ -5,8 +5,8 @@
 namespace kiosk::firmware {
 
 std::string_view stage_name(Stage s) {
-  static constexpr std::array<std::string_view, kStageCount> kNames{"input",   "tracking", "speech", "state",
-                                                                     "planner", "pose",     "render", "present"};
+  static constexpr std::array<std::string_view, kStageCount> kNames{"input", "tracking", "speech", "state", "planner",
+                                                                     "pose",  "voice",    "render", "present"};
   return kNames[static_cast<std::size_t>(s)];
 }
 

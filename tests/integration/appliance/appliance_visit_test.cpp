@@ -66,7 +66,7 @@ TEST_F(LibraryVisit, AllocatesNothingInTicks) {
 }
 
 TEST_F(LibraryVisit, TimesEveryStage) {
-  for (const char* stage : {"input", "tracking", "speech", "state", "planner", "pose", "render", "present"}) {
+  for (const char* stage : {"input", "tracking", "speech", "state", "planner", "pose", "voice", "render", "present"}) {
     const auto& s = (*report_)["stages"][stage];
     EXPECT_EQ(s["samples"], (*report_)["ticks"]) << stage;
     EXPECT_LE(s["p50_us"].get<double>(), s["p99_us"].get<double>()) << stage;
