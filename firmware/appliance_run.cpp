@@ -8,6 +8,7 @@
 #include "alloc_counter.hpp"
 #include "appliance_parts.hpp"
 #include "clock/monotonic_clock.hpp"
+#include "planner/route_segments.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sim_audio.hpp"
 
@@ -17,14 +18,6 @@ namespace {
 std::atomic<bool> g_stop{false};
 
 std::int64_t real_now_ns() { return hal::MonotonicClock().now_ns(); }
-
-// Distance from p to the leg's segment on the wall plane (z = 0), metres.
-double distance_to_leg(const map::Leg& leg, const Eigen::Vector3f& p) {
-  const Eigen::Vector3f a(leg.start_m.x_m, leg.start_m.y_m, 0), b(leg.end_m.x_m, leg.end_m.y_m, 0);
-  const Eigen::Vector3f ab = b - a;
-  const float t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0f, 1.0f) : 0.0f;
-  return (a + t * ab - p).norm();
-}
 
 // The sim speaker's recording beside the frames, for the video.
 void save_voice(ApplianceParts& p) {
@@ -50,6 +43,7 @@ class TickRunner {
   void apply(const StateActions& actions, std::uint64_t tick, std::int64_t now_ns);
   void start_route(const StateActions& actions, std::uint64_t tick);
   Status draw(std::int64_t now_ns);
+  Status submit(const render::RenderFrame& frame);
   void note_progress();
   void check_tracking(double now_s);
   void hear(StateInputs& in);
@@ -113,7 +107,7 @@ void TickRunner::note_progress() {
   v.legs_explained = std::max(v.legs_explained, out.leg + 1);
   if (out.leg >= kMaxLegsReported) return;
   const map::Leg& leg = p_.content.routes[static_cast<std::size_t>(v.destination)].legs[static_cast<std::size_t>(out.leg)];
-  const double mm = 1000.0 * distance_to_leg(leg, out.fingertip_world_m);
+  const double mm = 1000.0 * planner::distance_to_leg(leg, out.fingertip_world_m);
   LegTrace& t = v.legs[static_cast<std::size_t>(out.leg)];
   ++t.trace_ticks;
   t.distance_sum_mm += mm;
@@ -161,6 +155,10 @@ Status TickRunner::draw(std::int64_t now_ns) {
   SceneInputs in{p_.machine.get(), &out, p_.player->explaining(), p_.talk_held,
                  p_.voice->ready(), p_.voice->subtitle_leg(), p_.voice->subtitle(now_ns)};
   frame.overlays = p_.scene->scene(in);
+  return submit(frame);
+}
+
+Status TickRunner::submit(const render::RenderFrame& frame) {
   if (Status s = p_.display->begin_frame(); !s) return s;
   const hal::DisplaySize size = p_.display->size();
   return p_.renderer->render(frame, {p_.display->framebuffer(), size.width_px, size.height_px});
@@ -174,9 +172,7 @@ Status TickRunner::warm_up() {
   frame.character = &pose;
   frame.show_poster = p_.poster_uploaded;
   frame.overlays = p_.scene->everything();
-  if (Status s = p_.display->begin_frame(); !s) return s;
-  const hal::DisplaySize size = p_.display->size();
-  return p_.renderer->render(frame, {p_.display->framebuffer(), size.width_px, size.height_px});
+  return submit(frame);
 }
 
 Status TickRunner::tick(std::int64_t now_ns) {

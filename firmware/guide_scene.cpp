@@ -1,19 +1,13 @@
 #include "guide_scene.hpp"
 
+#include "planner/route_segments.hpp"
+
 #include <algorithm>
 
 namespace kiosk::firmware {
 namespace {
 
 Eigen::Vector3f on_wall(const map::WorldPoint& p) { return {p.x_m, p.y_m, 0.0f}; }
-
-// How far along the leg (0..1) the point's projection lies.
-float progress_on(const map::Leg& leg, const Eigen::Vector3f& p) {
-  const Eigen::Vector3f a = on_wall(leg.start_m), ab = on_wall(leg.end_m) - a;
-  const float len2 = ab.squaredNorm();
-  if (len2 <= 0) return 1.0f;
-  return std::clamp((p - a).dot(ab) / len2, 0.0f, 1.0f);
-}
 
 }  // namespace
 
@@ -67,7 +61,7 @@ void GuideScene::route_overlay(const PlannedRoute& route, const SceneInputs& in,
   // One polyline through the legs up to the current one, revealed as far as the finger got.
   traced_.clear();
   float done_m = 0, total_m = 0;
-  const float progress = pose.phase == planner::Phase::kTrace ? progress_on(route.legs[leg], pose.target_world_m) : 0.0f;
+  const float progress = pose.phase == planner::Phase::kTrace ? planner::progress_along(route.legs[leg], pose.target_world_m) : 0.0f;
   for (int i = 0; i <= leg; ++i) {
     traced_.push_back(route.polyline[i]);
     total_m += route.leg_length_m[i];

@@ -42,4 +42,17 @@ void route_segments(std::span<const map::Leg> legs, const map::BoardRecord& boar
     out.segments.push_back({to_board(leg.start_m, board, out.clamped_points), to_board(leg.end_m, board, out.clamped_points)});
 }
 
+float progress_along(const map::Leg& leg, const Eigen::Vector3f& p) {
+  const Eigen::Vector2f a(leg.start_m.x_m, leg.start_m.y_m), b(leg.end_m.x_m, leg.end_m.y_m);
+  const Eigen::Vector2f d = b - a;
+  const float len2 = d.squaredNorm();
+  if (len2 < 1e-12f) return 1.0f;
+  return std::clamp((p.head<2>() - a).dot(d) / len2, 0.0f, 1.0f);
+}
+
+float distance_to_leg(const map::Leg& leg, const Eigen::Vector3f& p) {
+  const Eigen::Vector3f a(leg.start_m.x_m, leg.start_m.y_m, 0), b(leg.end_m.x_m, leg.end_m.y_m, 0);
+  return (p - (a + progress_along(leg, p) * (b - a))).norm();
+}
+
 }  // namespace kiosk::planner

@@ -4,6 +4,7 @@
 // counted, so the caller can say so.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -26,5 +27,11 @@ Status check_same_board(const map::MapView& map, const motion::MotionDatabase& m
 
 // `out` is overwritten (capacity kept).
 void route_segments(std::span<const map::Leg> legs, const map::BoardRecord& board, RouteSegments& out);
+
+// Parameter in [0, 1] of the point of `leg` (on the wall) nearest to `p`'s (x, y): how far a
+// fingertip or target at p has got along the leg.
+float progress_along(const map::Leg& leg, const Eigen::Vector3f& p);
+// 3-D distance from `p` to `leg` (on the wall plane z = 0), metres.
+float distance_to_leg(const map::Leg& leg, const Eigen::Vector3f& p);
 
 }  // namespace kiosk::planner

@@ -20,7 +20,7 @@ class TraceTracker {
       leg_ = out.leg, progress_ = 0;
     }
     if (explaining && out.phase == planner::Phase::kTrace && leg_ >= 0 && leg_ < int(legs_.size()))
-      progress_ = std::max(progress_, progress_along(legs_[leg_], out.fingertip_world_m));
+      progress_ = std::max(progress_, planner::progress_along(legs_[leg_], out.fingertip_world_m));
     t.leg = leg_, t.legs_done = legs_done_, t.leg_progress = progress_;
   }
 
@@ -49,7 +49,7 @@ void record(Lane& lane, std::span<const map::Leg> legs) {
   if (out.jumped) ++lane.played.jumps;
   if (t.explaining && t.phase == planner::Phase::kTrace && t.leg >= 0 && t.leg < int(legs.size())) {
     ++lane.played.trace_ticks;
-    lane.played.trace_distance_sum_m += distance_to(legs[t.leg], t.fingertip_m);
+    lane.played.trace_distance_sum_m += planner::distance_to_leg(legs[t.leg], t.fingertip_m);
   }
   lane.played.ticks.push_back(std::move(t));
 }
@@ -66,19 +66,6 @@ void bind_pose(const planner::GuidePlayer& player, Playback& out) {
 }
 
 }  // namespace
-
-float progress_along(const map::Leg& leg, const Eigen::Vector3f& p) {
-  const Eigen::Vector2f a(leg.start_m.x_m, leg.start_m.y_m), b(leg.end_m.x_m, leg.end_m.y_m);
-  const Eigen::Vector2f d = b - a;
-  const float len2 = d.squaredNorm();
-  if (len2 < 1e-12f) return 1.0f;
-  return std::clamp((p.head<2>() - a).dot(d) / len2, 0.0f, 1.0f);
-}
-
-float distance_to(const map::Leg& leg, const Eigen::Vector3f& p) {
-  const Eigen::Vector3f a(leg.start_m.x_m, leg.start_m.y_m, 0), b(leg.end_m.x_m, leg.end_m.y_m, 0);
-  return (p - (a + progress_along(leg, p) * (b - a))).norm();
-}
 
 Result<Playback> play_route(const RouteContent& content, std::span<const planner::Variant> variants,
                             const Eigen::Vector3f& visitor, const PlaybackOptions& options) {

@@ -55,11 +55,6 @@ struct PlaybackOptions {
   float max_explain_s = 90;
 };
 
-// Parameter in [0, 1] of the point of `leg` (on the wall) nearest to `p`'s (x, y).
-float progress_along(const map::Leg& leg, const Eigen::Vector3f& p);
-// 3-D distance from `p` to `leg` (on the wall plane z = 0).
-float distance_to(const map::Leg& leg, const Eigen::Vector3f& p);
-
 Result<Playback> play_route(const RouteContent& content, std::span<const planner::Variant> variants,
                             const Eigen::Vector3f& visitor_world, const PlaybackOptions& options = {});
 
