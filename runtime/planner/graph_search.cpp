@@ -8,38 +8,7 @@
 namespace kiosk::planner {
 namespace {
 
-// Min-heap order for std::push_heap / pop_heap.
-bool heap_after(const auto& a, const auto& b) { return a.cost > b.cost; }
-
-constexpr std::uint32_t kNatural = 0xffffffffu;
-
-}  // namespace
-
-GraphSearch::GraphSearch(const motion::MotionDatabase& db, SearchCosts costs)
-    : db_(&db), costs_(costs), dt_s_(1.0f / db.fps()) {
-  std::size_t n = db.frame_count();
-  cost_.assign(n, 0.0f);
-  parent_.assign(n, 0);
-  via_.assign(n, kNatural);
-  stamp_.assign(n, 0);
-  heap_.reserve(n + db.all_transitions().size() + 1);
-  stray_.assign(n, 0.0f);
-  stray_prefix_.assign(n + 1, 0.0);
-  // Where the run of natural frames after a jump ends, for every possible jump destination.
-  run_end_.resize(n);
-  for (std::uint32_t f = 0; f < n; ++f) {
-    std::uint32_t e = f;
-    for (int i = 1; i < costs_.min_frames_after_jump; ++i) {
-      auto next = db.next_frame(e);
-      if (!next) break;
-      e = *next;
-    }
-    run_end_[f] = e;
-  }
-  prepare_jump_costs();
-}
-
-namespace {
+constexpr std::uint32_t kNone = 0xffffffffu;  // no next frame; reached by playing, not a jump
 
 // A frame's local rotations and angular velocities (zero where no frame leads into it).
 struct FrameMotion {
@@ -58,77 +27,125 @@ void frame_motion(const motion::MotionDatabase& db, std::uint32_t f, std::vector
   }
 }
 
-}  // namespace
-
 // The fixed part of every transition's cost: duration-equivalent, joint distance, and how fast
 // the blend would move the joints (the rotation and velocity mismatch at the jump).
-void GraphSearch::prepare_jump_costs() {
-  auto edges = db_->all_transitions();
-  jump_cost_.assign(edges.size(), 0.0f);
-  std::size_t n = static_cast<std::size_t>(db_->joint_count());
+std::vector<float> transition_costs(const motion::MotionDatabase& db, const SearchCosts& costs) {
+  std::vector<float> jump_cost(db.all_transitions().size(), 0.0f);
+  std::size_t n = static_cast<std::size_t>(db.joint_count());
   FrameMotion a{std::vector<Eigen::Quaternionf>(n), std::vector<Eigen::Vector3f>(n)}, b = a;
   std::vector<Eigen::Quaternionf> scratch(n);
-  const auto& end_site = db_->skeleton().is_end_site;
-  for (std::uint32_t f = 0; f < db_->frame_count(); ++f) {
-    auto out = db_->transitions(f);
+  const auto& end_site = db.skeleton().is_end_site;
+  for (std::uint32_t f = 0; f < db.frame_count(); ++f) {
+    auto out = db.transitions(f);
     if (out.empty()) continue;
-    frame_motion(*db_, f, scratch, a);
+    frame_motion(db, f, scratch, a);
     for (std::size_t k = 0; k < out.size(); ++k) {
-      frame_motion(*db_, out[k].to_frame, scratch, b);
+      frame_motion(db, out[k].to_frame, scratch, b);
       float speed = 0;
       for (std::size_t j = 0; j < n; ++j)
         if (!end_site[j])
           speed = std::max(speed, (a.velocities[j] - b.velocities[j]).norm() +
-                                      costs_.offset_speed_per_rad *
+                                      costs.offset_speed_per_rad *
                                           quat_to_rotation_vector(a.rotations[j] * b.rotations[j].conjugate()).norm());
-      jump_cost_[db_->first_transition(f) + k] = costs_.jump_cost_s + costs_.jump_cost_per_m * out[k].distance_m +
-                                                 costs_.jump_cost_per_rad_s * std::max(0.0f, speed - costs_.jump_free_speed_rad_s);
+      jump_cost[db.first_transition(f) + k] = costs.jump_cost_s + costs.jump_cost_per_m * out[k].distance_m +
+                                              costs.jump_cost_per_rad_s * std::max(0.0f, speed - costs.jump_free_speed_rad_s);
     }
   }
+  return jump_cost;
 }
 
-// The stray cost of every frame for this segment, and its running sum (a run's cost is then a
-// difference of two sums: runs are consecutive frames).
-void GraphSearch::prepare_stray(const BoardSegment* segment) {
-  if (segment == nullptr && !stray_active_) return;
-  stray_active_ = segment != nullptr;
-  auto tips = db_->fingertip_board_m();
-  for (std::size_t f = 0; f < stray_.size(); ++f) {
-    stray_[f] = segment ? costs_.stray_weight_per_m * segment->distance(motion::to_eigen(tips[f])) * dt_s_ : 0.0f;
-    stray_prefix_[f + 1] = stray_prefix_[f] + stray_[f];
+// Where the run of natural frames after a jump ends, for every possible jump destination.
+std::vector<std::uint32_t> run_ends(const motion::MotionDatabase& db, int min_frames_after_jump) {
+  std::vector<std::uint32_t> run_end(db.frame_count());
+  for (std::uint32_t f = 0; f < db.frame_count(); ++f) {
+    std::uint32_t e = f;
+    for (int i = 1; i < min_frames_after_jump; ++i) {
+      auto next = db.next_frame(e);
+      if (!next) break;
+      e = *next;
+    }
+    run_end[f] = e;
   }
+  return run_end;
 }
 
-void GraphSearch::push(Item item) {
-  heap_.push_back(item);
-  std::push_heap(heap_.begin(), heap_.end(), heap_after<Item, Item>);
+}  // namespace
+
+GraphSearch::GraphSearch(const motion::MotionDatabase& db, SearchCosts costs)
+    : db_(&db),
+      costs_(costs),
+      dt_s_(1.0f / db.fps()),
+      run_end_(run_ends(db, costs.min_frames_after_jump)),
+      jump_cost_(transition_costs(db, costs)),
+      landmarks_(db, jump_cost_, dt_s_, costs.use_landmarks ? LandmarkBounds::kLandmarks : 0) {
+  std::uint32_t n = db.frame_count();
+  next_.resize(n);
+  edge_begin_.resize(n + 1);
+  for (std::uint32_t f = 0; f < n; ++f) {
+    next_[f] = db.next_frame(f).value_or(kNone);
+    edge_begin_[f] = db.first_transition(f);
+  }
+  edge_begin_[n] = static_cast<std::uint32_t>(db.all_transitions().size());
+  for (const auto& t : db.all_transitions()) edge_to_.push_back(t.to_frame);
+  choice_.assign(n, 0);
+  for (std::uint32_t f = 0; f < n; ++f)
+    if (edge_begin_[f + 1] > edge_begin_[f]) choice_[f] = 1;
+  for (std::uint32_t to : edge_to_) choice_[run_end_[to]] = 1;
+  nodes_.assign(n, Node{0.0f, 0.0f, 0.0f, 0, kNone, 0, 0});
+  heap_.reserve(n + db.all_transitions().size() + 1);
 }
 
-GraphSearch::Item GraphSearch::pop() {
-  std::pop_heap(heap_.begin(), heap_.end(), heap_after<Item, Item>);
-  Item top = heap_.back();
-  heap_.pop_back();
-  return top;
+// How far the frame's fingertip strays from the current segment, as cost (computed once per
+// search, when the search first needs it).
+float GraphSearch::stray(std::uint32_t frame) {
+  if (segment_ == nullptr) return 0.0f;
+  Node& node = nodes_[frame];
+  if (node.stray_stamp != search_id_) {
+    node.stray_stamp = search_id_;
+    node.stray = costs_.stray_weight_per_m * segment_->distance(motion::to_eigen(db_->fingertip_board_m()[frame])) * dt_s_;
+  }
+  return node.stray;
 }
 
-float GraphSearch::run_cost(std::uint32_t first, std::uint32_t last) const {
-  return static_cast<float>(last - first + 1) * dt_s_ + static_cast<float>(stray_prefix_[last + 1] - stray_prefix_[first]);
+// Runs are consecutive frames (at most min_frames_after_jump of them).
+float GraphSearch::run_cost(std::uint32_t first, std::uint32_t last) {
+  float c = static_cast<float>(last - first + 1) * dt_s_;
+  for (std::uint32_t f = first; f <= last; ++f) c += stray(f);
+  return c;
 }
 
 void GraphSearch::relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via) {
-  float c = cost_[from] + edge_cost;
-  if (stamp_[to] == search_id_ && cost_[to] <= c) return;
-  stamp_[to] = search_id_;
-  cost_[to] = c;
-  parent_[to] = from;
-  via_[to] = via;
-  if (heap_.size() < heap_.capacity()) push({c, to});
+  float c = nodes_[from].cost + edge_cost;
+  Node& node = nodes_[to];
+  if (node.stamp == search_id_) {
+    if (node.cost <= c) return;
+  } else {
+    node.stamp = search_id_;
+    node.bound = landmarks_.bound(to);
+  }
+  node.cost = c;
+  node.parent = from;
+  node.via = via;
+  if (!heap_.full()) heap_.push({c + node.bound, to});
 }
 
-// A jump to t.to_frame and the natural frames after it, as one edge to the run's last frame
-// (or to the goal, when the run passes it).
+// Playing on from a frame, as one edge to the next frame where the search has a choice (a frame
+// with jumps out, or one a jump's run ends on) or to the goal: the frames between are played in
+// any path through them, so they need no label of their own.
+void GraphSearch::relax_play(std::uint32_t from, std::uint32_t goal) {
+  float c = 0.0f;
+  std::uint32_t f = from;
+  do {
+    f = next_[f];
+    c += dt_s_ + stray(f);
+  } while (!choice_[f] && f != goal && next_[f] != kNone);
+  relax(from, f, c, kNone);
+}
+
+// A jump to its destination and the natural frames after it, as one edge to the run's last
+// frame (or to the goal, when the run passes it).
 void GraphSearch::relax_jump(std::uint32_t from, std::uint32_t transition, std::uint32_t goal) {
-  std::uint32_t first = db_->all_transitions()[transition].to_frame;
+  std::uint32_t first = edge_to_[transition];
   std::uint32_t last = (goal >= first && goal <= run_end_[first]) ? goal : run_end_[first];
   relax(from, last, jump_cost_[transition] + run_cost(first, last), first);
 }
@@ -136,15 +153,16 @@ void GraphSearch::relax_jump(std::uint32_t from, std::uint32_t transition, std::
 bool GraphSearch::build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames,
                              std::vector<std::uint32_t>& path) const {
   for (std::uint32_t n = to;;) {
-    // Frames n back to via_[n] are a jump's run (consecutive), else n alone was played.
-    std::uint32_t first = via_[n] == kNatural ? n : via_[n];
+    // Frames n back to the first after parent were played on (consecutive), or to via: a jump's run.
+    const Node& node = nodes_[n];
+    std::uint32_t first = node.via != kNone ? node.via : n == from ? n : node.parent + 1;
     for (std::uint32_t f = n;; --f) {
       if (path.size() == max_frames) return false;
       path.push_back(f);
       if (f == first) break;
     }
-    if (n == from && via_[n] == kNatural) break;
-    n = parent_[n];
+    if (n == from && node.via == kNone) break;
+    n = node.parent;
   }
   std::reverse(path.begin(), path.end());
   return true;
@@ -153,32 +171,31 @@ bool GraphSearch::build_path(std::uint32_t from, std::uint32_t to, std::size_t m
 bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegment* segment, std::size_t max_frames,
                          std::vector<std::uint32_t>& path) {
   path.clear();
-  if (from >= db_->frame_count() || to >= db_->frame_count()) return false;
-  prepare_stray(segment);
+  if (from >= nodes_.size() || to >= nodes_.size()) return false;
+  segment_ = segment;
   ++search_id_;
+  landmarks_.set_goal(from, to);
   heap_.clear();
-  stamp_[from] = search_id_;
-  cost_[from] = 0.0f;
-  parent_[from] = from;
-  via_[from] = kNatural;
-  push({0.0f, from});
+  Node& start = nodes_[from];
+  start = Node{0.0f, landmarks_.bound(from), start.stray, from, kNone, search_id_, start.stray_stamp};
+  heap_.push({start.bound, from});
   bool found = false;
   while (!heap_.empty()) {
-    Item item = pop();
-    if (item.cost > cost_[item.frame]) continue;  // a stale entry
-    if (item.frame == to) {
+    auto [key, frame] = heap_.pop();
+    const Node& node = nodes_[frame];
+    if (key > node.cost + node.bound) continue;  // a stale entry
+    if (frame == to) {
       found = true;
       break;
     }
-    if (auto next = db_->next_frame(item.frame)) relax(item.frame, *next, dt_s_ + stray_[*next], kNatural);
-    std::uint32_t first = db_->first_transition(item.frame);
-    std::uint32_t count = static_cast<std::uint32_t>(db_->transitions(item.frame).size());
-    for (std::uint32_t k = 0; k < count; ++k) relax_jump(item.frame, first + k, to);
+    if (next_[frame] != kNone) relax_play(frame, to);
+    for (std::uint32_t e = edge_begin_[frame]; e < edge_begin_[frame + 1]; ++e) relax_jump(frame, e, to);
   }
   if (!found || !build_path(from, to, max_frames, path)) {
     path.clear();
     return false;
   }
+  last_cost_ = nodes_[to].cost;
   return true;
 }
 

@@ -15,9 +15,12 @@
 // one starts (back-to-back jumps make the blended pose drift).
 //   + stray_weight · |fingertip − segment| · dt   when a segment is set: how far the fingertip
 //                                             strays from the leg on the way
-// All buffers are sized once for the database; search() allocates nothing. A search with a
-// segment first computes every frame's stray cost (one pass over the fingertips), so a jump's
-// run costs O(1).
+// The search is A*: LandmarkBounds gives a lower bound on the cost left to the goal, so only
+// frames that could lie on a cheaper path are settled (the path is the one Dijkstra finds).
+// Frames where the search has no choice (no jumps out, no jump's run ending there) get no
+// label: playing on walks past them to the next frame with a choice. All buffers are sized
+// once for the database; search() allocates nothing. A frame's stray cost is computed when
+// the search first reaches it.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +29,8 @@
 #include <vector>
 
 #include "motion/motion_database.hpp"
+#include "planner/frame_heap.hpp"
+#include "planner/landmark_bounds.hpp"
 #include "planner/segment.hpp"
 
 namespace kiosk::planner {
@@ -38,6 +43,7 @@ struct SearchCosts {
   float jump_cost_per_rad_s = 0.3f;
   float jump_free_speed_rad_s = 3.0f;
   float offset_speed_per_rad = 6.4f;  // peak speed of a decaying offset per radian (0.08 s halflife)
+  bool use_landmarks = true;          // false: plain Dijkstra (same paths, more frames settled)
 };
 
 class GraphSearch {
@@ -49,35 +55,45 @@ class GraphSearch {
   // max_frames. `segment`, when given, adds the stray cost.
   bool search(std::uint32_t from, std::uint32_t to, const BoardSegment* segment, std::size_t max_frames,
               std::vector<std::uint32_t>& path);
+  // The cost of the path the last successful search() found.
+  float last_cost() const { return last_cost_; }
 
  private:
-  struct Item {
-    float cost;
-    std::uint32_t frame;
+  // What the search keeps per frame, together (one cache line holds two frames).
+  struct Node {
+    float cost;                 // cheapest cost found from `from`
+    float bound;                // the landmarks' lower bound on the cost left to the goal
+    float stray;                // stray cost of playing this frame for the current segment
+    std::uint32_t parent;
+    std::uint32_t via;          // the jump's destination frame when reached by a jump run
+    std::uint32_t stamp;        // search_id_ when cost/bound/parent/via are this search's
+    std::uint32_t stray_stamp;  // search_id_ when stray is
   };
-  void relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via);
-  void relax_jump(std::uint32_t from, std::uint32_t transition, std::uint32_t goal);
-  void prepare_jump_costs();
-  void prepare_stray(const BoardSegment* segment);
-  float run_cost(std::uint32_t first, std::uint32_t last) const;
-  bool build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
-  void push(Item item);
-  Item pop();
 
+  void relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via);
+  void relax_play(std::uint32_t from, std::uint32_t goal);
+  void relax_jump(std::uint32_t from, std::uint32_t transition, std::uint32_t goal);
+  float stray(std::uint32_t frame);
+  float run_cost(std::uint32_t first, std::uint32_t last);
+  bool build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
+
+  // The graph, copied into flat arrays once: frame f plays next_[f] (kNone at a clip's end) or
+  // jumps along transitions [edge_begin_[f], edge_begin_[f + 1]).
   const motion::MotionDatabase* db_;
   SearchCosts costs_;
   float dt_s_;
-  std::vector<float> cost_;
-  std::vector<std::uint32_t> parent_;
-  std::vector<std::uint32_t> via_;  // the jump's destination frame when reached by a jump run
-  std::vector<std::uint32_t> stamp_;
-  std::vector<Item> heap_;
+  std::vector<std::uint32_t> next_;
+  std::vector<std::uint32_t> edge_begin_;
+  std::vector<std::uint32_t> edge_to_;
   std::vector<std::uint32_t> run_end_;  // last frame of the run after a jump to each frame
   std::vector<float> jump_cost_;        // per transition: the fixed part of its cost
-  std::vector<float> stray_;            // stray cost per frame for the current segment
-  std::vector<double> stray_prefix_;    // running sum of stray_ (prefix[f] = sum below f)
-  bool stray_active_ = true;
+  std::vector<std::uint8_t> choice_;    // 1: the frame has jumps out, or a jump's run ends on it
+  std::vector<Node> nodes_;
+  FrameHeap heap_;
+  const BoardSegment* segment_ = nullptr;
   std::uint32_t search_id_ = 0;
+  float last_cost_ = 0.0f;
+  LandmarkBounds landmarks_;
 };
 
 }  // namespace kiosk::planner

@@ -9,7 +9,9 @@ namespace kiosk::speech {
 namespace {
 
 constexpr std::int64_t kNsPerSample = 1'000'000'000 / 16000;
-constexpr std::size_t kChunkSamples = 320;  // 20 ms: how often the detector is asked
+// 10 ms (one frame): how often the detector is asked. 20 ms chunks added up to 20 ms to the
+// end-of-speech latency.
+constexpr std::size_t kChunkSamples = 160;
 constexpr std::int32_t kMsPerFrame = 10;
 
 std::int64_t wall_ns() {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "speech/recognizer.hpp"
 
@@ -19,6 +20,24 @@ std::string grammar_word(const char* w) {
   std::string s(w);
   if (auto p = s.find('('); p != std::string::npos) s.resize(p);
   return s;
+}
+
+// Our defaults, then config.decoder_options on top (sphinxbase refuses a name given twice).
+std::map<std::string, std::string> decoder_options(const RecognizerConfig& c) {
+  std::map<std::string, std::string> o = {
+      {"-hmm", c.model_dir},
+      {"-dict", c.dictionary_path},
+      {"-logfn", "/dev/null"},
+      {"-vad_postspeech", std::to_string(std::max(1, c.vad_hangover_ms / kMsPerFrame))},
+      {"-vad_threshold", std::to_string(c.vad_threshold)},
+      {"-bestpath", "no"},
+      // Tuned on the tune split (README): 8 Gaussians a frame instead of 4 (+1.5 % right,
+      // RTF +0.004); no spectral noise subtraction (it smeared espeak's short words: +2 % of
+      // out-of-grammar rejected, accuracy the same). Re-check -remove_noise in a noisy hall.
+      {"-topn", "8"},
+      {"-remove_noise", "no"}};
+  for (std::size_t i = 0; i + 1 < c.decoder_options.size(); i += 2) o[c.decoder_options[i]] = c.decoder_options[i + 1];
+  return o;
 }
 
 }  // namespace
@@ -39,11 +58,10 @@ Result<std::unique_ptr<SphinxDecoder>> SphinxDecoder::create(const RecognizerCon
   if (!fs::exists(c.dictionary_path)) return make_error(c.dictionary_path + ": no such dictionary");
   std::unique_ptr<SphinxDecoder> d(new SphinxDecoder);
   d->h_ = std::make_unique<Handles>();
-  const std::string hangover = std::to_string(std::max(1, c.vad_hangover_ms / kMsPerFrame));
-  const std::string threshold = std::to_string(c.vad_threshold);
-  d->h_->config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", c.model_dir.c_str(), "-dict",
-                              c.dictionary_path.c_str(), "-logfn", "/dev/null", "-vad_postspeech", hangover.c_str(),
-                              "-vad_threshold", threshold.c_str(), "-bestpath", "no", nullptr);
+  auto options = decoder_options(c);
+  std::vector<const char*> argv;
+  for (const auto& [name, value] : options) argv.insert(argv.end(), {name.c_str(), value.c_str()});
+  d->h_->config = cmd_ln_parse_r(nullptr, ps_args(), int(argv.size()), const_cast<char**>(argv.data()), TRUE);
   if (!d->h_->config) return make_error(c.model_dir + ": pocketsphinx refused the configuration");
   d->h_->ps = ps_init(d->h_->config);
   if (!d->h_->ps) return make_error(c.model_dir + ": pocketsphinx could not load the model or " + c.dictionary_path);

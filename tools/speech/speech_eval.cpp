@@ -47,6 +47,8 @@ bool parse(int argc, char** argv, Args& a) {
     else if (k == "--slot-garbage") a.config.grammar.garbage_in_destination_slot = v == "yes";
     else if (k == "--max-garbage-share") a.config.rejection.max_garbage_share = std::stof(v);
     else if (k == "--hangover-ms") a.config.vad_hangover_ms = std::stoi(v);
+    else if (k == "--ps" && v.find('=') != std::string::npos)  // --ps -beam=1e-60
+      a.config.decoder_options.insert(a.config.decoder_options.end(), {v.substr(0, v.find('=')), v.substr(v.find('=') + 1)});
     else return false;
   }
   return argc % 2 == 1 && !a.map.empty() && !a.manifest.empty();
@@ -54,13 +56,13 @@ bool parse(int argc, char** argv, Args& a) {
 
 void write_tsv(const std::string& path, std::span<const Outcome> outcomes, std::span<const DestinationSpeech> dests) {
   std::ofstream out(path);
-  out << "file\texpected\tgot\tverdict\tgarbage_ms\tspeech_ms\tlatency_ms\tutterances\ttext\n";
+  out << "file\texpected\tgot\tverdict\tgarbage_ms\tspeech_ms\tlatency_ms\tutterances\tconfidence\ttext\n";
   for (const Outcome& o : outcomes) {
     const RecognitionResult* r = o.selection.reported();
     const std::int32_t got = o.selection.destination();
     out << o.item->path << '\t' << o.item->expected << '\t' << (got < 0 ? "-" : dests[std::size_t(got)].id) << '\t'
         << (r ? verdict_name(r->verdict) : "silence") << '\t' << (r ? r->garbage_ms : 0) << '\t' << (r ? r->speech_ms : 0) << '\t' << o.latency_ms()
-        << '\t' << o.selection.utterances.size() << '\t' << (r ? r->text : "") << '\n';
+        << '\t' << o.selection.utterances.size() << '\t' << (r ? r->confidence : 0.0f) << '\t' << (r ? r->text : "") << '\n';
   }
 }
 

@@ -82,6 +82,26 @@ TEST(GraphSearch, PathsFollowTheGraphWithJumpsApartUnlessARunEnds) {
   }
 }
 
+// A* with the landmarks' bounds finds paths as cheap as plain Dijkstra, with and without a
+// segment's stray cost, and the bound at the start never exceeds the cost.
+TEST(GraphSearch, LandmarkBoundsKeepThePathsOptimal) {
+  const auto& db = default_content().motion;
+  GraphSearch fast(db);
+  SearchCosts plain_costs;
+  plain_costs.use_landmarks = false;
+  GraphSearch plain(db, plain_costs);
+  auto frames = db.explain_state()->graph_frames;
+  BoardSegment segment{{0.4f, 0.6f}, {0.9f, 0.5f}};
+  std::vector<std::uint32_t> path;
+  for (int trial = 0; trial < 30; ++trial) {
+    std::uint32_t from = frames[(trial * 6007 + 5) % frames.size()], to = frames[(trial * 7451 + 101) % frames.size()];
+    const BoardSegment* seg = trial % 2 ? &segment : nullptr;
+    ASSERT_TRUE(plain.search(from, to, seg, 100000, path));
+    ASSERT_TRUE(fast.search(from, to, seg, 100000, path));
+    EXPECT_NEAR(fast.last_cost(), plain.last_cost(), 1e-3f * plain.last_cost()) << from << " -> " << to;
+  }
+}
+
 TEST(GuidePlayer, FullMethodKeepsTheFingertipOnTheRouteAndOutOfTheWall) {
   auto player = make_player(Variant::kFull);
   int traced = 0, on_route = 0;

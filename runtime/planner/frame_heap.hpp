@@ -1,0 +1,62 @@
+// A min-heap of (key, frame) for the graph search: four children per node (half the depth of a
+// binary heap, and the four children share a cache line), a fixed capacity reserved once.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace kiosk::planner {
+
+class FrameHeap {
+ public:
+  struct Item {
+    float key;
+    std::uint32_t frame;
+  };
+
+  void reserve(std::size_t capacity) { items_.reserve(capacity); }
+  void clear() { items_.clear(); }
+  bool empty() const { return items_.empty(); }
+  bool full() const { return items_.size() == items_.capacity(); }
+
+  void push(Item item) {
+    std::size_t i = items_.size();
+    items_.push_back(item);
+    while (i > 0) {
+      std::size_t parent = (i - 1) / 4;
+      if (items_[parent].key <= item.key) break;
+      items_[i] = items_[parent];
+      i = parent;
+    }
+    items_[i] = item;
+  }
+
+  Item pop() {
+    Item top = items_.front();
+    Item last = items_.back();
+    items_.pop_back();
+    if (!items_.empty()) sift_down(last);
+    return top;
+  }
+
+ private:
+  void sift_down(Item item) {
+    std::size_t i = 0, n = items_.size();
+    for (;;) {
+      std::size_t first = 4 * i + 1;
+      if (first >= n) break;
+      std::size_t best = first, end = first + 4 < n ? first + 4 : n;
+      for (std::size_t c = first + 1; c < end; ++c)
+        if (items_[c].key < items_[best].key) best = c;
+      if (item.key <= items_[best].key) break;
+      items_[i] = items_[best];
+      i = best;
+    }
+    items_[i] = item;
+  }
+
+  std::vector<Item> items_;
+};
+
+}  // namespace kiosk::planner
