@@ -1,6 +1,6 @@
 // Recognizer: pocketsphinx with the map's grammar, fed 16 kHz mono in chunks. Utterances are
-// cut by pocketsphinx's voice-activity detector (ps_get_in_speech, with a hangover of
-// vad_hangover_ms after the last speech frame); each one gives a RecognitionResult with the
+// cut by pocketsphinx's voice-activity detector (ps_get_in_speech, asked every 10 ms, with a
+// hangover of vad_hangover_ms after the last speech frame); each one gives a RecognitionResult with the
 // destination it selects, or -1 when it was rejected (rejection.hpp: the grammar's garbage
 // path won, or the speech was too short). Not thread-safe: one thread feeds it (SpeechWorker's).
 // Allocates while decoding; keep it off the tick thread.
@@ -25,8 +25,12 @@ struct RecognizerConfig {
   std::string dictionary_path = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
   GrammarOptions grammar;
   RejectionThresholds rejection;
-  std::int32_t vad_hangover_ms = 250;  // silence after speech that ends an utterance
+  // Silence after speech that ends an utterance. 230, not 250: the worst end-of-speech ->
+  // destination latency on tune fell from 313 to 291 ms for 0.4 % of accuracy (README).
+  std::int32_t vad_hangover_ms = 230;
   float vad_threshold = 2.0f;          // pocketsphinx -vad_threshold (log energy above the noise floor)
+  // Further pocketsphinx options as "-name", "value" pairs (tuning runs: -beam, -lw, ...).
+  std::vector<std::string> decoder_options;
 };
 
 struct RecognitionResult {
