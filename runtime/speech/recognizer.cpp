@@ -107,7 +107,7 @@ RecognitionResult Recognizer::end_utterance() {
   const UtteranceEvidence e = evidence(words_->segments());
   r.verdict = judge(e, rejection_);
   r.destination = r.verdict == Verdict::accepted ? e.match.destination : -1;
-  r.confidence = r.verdict == Verdict::accepted ? 1.0f : 0.0f;
+  r.confidence = confidence(e, rejection_, r.verdict);
   r.speech_ms = e.speech_ms;
   r.garbage_ms = e.garbage_ms;
   r.speech_start_ns = speech_start_ns_;

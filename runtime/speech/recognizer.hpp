@@ -37,7 +37,7 @@ struct RecognitionResult {
   std::int32_t destination = -1;  // index into map.destinations(), -1: rejected
   Verdict verdict = Verdict::garbage;
   std::string text;               // the decoder's words ("take me to the library")
-  float confidence = 0.0f;        // 1 accepted, 0 rejected (see rejection.hpp for why no posterior)
+  float confidence = 0.0f;        // 0..1, 0 when rejected (rejection.hpp: confidence())
   std::int32_t speech_ms = 0;
   std::int32_t garbage_ms = 0;       // time in garbage-loop words
   std::int64_t speech_start_ns = 0;  // stream time: when the detector heard speech start

@@ -21,6 +21,13 @@ Verdict judge(const UtteranceEvidence& e, const RejectionThresholds& t) {
   return Verdict::accepted;
 }
 
+float confidence(const UtteranceEvidence& e, const RejectionThresholds& t, Verdict v) {
+  if (v != Verdict::accepted) return 0.0f;
+  if (e.speech_ms <= 0 || t.max_garbage_share <= 0.0f) return 1.0f;
+  const float share = float(e.garbage_ms) / float(e.speech_ms);
+  return std::clamp(1.0f - share / t.max_garbage_share, 0.0f, 1.0f);
+}
+
 std::string_view verdict_name(Verdict v) {
   switch (v) {
     case Verdict::accepted: return "accepted";

@@ -9,9 +9,11 @@
 //   - the speech length (a cough or a door);
 //   - the destination's own length (a name "heard" in 100 ms of a longer noise).
 // What did not work (measured, runtime/speech/README.md): pocketsphinx 5prealpha's posterior
-// (ps_get_prob, ps_seg_prob) is always 1 with a JSGF search; a likelihood ratio against a
-// second, allphone decoder is meaningless because each decoder normalises its scores per frame
-// by its own best senone.
+// (ps_get_prob, ps_seg_prob) is 1 with a JSGF search (with -bestpath no it is not computed;
+// with -bestpath yes the FSG lattice gives 1 for every word, whatever -ascale); a likelihood
+// ratio against a second, allphone decoder is meaningless because each decoder normalises its
+// scores per frame by its own best active senone (-compallsen yes would fix that, at 2.5x the
+// decoder's CPU time, for each of the two decoders).
 #pragma once
 
 #include <cstdint>
@@ -50,6 +52,12 @@ struct RejectionThresholds {
 enum class Verdict { accepted, garbage, mostly_garbage, too_short, destination_too_short };
 
 Verdict judge(const UtteranceEvidence& evidence, const RejectionThresholds& thresholds);
+
+// How sure an accepted verdict is, 0..1: the part of the garbage allowance the utterance left
+// unused (no garbage time: 1; garbage just under max_garbage_share: near 0). 0 when rejected.
+// On the tune split, right selections averaged 5 % garbage, wrong ones and accepted
+// out-of-grammar phrases 13-17 %: the share is what separates them.
+float confidence(const UtteranceEvidence& evidence, const RejectionThresholds& thresholds, Verdict verdict);
 std::string_view verdict_name(Verdict v);
 
 }  // namespace kiosk::speech

@@ -68,6 +68,21 @@ TEST(Judge, MostlyGarbageIsRejectedEvenWhenItEndsInADestination) {
   EXPECT_EQ(judge(e, lenient), Verdict::accepted);
 }
 
+TEST(Confidence, IsTheUnusedGarbageAllowance) {
+  UtteranceEvidence e = confident(0);
+  e.garbage_ms = 0;
+  EXPECT_FLOAT_EQ(confidence(e, {}, Verdict::accepted), 1.0f);
+  e.garbage_ms = 135;  // 15 % of 900 ms: half the 30 % allowance
+  EXPECT_NEAR(confidence(e, {}, Verdict::accepted), 0.5f, 1e-5f);
+  e.garbage_ms = 400;
+  EXPECT_FLOAT_EQ(confidence(e, {}, Verdict::accepted), 0.0f);
+}
+
+TEST(Confidence, RejectedIsZero) {
+  EXPECT_FLOAT_EQ(confidence(confident(0), {}, Verdict::mostly_garbage), 0.0f);
+  EXPECT_FLOAT_EQ(confidence(confident(-1), {}, Verdict::garbage), 0.0f);
+}
+
 TEST(Judge, VerdictsHaveNames) {
   EXPECT_EQ(verdict_name(Verdict::accepted), "accepted");
   EXPECT_EQ(verdict_name(Verdict::mostly_garbage), "mostly_garbage");
