@@ -19,6 +19,7 @@ class FrameHeap {
   void clear() { items_.clear(); }
   bool empty() const { return items_.empty(); }
   bool full() const { return items_.size() == items_.capacity(); }
+  float top_key() const { return items_.front().key; }
 
   void push(Item item) {
     std::size_t i = items_.size();

@@ -8,7 +8,6 @@
 namespace kiosk::planner {
 namespace {
 
-constexpr std::uint32_t kNone = 0xffffffffu;  // no next frame; reached by playing, not a jump
 
 // A frame's local rotations and angular velocities (zero where no frame leads into it).
 struct FrameMotion {
@@ -92,7 +91,10 @@ GraphSearch::GraphSearch(const motion::MotionDatabase& db, SearchCosts costs)
     if (edge_begin_[f + 1] > edge_begin_[f]) choice_[f] = 1;
   for (std::uint32_t to : edge_to_) choice_[run_end_[to]] = 1;
   nodes_.assign(n, Node{0.0f, 0.0f, 0.0f, 0, kNone, 0, 0});
+  back_.assign(n, BackNode{0.0f, 0, kNone, 0});
   heap_.reserve(n + db.all_transitions().size() + 1);
+  back_heap_.reserve(n + db.all_transitions().size() + 1);
+  build_reverse_index();
 }
 
 // How far the frame's fingertip strays from the current segment, as cost (computed once per
@@ -121,11 +123,12 @@ void GraphSearch::relax(std::uint32_t from, std::uint32_t to, float edge_cost, s
     if (node.cost <= c) return;
   } else {
     node.stamp = search_id_;
-    node.bound = landmarks_.bound(to);
+    node.bound = both_ways_ ? 0.0f : landmarks_.bound(to);
   }
   node.cost = c;
   node.parent = from;
   node.via = via;
+  if (both_ways_ && back_[to].stamp == search_id_) meet(to, c + back_[to].cost);
   if (!heap_.full()) heap_.push({c + node.bound, to});
 }
 
@@ -173,30 +176,38 @@ bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegmen
   path.clear();
   if (from >= nodes_.size() || to >= nodes_.size()) return false;
   segment_ = segment;
+  from_ = from;
   ++search_id_;
+  both_ways_ = segment != nullptr && costs_.trace_both_ways;
+  bool found = both_ways_ ? search_both_ways(from, to, max_frames, path) : search_forward(from, to, max_frames, path);
+  if (!found) path.clear();
+  return found;
+}
+
+// A* from `from` to the goal.
+bool GraphSearch::search_forward(std::uint32_t from, std::uint32_t to, std::size_t max_frames,
+                                 std::vector<std::uint32_t>& path) {
   landmarks_.set_goal(from, to);
   heap_.clear();
   Node& start = nodes_[from];
   start = Node{0.0f, landmarks_.bound(from), start.stray, from, kNone, search_id_, start.stray_stamp};
   heap_.push({start.bound, from});
-  bool found = false;
   while (!heap_.empty()) {
     auto [key, frame] = heap_.pop();
     const Node& node = nodes_[frame];
     if (key > node.cost + node.bound) continue;  // a stale entry
     if (frame == to) {
-      found = true;
-      break;
+      last_cost_ = node.cost;
+      return build_path(from, to, max_frames, path);
     }
-    if (next_[frame] != kNone) relax_play(frame, to);
-    for (std::uint32_t e = edge_begin_[frame]; e < edge_begin_[frame + 1]; ++e) relax_jump(frame, e, to);
+    expand_forward(frame, to);
   }
-  if (!found || !build_path(from, to, max_frames, path)) {
-    path.clear();
-    return false;
-  }
-  last_cost_ = nodes_[to].cost;
-  return true;
+  return false;
+}
+
+void GraphSearch::expand_forward(std::uint32_t frame, std::uint32_t goal) {
+  if (next_[frame] != kNone) relax_play(frame, goal);
+  for (std::uint32_t e = edge_begin_[frame]; e < edge_begin_[frame + 1]; ++e) relax_jump(frame, e, goal);
 }
 
 }  // namespace kiosk::planner

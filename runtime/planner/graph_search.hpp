@@ -44,6 +44,7 @@ struct SearchCosts {
   float jump_free_speed_rad_s = 3.0f;
   float offset_speed_per_rad = 6.4f;  // peak speed of a decaying offset per radian (0.08 s halflife)
   bool use_landmarks = true;          // false: plain Dijkstra (same paths, more frames settled)
+  bool trace_both_ways = true;        // trace searches: Dijkstra from both ends (same paths)
 };
 
 class GraphSearch {
@@ -59,6 +60,8 @@ class GraphSearch {
   float last_cost() const { return last_cost_; }
 
  private:
+  static constexpr std::uint32_t kNone = 0xffffffffu;  // no next frame; reached by playing on
+
   // What the search keeps per frame, together (one cache line holds two frames).
   struct Node {
     float cost;                 // cheapest cost found from `from`
@@ -69,6 +72,22 @@ class GraphSearch {
     std::uint32_t stamp;        // search_id_ when cost/bound/parent/via are this search's
     std::uint32_t stray_stamp;  // search_id_ when stray is
   };
+
+  // Both ways (graph_search_both_ways.cpp): a plain Dijkstra from each end, for trace searches.
+  struct BackNode {
+    float cost;          // cheapest cost found to the goal
+    std::uint32_t next;  // the frame this one leads to on the way
+    std::uint32_t via;   // the jump's destination frame, or kNone when played on
+    std::uint32_t stamp;
+  };
+  bool search_both_ways(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path);
+  bool search_forward(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path);
+  void expand_forward(std::uint32_t frame, std::uint32_t goal);
+  void expand_backward(std::uint32_t frame, std::uint32_t goal);
+  void relax_back(std::uint32_t frame, std::uint32_t pred, float edge_cost, std::uint32_t via);
+  void meet(std::uint32_t frame, float cost);
+  bool append_back_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
+  void build_reverse_index();
 
   void relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via);
   void relax_play(std::uint32_t from, std::uint32_t goal);
@@ -88,8 +107,19 @@ class GraphSearch {
   std::vector<std::uint32_t> run_end_;  // last frame of the run after a jump to each frame
   std::vector<float> jump_cost_;        // per transition: the fixed part of its cost
   std::vector<std::uint8_t> choice_;    // 1: the frame has jumps out, or a jump's run ends on it
+  std::vector<std::uint32_t> edge_from_;     // per transition: the frame it leaves
+  std::vector<std::uint32_t> ends_begin_;    // transitions whose run ends on frame f:
+  std::vector<std::uint32_t> ends_edges_;    //   ends_edges_[ends_begin_[f] .. ends_begin_[f + 1])
+  std::vector<std::uint32_t> lands_begin_;   // transitions landing on frame f, likewise
+  std::vector<std::uint32_t> lands_edges_;
   std::vector<Node> nodes_;
+  std::vector<BackNode> back_;
   FrameHeap heap_;
+  FrameHeap back_heap_;
+  bool both_ways_ = false;      // this search runs from both ends (bounds unused)
+  std::uint32_t from_ = 0;      // this search's start
+  float best_cost_ = 0.0f;      // both ways: the cheapest path through a frame both reached
+  std::uint32_t meet_ = 0;      // ... and that frame
   const BoardSegment* segment_ = nullptr;
   std::uint32_t search_id_ = 0;
   float last_cost_ = 0.0f;

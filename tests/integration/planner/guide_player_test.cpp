@@ -60,9 +60,11 @@ TEST(GraphSearch, PathsFollowTheGraphWithJumpsApartUnlessARunEnds) {
   GraphSearch search(db);
   auto frames = db.explain_state()->graph_frames;
   std::vector<std::uint32_t> path;
+  BoardSegment segment{{0.3f, 0.4f}, {0.8f, 0.7f}};
   for (int trial = 0; trial < 20; ++trial) {
     std::uint32_t from = frames[(trial * 7919) % frames.size()], to = frames[(trial * 104729 + 13) % frames.size()];
-    ASSERT_TRUE(search.search(from, to, nullptr, 100000, path)) << from << " -> " << to;
+    // Odd trials trace a segment: that search runs from both ends.
+    ASSERT_TRUE(search.search(from, to, trial % 2 ? &segment : nullptr, 100000, path)) << from << " -> " << to;
     ASSERT_EQ(path.front(), from);
     ASSERT_EQ(path.back(), to);
     int since_jump = 1000;
@@ -82,13 +84,14 @@ TEST(GraphSearch, PathsFollowTheGraphWithJumpsApartUnlessARunEnds) {
   }
 }
 
-// A* with the landmarks' bounds finds paths as cheap as plain Dijkstra, with and without a
-// segment's stray cost, and the bound at the start never exceeds the cost.
+// A* with the landmarks' bounds, and the trace search from both ends, find paths as cheap as
+// plain Dijkstra, with and without a segment's stray cost.
 TEST(GraphSearch, LandmarkBoundsKeepThePathsOptimal) {
   const auto& db = default_content().motion;
   GraphSearch fast(db);
   SearchCosts plain_costs;
   plain_costs.use_landmarks = false;
+  plain_costs.trace_both_ways = false;
   GraphSearch plain(db, plain_costs);
   auto frames = db.explain_state()->graph_frames;
   BoardSegment segment{{0.4f, 0.6f}, {0.9f, 0.5f}};

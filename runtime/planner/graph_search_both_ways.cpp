@@ -1,0 +1,115 @@
+// The trace search from both ends: a Dijkstra forward from `from` and one backward from the
+// goal, each settling the frames nearer its own end, until no path through a frame both have
+// reached can be cheaper than the best found (the two searches settle about half the cost
+// radius each: far fewer frames than one search over the whole radius, when the stray cost
+// makes the landmarks' time bound weak). Same graph, same costs, same optimum as search_forward.
+#include <algorithm>
+#include <limits>
+
+#include "planner/graph_search.hpp"
+
+namespace kiosk::planner {
+
+// Reverse adjacency, once: where each transition leaves from, and the transitions by the frame
+// their run ends on and by the frame they land on.
+void GraphSearch::build_reverse_index() {
+  std::uint32_t n = static_cast<std::uint32_t>(next_.size()), edges = static_cast<std::uint32_t>(edge_to_.size());
+  edge_from_.resize(edges);
+  for (std::uint32_t f = 0; f < n; ++f)
+    for (std::uint32_t e = edge_begin_[f]; e < edge_begin_[f + 1]; ++e) edge_from_[e] = f;
+  auto group = [&](auto key, std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& list) {
+    begin.assign(n + 1, 0);
+    for (std::uint32_t e = 0; e < edges; ++e) ++begin[key(e) + 1];
+    for (std::uint32_t f = 0; f < n; ++f) begin[f + 1] += begin[f];
+    list.resize(edges);
+    std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+    for (std::uint32_t e = 0; e < edges; ++e) list[fill[key(e)]++] = e;
+  };
+  group([&](std::uint32_t e) { return run_end_[edge_to_[e]]; }, ends_begin_, ends_edges_);
+  group([&](std::uint32_t e) { return edge_to_[e]; }, lands_begin_, lands_edges_);
+}
+
+void GraphSearch::meet(std::uint32_t frame, float cost) {
+  if (cost >= best_cost_) return;
+  best_cost_ = cost;
+  meet_ = frame;
+}
+
+void GraphSearch::relax_back(std::uint32_t frame, std::uint32_t pred, float edge_cost, std::uint32_t via) {
+  float c = back_[frame].cost + edge_cost;
+  BackNode& node = back_[pred];
+  if (node.stamp == search_id_ && node.cost <= c) return;
+  node = BackNode{c, frame, via, search_id_};
+  if (nodes_[pred].stamp == search_id_) meet(pred, nodes_[pred].cost + c);
+  if (!back_heap_.full()) back_heap_.push({c, pred});
+}
+
+// The edges into `frame`, backwards: playing on from the nearest frame where the forward search
+// has a choice (or its start), and jumps whose run ends here — or, at the goal, passes it.
+void GraphSearch::expand_backward(std::uint32_t frame, std::uint32_t goal) {
+  if (frame > 0 && next_[frame - 1] == frame) {
+    float c = dt_s_ + stray(frame);
+    std::uint32_t p = frame - 1;
+    while (!choice_[p] && p != from_ && p > 0 && next_[p - 1] == p) c += dt_s_ + stray(p--);
+    if (choice_[p] || p == from_) relax_back(frame, p, c, kNone);
+  }
+  if (frame != goal) {
+    for (std::uint32_t i = ends_begin_[frame]; i < ends_begin_[frame + 1]; ++i) {
+      std::uint32_t e = ends_edges_[i];
+      relax_back(frame, edge_from_[e], jump_cost_[e] + run_cost(edge_to_[e], frame), edge_to_[e]);
+    }
+    return;
+  }
+  // The forward search stops a jump's run at the goal: every landing at most a run before it.
+  std::uint32_t earliest = goal >= static_cast<std::uint32_t>(costs_.min_frames_after_jump) ? goal - costs_.min_frames_after_jump + 1 : 0;
+  for (std::uint32_t first = goal + 1; first-- > earliest;) {
+    if (run_end_[first] < goal) break;  // the run from `first` does not reach the goal
+    for (std::uint32_t i = lands_begin_[first]; i < lands_begin_[first + 1]; ++i) {
+      std::uint32_t e = lands_edges_[i];
+      relax_back(frame, edge_from_[e], jump_cost_[e] + run_cost(first, goal), first);
+    }
+  }
+}
+
+bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::size_t max_frames,
+                                   std::vector<std::uint32_t>& path) {
+  heap_.clear();
+  back_heap_.clear();
+  Node& start = nodes_[from];
+  start = Node{0.0f, 0.0f, start.stray, from, kNone, search_id_, start.stray_stamp};
+  back_[to] = BackNode{0.0f, to, kNone, search_id_};
+  best_cost_ = from == to ? 0.0f : std::numeric_limits<float>::infinity();
+  meet_ = to;
+  heap_.push({0.0f, from});
+  back_heap_.push({0.0f, to});
+  while (!heap_.empty() && !back_heap_.empty() && heap_.top_key() + back_heap_.top_key() < best_cost_) {
+    if (heap_.top_key() <= back_heap_.top_key()) {
+      auto [key, frame] = heap_.pop();
+      if (key > nodes_[frame].cost) continue;  // a stale entry
+      if (frame != to) expand_forward(frame, to);
+    } else {
+      auto [key, frame] = back_heap_.pop();
+      if (key > back_[frame].cost) continue;
+      if (frame != from) expand_backward(frame, to);
+    }
+  }
+  if (best_cost_ == std::numeric_limits<float>::infinity()) return false;
+  last_cost_ = best_cost_;
+  return build_path(from, meet_, max_frames, path) && append_back_path(meet_, to, max_frames, path);
+}
+
+// After the forward half (from .. meet), the frames on to the goal by the backward labels.
+bool GraphSearch::append_back_path(std::uint32_t meet, std::uint32_t to, std::size_t max_frames,
+                                   std::vector<std::uint32_t>& path) const {
+  for (std::uint32_t n = meet; n != to;) {
+    const BackNode& node = back_[n];
+    for (std::uint32_t f = node.via == kNone ? n + 1 : node.via; f <= node.next; ++f) {
+      if (path.size() == max_frames) return false;
+      path.push_back(f);
+    }
+    n = node.next;
+  }
+  return true;
+}
+
+}  // namespace kiosk::planner
