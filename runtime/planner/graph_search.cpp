@@ -91,7 +91,7 @@ GraphSearch::GraphSearch(const motion::MotionDatabase& db, SearchCosts costs)
     if (edge_begin_[f + 1] > edge_begin_[f]) choice_[f] = 1;
   for (std::uint32_t to : edge_to_) choice_[run_end_[to]] = 1;
   nodes_.assign(n, Node{0.0f, 0.0f, 0.0f, 0, kNone, 0, 0});
-  back_.assign(n, BackNode{0.0f, 0, kNone, 0});
+  back_.assign(n, BackNode{0.0f, 0.0f, 0, kNone, 0});
   heap_.reserve(n + db.all_transitions().size() + 1);
   back_heap_.reserve(n + db.all_transitions().size() + 1);
   build_reverse_index();
@@ -123,7 +123,7 @@ void GraphSearch::relax(std::uint32_t from, std::uint32_t to, float edge_cost, s
     if (node.cost <= c) return;
   } else {
     node.stamp = search_id_;
-    node.bound = both_ways_ ? 0.0f : landmarks_.bound(to);
+    node.bound = both_ways_ ? landmarks_.potential(to) : landmarks_.bound(to);
   }
   node.cost = c;
   node.parent = from;
@@ -178,7 +178,7 @@ bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegmen
   segment_ = segment;
   from_ = from;
   ++search_id_;
-  both_ways_ = segment != nullptr && costs_.trace_both_ways;
+  both_ways_ = costs_.both_ways;
   bool found = both_ways_ ? search_both_ways(from, to, max_frames, path) : search_forward(from, to, max_frames, path);
   if (!found) path.clear();
   return found;

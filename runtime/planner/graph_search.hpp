@@ -1,4 +1,4 @@
-// Dijkstra on a state's motion graph (paper, step 2): the cheapest way to play from one frame
+// The paper's Dijkstra on a state's motion graph (step 2): the cheapest way to play from one frame
 // to another. The nodes are frames; the edges are "play the next frame" and the graph's
 // transitions. Edge cost, in seconds-equivalent:
 //   dt                                        every frame played
@@ -15,8 +15,9 @@
 // one starts (back-to-back jumps make the blended pose drift).
 //   + stray_weight · |fingertip − segment| · dt   when a segment is set: how far the fingertip
 //                                             strays from the leg on the way
-// The search is A*: LandmarkBounds gives a lower bound on the cost left to the goal, so only
-// frames that could lie on a cheaper path are settled (the path is the one Dijkstra finds).
+// The search is A* from both ends at once: LandmarkBounds gives lower bounds on the cost left
+// to the goal and from the start, so only frames that could lie on a cheaper path are settled
+// (the path is the one Dijkstra finds).
 // Frames where the search has no choice (no jumps out, no jump's run ending there) get no
 // label: playing on walks past them to the next frame with a choice. All buffers are sized
 // once for the database; search() allocates nothing. A frame's stray cost is computed when
@@ -44,7 +45,7 @@ struct SearchCosts {
   float jump_free_speed_rad_s = 3.0f;
   float offset_speed_per_rad = 6.4f;  // peak speed of a decaying offset per radian (0.08 s halflife)
   bool use_landmarks = true;          // false: plain Dijkstra (same paths, more frames settled)
-  bool trace_both_ways = true;        // trace searches: Dijkstra from both ends (same paths)
+  bool both_ways = true;              // A* from both ends (same paths; false: from the start only)
 };
 
 class GraphSearch {
@@ -73,9 +74,10 @@ class GraphSearch {
     std::uint32_t stray_stamp;  // search_id_ when stray is
   };
 
-  // Both ways (graph_search_both_ways.cpp): a plain Dijkstra from each end, for trace searches.
+  // Both ways (graph_search_both_ways.cpp): A* from each end with the landmarks' potential.
   struct BackNode {
     float cost;          // cheapest cost found to the goal
+    float potential;     // the landmarks' potential (LandmarkBounds::potential)
     std::uint32_t next;  // the frame this one leads to on the way
     std::uint32_t via;   // the jump's destination frame, or kNone when played on
     std::uint32_t stamp;
@@ -116,7 +118,7 @@ class GraphSearch {
   std::vector<BackNode> back_;
   FrameHeap heap_;
   FrameHeap back_heap_;
-  bool both_ways_ = false;      // this search runs from both ends (bounds unused)
+  bool both_ways_ = false;      // this search runs from both ends (Node::bound holds the potential)
   std::uint32_t from_ = 0;      // this search's start
   float best_cost_ = 0.0f;      // both ways: the cheapest path through a frame both reached
   std::uint32_t meet_ = 0;      // ... and that frame

@@ -1,8 +1,10 @@
-// The trace search from both ends: a Dijkstra forward from `from` and one backward from the
-// goal, each settling the frames nearer its own end, until no path through a frame both have
-// reached can be cheaper than the best found (the two searches settle about half the cost
-// radius each: far fewer frames than one search over the whole radius, when the stray cost
-// makes the landmarks' time bound weak). Same graph, same costs, same optimum as search_forward.
+// The search from both ends: A* forward from `from` and backward from the goal, each settling
+// the frames nearer its own end, until no path through a frame both have reached can be
+// cheaper than the best found. Each settles about half the cost radius: far fewer frames than
+// one search over the whole radius (measured on the default content's legs: p99 0.5 → 0.28 ms
+// for approaches, 1.1 → 0.7 ms for traces, where the stray cost makes the time bound weak). Both use the landmarks' average potential p (forward keys cost + p, backward keys
+// cost − p), so the stop test is top_forward + top_backward ≥ best. Same graph, same costs,
+// same optimum as search_forward.
 #include <algorithm>
 #include <limits>
 
@@ -38,10 +40,14 @@ void GraphSearch::meet(std::uint32_t frame, float cost) {
 void GraphSearch::relax_back(std::uint32_t frame, std::uint32_t pred, float edge_cost, std::uint32_t via) {
   float c = back_[frame].cost + edge_cost;
   BackNode& node = back_[pred];
-  if (node.stamp == search_id_ && node.cost <= c) return;
-  node = BackNode{c, frame, via, search_id_};
+  if (node.stamp == search_id_) {
+    if (node.cost <= c) return;
+  } else {
+    node.potential = landmarks_.potential(pred);
+  }
+  node = BackNode{c, node.potential, frame, via, search_id_};
   if (nodes_[pred].stamp == search_id_) meet(pred, nodes_[pred].cost + c);
-  if (!back_heap_.full()) back_heap_.push({c, pred});
+  if (!back_heap_.full()) back_heap_.push({c - node.potential, pred});
 }
 
 // The edges into `frame`, backwards: playing on from the nearest frame where the forward search
@@ -73,23 +79,26 @@ void GraphSearch::expand_backward(std::uint32_t frame, std::uint32_t goal) {
 
 bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::size_t max_frames,
                                    std::vector<std::uint32_t>& path) {
+  landmarks_.set_goal(from, to);
   heap_.clear();
   back_heap_.clear();
   Node& start = nodes_[from];
-  start = Node{0.0f, 0.0f, start.stray, from, kNone, search_id_, start.stray_stamp};
-  back_[to] = BackNode{0.0f, to, kNone, search_id_};
+  start = Node{0.0f, landmarks_.potential(from), start.stray, from, kNone, search_id_, start.stray_stamp};
+  back_[to] = BackNode{0.0f, landmarks_.potential(to), to, kNone, search_id_};
   best_cost_ = from == to ? 0.0f : std::numeric_limits<float>::infinity();
   meet_ = to;
-  heap_.push({0.0f, from});
-  back_heap_.push({0.0f, to});
+  heap_.push({start.bound, from});
+  back_heap_.push({-back_[to].potential, to});
+  // Keys less their start's key: how far each side has got, to expand the one behind.
+  float forward_base = start.bound, backward_base = -back_[to].potential;
   while (!heap_.empty() && !back_heap_.empty() && heap_.top_key() + back_heap_.top_key() < best_cost_) {
-    if (heap_.top_key() <= back_heap_.top_key()) {
+    if (heap_.top_key() - forward_base <= back_heap_.top_key() - backward_base) {
       auto [key, frame] = heap_.pop();
-      if (key > nodes_[frame].cost) continue;  // a stale entry
+      if (key > nodes_[frame].cost + nodes_[frame].bound) continue;  // a stale entry
       if (frame != to) expand_forward(frame, to);
     } else {
       auto [key, frame] = back_heap_.pop();
-      if (key > back_[frame].cost) continue;
+      if (key > back_[frame].cost - back_[frame].potential) continue;
       if (frame != from) expand_backward(frame, to);
     }
   }

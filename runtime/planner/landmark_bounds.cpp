@@ -123,6 +123,8 @@ void LandmarkBounds::set_goal(std::uint32_t from, std::uint32_t goal) {
     active_[k] = k < active ? order[k] : 0;
     goal_from_[k] = k < active ? from_landmark(goal, active_[k]) : 0.0f;
     goal_to_[k] = k < active ? to_landmark(goal, active_[k]) : kFar;
+    start_from_[k] = k < active ? from_landmark(from, active_[k]) : kFar;
+    start_to_[k] = k < active ? to_landmark(from, active_[k]) : 0.0f;
   }
 }
 

@@ -36,7 +36,7 @@ class LandmarkBounds {
 
   // A lower bound on the cost from `frame` (left freely) to the goal.
   float bound(std::uint32_t frame) const {
-    const float* from = &table_[static_cast<std::size_t>(frame) * 2 * kLandmarks];
+    const float* from = row(frame);
     const float* to = from + kLandmarks;
     float b = 0.0f;
     for (int k = 0; k < kActive; ++k)
@@ -44,11 +44,27 @@ class LandmarkBounds {
     return b;
   }
 
+  // For a search from both ends: half of (the bound to the goal − the bound from the start).
+  // Its differences along an edge never exceed the edge's cost, either way, so both halves of
+  // the search can use it as their A* bound (Ikeda et al.'s average potential).
+  float potential(std::uint32_t frame) const {
+    const float* from = row(frame);
+    const float* to = from + kLandmarks;
+    float to_goal = 0.0f, from_start = 0.0f;
+    for (int k = 0; k < kActive; ++k) {
+      float f = from[active_[k]], t = to[active_[k]];
+      to_goal = std::max(to_goal, std::max(goal_from_[k] - f, t - goal_to_[k]));
+      from_start = std::max(from_start, std::max(f - start_from_[k], start_to_[k] - t));
+    }
+    return 0.5f * (to_goal - from_start);
+  }
+
   std::span<const std::uint32_t> landmarks() const { return landmarks_; }
 
  private:
   float bound_with(int i, std::uint32_t from, std::uint32_t goal) const;
 
+  const float* row(std::uint32_t frame) const { return &table_[static_cast<std::size_t>(frame) * 2 * kLandmarks]; }
   float from_landmark(std::uint32_t frame, int i) const { return table_[static_cast<std::size_t>(frame) * 2 * kLandmarks + i]; }
   float to_landmark(std::uint32_t frame, int i) const { return table_[(static_cast<std::size_t>(frame) * 2 + 1) * kLandmarks + i]; }
 
@@ -58,6 +74,8 @@ class LandmarkBounds {
   int active_[kActive] = {};
   float goal_from_[kActive] = {};  // d(L, goal) of the active landmarks
   float goal_to_[kActive] = {};    // d(goal, L)
+  float start_from_[kActive] = {}; // d(L, start)
+  float start_to_[kActive] = {};   // d(start, L)
 };
 
 }  // namespace kiosk::planner

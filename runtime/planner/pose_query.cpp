@@ -1,5 +1,6 @@
 #include "planner/pose_query.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace kiosk::planner {
@@ -11,6 +12,15 @@ PoseQuery::PoseQuery(const motion::MotionDatabase& db, PoseQueryWeights weights)
     if (db.in_contact(f)) candidates_.push_back(f);
   contact_only_ = !candidates_.empty();
   if (!contact_only_) candidates_.assign(state->graph_frames.begin(), state->graph_frames.end());
+  for (std::uint32_t f : candidates_) {
+    Eigen::Vector3f tip = motion::to_eigen(db.fingertip_board_m()[f]);
+    Eigen::Vector3f person = motion::to_eigen(db.visitor_root_world_m()[f]);
+    tip_u_.push_back(tip.x());
+    tip_v_.push_back(tip.y());
+    tip_n_.push_back(tip.z());
+    person_x_.push_back(person.x());
+    person_z_.push_back(person.z());
+  }
 }
 
 float PoseQuery::cost(std::uint32_t frame, const Eigen::Vector3f& point_uvn, const Eigen::Vector3f& visitor_world) const {
@@ -20,17 +30,20 @@ float PoseQuery::cost(std::uint32_t frame, const Eigen::Vector3f& point_uvn, con
   return weights_.alpha * (point_uvn - tip).norm() + weights_.beta * floor_gap.norm();
 }
 
+// The same cost as cost(), over the packed candidates.
 std::uint32_t PoseQuery::find(const Eigen::Vector3f& point_uvn, const Eigen::Vector3f& visitor_world) const {
-  std::uint32_t best = candidates_.empty() ? 0 : candidates_.front();
+  std::size_t best = 0;
   float best_cost = std::numeric_limits<float>::infinity();
-  for (std::uint32_t f : candidates_) {
-    float c = cost(f, point_uvn, visitor_world);
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    float du = point_uvn.x() - tip_u_[i], dv = point_uvn.y() - tip_v_[i], dn = point_uvn.z() - tip_n_[i];
+    float dx = visitor_world.x() - person_x_[i], dz = visitor_world.z() - person_z_[i];
+    float c = weights_.alpha * std::sqrt(du * du + dv * dv + dn * dn) + weights_.beta * std::sqrt(dx * dx + dz * dz);
     if (c < best_cost) {
       best_cost = c;
-      best = f;
+      best = i;
     }
   }
-  return best;
+  return candidates_.empty() ? 0 : candidates_[best];
 }
 
 }  // namespace kiosk::planner

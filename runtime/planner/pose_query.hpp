@@ -40,6 +40,9 @@ class PoseQuery {
   const motion::MotionDatabase* db_;
   PoseQueryWeights weights_;
   std::vector<std::uint32_t> candidates_;
+  // Per candidate, packed for the scan in find(): fingertip (u, v, n) on the board and where
+  // the captured visitor stood on the floor (x, z).
+  std::vector<float> tip_u_, tip_v_, tip_n_, person_x_, person_z_;
   bool contact_only_ = false;
 };
 

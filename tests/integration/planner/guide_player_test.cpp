@@ -91,7 +91,7 @@ TEST(GraphSearch, LandmarkBoundsKeepThePathsOptimal) {
   GraphSearch fast(db);
   SearchCosts plain_costs;
   plain_costs.use_landmarks = false;
-  plain_costs.trace_both_ways = false;
+  plain_costs.both_ways = false;
   GraphSearch plain(db, plain_costs);
   auto frames = db.explain_state()->graph_frames;
   BoardSegment segment{{0.4f, 0.6f}, {0.9f, 0.5f}};
