@@ -3,6 +3,7 @@
 //   speech_eval --map MAP.blob --manifest manifest.tsv [--split tune|held] [--every N] [--tsv OUT]
 //               [--garbage none|words|phones|both] [--garbage-weight W]
 //               [--min-speech-ms N] [--min-destination-ms N] [--max-garbage-share F] [--slot-garbage yes|no] [--hangover-ms N]
+//               [--ps -name=value]...   (any pocketsphinx option, e.g. --ps -topn=8)
 #include <cstdio>
 #include <fstream>
 #include <string>
