@@ -92,6 +92,7 @@ GraphSearch::GraphSearch(const motion::MotionDatabase& db, SearchCosts costs)
   for (std::uint32_t to : edge_to_) choice_[run_end_[to]] = 1;
   nodes_.assign(n, Node{0.0f, 0.0f, 0.0f, 0, kNone, 0, 0});
   back_.assign(n, BackNode{0.0f, 0.0f, 0, kNone, 0});
+  runs_.assign(n, RunCost{0.0f, 0});
   heap_.reserve(n + db.all_transitions().size() + 1);
   back_heap_.reserve(n + db.all_transitions().size() + 1);
   build_reverse_index();
@@ -109,10 +110,14 @@ float GraphSearch::stray(std::uint32_t frame) {
   return node.stray;
 }
 
-// Runs are consecutive frames (at most min_frames_after_jump of them).
+// Runs are consecutive frames (at most min_frames_after_jump of them). A whole run's cost
+// (first to run_end_[first]) is kept for the search: many jumps land on the same frame.
 float GraphSearch::run_cost(std::uint32_t first, std::uint32_t last) {
+  bool whole = last == run_end_[first];
+  if (whole && runs_[first].stamp == search_id_) return runs_[first].cost;
   float c = static_cast<float>(last - first + 1) * dt_s_;
   for (std::uint32_t f = first; f <= last; ++f) c += stray(f);
+  if (whole) runs_[first] = RunCost{c, search_id_};
   return c;
 }
 

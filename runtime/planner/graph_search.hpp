@@ -116,6 +116,11 @@ class GraphSearch {
   std::vector<std::uint32_t> lands_edges_;
   std::vector<Node> nodes_;
   std::vector<BackNode> back_;
+  struct RunCost {
+    float cost;
+    std::uint32_t stamp;
+  };
+  std::vector<RunCost> runs_;                // per landing frame: its whole run's cost, this search
   FrameHeap heap_;
   FrameHeap back_heap_;
   bool both_ways_ = false;      // this search runs from both ends (Node::bound holds the potential)
