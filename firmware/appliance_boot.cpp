@@ -122,6 +122,10 @@ Status make_renderer(ApplianceParts& p) {
   return {};
 }
 
+}  // namespace
+
+// After the first frame: decoding the printed map's image (a 17-megapixel PNG for the default
+// content, most of a core for ~0.2 s) would compete with the boot's two threads for the cores.
 void start_poster_loader(ApplianceParts& p) {
   if (!p.board.show_poster || p.content.poster_png.empty()) return;
   p.poster_loader = std::thread([&p] {
@@ -129,8 +133,6 @@ void start_poster_loader(ApplianceParts& p) {
     if (img) p.poster = std::make_unique<render::Image>(std::move(*img));
   });
 }
-
-}  // namespace
 
 // After the first frame: the recogniser on its own thread, then its worker, published to the tick.
 void start_speech(ApplianceParts& p) {
@@ -165,7 +167,6 @@ Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& optio
   p.roles = line_roles(p.board, p.content);
   if (Status s = check_roles(p.board, p.roles); !s) return s.error();
   phase.done("config_and_content");
-  start_poster_loader(p);
   open_clock_and_notifier(p);
   // Sensors, tracking and the planner are made on a second thread while this one brings up
   // the display and the renderer (GL stays on this thread): the two halves take about as long.

@@ -95,7 +95,9 @@ struct ApplianceParts {
   std::int64_t last_ping_real_ns = 0;
 };
 
-// Started after the first frame (appliance_boot.cpp): the recogniser and its worker.
+// Started after the first frame (appliance_boot.cpp): the recogniser and its worker, and the
+// printed map's image (decoded on its own thread, joined before the warm-up).
 void start_speech(ApplianceParts& parts);
+void start_poster_loader(ApplianceParts& parts);
 
 }  // namespace kiosk::firmware

@@ -226,6 +226,7 @@ Result<RunReport> Appliance::run() {
   p.report.first_frame_ms = static_cast<double>(real_now_ns() - p.process_start_ns) * 1e-6;
   p.report.boot_ms.emplace_back("first_frame", p.report.first_frame_ms);
   p.notifier->ready("guide on the wall, attract");
+  start_poster_loader(p);
   p.voice->start_synthesis({});
   start_speech(p);
   if (p.recorder) (void)p.recorder->capture(*p.display, 0);
