@@ -90,9 +90,7 @@ GraphSearch::GraphSearch(const motion::MotionDatabase& db, SearchCosts costs)
   for (std::uint32_t f = 0; f < n; ++f)
     if (edge_begin_[f + 1] > edge_begin_[f]) choice_[f] = 1;
   for (std::uint32_t to : edge_to_) choice_[run_end_[to]] = 1;
-  nodes_.assign(n, Node{0.0f, 0.0f, 0.0f, 0, kNone, 0, 0});
-  back_.assign(n, BackNode{0.0f, 0.0f, 0, kNone, 0});
-  runs_.assign(n, RunCost{0.0f, 0});
+  nodes_.assign(n, Node{0.0f, 0.0f, 0.0f, 0, kNone, 0, 0, BackNode{0.0f, 0.0f, 0, kNone, 0}, RunCost{0.0f, 0}});
   heap_.reserve(n + db.all_transitions().size() + 1);
   back_heap_.reserve(n + db.all_transitions().size() + 1);
   build_reverse_index();
@@ -114,10 +112,10 @@ float GraphSearch::stray(std::uint32_t frame) {
 // (first to run_end_[first]) is kept for the search: many jumps land on the same frame.
 float GraphSearch::run_cost(std::uint32_t first, std::uint32_t last) {
   bool whole = last == run_end_[first];
-  if (whole && runs_[first].stamp == search_id_) return runs_[first].cost;
+  if (whole && nodes_[first].run.stamp == search_id_) return nodes_[first].run.cost;
   float c = static_cast<float>(last - first + 1) * dt_s_;
   for (std::uint32_t f = first; f <= last; ++f) c += stray(f);
-  if (whole) runs_[first] = RunCost{c, search_id_};
+  if (whole) nodes_[first].run = RunCost{c, search_id_};
   return c;
 }
 
@@ -133,7 +131,7 @@ void GraphSearch::relax(std::uint32_t from, std::uint32_t to, float edge_cost, s
   node.cost = c;
   node.parent = from;
   node.via = via;
-  if (both_ways_ && back_[to].stamp == search_id_) meet(to, c + back_[to].cost);
+  if (both_ways_ && nodes_[to].back.stamp == search_id_) meet(to, c + nodes_[to].back.cost);
   if (!heap_.full()) heap_.push({c + node.bound, to});
 }
 

@@ -63,17 +63,6 @@ class GraphSearch {
  private:
   static constexpr std::uint32_t kNone = 0xffffffffu;  // no next frame; reached by playing on
 
-  // What the search keeps per frame, together (one cache line holds two frames).
-  struct Node {
-    float cost;                 // cheapest cost found from `from`
-    float bound;                // the landmarks' lower bound on the cost left to the goal
-    float stray;                // stray cost of playing this frame for the current segment
-    std::uint32_t parent;
-    std::uint32_t via;          // the jump's destination frame when reached by a jump run
-    std::uint32_t stamp;        // search_id_ when cost/bound/parent/via are this search's
-    std::uint32_t stray_stamp;  // search_id_ when stray is
-  };
-
   // Both ways (graph_search_both_ways.cpp): A* from each end with the landmarks' potential.
   struct BackNode {
     float cost;          // cheapest cost found to the goal
@@ -82,6 +71,26 @@ class GraphSearch {
     std::uint32_t via;   // the jump's destination frame, or kNone when played on
     std::uint32_t stamp;
   };
+  // A jump run's cost from its landing frame to its end, kept for the search.
+  struct RunCost {
+    float cost;
+    std::uint32_t stamp;
+  };
+
+  // What the search keeps per frame, all in one cache line: the forward half's label, the
+  // backward half's, and the run from this frame.
+  struct alignas(64) Node {
+    float cost;                 // cheapest cost found from `from`
+    float bound;                // the landmarks' lower bound on the cost left to the goal
+    float stray;                // stray cost of playing this frame for the current segment
+    std::uint32_t parent;
+    std::uint32_t via;          // the jump's destination frame when reached by a jump run
+    std::uint32_t stamp;        // search_id_ when cost/bound/parent/via are this search's
+    std::uint32_t stray_stamp;  // search_id_ when stray is
+    BackNode back;
+    RunCost run;                // when this frame is a jump's landing: its whole run
+  };
+
   bool search_both_ways(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path);
   bool search_forward(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path);
   void expand_forward(std::uint32_t frame, std::uint32_t goal);
@@ -115,12 +124,6 @@ class GraphSearch {
   std::vector<std::uint32_t> lands_begin_;   // transitions landing on frame f, likewise
   std::vector<std::uint32_t> lands_edges_;
   std::vector<Node> nodes_;
-  std::vector<BackNode> back_;
-  struct RunCost {
-    float cost;
-    std::uint32_t stamp;
-  };
-  std::vector<RunCost> runs_;                // per landing frame: its whole run's cost, this search
   FrameHeap heap_;
   FrameHeap back_heap_;
   bool both_ways_ = false;      // this search runs from both ends (Node::bound holds the potential)

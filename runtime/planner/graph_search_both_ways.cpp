@@ -38,8 +38,8 @@ void GraphSearch::meet(std::uint32_t frame, float cost) {
 }
 
 void GraphSearch::relax_back(std::uint32_t frame, std::uint32_t pred, float edge_cost, std::uint32_t via) {
-  float c = back_[frame].cost + edge_cost;
-  BackNode& node = back_[pred];
+  float c = nodes_[frame].back.cost + edge_cost;
+  BackNode& node = nodes_[pred].back;
   if (node.stamp == search_id_) {
     if (node.cost <= c) return;
   } else {
@@ -84,13 +84,13 @@ bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::si
   back_heap_.clear();
   Node& start = nodes_[from];
   start = Node{0.0f, landmarks_.potential(from), start.stray, from, kNone, search_id_, start.stray_stamp};
-  back_[to] = BackNode{0.0f, landmarks_.potential(to), to, kNone, search_id_};
+  nodes_[to].back = BackNode{0.0f, landmarks_.potential(to), to, kNone, search_id_};
   best_cost_ = from == to ? 0.0f : std::numeric_limits<float>::infinity();
   meet_ = to;
   heap_.push({start.bound, from});
-  back_heap_.push({-back_[to].potential, to});
+  back_heap_.push({-nodes_[to].back.potential, to});
   // Keys less their start's key: how far each side has got, to expand the one behind.
-  float forward_base = start.bound, backward_base = -back_[to].potential;
+  float forward_base = start.bound, backward_base = -nodes_[to].back.potential;
   while (!heap_.empty() && !back_heap_.empty() && heap_.top_key() + back_heap_.top_key() < best_cost_) {
     if (heap_.top_key() - forward_base <= back_heap_.top_key() - backward_base) {
       auto [key, frame] = heap_.pop();
@@ -98,7 +98,7 @@ bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::si
       if (frame != to) expand_forward(frame, to);
     } else {
       auto [key, frame] = back_heap_.pop();
-      if (key > back_[frame].cost - back_[frame].potential) continue;
+      if (key > nodes_[frame].back.cost - nodes_[frame].back.potential) continue;
       if (frame != from) expand_backward(frame, to);
     }
   }
@@ -111,7 +111,7 @@ bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::si
 bool GraphSearch::append_back_path(std::uint32_t meet, std::uint32_t to, std::size_t max_frames,
                                    std::vector<std::uint32_t>& path) const {
   for (std::uint32_t n = meet; n != to;) {
-    const BackNode& node = back_[n];
+    const BackNode& node = nodes_[n].back;
     for (std::uint32_t f = node.via == kNone ? n + 1 : node.via; f <= node.next; ++f) {
       if (path.size() == max_frames) return false;
       path.push_back(f);
