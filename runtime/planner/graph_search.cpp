@@ -9,43 +9,71 @@ namespace kiosk::planner {
 namespace {
 
 
-// A frame's local rotations and angular velocities (zero where no frame leads into it).
-struct FrameMotion {
+// The local rotations and angular velocities (zero where no frame leads into it) of every frame
+// a transition leaves or lands on, decoded in one pass over the frames: each frame once, and its
+// predecessor's rotations are the ones just decoded.
+struct FrameMotions {
+  std::size_t joints = 0;
+  std::vector<std::uint32_t> slot;  // per frame: index into the arrays below, or kNoSlot
   std::vector<Eigen::Quaternionf> rotations;
   std::vector<Eigen::Vector3f> velocities;
+  static constexpr std::uint32_t kNoSlot = 0xffffffffu;
+
+  const Eigen::Quaternionf* rotation(std::uint32_t f) const { return &rotations[slot[f] * joints]; }
+  const Eigen::Vector3f* velocity(std::uint32_t f) const { return &velocities[slot[f] * joints]; }
 };
 
-void frame_motion(const motion::MotionDatabase& db, std::uint32_t f, std::vector<Eigen::Quaternionf>& scratch,
-                  FrameMotion& out) {
-  db.decode_rotations(f, out.rotations);
-  bool led_into = f > 0 && db.next_frame(f - 1) == f;
-  if (led_into) db.decode_rotations(f - 1, scratch);
-  for (std::size_t j = 0; j < out.rotations.size(); ++j) {
-    out.velocities[j].setZero();
-    if (led_into) out.velocities[j] = quat_to_rotation_vector(out.rotations[j] * scratch[j].conjugate()) * db.fps();
+FrameMotions transition_frame_motions(const motion::MotionDatabase& db) {
+  FrameMotions m;
+  m.joints = static_cast<std::size_t>(db.joint_count());
+  m.slot.assign(db.frame_count(), FrameMotions::kNoSlot);
+  std::uint32_t used = 0;
+  for (std::uint32_t f = 0; f < db.frame_count(); ++f)
+    for (const auto& t : db.transitions(f)) {
+      if (m.slot[f] == FrameMotions::kNoSlot) m.slot[f] = used++;
+      if (m.slot[t.to_frame] == FrameMotions::kNoSlot) m.slot[t.to_frame] = used++;
+    }
+  m.rotations.resize(used * m.joints);
+  m.velocities.resize(used * m.joints);
+  // A frame is decoded when it or the next one is needed, so a needed frame's predecessor is
+  // always the one decoded just before it.
+  std::vector<Eigen::Quaternionf> now(m.joints), before(m.joints);
+  for (std::uint32_t f = 0; f < db.frame_count(); ++f) {
+    bool needed = m.slot[f] != FrameMotions::kNoSlot;
+    bool next_needed = f + 1 < db.frame_count() && m.slot[f + 1] != FrameMotions::kNoSlot;
+    if (!needed && !next_needed) continue;
+    db.decode_rotations(f, now);
+    if (needed) {
+      bool led_into = f > 0 && db.next_frame(f - 1) == f;
+      Eigen::Quaternionf* rot = &m.rotations[m.slot[f] * m.joints];
+      Eigen::Vector3f* vel = &m.velocities[m.slot[f] * m.joints];
+      for (std::size_t j = 0; j < m.joints; ++j) {
+        rot[j] = now[j];
+        vel[j] = led_into ? Eigen::Vector3f(quat_to_rotation_vector(now[j] * before[j].conjugate()) * db.fps())
+                          : Eigen::Vector3f::Zero();
+      }
+    }
+    std::swap(now, before);
   }
+  return m;
 }
 
 // The fixed part of every transition's cost: duration-equivalent, joint distance, and how fast
 // the blend would move the joints (the rotation and velocity mismatch at the jump).
 std::vector<float> transition_costs(const motion::MotionDatabase& db, const SearchCosts& costs) {
   std::vector<float> jump_cost(db.all_transitions().size(), 0.0f);
-  std::size_t n = static_cast<std::size_t>(db.joint_count());
-  FrameMotion a{std::vector<Eigen::Quaternionf>(n), std::vector<Eigen::Vector3f>(n)}, b = a;
-  std::vector<Eigen::Quaternionf> scratch(n);
+  FrameMotions motions = transition_frame_motions(db);
   const auto& end_site = db.skeleton().is_end_site;
   for (std::uint32_t f = 0; f < db.frame_count(); ++f) {
     auto out = db.transitions(f);
-    if (out.empty()) continue;
-    frame_motion(db, f, scratch, a);
     for (std::size_t k = 0; k < out.size(); ++k) {
-      frame_motion(db, out[k].to_frame, scratch, b);
+      const Eigen::Quaternionf *qa = motions.rotation(f), *qb = motions.rotation(out[k].to_frame);
+      const Eigen::Vector3f *wa = motions.velocity(f), *wb = motions.velocity(out[k].to_frame);
       float speed = 0;
-      for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t j = 0; j < motions.joints; ++j)
         if (!end_site[j])
-          speed = std::max(speed, (a.velocities[j] - b.velocities[j]).norm() +
-                                      costs.offset_speed_per_rad *
-                                          quat_to_rotation_vector(a.rotations[j] * b.rotations[j].conjugate()).norm());
+          speed = std::max(speed, (wa[j] - wb[j]).norm() +
+                                      costs.offset_speed_per_rad * quat_to_rotation_vector(qa[j] * qb[j].conjugate()).norm());
       jump_cost[db.first_transition(f) + k] = costs.jump_cost_s + costs.jump_cost_per_m * out[k].distance_m +
                                               costs.jump_cost_per_rad_s * std::max(0.0f, speed - costs.jump_free_speed_rad_s);
     }
