@@ -94,6 +94,7 @@ Result<BoardConfig> parse_board_config(std::string_view toml_text, const std::st
   read_depth(r, c);
   read_tracking(r, c);
   read_audio_and_guide(r, c);
+  if (r.ok()) r.refuse_unread_keys();
   if (!r.ok()) return r.error();
   return c;
 }

@@ -31,7 +31,26 @@ Result<toml::table> parse_toml(std::string_view text, const std::string& source_
 }
 
 const toml::node* TomlReader::find(std::string_view path) const {
-  return root_->at_path(path).node();
+  const toml::node* n = root_->at_path(path).node();
+  if (n) asked_->insert(n);
+  return n;
+}
+
+void TomlReader::refuse_unread_keys() { refuse_unread_in(*root_, ""); }
+
+// Tables and arrays of tables are walked into; every other value must have been asked for.
+void TomlReader::refuse_unread_in(const toml::table& table, const std::string& path) {
+  for (const auto& [key, value] : table) {
+    if (!ok()) return;
+    std::string at = path.empty() ? std::string(key.str()) : path + "." + std::string(key.str());
+    if (const toml::table* sub = value.as_table()) {
+      refuse_unread_in(*sub, at);
+    } else if (const toml::array* a = value.as_array(); a && !a->empty() && a->is_array_of_tables()) {
+      for (std::size_t i = 0; i < a->size(); ++i) refuse_unread_in(*a->get(i)->as_table(), at + "[" + std::to_string(i) + "]");
+    } else if (!asked_->count(&value)) {
+      fail(&value, at, "unknown key (no such setting here: a typo?)");
+    }
+  }
 }
 
 std::string TomlReader::full_key(std::string_view path) const {
@@ -136,6 +155,7 @@ std::vector<const toml::table*> TomlReader::tables(std::string_view path) {
 TomlReader TomlReader::nested(const toml::table& table, std::string prefix) const {
   TomlReader r(table, source_);
   r.prefix_ = prefix_.empty() ? std::move(prefix) : prefix_ + "." + prefix;
+  r.asked_ = asked_;
   return r;
 }
 

@@ -4,14 +4,17 @@
 //
 //   TomlReader r(table, "board.toml");
 //   double fps = r.number("loop.fps", 30.0, {1, 240});
+//   r.refuse_unread_keys();               // a key nobody asked for: a typo, or a stale setting
 //   if (!r.ok()) return r.error();        // the first problem found
 #pragma once
 
 #include <toml++/toml.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 #include <vector>
 
 #include "core/result.hpp"
@@ -42,6 +45,11 @@ class TomlReader {
   // check its ok() too.
   TomlReader nested(const toml::table& table, std::string prefix) const;
 
+  // After every setting was read: the first key of the document that neither this reader nor
+  // a nested one asked for becomes the error ("board.toml:7: display.widht_px: unknown key").
+  // Without it a misspelt setting would silently keep its default.
+  void refuse_unread_keys();
+
   void fail(const toml::node* where, std::string_view path, std::string_view what);
   bool ok() const { return !error_; }
   Error error() const { return error_ ? *error_ : Error{}; }
@@ -50,8 +58,11 @@ class TomlReader {
  private:
   const toml::node* find(std::string_view path) const;
   std::string full_key(std::string_view path) const;
+  void refuse_unread_in(const toml::table& table, const std::string& path);
 
   const toml::table* root_;
+  // The values asked for, by this reader and its nested ones (shared with them).
+  std::shared_ptr<std::unordered_set<const toml::node*>> asked_ = std::make_shared<std::unordered_set<const toml::node*>>();
   std::string source_;
   std::string prefix_;
   std::optional<Error> error_;

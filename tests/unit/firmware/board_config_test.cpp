@@ -36,6 +36,17 @@ TEST(BoardConfig, ErrorsNameTheLineAndTheKey) {
   EXPECT_EQ(error_of("[board]\nname = \"x\"\n[loop]\nfps = \"thirty\"\n"), "board.toml:4: loop.fps: must be a number");
 }
 
+// A misspelt or stale setting would otherwise keep its default without a word.
+TEST(BoardConfig, UnknownKeysAreRefused) {
+  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[display]\nwidht_px = 640\n"),
+            "board.toml:4: display.widht_px: unknown key (no such setting here: a typo?)");
+  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[[input.line]]\nname = \"up\"\ndebounce = 5\n"),
+            "board.toml:5: input.line[0].debounce: unknown key (no such setting here: a typo?)");
+  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[dispaly]\nwidth_px = 640\n"),
+            "board.toml:4: dispaly.width_px: unknown key (no such setting here: a typo?)");
+  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[display]\nwidth_px = 640\n[[input.line]]\nname = \"up\"\n"), "(no error)");
+}
+
 TEST(BoardConfig, SyntaxErrorsAndMissingNamesAreRefused) {
   EXPECT_EQ(error_of("[board\n").rfind("board.toml:1:", 0), 0u) << error_of("[board\n");
   EXPECT_NE(error_of("[display]\nwidth_px = 100\n").find("board.name: missing"), std::string::npos);
