@@ -94,8 +94,9 @@ LandmarkBounds::LandmarkBounds(const motion::MotionDatabase& db, std::span<const
   auto edges = relaxed_edges(db, jump_costs, dt_s);
   Rows forward = make_rows(n, edges, false), backward = make_rows(n, edges, true);
   table_.assign(n * 2 * kLandmarks, kFar);
+  if (n == 0) return;
   std::vector<float> nearest = distances(forward, farthest(db, std::vector<float>(n, kFar)));
-  for (int i = 0; i < std::min(count, kLandmarks) && n > 0; ++i) {
+  for (int i = 0; i < std::min(count, kLandmarks); ++i) {
     std::uint32_t landmark = farthest(db, nearest);
     landmarks_.push_back(landmark);
     auto from = distances(forward, landmark), to = distances(backward, landmark);
