@@ -237,6 +237,14 @@ bool GraphSearch::search_forward(std::uint32_t from, std::uint32_t to, std::size
 }
 
 void GraphSearch::expand_forward(std::uint32_t frame, std::uint32_t goal) {
+  // The jumps' landings and ends are scattered over the database: ask for their memory first,
+  // so the cache misses overlap instead of following one another.
+  for (std::uint32_t e = edge_begin_[frame]; e < edge_begin_[frame + 1]; ++e) {
+    std::uint32_t first = edge_to_[e];
+    __builtin_prefetch(&nodes_[first]);
+    __builtin_prefetch(&nodes_[run_end_[first]]);
+    bounds_prefetch(run_end_[first]);
+  }
   if (next_[frame] != kNone) relax_play(frame, goal);
   for (std::uint32_t e = edge_begin_[frame]; e < edge_begin_[frame + 1]; ++e) relax_jump(frame, e, goal);
 }

@@ -60,6 +60,12 @@ void GraphSearch::expand_backward(std::uint32_t frame, std::uint32_t goal) {
     if (choice_[p] || p == from_) relax_back(frame, p, c, kNone);
   }
   if (frame != goal) {
+    for (std::uint32_t i = ends_begin_[frame]; i < ends_begin_[frame + 1]; ++i) {  // as in expand_forward
+      std::uint32_t e = ends_edges_[i];
+      __builtin_prefetch(&nodes_[edge_from_[e]]);
+      __builtin_prefetch(&nodes_[edge_to_[e]]);
+      bounds_prefetch(edge_from_[e]);
+    }
     for (std::uint32_t i = ends_begin_[frame]; i < ends_begin_[frame + 1]; ++i) {
       std::uint32_t e = ends_edges_[i];
       relax_back(frame, edge_from_[e], jump_cost_[e] + run_cost(edge_to_[e], frame), edge_to_[e]);

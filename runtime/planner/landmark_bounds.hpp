@@ -59,6 +59,13 @@ class LandmarkBounds {
     return 0.5f * (to_goal - from_start);
   }
 
+  // Asks for a frame's distances ahead of bound() or potential() (two cache lines).
+  void prefetch(std::uint32_t frame) const {
+    if (table_.empty()) return;
+    __builtin_prefetch(row(frame));
+    __builtin_prefetch(row(frame) + kLandmarks);
+  }
+
   std::span<const std::uint32_t> landmarks() const { return landmarks_; }
 
  private:
