@@ -159,7 +159,7 @@ void GraphSearch::relax(std::uint32_t from, std::uint32_t to, float edge_cost, s
   node.cost = c;
   node.parent = from;
   node.via = via;
-  if (both_ways_ && nodes_[to].back.stamp == search_id_) meet(to, c + nodes_[to].back.cost);
+  if (both_ways_ && node.back.stamp == search_id_) meet(to, c + node.back.cost);
   if (!heap_.full()) heap_.push({c + node.bound, to});
 }
 
@@ -243,7 +243,7 @@ void GraphSearch::expand_forward(std::uint32_t frame, std::uint32_t goal) {
     std::uint32_t first = edge_to_[e];
     __builtin_prefetch(&nodes_[first]);
     __builtin_prefetch(&nodes_[run_end_[first]]);
-    bounds_prefetch(run_end_[first]);
+    landmarks_.prefetch(run_end_[first]);
   }
   if (next_[frame] != kNone) relax_play(frame, goal);
   for (std::uint32_t e = edge_begin_[frame]; e < edge_begin_[frame + 1]; ++e) relax_jump(frame, e, goal);

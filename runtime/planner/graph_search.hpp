@@ -100,7 +100,6 @@ class GraphSearch {
   bool append_back_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
   void build_reverse_index();
 
-  void bounds_prefetch(std::uint32_t frame) const { landmarks_.prefetch(frame); }
   void relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via);
   void relax_play(std::uint32_t from, std::uint32_t goal);
   void relax_jump(std::uint32_t from, std::uint32_t transition, std::uint32_t goal);

@@ -64,7 +64,7 @@ void GraphSearch::expand_backward(std::uint32_t frame, std::uint32_t goal) {
       std::uint32_t e = ends_edges_[i];
       __builtin_prefetch(&nodes_[edge_from_[e]]);
       __builtin_prefetch(&nodes_[edge_to_[e]]);
-      bounds_prefetch(edge_from_[e]);
+      landmarks_.prefetch(edge_from_[e]);
     }
     for (std::uint32_t i = ends_begin_[frame]; i < ends_begin_[frame + 1]; ++i) {
       std::uint32_t e = ends_edges_[i];

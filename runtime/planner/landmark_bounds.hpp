@@ -66,8 +66,6 @@ class LandmarkBounds {
     __builtin_prefetch(row(frame) + kLandmarks);
   }
 
-  std::span<const std::uint32_t> landmarks() const { return landmarks_; }
-
  private:
   float bound_with(int i, std::uint32_t from, std::uint32_t goal) const;
 

@@ -1,6 +1,5 @@
 #include "planner/pose_query.hpp"
 
-#include <cmath>
 #include <limits>
 
 namespace kiosk::planner {
@@ -24,20 +23,22 @@ PoseQuery::PoseQuery(const motion::MotionDatabase& db, PoseQueryWeights weights)
 }
 
 float PoseQuery::cost(std::uint32_t frame, const Eigen::Vector3f& point_uvn, const Eigen::Vector3f& visitor_world) const {
-  Eigen::Vector3f tip = motion::to_eigen(db_->fingertip_board_m()[frame]);
   Eigen::Vector3f person = motion::to_eigen(db_->visitor_root_world_m()[frame]);
-  Eigen::Vector2f floor_gap(visitor_world.x() - person.x(), visitor_world.z() - person.z());
-  return weights_.alpha * (point_uvn - tip).norm() + weights_.beta * floor_gap.norm();
+  return eq1_cost(motion::to_eigen(db_->fingertip_board_m()[frame]), {person.x(), person.z()}, point_uvn, visitor_world);
 }
 
-// The same cost as cost(), over the packed candidates.
+float PoseQuery::eq1_cost(const Eigen::Vector3f& tip_uvn, const Eigen::Vector2f& person_xz, const Eigen::Vector3f& point_uvn,
+                          const Eigen::Vector3f& visitor_world) const {
+  Eigen::Vector2f floor_gap(visitor_world.x() - person_xz.x(), visitor_world.z() - person_xz.y());
+  return weights_.alpha * (point_uvn - tip_uvn).norm() + weights_.beta * floor_gap.norm();
+}
+
+// cost() over the packed candidates.
 std::uint32_t PoseQuery::find(const Eigen::Vector3f& point_uvn, const Eigen::Vector3f& visitor_world) const {
   std::size_t best = 0;
   float best_cost = std::numeric_limits<float>::infinity();
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
-    float du = point_uvn.x() - tip_u_[i], dv = point_uvn.y() - tip_v_[i], dn = point_uvn.z() - tip_n_[i];
-    float dx = visitor_world.x() - person_x_[i], dz = visitor_world.z() - person_z_[i];
-    float c = weights_.alpha * std::sqrt(du * du + dv * dv + dn * dn) + weights_.beta * std::sqrt(dx * dx + dz * dz);
+    float c = eq1_cost({tip_u_[i], tip_v_[i], tip_n_[i]}, {person_x_[i], person_z_[i]}, point_uvn, visitor_world);
     if (c < best_cost) {
       best_cost = c;
       best = i;

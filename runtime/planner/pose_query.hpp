@@ -37,6 +37,9 @@ class PoseQuery {
   bool contact_only() const { return contact_only_; }
 
  private:
+  float eq1_cost(const Eigen::Vector3f& tip_uvn, const Eigen::Vector2f& person_xz, const Eigen::Vector3f& point_uvn,
+                 const Eigen::Vector3f& visitor_world) const;
+
   const motion::MotionDatabase* db_;
   PoseQueryWeights weights_;
   std::vector<std::uint32_t> candidates_;
