@@ -18,6 +18,7 @@ class FrameHeap {
   void reserve(std::size_t capacity) { items_.reserve(capacity); }
   void clear() { items_.clear(); }
   bool empty() const { return items_.empty(); }
+  std::size_t size() const { return items_.size(); }
   bool full() const { return items_.size() == items_.capacity(); }
   float top_key() const { return items_.front().key; }
 

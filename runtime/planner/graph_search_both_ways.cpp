@@ -2,9 +2,14 @@
 // the frames nearer its own end, until no path through a frame both have reached can be
 // cheaper than the best found. Each settles about half the cost radius: far fewer frames than
 // one search over the whole radius (measured on the default content's legs: p99 0.5 → 0.28 ms
-// for approaches, 1.1 → 0.7 ms for traces, where the stray cost makes the time bound weak). Both use the landmarks' average potential p (forward keys cost + p, backward keys
-// cost − p), so the stop test is top_forward + top_backward ≥ best. Same graph, same costs,
-// same optimum as search_forward.
+// for approaches, 1.1 → 0.7 ms for traces, where the stray cost makes the time bound weak). Both
+// use the landmarks' average potential p (forward keys cost + p, backward keys cost − p), so the
+// stop test is top_forward + top_backward ≥ best. Same graph, same costs, same optimum as
+// search_forward. Which half goes next: the one with fewer frames waiting (Pohl's cardinality
+// rule). The goal of a leg often has many ways in (jumps landing near it) and few out of the
+// start, so balancing by how far each half's keys had got let the backward half settle most
+// frames; by the waiting frames the cheaper half goes further (replayed legs, cold caches:
+// p99 0.25 → 0.14 ms for approaches, 0.61 → 0.33 ms for traces; same paths).
 #include <algorithm>
 #include <limits>
 
@@ -95,10 +100,8 @@ bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::si
   meet_ = to;
   heap_.push({start.bound, from});
   back_heap_.push({-nodes_[to].back.potential, to});
-  // Keys less their start's key: how far each side has got, to expand the one behind.
-  float forward_base = start.bound, backward_base = -nodes_[to].back.potential;
   while (!heap_.empty() && !back_heap_.empty() && heap_.top_key() + back_heap_.top_key() < best_cost_) {
-    if (heap_.top_key() - forward_base <= back_heap_.top_key() - backward_base) {
+    if (heap_.size() <= back_heap_.size()) {
       auto [key, frame] = heap_.pop();
       if (key > nodes_[frame].cost + nodes_[frame].bound) continue;  // a stale entry
       if (frame != to) expand_forward(frame, to);
