@@ -7,6 +7,11 @@
 // nothing, so matching its fingertip to a board point only finds frames in mid-reach, from
 // which the leg would start with a jump of the hand. Visitor distance is measured on the floor
 // (x, z): the visitor's height says nothing about where they stand.
+//
+// find() does not scan every candidate (10k frames on the default content; the scan was a fifth
+// of a leg's planning): candidates are bucketed by where their fingertip is on the board, and
+// the cells are visited in rings around the point until α · (distance to the ring) exceeds the
+// best cost found; the frame found is the scan's (ties go to the lower frame).
 #pragma once
 
 #include <Eigen/Core>
@@ -40,12 +45,27 @@ class PoseQuery {
   float eq1_cost(const Eigen::Vector3f& tip_uvn, const Eigen::Vector2f& person_xz, const Eigen::Vector3f& point_uvn,
                  const Eigen::Vector3f& visitor_world) const;
 
+  struct Best {
+    float cost;
+    std::uint32_t frame;
+  };
+  void build_grid();
+  int column(float u) const;
+  int row(float v) const;
+  void scan_cell(int x, int y, const Eigen::Vector3f& point_uvn, const Eigen::Vector3f& visitor_world, Best& best) const;
+
   const motion::MotionDatabase* db_;
   PoseQueryWeights weights_;
-  std::vector<std::uint32_t> candidates_;
-  // Per candidate, packed for the scan in find(): fingertip (u, v, n) on the board and where
-  // the captured visitor stood on the floor (x, z).
+  std::vector<std::uint32_t> candidates_;  // ascending
+  // Per candidate, packed cell by cell for find(): its frame, fingertip (u, v, n) on the board
+  // and where the captured visitor stood on the floor (x, z).
+  std::vector<std::uint32_t> frame_;
   std::vector<float> tip_u_, tip_v_, tip_n_, person_x_, person_z_;
+  // The cells: square, `cell_m` wide from (u0, v0); cell (x, y)'s candidates are
+  // [cell_begin_[y · columns + x], cell_begin_[y · columns + x + 1]).
+  float u0_ = 0.0f, v0_ = 0.0f, cell_m_ = 0.05f;
+  int columns_ = 1, rows_ = 1;
+  std::vector<std::uint32_t> cell_begin_;
   bool contact_only_ = false;
 };
 

@@ -55,6 +55,30 @@ TEST(PoseQuery, FindsTheCheapestContactFrame) {
   EXPECT_LT((motion::to_eigen(db.fingertip_board_m()[best]) - point).norm(), 0.08f);
 }
 
+// find() visits only the cells near the point: it must pick what a scan of every candidate
+// picks (the lowest frame of equal cost), for points on, beside and far off the board, visitors
+// near and far, and weights that make either term matter most.
+TEST(PoseQuery, PicksWhatAScanOfEveryCandidatePicks) {
+  const auto& db = default_content().motion;
+  for (PoseQueryWeights weights : {PoseQueryWeights{}, PoseQueryWeights{1.0f, 2.0f}, PoseQueryWeights{0.0f, 1.0f}}) {
+    PoseQuery query(db, weights);
+    std::uint64_t rng = 12345;
+    auto uniform = [&](float lo, float hi) {
+      rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+      return lo + (hi - lo) * static_cast<float>(rng >> 40) / static_cast<float>(1ull << 24);
+    };
+    for (int trial = 0; trial < 200; ++trial) {
+      Eigen::Vector3f point(uniform(-0.5f, 2.0f), uniform(-0.5f, 1.5f), trial % 5 == 0 ? uniform(0.0f, 0.3f) : 0.0f);
+      Eigen::Vector3f visitor(uniform(-1.0f, 2.0f), 0.0f, uniform(0.3f, 4.0f));
+      std::uint32_t scan = query.candidates().front();
+      for (std::uint32_t f : query.candidates())
+        if (query.cost(f, point, visitor) < query.cost(scan, point, visitor)) scan = f;
+      ASSERT_EQ(query.find(point, visitor), scan) << "point " << point.transpose() << " visitor " << visitor.transpose()
+                                                  << " alpha " << weights.alpha << " beta " << weights.beta;
+    }
+  }
+}
+
 TEST(GraphSearch, PathsFollowTheGraphWithJumpsApartUnlessARunEnds) {
   const auto& db = default_content().motion;
   GraphSearch search(db);
