@@ -202,6 +202,17 @@ bool GraphSearch::build_path(std::uint32_t from, std::uint32_t to, std::size_t m
   return true;
 }
 
+// A trace's cost is mostly the stray (on the default content's legs, a few seconds of playing
+// against tens of seconds' worth of stray), which the landmarks' bounds of time alone hardly
+// see: a trace settles about the same frames without them, and each costs less (two cache
+// lines fewer; replayed legs, cold caches: trace p50 57-65 -> 40 us, p99 0.73-0.92 -> 0.59-0.62 ms).
+void GraphSearch::aim_landmarks(std::uint32_t from, std::uint32_t to) {
+  if (segment_ == nullptr)
+    landmarks_.set_goal(from, to);
+  else
+    landmarks_.clear_goal();
+}
+
 bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegment* segment, std::size_t max_frames,
                          std::vector<std::uint32_t>& path) {
   path.clear();
@@ -218,7 +229,7 @@ bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegmen
 // A* from `from` to the goal.
 bool GraphSearch::search_forward(std::uint32_t from, std::uint32_t to, std::size_t max_frames,
                                  std::vector<std::uint32_t>& path) {
-  landmarks_.set_goal(from, to);
+  aim_landmarks(from, to);
   heap_.clear();
   Node& start = nodes_[from];
   start = Node{0.0f, landmarks_.bound(from), start.stray, from, kNone, search_id_, start.stray_stamp};

@@ -17,7 +17,8 @@
 //                                             strays from the leg on the way
 // The search is A* from both ends at once: LandmarkBounds gives lower bounds on the cost left
 // to the goal and from the start, so only frames that could lie on a cheaper path are settled
-// (the path is the one Dijkstra finds).
+// (the path is the one Dijkstra finds). Traces search without them: their bounds are of time,
+// and a trace's cost is mostly stray.
 // Frames where the search has no choice (no jumps out, no jump's run ending there) get no
 // label: playing on walks past them to the next frame with a choice. All buffers are sized
 // once for the database; search() allocates nothing. A frame's stray cost is computed when
@@ -99,6 +100,7 @@ class GraphSearch {
   void meet(std::uint32_t frame, float cost);
   bool append_back_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
   void build_reverse_index();
+  void aim_landmarks(std::uint32_t from, std::uint32_t to);
 
   void relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via);
   void relax_play(std::uint32_t from, std::uint32_t goal);

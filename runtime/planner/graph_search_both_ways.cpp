@@ -90,7 +90,7 @@ void GraphSearch::expand_backward(std::uint32_t frame, std::uint32_t goal) {
 
 bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::size_t max_frames,
                                    std::vector<std::uint32_t>& path) {
-  landmarks_.set_goal(from, to);
+  aim_landmarks(from, to);
   heap_.clear();
   back_heap_.clear();
   Node& start = nodes_[from];

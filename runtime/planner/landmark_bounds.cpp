@@ -117,10 +117,11 @@ void LandmarkBounds::set_goal(std::uint32_t from, std::uint32_t goal) {
   int order[kLandmarks];
   for (int i = 0; i < kLandmarks; ++i) order[i] = i;
   int active = std::min(kActive, count);
+  in_use_ = active > 0;
   std::partial_sort(order, order + active, order + count,
                     [&](int a, int b) { return bound_with(a, from, goal) > bound_with(b, from, goal); });
   for (int k = 0; k < kActive; ++k) {
-    // Without landmarks (an empty database) every bound is 0.
+    // Fewer landmarks than kActive: the others bound nothing (0 or less).
     active_[k] = k < active ? order[k] : 0;
     goal_from_[k] = k < active ? from_landmark(goal, active_[k]) : 0.0f;
     goal_to_[k] = k < active ? to_landmark(goal, active_[k]) : kFar;

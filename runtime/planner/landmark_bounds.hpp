@@ -33,9 +33,12 @@ class LandmarkBounds {
 
   // Chooses the landmarks that bound the cost from `from` to `goal` best.
   void set_goal(std::uint32_t from, std::uint32_t goal);
+  // Every bound 0 until the next set_goal(): for a search they would not help.
+  void clear_goal() { in_use_ = false; }
 
   // A lower bound on the cost from `frame` (left freely) to the goal.
   float bound(std::uint32_t frame) const {
+    if (!in_use_) return 0.0f;
     const float* from = row(frame);
     const float* to = from + kLandmarks;
     float b = 0.0f;
@@ -48,6 +51,7 @@ class LandmarkBounds {
   // Its differences along an edge never exceed the edge's cost, either way, so both halves of
   // the search can use it as their A* bound (Ikeda et al.'s average potential).
   float potential(std::uint32_t frame) const {
+    if (!in_use_) return 0.0f;
     const float* from = row(frame);
     const float* to = from + kLandmarks;
     float to_goal = 0.0f, from_start = 0.0f;
@@ -61,7 +65,7 @@ class LandmarkBounds {
 
   // Asks for a frame's distances ahead of bound() or potential() (two cache lines).
   void prefetch(std::uint32_t frame) const {
-    if (table_.empty()) return;
+    if (!in_use_) return;
     __builtin_prefetch(row(frame));
     __builtin_prefetch(row(frame) + kLandmarks);
   }
@@ -76,6 +80,7 @@ class LandmarkBounds {
   // Per frame, d(L_i, frame) for every i then d(frame, L_i): one frame's bounds in one cache line.
   std::vector<float> table_;
   std::vector<std::uint32_t> landmarks_;
+  bool in_use_ = false;            // set_goal() found landmarks, and clear_goal() has not been called
   int active_[kActive] = {};
   float goal_from_[kActive] = {};  // d(L, goal) of the active landmarks
   float goal_to_[kActive] = {};    // d(goal, L)
