@@ -102,64 +102,95 @@ GraphSearch::GraphSearch(const motion::MotionDatabase& db, SearchCosts costs)
     : db_(&db),
       costs_(costs),
       dt_s_(1.0f / db.fps()),
-      run_end_(run_ends(db, costs.min_frames_after_jump)),
       jump_cost_(transition_costs(db, costs)),
       landmarks_(db, jump_cost_, dt_s_, costs.use_landmarks ? LandmarkBounds::kLandmarks : 0) {
   std::uint32_t n = db.frame_count();
-  next_.resize(n);
-  edge_begin_.resize(n + 1);
-  for (std::uint32_t f = 0; f < n; ++f) {
-    next_[f] = db.next_frame(f).value_or(kNone);
-    edge_begin_[f] = db.first_transition(f);
-  }
-  edge_begin_[n] = static_cast<std::uint32_t>(db.all_transitions().size());
-  for (const auto& t : db.all_transitions()) edge_to_.push_back(t.to_frame);
-  choice_.assign(n, 0);
-  for (std::uint32_t f = 0; f < n; ++f)
-    if (edge_begin_[f + 1] > edge_begin_[f]) choice_[f] = 1;
-  for (std::uint32_t to : edge_to_) choice_[run_end_[to]] = 1;
-  nodes_.assign(n, Node{0.0f, 0.0f, 0.0f, 0, kNone, 0, 0, BackNode{0.0f, 0.0f, 0, kNone, 0}, RunCost{0.0f, 0}});
+  build_links();
+  build_reverse_index();
+  nodes_.assign(n, Node{0.0f, 0.0f, 0, kNone, 0.0f, 0, kNone, 0});
+  runs_.assign(n, RunCost{0.0f, 0});
   heap_.reserve(n + db.all_transitions().size() + 1);
   back_heap_.reserve(n + db.all_transitions().size() + 1);
-  build_reverse_index();
 }
 
-// How far the frame's fingertip strays from the current segment, as cost (computed once per
-// search, when the search first needs it).
-float GraphSearch::stray(std::uint32_t frame) {
-  if (segment_ == nullptr) return 0.0f;
-  Node& node = nodes_[frame];
-  if (node.stray_stamp != search_id_) {
-    node.stray_stamp = search_id_;
-    node.stray = costs_.stray_weight_per_m * segment_->distance(motion::to_eigen(db_->fingertip_board_m()[frame])) * dt_s_;
+void GraphSearch::build_links() {
+  const motion::MotionDatabase& db = *db_;
+  std::uint32_t n = db.frame_count();
+  std::vector<std::uint32_t> run_end = run_ends(db, costs_.min_frames_after_jump);
+  frames_.assign(n + 1, FrameLinks{kNone, 0, 0, 0, 0.0f, 0.0f, 0.0f, 0});
+  for (std::uint32_t f = 0; f < n; ++f) {
+    const motion::Float3& tip = db.fingertip_board_m()[f];
+    frames_[f] = FrameLinks{db.next_frame(f).value_or(kNone), db.first_transition(f), run_end[f], 0, tip.x, tip.y, tip.z,
+                            db.transitions(f).empty() ? 0u : 1u};
   }
-  return node.stray;
+  frames_[n].jumps = static_cast<std::uint32_t>(db.all_transitions().size());
+  for (std::size_t e = 0; e < db.all_transitions().size(); ++e) {
+    std::uint32_t to = db.all_transitions()[e].to_frame;
+    jumps_.push_back(Jump{to, jump_cost_[e]});
+    frames_[run_end[to]].choice = 1;
+  }
+}
+
+void GraphSearch::set_segment(const BoardSegment* segment) {
+  segment_ = segment;
+  if (segment == nullptr) return;
+  Eigen::Vector2f d = segment->end_uv - segment->start_uv;
+  float len2 = d.squaredNorm();
+  stray_line_ = StrayLine{segment->start_uv.x(), segment->start_uv.y(), d.x(), d.y(),
+                          len2 < 1e-12f ? 0.0f : 1.0f / len2, costs_.stray_weight_per_m * dt_s_};
+}
+
+// How far the frame's fingertip strays from the current segment, as cost: BoardSegment::distance
+// with the segment's constants worked out once per search (set_segment).
+float GraphSearch::stray(std::uint32_t frame) const {
+  if (segment_ == nullptr) return 0.0f;
+  const FrameLinks& p = frames_[frame];
+  const StrayLine& s = stray_line_;
+  float pu = p.tip_u - s.u, pv = p.tip_v - s.v;
+  float t = std::clamp((pu * s.du + pv * s.dv) * s.inv_len2, 0.0f, 1.0f);
+  float eu = pu - t * s.du, ev = pv - t * s.dv;
+  return s.weight * std::sqrt(eu * eu + ev * ev + p.tip_n * p.tip_n);
 }
 
 // Runs are consecutive frames (at most min_frames_after_jump of them). A whole run's cost
-// (first to run_end_[first]) is kept for the search: many jumps land on the same frame.
+// (first to its run_end) is kept for the search: many jumps land on the same frame.
 float GraphSearch::run_cost(std::uint32_t first, std::uint32_t last) {
-  bool whole = last == run_end_[first];
-  if (whole && nodes_[first].run.stamp == search_id_) return nodes_[first].run.cost;
+  bool whole = last == frames_[first].run_end;
+  if (whole && runs_[first].epoch == epoch_) return runs_[first].cost;
   float c = static_cast<float>(last - first + 1) * dt_s_;
   for (std::uint32_t f = first; f <= last; ++f) c += stray(f);
-  if (whole) nodes_[first].run = RunCost{c, search_id_};
+  if (whole) runs_[first] = RunCost{c, epoch_};
   return c;
+}
+
+void GraphSearch::touch(Node& node, std::uint32_t frame) {
+  node.mark = epoch_ << 2;
+  node.bound = both_ways_ ? landmarks_.potential(frame) : landmarks_.bound(frame);
+}
+
+// Epochs are 30 bits (the mark's other two say which halves labelled the frame); when they wrap,
+// every mark and kept run is cleared so that none can look like this search's.
+void GraphSearch::next_epoch() {
+  epoch_ = (epoch_ + 1) & 0x3fffffffu;
+  if (epoch_ != 0) return;
+  for (Node& node : nodes_) node.mark = 0;
+  for (RunCost& run : runs_) run.epoch = 0;
+  epoch_ = 1;
 }
 
 void GraphSearch::relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via) {
   float c = nodes_[from].cost + edge_cost;
   Node& node = nodes_[to];
-  if (node.stamp == search_id_) {
+  if (labelled(node, kForward)) {
     if (node.cost <= c) return;
   } else {
-    node.stamp = search_id_;
-    node.bound = both_ways_ ? landmarks_.potential(to) : landmarks_.bound(to);
+    if (!touched(node)) touch(node, to);
+    node.mark |= kForward;
   }
   node.cost = c;
   node.parent = from;
   node.via = via;
-  if (both_ways_ && node.back.stamp == search_id_) meet(to, c + node.back.cost);
+  if (both_ways_ && labelled(node, kBackward)) meet(to, c + node.back_cost);
   if (!heap_.full()) heap_.push({c + node.bound, to});
 }
 
@@ -170,18 +201,18 @@ void GraphSearch::relax_play(std::uint32_t from, std::uint32_t goal) {
   float c = 0.0f;
   std::uint32_t f = from;
   do {
-    f = next_[f];
+    f = frames_[f].next;
     c += dt_s_ + stray(f);
-  } while (!choice_[f] && f != goal && next_[f] != kNone);
+  } while (!frames_[f].choice && f != goal && frames_[f].next != kNone);
   relax(from, f, c, kNone);
 }
 
 // A jump to its destination and the natural frames after it, as one edge to the run's last
 // frame (or to the goal, when the run passes it).
-void GraphSearch::relax_jump(std::uint32_t from, std::uint32_t transition, std::uint32_t goal) {
-  std::uint32_t first = edge_to_[transition];
-  std::uint32_t last = (goal >= first && goal <= run_end_[first]) ? goal : run_end_[first];
-  relax(from, last, jump_cost_[transition] + run_cost(first, last), first);
+void GraphSearch::relax_jump(std::uint32_t from, const Jump& jump, std::uint32_t goal) {
+  std::uint32_t first = jump.to, run_end = frames_[first].run_end;
+  std::uint32_t last = (goal >= first && goal <= run_end) ? goal : run_end;
+  relax(from, last, jump.cost + run_cost(first, last), first);
 }
 
 bool GraphSearch::build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames,
@@ -217,9 +248,9 @@ bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegmen
                          std::vector<std::uint32_t>& path) {
   path.clear();
   if (from >= nodes_.size() || to >= nodes_.size()) return false;
-  segment_ = segment;
+  set_segment(segment);
   from_ = from;
-  ++search_id_;
+  next_epoch();
   both_ways_ = costs_.both_ways;
   bool found = both_ways_ ? search_both_ways(from, to, max_frames, path) : search_forward(from, to, max_frames, path);
   if (!found) path.clear();
@@ -232,7 +263,11 @@ bool GraphSearch::search_forward(std::uint32_t from, std::uint32_t to, std::size
   aim_landmarks(from, to);
   heap_.clear();
   Node& start = nodes_[from];
-  start = Node{0.0f, landmarks_.bound(from), start.stray, from, kNone, search_id_, start.stray_stamp};
+  touch(start, from);
+  start.cost = 0.0f;
+  start.parent = from;
+  start.via = kNone;
+  start.mark |= kForward;
   heap_.push({start.bound, from});
   while (!heap_.empty()) {
     auto [key, frame] = heap_.pop();
@@ -250,14 +285,15 @@ bool GraphSearch::search_forward(std::uint32_t from, std::uint32_t to, std::size
 void GraphSearch::expand_forward(std::uint32_t frame, std::uint32_t goal) {
   // The jumps' landings and ends are scattered over the database: ask for their memory first,
   // so the cache misses overlap instead of following one another.
-  for (std::uint32_t e = edge_begin_[frame]; e < edge_begin_[frame + 1]; ++e) {
-    std::uint32_t first = edge_to_[e];
-    __builtin_prefetch(&nodes_[first]);
-    __builtin_prefetch(&nodes_[run_end_[first]]);
-    landmarks_.prefetch(run_end_[first]);
+  std::uint32_t begin = frames_[frame].jumps, end = frames_[frame + 1].jumps;
+  for (std::uint32_t e = begin; e < end; ++e) {
+    std::uint32_t first = jumps_[e].to;
+    __builtin_prefetch(&runs_[first]);
+    __builtin_prefetch(&nodes_[frames_[first].run_end]);
+    landmarks_.prefetch(frames_[first].run_end);
   }
-  if (next_[frame] != kNone) relax_play(frame, goal);
-  for (std::uint32_t e = edge_begin_[frame]; e < edge_begin_[frame + 1]; ++e) relax_jump(frame, e, goal);
+  if (frames_[frame].next != kNone) relax_play(frame, goal);
+  for (std::uint32_t e = begin; e < end; ++e) relax_jump(frame, jumps_[e], goal);
 }
 
 }  // namespace kiosk::planner

@@ -21,8 +21,9 @@
 // and a trace's cost is mostly stray.
 // Frames where the search has no choice (no jumps out, no jump's run ending there) get no
 // label: playing on walks past them to the next frame with a choice. All buffers are sized
-// once for the database; search() allocates nothing. A frame's stray cost is computed when
-// the search first reaches it.
+// once for the database; search() allocates nothing. A frame's stray cost is worked out each
+// time it is needed, from the fingertip beside the frame's links (cheaper than a cache line a
+// frame to keep it in).
 #pragma once
 
 #include <cstdint>
@@ -64,32 +65,51 @@ class GraphSearch {
  private:
   static constexpr std::uint32_t kNone = 0xffffffffu;  // no next frame; reached by playing on
 
-  // Both ways (graph_search_both_ways.cpp): A* from each end with the landmarks' potential.
-  struct BackNode {
-    float cost;          // cheapest cost found to the goal
-    float potential;     // the landmarks' potential (LandmarkBounds::potential)
-    std::uint32_t next;  // the frame this one leads to on the way
-    std::uint32_t via;   // the jump's destination frame, or kNone when played on
-    std::uint32_t stamp;
+  // The graph, copied once into what the search reads per frame and per jump, each in one
+  // place: a search reaches frames all over the database, and on a kiosk the tick's work
+  // between two legs has pushed them out of the caches, so what a frame costs the search is
+  // mostly how many cache lines it touches (one array per field took 5-8 lines a frame).
+  struct FrameLinks {        // half a cache line
+    std::uint32_t next;      // the frame played next, kNone at a clip's end
+    std::uint32_t jumps;     // its jumps: jumps_[jumps .. next frame's jumps)
+    std::uint32_t run_end;   // the last frame of the run after a jump landing here
+    std::uint32_t ends;      // jumps whose run ends here: ends_[ends .. next frame's ends)
+    float tip_u, tip_v, tip_n;  // the fingertip (board frame)
+    std::uint32_t choice;    // 1: it has jumps out, or a jump's run ends on it
   };
+  struct Jump {              // a transition, forward
+    std::uint32_t to;
+    float cost;              // its fixed cost
+  };
+  struct JumpIn {            // a transition, backward from the end of its run
+    std::uint32_t from;
+    std::uint32_t to;
+    float cost;
+  };
+
+  // What the search keeps per frame, in half a cache line: the forward half's label and the
+  // backward half's (graph_search_both_ways.cpp). `mark` says which are this search's.
+  struct alignas(32) Node {
+    float cost;                // cheapest cost found from `from`
+    float bound;               // forward only: the landmarks' lower bound on the cost to the goal;
+                               // both ways: their potential, for both halves
+    std::uint32_t parent;
+    std::uint32_t via;         // the jump's destination frame when reached by a jump run
+    float back_cost;           // cheapest cost found to the goal
+    std::uint32_t back_next;   // the frame this one leads to on the way there
+    std::uint32_t back_via;    // the jump's destination frame, or kNone when played on
+    std::uint32_t mark;        // epoch_ << 2 | kForward | kBackward, when `bound` is this search's
+  };
+  static constexpr std::uint32_t kForward = 1, kBackward = 2;
+  bool touched(const Node& n) const { return n.mark >> 2 == epoch_; }
+  bool labelled(const Node& n, std::uint32_t side) const { return touched(n) && (n.mark & side) != 0; }
+  // A frame the search reaches for the first time gets its bound, and no label yet.
+  void touch(Node& n, std::uint32_t frame);
+  void next_epoch();
   // A jump run's cost from its landing frame to its end, kept for the search.
   struct RunCost {
     float cost;
-    std::uint32_t stamp;
-  };
-
-  // What the search keeps per frame, all in one cache line: the forward half's label, the
-  // backward half's, and the run from this frame.
-  struct alignas(64) Node {
-    float cost;                 // cheapest cost found from `from`
-    float bound;                // the landmarks' lower bound on the cost left to the goal
-    float stray;                // stray cost of playing this frame for the current segment
-    std::uint32_t parent;
-    std::uint32_t via;          // the jump's destination frame when reached by a jump run
-    std::uint32_t stamp;        // search_id_ when cost/bound/parent/via are this search's
-    std::uint32_t stray_stamp;  // search_id_ when stray is
-    BackNode back;
-    RunCost run;                // when this frame is a jump's landing: its whole run
+    std::uint32_t epoch;
   };
 
   bool search_both_ways(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path);
@@ -99,33 +119,29 @@ class GraphSearch {
   void relax_back(std::uint32_t frame, std::uint32_t pred, float edge_cost, std::uint32_t via);
   void meet(std::uint32_t frame, float cost);
   bool append_back_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
+  void build_links();
   void build_reverse_index();
   void aim_landmarks(std::uint32_t from, std::uint32_t to);
 
   void relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via);
   void relax_play(std::uint32_t from, std::uint32_t goal);
-  void relax_jump(std::uint32_t from, std::uint32_t transition, std::uint32_t goal);
-  float stray(std::uint32_t frame);
+  void relax_jump(std::uint32_t from, const Jump& jump, std::uint32_t goal);
+  void set_segment(const BoardSegment* segment);
+  float stray(std::uint32_t frame) const;
   float run_cost(std::uint32_t first, std::uint32_t last);
   bool build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
 
-  // The graph, copied into flat arrays once: frame f plays next_[f] (kNone at a clip's end) or
-  // jumps along transitions [edge_begin_[f], edge_begin_[f + 1]).
   const motion::MotionDatabase* db_;
   SearchCosts costs_;
   float dt_s_;
-  std::vector<std::uint32_t> next_;
-  std::vector<std::uint32_t> edge_begin_;
-  std::vector<std::uint32_t> edge_to_;
-  std::vector<std::uint32_t> run_end_;  // last frame of the run after a jump to each frame
-  std::vector<float> jump_cost_;        // per transition: the fixed part of its cost
-  std::vector<std::uint8_t> choice_;    // 1: the frame has jumps out, or a jump's run ends on it
-  std::vector<std::uint32_t> edge_from_;     // per transition: the frame it leaves
-  std::vector<std::uint32_t> ends_begin_;    // transitions whose run ends on frame f:
-  std::vector<std::uint32_t> ends_edges_;    //   ends_edges_[ends_begin_[f] .. ends_begin_[f + 1])
-  std::vector<std::uint32_t> lands_begin_;   // transitions landing on frame f, likewise
-  std::vector<std::uint32_t> lands_edges_;
+  std::vector<float> jump_cost_;           // per transition: the fixed part of its cost
+  std::vector<FrameLinks> frames_;         // per frame, and one past the last
+  std::vector<Jump> jumps_;                // by the frame they leave
+  std::vector<JumpIn> ends_;               // by the frame their run ends on
+  std::vector<std::uint32_t> lands_begin_; // transitions landing on frame f (for the goal):
+  std::vector<JumpIn> lands_;              //   lands_[lands_begin_[f] .. lands_begin_[f + 1])
   std::vector<Node> nodes_;
+  std::vector<RunCost> runs_;  // per landing frame: its whole run
   FrameHeap heap_;
   FrameHeap back_heap_;
   bool both_ways_ = false;      // this search runs from both ends (Node::bound holds the potential)
@@ -133,7 +149,10 @@ class GraphSearch {
   float best_cost_ = 0.0f;      // both ways: the cheapest path through a frame both reached
   std::uint32_t meet_ = 0;      // ... and that frame
   const BoardSegment* segment_ = nullptr;
-  std::uint32_t search_id_ = 0;
+  struct StrayLine {            // the current segment: start, start to end, 1 / length², weight · dt
+    float u, v, du, dv, inv_len2, weight;
+  } stray_line_{};
+  std::uint32_t epoch_ = 0;  // this search's number (30 bits, wraps)
   float last_cost_ = 0.0f;
   LandmarkBounds landmarks_;
 };

@@ -17,23 +17,25 @@
 
 namespace kiosk::planner {
 
-// Reverse adjacency, once: where each transition leaves from, and the transitions by the frame
-// their run ends on and by the frame they land on.
+// Reverse adjacency, once: the transitions by the frame their run ends on (FrameLinks::ends) and
+// by the frame they land on.
 void GraphSearch::build_reverse_index() {
-  std::uint32_t n = static_cast<std::uint32_t>(next_.size()), edges = static_cast<std::uint32_t>(edge_to_.size());
-  edge_from_.resize(edges);
+  std::uint32_t n = static_cast<std::uint32_t>(frames_.size() - 1), edges = static_cast<std::uint32_t>(jumps_.size());
+  std::vector<JumpIn> in(edges);
   for (std::uint32_t f = 0; f < n; ++f)
-    for (std::uint32_t e = edge_begin_[f]; e < edge_begin_[f + 1]; ++e) edge_from_[e] = f;
-  auto group = [&](auto key, std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& list) {
+    for (std::uint32_t e = frames_[f].jumps; e < frames_[f + 1].jumps; ++e) in[e] = JumpIn{f, jumps_[e].to, jumps_[e].cost};
+  auto group = [&](auto key, std::vector<std::uint32_t>& begin, std::vector<JumpIn>& list) {
     begin.assign(n + 1, 0);
     for (std::uint32_t e = 0; e < edges; ++e) ++begin[key(e) + 1];
     for (std::uint32_t f = 0; f < n; ++f) begin[f + 1] += begin[f];
     list.resize(edges);
     std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
-    for (std::uint32_t e = 0; e < edges; ++e) list[fill[key(e)]++] = e;
+    for (std::uint32_t e = 0; e < edges; ++e) list[fill[key(e)]++] = in[e];
   };
-  group([&](std::uint32_t e) { return run_end_[edge_to_[e]]; }, ends_begin_, ends_edges_);
-  group([&](std::uint32_t e) { return edge_to_[e]; }, lands_begin_, lands_edges_);
+  std::vector<std::uint32_t> ends_begin;
+  group([&](std::uint32_t e) { return frames_[jumps_[e].to].run_end; }, ends_begin, ends_);
+  for (std::uint32_t f = 0; f <= n; ++f) frames_[f].ends = ends_begin[f];
+  group([&](std::uint32_t e) { return jumps_[e].to; }, lands_begin_, lands_);
 }
 
 void GraphSearch::meet(std::uint32_t frame, float cost) {
@@ -43,48 +45,47 @@ void GraphSearch::meet(std::uint32_t frame, float cost) {
 }
 
 void GraphSearch::relax_back(std::uint32_t frame, std::uint32_t pred, float edge_cost, std::uint32_t via) {
-  float c = nodes_[frame].back.cost + edge_cost;
-  BackNode& node = nodes_[pred].back;
-  if (node.stamp == search_id_) {
-    if (node.cost <= c) return;
+  float c = nodes_[frame].back_cost + edge_cost;
+  Node& node = nodes_[pred];
+  if (labelled(node, kBackward)) {
+    if (node.back_cost <= c) return;
   } else {
-    node.potential = landmarks_.potential(pred);
+    if (!touched(node)) touch(node, pred);
+    node.mark |= kBackward;
   }
-  node = BackNode{c, node.potential, frame, via, search_id_};
-  if (nodes_[pred].stamp == search_id_) meet(pred, nodes_[pred].cost + c);
-  if (!back_heap_.full()) back_heap_.push({c - node.potential, pred});
+  node.back_cost = c;
+  node.back_next = frame;
+  node.back_via = via;
+  if (labelled(node, kForward)) meet(pred, node.cost + c);
+  if (!back_heap_.full()) back_heap_.push({c - node.bound, pred});
 }
 
 // The edges into `frame`, backwards: playing on from the nearest frame where the forward search
 // has a choice (or its start), and jumps whose run ends here — or, at the goal, passes it.
 void GraphSearch::expand_backward(std::uint32_t frame, std::uint32_t goal) {
-  if (frame > 0 && next_[frame - 1] == frame) {
+  if (frame > 0 && frames_[frame - 1].next == frame) {
     float c = dt_s_ + stray(frame);
     std::uint32_t p = frame - 1;
-    while (!choice_[p] && p != from_ && p > 0 && next_[p - 1] == p) c += dt_s_ + stray(p--);
-    if (choice_[p] || p == from_) relax_back(frame, p, c, kNone);
+    while (!frames_[p].choice && p != from_ && p > 0 && frames_[p - 1].next == p) c += dt_s_ + stray(p--);
+    if (frames_[p].choice || p == from_) relax_back(frame, p, c, kNone);
   }
   if (frame != goal) {
-    for (std::uint32_t i = ends_begin_[frame]; i < ends_begin_[frame + 1]; ++i) {  // as in expand_forward
-      std::uint32_t e = ends_edges_[i];
-      __builtin_prefetch(&nodes_[edge_from_[e]]);
-      __builtin_prefetch(&nodes_[edge_to_[e]]);
-      landmarks_.prefetch(edge_from_[e]);
+    std::uint32_t begin = frames_[frame].ends, end = frames_[frame + 1].ends;
+    for (std::uint32_t i = begin; i < end; ++i) {  // as in expand_forward
+      __builtin_prefetch(&nodes_[ends_[i].from]);
+      __builtin_prefetch(&runs_[ends_[i].to]);
+      landmarks_.prefetch(ends_[i].from);
     }
-    for (std::uint32_t i = ends_begin_[frame]; i < ends_begin_[frame + 1]; ++i) {
-      std::uint32_t e = ends_edges_[i];
-      relax_back(frame, edge_from_[e], jump_cost_[e] + run_cost(edge_to_[e], frame), edge_to_[e]);
-    }
+    for (std::uint32_t i = begin; i < end; ++i)
+      relax_back(frame, ends_[i].from, ends_[i].cost + run_cost(ends_[i].to, frame), ends_[i].to);
     return;
   }
   // The forward search stops a jump's run at the goal: every landing at most a run before it.
   std::uint32_t earliest = goal >= static_cast<std::uint32_t>(costs_.min_frames_after_jump) ? goal - costs_.min_frames_after_jump + 1 : 0;
   for (std::uint32_t first = goal + 1; first-- > earliest;) {
-    if (run_end_[first] < goal) break;  // the run from `first` does not reach the goal
-    for (std::uint32_t i = lands_begin_[first]; i < lands_begin_[first + 1]; ++i) {
-      std::uint32_t e = lands_edges_[i];
-      relax_back(frame, edge_from_[e], jump_cost_[e] + run_cost(first, goal), first);
-    }
+    if (frames_[first].run_end < goal) break;  // the run from `first` does not reach the goal
+    for (std::uint32_t i = lands_begin_[first]; i < lands_begin_[first + 1]; ++i)
+      relax_back(frame, lands_[i].from, lands_[i].cost + run_cost(first, goal), first);
   }
 }
 
@@ -94,12 +95,21 @@ bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::si
   heap_.clear();
   back_heap_.clear();
   Node& start = nodes_[from];
-  start = Node{0.0f, landmarks_.potential(from), start.stray, from, kNone, search_id_, start.stray_stamp};
-  nodes_[to].back = BackNode{0.0f, landmarks_.potential(to), to, kNone, search_id_};
+  touch(start, from);
+  start.cost = 0.0f;
+  start.parent = from;
+  start.via = kNone;
+  start.mark |= kForward;
+  Node& goal = nodes_[to];
+  if (!touched(goal)) touch(goal, to);
+  goal.back_cost = 0.0f;
+  goal.back_next = to;
+  goal.back_via = kNone;
+  goal.mark |= kBackward;
   best_cost_ = from == to ? 0.0f : std::numeric_limits<float>::infinity();
   meet_ = to;
   heap_.push({start.bound, from});
-  back_heap_.push({-nodes_[to].back.potential, to});
+  back_heap_.push({-goal.bound, to});
   while (!heap_.empty() && !back_heap_.empty() && heap_.top_key() + back_heap_.top_key() < best_cost_) {
     if (heap_.size() <= back_heap_.size()) {
       auto [key, frame] = heap_.pop();
@@ -107,7 +117,7 @@ bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::si
       if (frame != to) expand_forward(frame, to);
     } else {
       auto [key, frame] = back_heap_.pop();
-      if (key > nodes_[frame].back.cost - nodes_[frame].back.potential) continue;
+      if (key > nodes_[frame].back_cost - nodes_[frame].bound) continue;
       if (frame != from) expand_backward(frame, to);
     }
   }
@@ -120,12 +130,12 @@ bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::si
 bool GraphSearch::append_back_path(std::uint32_t meet, std::uint32_t to, std::size_t max_frames,
                                    std::vector<std::uint32_t>& path) const {
   for (std::uint32_t n = meet; n != to;) {
-    const BackNode& node = nodes_[n].back;
-    for (std::uint32_t f = node.via == kNone ? n + 1 : node.via; f <= node.next; ++f) {
+    const Node& node = nodes_[n];
+    for (std::uint32_t f = node.back_via == kNone ? n + 1 : node.back_via; f <= node.back_next; ++f) {
       if (path.size() == max_frames) return false;
       path.push_back(f);
     }
-    n = node.next;
+    n = node.back_next;
   }
   return true;
 }
