@@ -93,23 +93,40 @@ LandmarkBounds::LandmarkBounds(const motion::MotionDatabase& db, std::span<const
   std::size_t n = db.frame_count();
   auto edges = relaxed_edges(db, jump_costs, dt_s);
   Rows forward = make_rows(n, edges, false), backward = make_rows(n, edges, true);
-  table_.assign(n * 2 * kLandmarks, kFar);
+  table_.assign(n, Row{});
   if (n == 0) return;
+  std::vector<float> exact(n * 2 * kLandmarks, kFar);  // as table_, in seconds-equivalent
   std::vector<float> nearest = distances(forward, farthest(db, std::vector<float>(n, kFar)));
   for (int i = 0; i < std::min(count, kLandmarks); ++i) {
     std::uint32_t landmark = farthest(db, nearest);
     landmarks_.push_back(landmark);
     auto from = distances(forward, landmark), to = distances(backward, landmark);
     for (std::size_t f = 0; f < n; ++f) {
-      table_[f * 2 * kLandmarks + i] = from[f];
-      table_[(f * 2 + 1) * kLandmarks + i] = to[f];
+      exact[f * 2 * kLandmarks + i] = from[f];
+      exact[f * 2 * kLandmarks + kLandmarks + i] = to[f];
       nearest[f] = i == 0 ? from[f] : std::min(nearest[f], from[f]);
     }
   }
+  quantise(exact, dt_s);
+}
+
+void LandmarkBounds::quantise(const std::vector<float>& exact, float dt_s) {
+  constexpr std::uint16_t kUnreachable = 0xffff;
+  float largest = 0.0f;
+  for (float d : exact)
+    if (d < kFar) largest = std::max(largest, d);
+  quantum_ = std::max(largest / (kUnreachable - 1), 1e-6f);
+  scale_ = dt_s / (dt_s + 2.0f * quantum_);
+  for (std::size_t f = 0; f < table_.size(); ++f)
+    for (int i = 0; i < 2 * kLandmarks; ++i) {
+      float d = exact[f * 2 * kLandmarks + i];
+      table_[f].d[i] = d < kFar ? static_cast<std::uint16_t>(std::min<float>(d / quantum_, kUnreachable - 1)) : kUnreachable;
+    }
 }
 
 float LandmarkBounds::bound_with(int i, std::uint32_t from, std::uint32_t goal) const {
-  return std::max(from_landmark(goal, i) - from_landmark(from, i), to_landmark(from, i) - to_landmark(goal, i));
+  const Row &f = table_[from], &g = table_[goal];
+  return std::max(from_landmark(g, i) - from_landmark(f, i), to_landmark(f, i) - to_landmark(g, i));
 }
 
 void LandmarkBounds::set_goal(std::uint32_t from, std::uint32_t goal) {
@@ -123,10 +140,10 @@ void LandmarkBounds::set_goal(std::uint32_t from, std::uint32_t goal) {
   for (int k = 0; k < kActive; ++k) {
     // Fewer landmarks than kActive: the others bound nothing (0 or less).
     active_[k] = k < active ? order[k] : 0;
-    goal_from_[k] = k < active ? from_landmark(goal, active_[k]) : 0.0f;
-    goal_to_[k] = k < active ? to_landmark(goal, active_[k]) : kFar;
-    start_from_[k] = k < active ? from_landmark(from, active_[k]) : kFar;
-    start_to_[k] = k < active ? to_landmark(from, active_[k]) : 0.0f;
+    goal_from_[k] = k < active ? from_landmark(table_[goal], active_[k]) : 0.0f;
+    goal_to_[k] = k < active ? to_landmark(table_[goal], active_[k]) : kFar;
+    start_from_[k] = k < active ? from_landmark(table_[from], active_[k]) : kFar;
+    start_to_[k] = k < active ? to_landmark(table_[from], active_[k]) : 0.0f;
   }
 }
 

@@ -10,6 +10,13 @@
 // search stays optimal while settling only frames that could lie on a cheaper path. (Bounds on
 // the search's exact graph, with the runs after jumps, were tried: they were looser, since a
 // goal may be reached mid-run and left only as if a jump had just landed there.)
+//
+// The distances are kept as 16-bit multiples of a quantum q (the largest finite one / 65534;
+// unreachable is 65535: capping keeps the triangle inequality), so that one frame's 32 fit one
+// cache line. Rounding down moves each bound by less than q either way, so a bound subtracts q
+// and both are scaled by dt / (dt + 2q): every edge plays at least one frame (costs ≥ dt), so a
+// bound's change along an edge still never exceeds the edge's cost, and A* from both ends stays
+// exact. (On the default content q is 0.14 ms, the scale 0.99.)
 #pragma once
 
 #include <algorithm>
@@ -39,12 +46,11 @@ class LandmarkBounds {
   // A lower bound on the cost from `frame` (left freely) to the goal.
   float bound(std::uint32_t frame) const {
     if (!in_use_) return 0.0f;
-    const float* from = row(frame);
-    const float* to = from + kLandmarks;
+    const Row& r = table_[frame];
     float b = 0.0f;
     for (int k = 0; k < kActive; ++k)
-      b = std::max(b, std::max(goal_from_[k] - from[active_[k]], to[active_[k]] - goal_to_[k]));
-    return b;
+      b = std::max(b, std::max(goal_from_[k] - from_landmark(r, active_[k]), to_landmark(r, active_[k]) - goal_to_[k]));
+    return scale_ * std::max(0.0f, b - quantum_);
   }
 
   // For a search from both ends: half of (the bound to the goal − the bound from the start).
@@ -52,33 +58,35 @@ class LandmarkBounds {
   // the search can use it as their A* bound (Ikeda et al.'s average potential).
   float potential(std::uint32_t frame) const {
     if (!in_use_) return 0.0f;
-    const float* from = row(frame);
-    const float* to = from + kLandmarks;
+    const Row& r = table_[frame];
     float to_goal = 0.0f, from_start = 0.0f;
     for (int k = 0; k < kActive; ++k) {
-      float f = from[active_[k]], t = to[active_[k]];
+      float f = from_landmark(r, active_[k]), t = to_landmark(r, active_[k]);
       to_goal = std::max(to_goal, std::max(goal_from_[k] - f, t - goal_to_[k]));
       from_start = std::max(from_start, std::max(f - start_from_[k], start_to_[k] - t));
     }
-    return 0.5f * (to_goal - from_start);
+    return scale_ * 0.5f * (to_goal - from_start);
   }
 
-  // Asks for a frame's distances ahead of bound() or potential() (two cache lines).
+  // Asks for a frame's distances ahead of bound() or potential() (one cache line).
   void prefetch(std::uint32_t frame) const {
-    if (!in_use_) return;
-    __builtin_prefetch(row(frame));
-    __builtin_prefetch(row(frame) + kLandmarks);
+    if (in_use_) __builtin_prefetch(&table_[frame]);
   }
 
  private:
   float bound_with(int i, std::uint32_t from, std::uint32_t goal) const;
+  void quantise(const std::vector<float>& exact, float dt_s);
 
-  const float* row(std::uint32_t frame) const { return &table_[static_cast<std::size_t>(frame) * 2 * kLandmarks]; }
-  float from_landmark(std::uint32_t frame, int i) const { return table_[static_cast<std::size_t>(frame) * 2 * kLandmarks + i]; }
-  float to_landmark(std::uint32_t frame, int i) const { return table_[(static_cast<std::size_t>(frame) * 2 + 1) * kLandmarks + i]; }
+  // Per frame, d(L_i, frame) for every i then d(frame, L_i), in quanta.
+  struct alignas(64) Row {
+    std::uint16_t d[2 * kLandmarks];
+  };
+  float from_landmark(const Row& r, int i) const { return static_cast<float>(r.d[i]) * quantum_; }
+  float to_landmark(const Row& r, int i) const { return static_cast<float>(r.d[kLandmarks + i]) * quantum_; }
 
-  // Per frame, d(L_i, frame) for every i then d(frame, L_i): one frame's bounds in one cache line.
-  std::vector<float> table_;
+  std::vector<Row> table_;
+  float quantum_ = 1.0f;  // seconds-equivalent per unit of table_
+  float scale_ = 1.0f;    // dt / (dt + 2 quantum_)
   std::vector<std::uint32_t> landmarks_;
   bool in_use_ = false;            // set_goal() found landmarks, and clear_goal() has not been called
   int active_[kActive] = {};
