@@ -117,17 +117,18 @@ void GraphSearch::build_links() {
   const motion::MotionDatabase& db = *db_;
   std::uint32_t n = db.frame_count();
   std::vector<std::uint32_t> run_end = run_ends(db, costs_.min_frames_after_jump);
-  frames_.assign(n + 1, FrameLinks{kNone, 0, 0, 0, 0.0f, 0.0f, 0.0f, 0});
+  tips_ = db.fingertip_board_m();
+  frames_.assign(n + 1, FrameLinks{kNone, 0, 0, 0});
+  choice_.assign(n, 0);
   for (std::uint32_t f = 0; f < n; ++f) {
-    const motion::Float3& tip = db.fingertip_board_m()[f];
-    frames_[f] = FrameLinks{db.next_frame(f).value_or(kNone), db.first_transition(f), run_end[f], 0, tip.x, tip.y, tip.z,
-                            db.transitions(f).empty() ? 0u : 1u};
+    frames_[f] = FrameLinks{db.next_frame(f).value_or(kNone), db.first_transition(f), run_end[f], 0};
+    choice_[f] = db.transitions(f).empty() ? 0 : 1;
   }
   frames_[n].jumps = static_cast<std::uint32_t>(db.all_transitions().size());
   for (std::size_t e = 0; e < db.all_transitions().size(); ++e) {
     std::uint32_t to = db.all_transitions()[e].to_frame;
     jumps_.push_back(Jump{to, jump_cost_[e]});
-    frames_[run_end[to]].choice = 1;
+    choice_[run_end[to]] = 1;
   }
 }
 
@@ -144,12 +145,12 @@ void GraphSearch::set_segment(const BoardSegment* segment) {
 // with the segment's constants worked out once per search (set_segment).
 float GraphSearch::stray(std::uint32_t frame) const {
   if (segment_ == nullptr) return 0.0f;
-  const FrameLinks& p = frames_[frame];
+  const motion::Float3& p = tips_[frame];
   const StrayLine& s = stray_line_;
-  float pu = p.tip_u - s.u, pv = p.tip_v - s.v;
+  float pu = p.x - s.u, pv = p.y - s.v;
   float t = std::clamp((pu * s.du + pv * s.dv) * s.inv_len2, 0.0f, 1.0f);
   float eu = pu - t * s.du, ev = pv - t * s.dv;
-  return s.weight * std::sqrt(eu * eu + ev * ev + p.tip_n * p.tip_n);
+  return s.weight * std::sqrt(eu * eu + ev * ev + p.z * p.z);
 }
 
 // Runs are consecutive frames (at most min_frames_after_jump of them). A whole run's cost
@@ -203,7 +204,7 @@ void GraphSearch::relax_play(std::uint32_t from, std::uint32_t goal) {
   do {
     f = frames_[f].next;
     c += dt_s_ + stray(f);
-  } while (!frames_[f].choice && f != goal && frames_[f].next != kNone);
+  } while (!choice_[f] && f != goal && frames_[f].next != kNone);
   relax(from, f, c, kNone);
 }
 

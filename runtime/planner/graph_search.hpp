@@ -68,14 +68,13 @@ class GraphSearch {
   // The graph, copied once into what the search reads per frame and per jump, each in one
   // place: a search reaches frames all over the database, and on a kiosk the tick's work
   // between two legs has pushed them out of the caches, so what a frame costs the search is
-  // mostly how many cache lines it touches (one array per field took 5-8 lines a frame).
-  struct FrameLinks {        // half a cache line
+  // mostly how many cache lines it touches (one array per field took 5-8 lines a frame; the fingertips stay apart, as a run of frames
+  // reads only theirs).
+  struct FrameLinks {        // a quarter of a cache line
     std::uint32_t next;      // the frame played next, kNone at a clip's end
     std::uint32_t jumps;     // its jumps: jumps_[jumps .. next frame's jumps)
     std::uint32_t run_end;   // the last frame of the run after a jump landing here
     std::uint32_t ends;      // jumps whose run ends here: ends_[ends .. next frame's ends)
-    float tip_u, tip_v, tip_n;  // the fingertip (board frame)
-    std::uint32_t choice;    // 1: it has jumps out, or a jump's run ends on it
   };
   struct Jump {              // a transition, forward
     std::uint32_t to;
@@ -136,6 +135,8 @@ class GraphSearch {
   float dt_s_;
   std::vector<float> jump_cost_;           // per transition: the fixed part of its cost
   std::vector<FrameLinks> frames_;         // per frame, and one past the last
+  std::vector<std::uint8_t> choice_;       // 1: the frame has jumps out, or a jump's run ends on it
+  std::span<const motion::Float3> tips_;   // the fingertips (board frame): a run's are 1-2 lines
   std::vector<Jump> jumps_;                // by the frame they leave
   std::vector<JumpIn> ends_;               // by the frame their run ends on
   std::vector<std::uint32_t> lands_begin_; // transitions landing on frame f (for the goal):

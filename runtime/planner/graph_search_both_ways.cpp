@@ -66,8 +66,8 @@ void GraphSearch::expand_backward(std::uint32_t frame, std::uint32_t goal) {
   if (frame > 0 && frames_[frame - 1].next == frame) {
     float c = dt_s_ + stray(frame);
     std::uint32_t p = frame - 1;
-    while (!frames_[p].choice && p != from_ && p > 0 && frames_[p - 1].next == p) c += dt_s_ + stray(p--);
-    if (frames_[p].choice || p == from_) relax_back(frame, p, c, kNone);
+    while (!choice_[p] && p != from_ && p > 0 && frames_[p - 1].next == p) c += dt_s_ + stray(p--);
+    if (choice_[p] || p == from_) relax_back(frame, p, c, kNone);
   }
   if (frame != goal) {
     std::uint32_t begin = frames_[frame].ends, end = frames_[frame + 1].ends;
