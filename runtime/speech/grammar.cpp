@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 #include <set>
+#include <sstream>
+#include <utility>
 
 #include "speech/grammar_words.hpp"
 #include "speech/speech_text.hpp"
@@ -52,6 +54,31 @@ void add_destination(Builder& b, const DestinationSpeech& d, std::int32_t index)
     } else if (same->destination != index) {
       b.grammar.warnings.push_back("destination '" + d.id + "': '" + text + "' skipped: it names another destination too");
     }
+  }
+}
+
+// An alternate pronunciation for every one-word, one-syllable phrase (GrammarOptions::
+// vowel_variants), named after the dictionary's own alternates ("gym(2)", or "the(3)" when the
+// dictionary has "the(2)"); none when the dictionary already has that pronunciation.
+void add_vowel_variants(Builder& b) {
+  std::set<std::string> done;
+  for (const DestinationPhrase& p : b.grammar.phrases) {
+    if (p.words.size() != 1 || !done.insert(p.words[0]).second) continue;
+    const std::string& word = p.words[0];
+    const auto phones = b.lookup(word);
+    if (!phones) continue;  // glued from pieces: one guess is enough
+    const auto variant = vowel_variant(*phones);
+    if (!variant) continue;
+    constexpr int kMaxAlternates = 9;
+    int k = 2;
+    bool known = false;
+    for (; k <= kMaxAlternates; ++k) {
+      const auto alt = b.lookup(word + "(" + std::to_string(k) + ")");
+      if (!alt) break;
+      known = known || *alt == *variant;
+    }
+    if (known || k > kMaxAlternates) continue;
+    b.grammar.added_words.push_back({word + "(" + std::to_string(k) + ")", *variant});
   }
 }
 
@@ -120,6 +147,29 @@ std::string jsgf_text(Builder& b, const GrammarOptions& options) {
 
 }  // namespace
 
+std::optional<std::string> vowel_variant(const std::string& phones) {
+  static constexpr std::pair<std::string_view, std::string_view> kPartners[] = {
+      {"IH", "IY"}, {"IY", "IH"}, {"EH", "EY"}, {"EY", "EH"}, {"UH", "UW"}, {"UW", "UH"}};
+  static constexpr std::string_view kVowels[] = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER",
+                                                 "EY", "IH", "IY", "OW", "OY", "UH", "UW"};
+  std::vector<std::string> out;
+  std::istringstream in(phones);
+  for (std::string p; in >> p;) out.push_back(p);
+  std::size_t vowels = 0, at = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (std::find(std::begin(kVowels), std::end(kVowels), out[i]) != std::end(kVowels)) ++vowels, at = i;
+  }
+  if (vowels != 1) return std::nullopt;
+  for (const auto& [from, to] : kPartners) {
+    if (out[at] != from) continue;
+    out[at] = std::string(to);
+    std::string text;
+    for (const std::string& p : out) text += (text.empty() ? "" : " ") + p;
+    return text;
+  }
+  return std::nullopt;
+}
+
 std::string phone_word(std::string_view phone) {
   std::string word = "ph_";
   for (char c : phone) word.push_back(c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c);
@@ -162,6 +212,7 @@ Result<Grammar> build_grammar(std::span<const DestinationSpeech> destinations, c
   if (b.grammar.phrases.empty()) return make_error("grammar: no destination has a phrase the dictionary can say");
   std::stable_sort(b.grammar.phrases.begin(), b.grammar.phrases.end(),
                    [](const DestinationPhrase& x, const DestinationPhrase& y) { return x.words.size() > y.words.size(); });
+  if (options.vowel_variants) add_vowel_variants(b);
   b.grammar.jsgf = jsgf_text(b, options);
   std::set<std::string> request_words;
   for (const DestinationPhrase& p : b.grammar.phrases) request_words.insert(p.words.begin(), p.words.end());

@@ -49,12 +49,17 @@ struct GrammarOptions {
   // higher rejects more, and takes more in-grammar requests with it.
   bool garbage_in_destination_slot = true;  // "(<destination> | <garbage>)" after the carrier
   double garbage_weight = 1e-8;  // tuned on the "tune" split (README)
+  // A one-word phrase of one syllable ("gym", "health", "field") also gets its vowel's
+  // tense/lax partner as an alternate pronunciation (IH/IY, EH/EY, UH/UW: "gym(2)" = JH IY M;
+  // vowel_variant()): a short word has no other syllable to carry it when a voice or an accent
+  // shifts its vowel. Measured on the tune split (README).
+  bool vowel_variants = true;
 };
 
 struct Grammar {
   std::string jsgf;
   std::vector<DestinationPhrase> phrases;  // longest first, for matching a hypothesis
-  std::vector<AddedWord> added_words;
+  std::vector<AddedWord> added_words;      // pieces-glued words, alternates ("gym(2)"), phone words
   std::vector<std::string> garbage_words;  // sorted: words only the garbage loop has
   std::vector<std::string> warnings;       // "destination 'station': 'eki' built from pieces ek+i"
 };
@@ -70,6 +75,10 @@ Result<Grammar> build_grammar(std::span<const DestinationSpeech> destinations,
 std::optional<std::string> pronunciation_from_pieces(const std::string& word,
                                                      const PronunciationLookup& lookup,
                                                      std::string* pieces_out = nullptr);
+
+// The pronunciation with its only vowel swapped for the tense/lax partner (IH<->IY, EH<->EY,
+// UH<->UW), or nothing when it has no vowel, several, or one without a partner.
+std::optional<std::string> vowel_variant(const std::string& phones);
 
 // The word used in the grammar for a phone of the phone loop ("AA" -> "ph_aa").
 std::string phone_word(std::string_view phone);

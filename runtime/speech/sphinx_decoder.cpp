@@ -35,7 +35,12 @@ std::map<std::string, std::string> decoder_options(const RecognizerConfig& c) {
       // RTF +0.004); no spectral noise subtraction (it smeared espeak's short words: +2 % of
       // out-of-grammar rejected, accuracy the same). Re-check -remove_noise in a noisy hall.
       {"-topn", "8"},
-      {"-remove_noise", "no"}};
+      {"-remove_noise", "no"},
+      // Frequency warping (the front end's VTLN warp, fixed): the filterbank reads the spectrum
+      // compressed by 1/1.05, which moves higher-pitched voices' formants toward the model's
+      // (tune: +3 right with the male voice unchanged; README). Not a per-speaker estimate.
+      {"-warp_type", "inverse_linear"},
+      {"-warp_params", "1.05"}};
   for (std::size_t i = 0; i + 1 < c.decoder_options.size(); i += 2) o[c.decoder_options[i]] = c.decoder_options[i + 1];
   return o;
 }

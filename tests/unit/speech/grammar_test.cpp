@@ -176,5 +176,39 @@ TEST(Pieces, FewestPiecesWinAndAWholeWordIsNoPieces) {
   EXPECT_FALSE(pronunciation_from_pieces("zzz", lookup));
 }
 
+TEST(Grammar, VowelVariantSwapsTheOnlyVowelForItsTenseLaxPartner) {
+  EXPECT_EQ(vowel_variant("JH IH M"), "JH IY M");
+  EXPECT_EQ(vowel_variant("F IY L D"), "F IH L D");
+  EXPECT_EQ(vowel_variant("HH EH L TH"), "HH EY L TH");
+  EXPECT_EQ(vowel_variant("B UH K S"), "B UW K S");
+  EXPECT_FALSE(vowel_variant("AA R T"));          // no partner
+  EXPECT_FALSE(vowel_variant("K L IH N IH K"));   // two syllables
+  EXPECT_FALSE(vowel_variant("S T"));             // no vowel
+}
+
+TEST(Grammar, OneSyllableOneWordPhrasesGetAnAlternatePronunciation) {
+  std::vector<DestinationSpeech> d = {{"gym", {"gym", "sports hall"}}, {"pond", {"the pond"}}};
+  GrammarOptions o;
+  o.garbage = GarbageKind::none;
+  auto lookup = dictionary({{"gym", "JH IH M"}, {"sports", "S P AO R T S"}, {"hall", "HH AO L"},
+                            {"the", "DH AH"}, {"pond", "P AA N D"}, {"pond(2)", "P AO N D"}});
+  auto g = build_grammar(d, lookup, o);
+  ASSERT_TRUE(g);
+  ASSERT_EQ(g->added_words.size(), 1u);  // "the pond" is two words; "sports hall" too
+  EXPECT_EQ(g->added_words[0].word, "gym(2)");
+  EXPECT_EQ(g->added_words[0].phones, "JH IY M");
+  o.vowel_variants = false;
+  EXPECT_TRUE(build_grammar(d, lookup, o)->added_words.empty());
+  o.vowel_variants = true;
+  // the next free alternate, and none when the dictionary has the variant already
+  auto g2 = build_grammar(std::vector<DestinationSpeech>{{"gym", {"gym"}}},
+                          dictionary({{"gym", "JH IH M"}, {"gym(2)", "G IH M"}}), o);
+  ASSERT_EQ(g2->added_words.size(), 1u);
+  EXPECT_EQ(g2->added_words[0].word, "gym(3)");
+  auto g3 = build_grammar(std::vector<DestinationSpeech>{{"gym", {"gym"}}},
+                          dictionary({{"gym", "JH IH M"}, {"gym(2)", "JH IY M"}}), o);
+  EXPECT_TRUE(g3->added_words.empty());
+}
+
 }  // namespace
 }  // namespace kiosk::speech
