@@ -15,6 +15,12 @@ namespace kiosk::speech {
 
 namespace {
 
+bool is_vowel(std::string_view phone) {
+  static constexpr std::string_view kVowels[] = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER",
+                                                 "EY", "IH", "IY", "OW", "OY", "UH", "UW"};
+  return std::find(std::begin(kVowels), std::end(kVowels), phone) != std::end(kVowels);
+}
+
 struct Builder {
   const PronunciationLookup& lookup;
   Grammar grammar;
@@ -57,28 +63,39 @@ void add_destination(Builder& b, const DestinationSpeech& d, std::int32_t index)
   }
 }
 
-// An alternate pronunciation for every one-word, one-syllable phrase (GrammarOptions::
-// vowel_variants), named after the dictionary's own alternates ("gym(2)", or "the(3)" when the
-// dictionary has "the(2)"); none when the dictionary already has that pronunciation.
+// Alternate pronunciations (GrammarOptions::vowel_variants) for the words of the destination
+// phrases: several syllables, any phrase; one syllable, one-word phrases only (in a longer
+// phrase the other words carry it: measured, no gain). Named after the dictionary's own
+// alternates ("office(2)", or "cost(3)" when the dictionary has "cost(2)"); a variant the
+// dictionary has already is left out. Words glued from pieces get none (one guess is enough).
 void add_vowel_variants(Builder& b) {
+  constexpr int kMaxAlternates = 9;
   std::set<std::string> done;
   for (const DestinationPhrase& p : b.grammar.phrases) {
-    if (p.words.size() != 1 || !done.insert(p.words[0]).second) continue;
-    const std::string& word = p.words[0];
-    const auto phones = b.lookup(word);
-    if (!phones) continue;  // glued from pieces: one guess is enough
-    const auto variant = vowel_variant(*phones);
-    if (!variant) continue;
-    constexpr int kMaxAlternates = 9;
-    int k = 2;
-    bool known = false;
-    for (; k <= kMaxAlternates; ++k) {
-      const auto alt = b.lookup(word + "(" + std::to_string(k) + ")");
-      if (!alt) break;
-      known = known || *alt == *variant;
+    for (const std::string& word : p.words) {
+      const auto phones = b.lookup(word);
+      if (!phones) continue;
+      std::vector<std::string> known = {*phones};
+      int k = 2;
+      for (; k <= kMaxAlternates; ++k) {
+        auto alt = b.lookup(word + "(" + std::to_string(k) + ")");
+        if (!alt) break;
+        known.push_back(std::move(*alt));
+      }
+      std::size_t vowels = 0;
+      std::istringstream in(*phones);
+      for (std::string ph; in >> ph;) vowels += is_vowel(ph);
+      if (vowels == 1 && p.words.size() != 1) continue;
+      if (!done.insert(word).second) continue;
+      const std::vector<std::string> variants = vowel_variants(*phones, 3 + known.size());
+      std::size_t added = 0;
+      for (const std::string& v : variants) {
+        if (added == 3 || k > kMaxAlternates) break;
+        if (std::find(known.begin(), known.end(), v) != known.end()) continue;
+        b.grammar.added_words.push_back({word + "(" + std::to_string(k++) + ")", v});
+        ++added;
+      }
     }
-    if (known || k > kMaxAlternates) continue;
-    b.grammar.added_words.push_back({word + "(" + std::to_string(k) + ")", *variant});
   }
 }
 
@@ -147,27 +164,46 @@ std::string jsgf_text(Builder& b, const GrammarOptions& options) {
 
 }  // namespace
 
-std::optional<std::string> vowel_variant(const std::string& phones) {
+std::vector<std::string> vowel_variants(const std::string& phones, std::size_t max_variants) {
   static constexpr std::pair<std::string_view, std::string_view> kPartners[] = {
       {"IH", "IY"}, {"IY", "IH"}, {"EH", "EY"}, {"EY", "EH"}, {"UH", "UW"}, {"UW", "UH"}};
-  static constexpr std::string_view kVowels[] = {"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER",
-                                                 "EY", "IH", "IY", "OW", "OY", "UH", "UW"};
-  std::vector<std::string> out;
+  std::vector<std::string> ph;
   std::istringstream in(phones);
-  for (std::string p; in >> p;) out.push_back(p);
-  std::size_t vowels = 0, at = 0;
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    if (std::find(std::begin(kVowels), std::end(kVowels), out[i]) != std::end(kVowels)) ++vowels, at = i;
+  for (std::string p; in >> p;) ph.push_back(p);
+  std::vector<std::size_t> vowel_at;
+  for (std::size_t i = 0; i < ph.size(); ++i)
+    if (is_vowel(ph[i])) vowel_at.push_back(i);
+  const auto text = [](const std::vector<std::string>& v) {
+    std::string t;
+    for (const std::string& p : v) t += (t.empty() ? "" : " ") + p;
+    return t;
+  };
+  std::vector<std::string> out;
+  if (vowel_at.empty() || max_variants == 0) return out;
+  if (vowel_at.size() == 1) {
+    for (const auto& [from, to] : kPartners) {
+      if (ph[vowel_at[0]] != from) continue;
+      std::vector<std::string> v = ph;
+      v[vowel_at[0]] = std::string(to);
+      out.push_back(text(v));
+    }
+    return out;
   }
-  if (vowels != 1) return std::nullopt;
-  for (const auto& [from, to] : kPartners) {
-    if (out[at] != from) continue;
-    out[at] = std::string(to);
-    std::string text;
-    for (const std::string& p : out) text += (text.empty() ? "" : " ") + p;
-    return text;
+  // The phones that may change and their other sound; then every combination but "none changed"
+  // (a binary count, the last of them changing fastest).
+  std::vector<std::pair<std::size_t, std::string>> choices;
+  for (std::size_t i = 0; i < ph.size(); ++i) {
+    if (ph[i] == "AH") choices.push_back({i, "IH"});
+    else if (ph[i] == "AO" && (i + 1 == ph.size() || ph[i + 1] != "R")) choices.push_back({i, "AA"});
   }
-  return std::nullopt;
+  const std::size_t n = std::min<std::size_t>(choices.size(), 16);
+  for (std::uint32_t mask = 1; mask < (1u << n) && out.size() < max_variants; ++mask) {
+    std::vector<std::string> v = ph;
+    for (std::size_t c = 0; c < n; ++c)
+      if (mask & (1u << (n - 1 - c))) v[choices[c].first] = choices[c].second;
+    out.push_back(text(v));
+  }
+  return out;
 }
 
 std::string phone_word(std::string_view phone) {

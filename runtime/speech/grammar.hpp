@@ -49,10 +49,11 @@ struct GrammarOptions {
   // higher rejects more, and takes more in-grammar requests with it.
   bool garbage_in_destination_slot = true;  // "(<destination> | <garbage>)" after the carrier
   double garbage_weight = 1e-8;  // tuned on the "tune" split (README)
-  // A one-word phrase of one syllable ("gym", "health", "field") also gets its vowel's
-  // tense/lax partner as an alternate pronunciation (IH/IY, EH/EY, UH/UW: "gym(2)" = JH IY M;
-  // vowel_variant()): a short word has no other syllable to carry it when a voice or an accent
-  // shifts its vowel. Measured on the tune split (README).
+  // Alternate pronunciations of destination words, generated from the dictionary's own by
+  // general vowel rules (vowel_variants()): a one-word phrase of one syllable ("gym", "field")
+  // also gets its vowel's tense/lax partner; a word of several syllables gets its unstressed
+  // AH as IH and AO (not before R) as AA (the cot-caught merger): "office" AO F AH S also as
+  // AA F AH S, AO F IH S, AA F IH S. Measured on the tune split (README).
   bool vowel_variants = true;
 };
 
@@ -76,9 +77,12 @@ std::optional<std::string> pronunciation_from_pieces(const std::string& word,
                                                      const PronunciationLookup& lookup,
                                                      std::string* pieces_out = nullptr);
 
-// The pronunciation with its only vowel swapped for the tense/lax partner (IH<->IY, EH<->EY,
-// UH<->UW), or nothing when it has no vowel, several, or one without a partner.
-std::optional<std::string> vowel_variant(const std::string& phones);
+// Other ways to say a word's pronunciation (phones separated by spaces, no stress marks), at
+// most `max_variants`, the pronunciation itself never among them:
+//   - one vowel: swapped for its tense/lax partner (IH<->IY, EH<->EY, UH<->UW; others: none);
+//   - several vowels: every combination of AH -> IH (a reduced vowel said as [I]) and AO -> AA
+//     where no R follows (the cot-caught merger), in order, the rightmost phone varying first.
+std::vector<std::string> vowel_variants(const std::string& phones, std::size_t max_variants = 3);
 
 // The word used in the grammar for a phone of the phone loop ("AA" -> "ph_aa").
 std::string phone_word(std::string_view phone);

@@ -176,14 +176,22 @@ TEST(Pieces, FewestPiecesWinAndAWholeWordIsNoPieces) {
   EXPECT_FALSE(pronunciation_from_pieces("zzz", lookup));
 }
 
-TEST(Grammar, VowelVariantSwapsTheOnlyVowelForItsTenseLaxPartner) {
-  EXPECT_EQ(vowel_variant("JH IH M"), "JH IY M");
-  EXPECT_EQ(vowel_variant("F IY L D"), "F IH L D");
-  EXPECT_EQ(vowel_variant("HH EH L TH"), "HH EY L TH");
-  EXPECT_EQ(vowel_variant("B UH K S"), "B UW K S");
-  EXPECT_FALSE(vowel_variant("AA R T"));          // no partner
-  EXPECT_FALSE(vowel_variant("K L IH N IH K"));   // two syllables
-  EXPECT_FALSE(vowel_variant("S T"));             // no vowel
+TEST(Grammar, VowelVariantsOfOneSyllableSwapTheVowelForItsTenseLaxPartner) {
+  using V = std::vector<std::string>;
+  EXPECT_EQ(vowel_variants("JH IH M"), V{"JH IY M"});
+  EXPECT_EQ(vowel_variants("F IY L D"), V{"F IH L D"});
+  EXPECT_EQ(vowel_variants("HH EH L TH"), V{"HH EY L TH"});
+  EXPECT_EQ(vowel_variants("B UH K S"), V{"B UW K S"});
+  EXPECT_TRUE(vowel_variants("AA R T").empty());  // no partner
+  EXPECT_TRUE(vowel_variants("S T").empty());     // no vowel
+}
+
+TEST(Grammar, VowelVariantsOfSeveralSyllablesReduceAhAndMergeAo) {
+  using V = std::vector<std::string>;
+  EXPECT_EQ(vowel_variants("AO F AH S"), (V{"AO F IH S", "AA F AH S", "AA F IH S"}));
+  EXPECT_EQ(vowel_variants("AO F AH S", 1), V{"AO F IH S"});
+  EXPECT_EQ(vowel_variants("S P AO R T S AH"), V{"S P AO R T S IH"});  // AO before R stays
+  EXPECT_TRUE(vowel_variants("K L IH N IH K").empty());
 }
 
 TEST(Grammar, OneSyllableOneWordPhrasesGetAnAlternatePronunciation) {
@@ -194,7 +202,7 @@ TEST(Grammar, OneSyllableOneWordPhrasesGetAnAlternatePronunciation) {
                             {"the", "DH AH"}, {"pond", "P AA N D"}, {"pond(2)", "P AO N D"}});
   auto g = build_grammar(d, lookup, o);
   ASSERT_TRUE(g);
-  ASSERT_EQ(g->added_words.size(), 1u);  // "the pond" is two words; "sports hall" too
+  ASSERT_EQ(g->added_words.size(), 1u);  // "the pond", "sports hall": one-syllable words of longer phrases
   EXPECT_EQ(g->added_words[0].word, "gym(2)");
   EXPECT_EQ(g->added_words[0].phones, "JH IY M");
   o.vowel_variants = false;
