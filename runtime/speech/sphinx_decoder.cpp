@@ -38,7 +38,8 @@ std::map<std::string, std::string> decoder_options(const RecognizerConfig& c) {
       {"-remove_noise", "no"},
       // Frequency warping (the front end's VTLN warp, fixed): the filterbank reads the spectrum
       // compressed by 1/1.05, which moves higher-pitched voices' formants toward the model's
-      // (tune: +3 right with the male voice unchanged; README). Not a per-speaker estimate.
+      // (tune: +3 right, the female voice +2, the male +1; held-out it only traded one right
+      // request for one more phrase rejected: README). Not a per-speaker estimate.
       {"-warp_type", "inverse_linear"},
       {"-warp_params", "1.05"}};
   for (std::size_t i = 0; i + 1 < c.decoder_options.size(); i += 2) o[c.decoder_options[i]] = c.decoder_options[i + 1];
