@@ -86,16 +86,23 @@ else
 fi
 
 # One recording: synthesise, resample, trim the synthesiser's silence, pad 0.5 s / 1.0 s, mix in
-# the noise floor over the whole file; the line gets speech_end_s = duration - 1.0.
+# the noise floor over the whole file; the line gets speech_end_s = duration - 1.0. Every sox
+# runs repeatable (-R: its noise and dither generators start from a fixed seed), so a set made
+# twice is the same to the sample and a test's floor is checked against fixed recordings; each
+# recording's noise is a different stretch of that sequence (an offset from its file name).
 make_one() {
   IFS=$'\t' read -r file expected split voice speed noise text <<< "$1"
   local out=$OUT/$file tmp=$OUT/$file.tmp
   espeak-ng -v "$voice" -s "$speed" -w "$tmp.raw.wav" "$text"
-  sox "$tmp.raw.wav" -r 16000 -c 1 -b 16 -e signed-integer "$tmp.clean.wav" \
+  sox -R "$tmp.raw.wav" -r 16000 -c 1 -b 16 -e signed-integer "$tmp.clean.wav" \
     silence 1 0.01 0.3% reverse silence 1 0.01 0.3% reverse pad 0.5 1.0
   read -r kind vol <<< "$noise"
-  sox "$tmp.clean.wav" "$tmp.noise.wav" synth "$kind" vol "$vol"
-  sox -m -v 1 "$tmp.clean.wav" -v 1 "$tmp.noise.wav" "$out"
+  local offset length
+  offset=$(( $(printf '%s' "$file" | cksum | cut -d' ' -f1) % 500 ))
+  length=$(awk -v d="$(soxi -D "$tmp.clean.wav")" -v o="$offset" 'BEGIN { printf "%.4f", d + o / 100 + 0.01 }')
+  sox -R -n -r 16000 -c 1 -b 16 -e signed-integer "$tmp.noise.wav" synth "$length" "$kind" vol "$vol" \
+    trim "$(awk -v o="$offset" 'BEGIN { printf "%.2f", o / 100 }')" "$(soxi -D "$tmp.clean.wav")"
+  sox -R -m -v 1 "$tmp.clean.wav" -v 1 "$tmp.noise.wav" "$out"
   local end
   end=$(awk -v d="$(soxi -D "$out")" 'BEGIN { printf "%.3f", d - 1.0 }')
   rm -f "$tmp".*
