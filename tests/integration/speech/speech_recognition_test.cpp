@@ -75,8 +75,8 @@ TEST(SpeechRecognition, HeldOutVoicesClearTheFloors) {
               s.latency_percentile_ms(0.5));
   EXPECT_GE(s.in_total, 80);
   EXPECT_GE(s.oog_total, 20);
-  EXPECT_GE(s.accuracy(), 0.87);  // target 0.97; this reduced set gives 0.920 (81/88; made repeatable, sox -R)
-  EXPECT_GE(s.rejection(), 0.6);  // target 0.80; this reduced set gives 0.708 (17/24)
+  EXPECT_GE(s.accuracy(), 0.87);  // target 0.97; this reduced set gives 0.909 (80/88; made repeatable, sox -R)
+  EXPECT_GE(s.rejection(), 0.6);  // target 0.80; this reduced set gives 0.750 (18/24)
   EXPECT_LE(s.rtf(), 0.15);       // target 0.05 (CPU time; loose for shared CI machines)
 }
 
