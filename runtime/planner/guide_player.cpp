@@ -1,5 +1,7 @@
 #include "planner/guide_player.hpp"
 
+#include "planner/nearest_pose.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -73,6 +75,14 @@ GuidePlayer::GuidePlayer(const motion::MotionDatabase& db, PlayerSettings settin
   idle_state_ = pick_idle_state(db);
   set_state_ = idle_state_;
   neutral_frame_ = pick_neutral_frame(db, idle_state_);
+  for (std::uint32_t state = 0; state < db.state_count(); ++state) {
+    auto frames = db.state(state).graph_frames;
+    std::vector<std::uint32_t> run_starts;
+    for (std::uint32_t f : frames)
+      if (starts_run(f, state)) run_starts.push_back(f);
+    nearest_.emplace_back(db, frames);
+    nearest_run_starts_.emplace_back(db, run_starts);
+  }
 }
 
 Result<std::unique_ptr<GuidePlayer>> GuidePlayer::create(const motion::MotionDatabase& db, PlayerSettings settings) {
@@ -149,14 +159,6 @@ std::string_view GuidePlayer::current_state() const {
   return state < db_->state_count() ? db_->state(state).name : std::string_view{};
 }
 
-// How far apart two frames are: where the guide stands, and where its hand is.
-float GuidePlayer::pose_distance(std::uint32_t a, std::uint32_t b) const {
-  auto roots = db_->guide_root_world_m();
-  auto tips = db_->fingertip_board_m();
-  return (motion::to_eigen(roots[a]) - motion::to_eigen(roots[b])).norm() +
-         0.5f * (motion::to_eigen(tips[a]) - motion::to_eigen(tips[b])).norm();
-}
-
 // The first frame of a captured run of `state`: the frame before it does not lead into it.
 bool GuidePlayer::starts_run(std::uint32_t frame, std::uint32_t state) const {
   if (frame == 0) return true;
@@ -166,18 +168,8 @@ bool GuidePlayer::starts_run(std::uint32_t frame, std::uint32_t state) const {
 // The frame of `state`'s graph nearest to `frame` (of the runs' first frames only, when asked
 // and there are any).
 std::uint32_t GuidePlayer::nearest_frame(std::uint32_t frame, std::uint32_t state, bool run_starts_only) const {
-  const motion::StateView view = db_->state(state);
-  std::uint32_t best = view.graph_frames.front();
-  float best_cost = std::numeric_limits<float>::infinity();
-  for (std::uint32_t f : view.graph_frames) {
-    if (run_starts_only && !starts_run(f, state)) continue;
-    if (float c = pose_distance(frame, f); c < best_cost) {
-      best_cost = c;
-      best = f;
-    }
-  }
-  if (run_starts_only && !std::isfinite(best_cost)) return nearest_frame(frame, state, false);
-  return best;
+  const NearestPose& starts = nearest_run_starts_[state];
+  return run_starts_only && !starts.empty() ? starts.find(frame) : nearest_[state].find(frame);
 }
 
 std::uint32_t GuidePlayer::nearest_explain_frame(std::uint32_t frame) const {

@@ -26,6 +26,7 @@
 #include "planner/gaze.hpp"
 #include "planner/inertializer.hpp"
 #include "planner/leg_planner.hpp"
+#include "planner/nearest_pose.hpp"
 #include "planner/timeline.hpp"
 #include "planner/variant.hpp"
 
@@ -106,7 +107,6 @@ class GuidePlayer {
   std::uint32_t nearest_explain_frame(std::uint32_t frame) const;
   std::uint32_t nearest_frame(std::uint32_t frame, std::uint32_t state, bool run_starts_only) const;
   bool starts_run(std::uint32_t frame, std::uint32_t state) const;
-  float pose_distance(std::uint32_t a, std::uint32_t b) const;
   std::uint32_t walk(std::uint32_t frame);
   void begin_blend(std::uint32_t frame, float halflife_s);
   void correct_fingertip(const TimelineEntry& entry);
@@ -128,6 +128,8 @@ class GuidePlayer {
   float dt_s_;
   float board_lower_edge_m_;
   std::uint32_t idle_state_ = 0;
+  std::vector<NearestPose> nearest_;             // per state: its graph's frames
+  std::vector<NearestPose> nearest_run_starts_;  // per state: the first frames of its captured runs
   std::uint32_t set_state_ = 0;   // what plays when no route does
   std::uint32_t neutral_frame_ = 0;
   std::uint64_t rng_;

@@ -12,6 +12,7 @@
 #include "default_content.hpp"
 #include "planner/graph_search.hpp"
 #include "planner/guide_player.hpp"
+#include "planner/nearest_pose.hpp"
 #include "planner/pose_query.hpp"
 
 // Counts every heap allocation of the process while `counting` is set. (GCC cannot see that the
@@ -77,6 +78,22 @@ TEST(PoseQuery, PicksWhatAScanOfEveryCandidatePicks) {
                                                   << " alpha " << weights.alpha << " beta " << weights.beta;
     }
   }
+}
+
+// NearestPose searches outward by the root's x: it must pick what a scan of the whole set
+// picks (the lowest frame of equal distance), from frames of every state.
+TEST(NearestPose, PicksWhatAScanOfTheSetPicks) {
+  const auto& db = default_content().motion;
+  auto explain = db.explain_state()->graph_frames;
+  NearestPose nearest(db, explain);
+  for (std::uint32_t trial = 0; trial < 300; ++trial) {
+    std::uint32_t frame = (trial * 7919u) % db.frame_count();
+    std::uint32_t scan = explain.front();
+    for (std::uint32_t f : explain)
+      if (NearestPose::distance(db, frame, f) < NearestPose::distance(db, frame, scan)) scan = f;
+    ASSERT_EQ(nearest.find(frame), scan) << "from frame " << frame;
+  }
+  EXPECT_EQ(NearestPose().find(3), 0u);
 }
 
 TEST(GraphSearch, PathsFollowTheGraphWithJumpsApartUnlessARunEnds) {
