@@ -68,8 +68,8 @@ class GraphSearch {
   // The graph, copied once into what the search reads per frame and per jump, each in one
   // place: a search reaches frames all over the database, and on a kiosk the tick's work
   // between two legs has pushed them out of the caches, so what a frame costs the search is
-  // mostly how many cache lines it touches (one array per field took 5-8 lines a frame; the fingertips stay apart, as a run of frames
-  // reads only theirs).
+  // mostly how many cache lines it touches (one array per field took 5-8 lines a frame). The
+  // fingertips stay apart: a run of frames reads only theirs.
   struct FrameLinks {        // a quarter of a cache line
     std::uint32_t next;      // the frame played next, kNone at a clip's end
     std::uint32_t jumps;     // its jumps: jumps_[jumps .. next frame's jumps)
