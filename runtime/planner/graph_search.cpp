@@ -141,18 +141,6 @@ void GraphSearch::set_segment(const BoardSegment* segment) {
                           len2 < 1e-12f ? 0.0f : 1.0f / len2, costs_.stray_weight_per_m * dt_s_};
 }
 
-// How far the frame's fingertip strays from the current segment, as cost: BoardSegment::distance
-// with the segment's constants worked out once per search (set_segment).
-float GraphSearch::stray(std::uint32_t frame) const {
-  if (segment_ == nullptr) return 0.0f;
-  const motion::Float3& p = tips_[frame];
-  const StrayLine& s = stray_line_;
-  float pu = p.x - s.u, pv = p.y - s.v;
-  float t = std::clamp((pu * s.du + pv * s.dv) * s.inv_len2, 0.0f, 1.0f);
-  float eu = pu - t * s.du, ev = pv - t * s.dv;
-  return s.weight * std::sqrt(eu * eu + ev * ev + p.z * p.z);
-}
-
 // Runs are consecutive frames (at most min_frames_after_jump of them). A whole run's cost
 // (first to its run_end) is kept for the search: many jumps land on the same frame.
 float GraphSearch::run_cost(std::uint32_t first, std::uint32_t last) {

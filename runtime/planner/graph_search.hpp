@@ -26,6 +26,8 @@
 // frame to keep it in).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -126,7 +128,18 @@ class GraphSearch {
   void relax_play(std::uint32_t from, std::uint32_t goal);
   void relax_jump(std::uint32_t from, const Jump& jump, std::uint32_t goal);
   void set_segment(const BoardSegment* segment);
-  float stray(std::uint32_t frame) const;
+  // How far the frame's fingertip strays from the current segment, as cost: BoardSegment::distance
+  // with the segment's constants worked out once per search (set_segment). Inline: it is most
+  // of a trace's arithmetic.
+  float stray(std::uint32_t frame) const {
+    if (segment_ == nullptr) return 0.0f;
+    const motion::Float3& p = tips_[frame];
+    const StrayLine& s = stray_line_;
+    float pu = p.x - s.u, pv = p.y - s.v;
+    float t = std::clamp((pu * s.du + pv * s.dv) * s.inv_len2, 0.0f, 1.0f);
+    float eu = pu - t * s.du, ev = pv - t * s.dv;
+    return s.weight * std::sqrt(eu * eu + ev * ev + p.z * p.z);
+  }
   float run_cost(std::uint32_t first, std::uint32_t last);
   bool build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
 
