@@ -2,6 +2,7 @@
 // binary heap, and the four children share a cache line), a fixed capacity reserved once.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -48,9 +49,18 @@ class FrameHeap {
     for (;;) {
       std::size_t first = 4 * i + 1;
       if (first >= n) break;
-      std::size_t best = first, end = first + 4 < n ? first + 4 : n;
-      for (std::size_t c = first + 1; c < end; ++c)
-        if (items_[c].key < items_[best].key) best = c;
+      std::size_t best = first;
+      if (first + 3 < n) {
+        // All four children: which is least is a coin toss to the branch predictor, so it is
+        // worked out with arithmetic on the comparisons, not branches (ties to the lower child).
+        const Item* c = &items_[first];
+        std::size_t low = first + (c[1].key < c[0].key), high = first + 2 + (c[3].key < c[2].key);
+        float low_key = std::min(c[0].key, c[1].key), high_key = std::min(c[2].key, c[3].key);
+        best = low + (high - low) * static_cast<std::size_t>(high_key < low_key);
+      } else {
+        for (std::size_t c = first + 1; c < n; ++c)
+          if (items_[c].key < items_[best].key) best = c;
+      }
       if (item.key <= items_[best].key) break;
       items_[i] = items_[best];
       i = best;
