@@ -154,7 +154,7 @@ float GraphSearch::run_cost(std::uint32_t first, std::uint32_t last) {
 
 void GraphSearch::touch(Node& node, std::uint32_t frame) {
   node.mark = epoch_ << 2;
-  node.bound = both_ways_ ? landmarks_.potential(frame) : landmarks_.bound(frame);
+  node.bound = costs_.both_ways ? landmarks_.potential(frame) : landmarks_.bound(frame);
 }
 
 // Epochs are 30 bits (the mark's other two say which halves labelled the frame); when they wrap,
@@ -167,19 +167,33 @@ void GraphSearch::next_epoch() {
   epoch_ = 1;
 }
 
+// Whether cost c is cheaper than the frame's label on `side` (labelled or not, it is that
+// side's now; a frame first reached gets its bound).
+bool GraphSearch::improves(Node& node, std::uint32_t frame, std::uint32_t side, float c) {
+  if (labelled(node, side)) return !((side == kForward ? node.cost : node.back_cost) <= c);
+  if (!touched(node)) touch(node, frame);
+  node.mark |= side;
+  return true;
+}
+
+// The search's start: cost 0 from itself.
+void GraphSearch::label_start(std::uint32_t from) {
+  Node& start = nodes_[from];
+  touch(start, from);
+  start.cost = 0.0f;
+  start.parent = from;
+  start.via = kNone;
+  start.mark |= kForward;
+}
+
 void GraphSearch::relax(std::uint32_t from, std::uint32_t to, float edge_cost, std::uint32_t via) {
   float c = nodes_[from].cost + edge_cost;
   Node& node = nodes_[to];
-  if (labelled(node, kForward)) {
-    if (node.cost <= c) return;
-  } else {
-    if (!touched(node)) touch(node, to);
-    node.mark |= kForward;
-  }
+  if (!improves(node, to, kForward, c)) return;
   node.cost = c;
   node.parent = from;
   node.via = via;
-  if (both_ways_ && labelled(node, kBackward)) meet(to, c + node.back_cost);
+  if (costs_.both_ways && labelled(node, kBackward)) meet(to, c + node.back_cost);
   if (!heap_.full()) heap_.push({c + node.bound, to});
 }
 
@@ -240,8 +254,7 @@ bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegmen
   set_segment(segment);
   from_ = from;
   next_epoch();
-  both_ways_ = costs_.both_ways;
-  bool found = both_ways_ ? search_both_ways(from, to, max_frames, path) : search_forward(from, to, max_frames, path);
+  bool found = costs_.both_ways ? search_both_ways(from, to, max_frames, path) : search_forward(from, to, max_frames, path);
   if (!found) path.clear();
   return found;
 }
@@ -251,13 +264,8 @@ bool GraphSearch::search_forward(std::uint32_t from, std::uint32_t to, std::size
                                  std::vector<std::uint32_t>& path) {
   aim_landmarks(from, to);
   heap_.clear();
-  Node& start = nodes_[from];
-  touch(start, from);
-  start.cost = 0.0f;
-  start.parent = from;
-  start.via = kNone;
-  start.mark |= kForward;
-  heap_.push({start.bound, from});
+  label_start(from);
+  heap_.push({nodes_[from].bound, from});
   while (!heap_.empty()) {
     auto [key, frame] = heap_.pop();
     const Node& node = nodes_[frame];

@@ -106,6 +106,8 @@ class GraphSearch {
   bool labelled(const Node& n, std::uint32_t side) const { return touched(n) && (n.mark & side) != 0; }
   // A frame the search reaches for the first time gets its bound, and no label yet.
   void touch(Node& n, std::uint32_t frame);
+  bool improves(Node& node, std::uint32_t frame, std::uint32_t side, float c);
+  void label_start(std::uint32_t from);
   void next_epoch();
   // A jump run's cost from its landing frame to its end, kept for the search.
   struct RunCost {
@@ -158,7 +160,6 @@ class GraphSearch {
   std::vector<RunCost> runs_;  // per landing frame: its whole run
   FrameHeap heap_;
   FrameHeap back_heap_;
-  bool both_ways_ = false;      // this search runs from both ends (Node::bound holds the potential)
   std::uint32_t from_ = 0;      // this search's start
   float best_cost_ = 0.0f;      // both ways: the cheapest path through a frame both reached
   std::uint32_t meet_ = 0;      // ... and that frame

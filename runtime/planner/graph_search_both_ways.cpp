@@ -47,12 +47,7 @@ void GraphSearch::meet(std::uint32_t frame, float cost) {
 void GraphSearch::relax_back(std::uint32_t frame, std::uint32_t pred, float edge_cost, std::uint32_t via) {
   float c = nodes_[frame].back_cost + edge_cost;
   Node& node = nodes_[pred];
-  if (labelled(node, kBackward)) {
-    if (node.back_cost <= c) return;
-  } else {
-    if (!touched(node)) touch(node, pred);
-    node.mark |= kBackward;
-  }
+  if (!improves(node, pred, kBackward, c)) return;
   node.back_cost = c;
   node.back_next = frame;
   node.back_via = via;
@@ -94,12 +89,8 @@ bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::si
   aim_landmarks(from, to);
   heap_.clear();
   back_heap_.clear();
-  Node& start = nodes_[from];
-  touch(start, from);
-  start.cost = 0.0f;
-  start.parent = from;
-  start.via = kNone;
-  start.mark |= kForward;
+  label_start(from);
+  const Node& start = nodes_[from];
   Node& goal = nodes_[to];
   if (!touched(goal)) touch(goal, to);
   goal.back_cost = 0.0f;

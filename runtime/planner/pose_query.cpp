@@ -21,15 +21,16 @@ PoseQuery::PoseQuery(const motion::MotionDatabase& db, PoseQueryWeights weights)
   build_grid();
 }
 
-int PoseQuery::column(float u) const {
-  float x = (u - u0_) / cell_m_;
-  return std::isfinite(x) ? static_cast<int>(std::clamp(x, 0.0f, static_cast<float>(columns_ - 1))) : 0;
+namespace {
+// The cell along one axis that holds `value` (the nearest cell for one outside the grid).
+int cell_along(float value, float origin, float cell_m, int count) {
+  float i = (value - origin) / cell_m;
+  return std::isfinite(i) ? static_cast<int>(std::clamp(i, 0.0f, static_cast<float>(count - 1))) : 0;
 }
+}  // namespace
 
-int PoseQuery::row(float v) const {
-  float y = (v - v0_) / cell_m_;
-  return std::isfinite(y) ? static_cast<int>(std::clamp(y, 0.0f, static_cast<float>(rows_ - 1))) : 0;
-}
+int PoseQuery::column(float u) const { return cell_along(u, u0_, cell_m_, columns_); }
+int PoseQuery::row(float v) const { return cell_along(v, v0_, cell_m_, rows_); }
 
 // The candidates sorted by cell (a counting sort), each cell's in ascending frame order.
 void PoseQuery::build_grid() {

@@ -21,6 +21,14 @@ bool is_vowel(std::string_view phone) {
   return std::find(std::begin(kVowels), std::end(kVowels), phone) != std::end(kVowels);
 }
 
+// "JH IY M" -> {"JH", "IY", "M"}.
+std::vector<std::string> split_phones(const std::string& phones) {
+  std::vector<std::string> out;
+  std::istringstream in(phones);
+  for (std::string p; in >> p;) out.push_back(p);
+  return out;
+}
+
 struct Builder {
   const PronunciationLookup& lookup;
   Grammar grammar;
@@ -82,9 +90,8 @@ void add_vowel_variants(Builder& b) {
         if (!alt) break;
         known.push_back(std::move(*alt));
       }
-      std::size_t vowels = 0;
-      std::istringstream in(*phones);
-      for (std::string ph; in >> ph;) vowels += is_vowel(ph);
+      const std::vector<std::string> ph = split_phones(*phones);
+      const auto vowels = std::count_if(ph.begin(), ph.end(), [](const std::string& x) { return is_vowel(x); });
       if (vowels == 1 && p.words.size() != 1) continue;
       if (!done.insert(word).second) continue;
       const std::vector<std::string> variants = vowel_variants(*phones, 3 + known.size());
@@ -167,17 +174,10 @@ std::string jsgf_text(Builder& b, const GrammarOptions& options) {
 std::vector<std::string> vowel_variants(const std::string& phones, std::size_t max_variants) {
   static constexpr std::pair<std::string_view, std::string_view> kPartners[] = {
       {"IH", "IY"}, {"IY", "IH"}, {"EH", "EY"}, {"EY", "EH"}, {"UH", "UW"}, {"UW", "UH"}};
-  std::vector<std::string> ph;
-  std::istringstream in(phones);
-  for (std::string p; in >> p;) ph.push_back(p);
+  const std::vector<std::string> ph = split_phones(phones);
   std::vector<std::size_t> vowel_at;
   for (std::size_t i = 0; i < ph.size(); ++i)
     if (is_vowel(ph[i])) vowel_at.push_back(i);
-  const auto text = [](const std::vector<std::string>& v) {
-    std::string t;
-    for (const std::string& p : v) t += (t.empty() ? "" : " ") + p;
-    return t;
-  };
   std::vector<std::string> out;
   if (vowel_at.empty() || max_variants == 0) return out;
   if (vowel_at.size() == 1) {
@@ -185,7 +185,7 @@ std::vector<std::string> vowel_variants(const std::string& phones, std::size_t m
       if (ph[vowel_at[0]] != from) continue;
       std::vector<std::string> v = ph;
       v[vowel_at[0]] = std::string(to);
-      out.push_back(text(v));
+      out.push_back(join_words(v));
     }
     return out;
   }
@@ -201,7 +201,7 @@ std::vector<std::string> vowel_variants(const std::string& phones, std::size_t m
     std::vector<std::string> v = ph;
     for (std::size_t c = 0; c < n; ++c)
       if (mask & (1u << (n - 1 - c))) v[choices[c].first] = choices[c].second;
-    out.push_back(text(v));
+    out.push_back(join_words(v));
   }
   return out;
 }
