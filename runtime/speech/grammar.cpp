@@ -160,8 +160,10 @@ std::string jsgf_text(Builder& b, const GrammarOptions& options) {
   // With a garbage loop, the destination slot has it as an alternative too: a carrier phrase
   // around something that is no destination ("where is my phone") then names nothing.
   const bool slot = !fillers.empty() && options.garbage_in_destination_slot;
-  text += std::string("<request> = [please] [<prefix>] [the] ") + (slot ? "(<destination> | <garbage>)" : "<destination>") +
+  const std::string opener = options.openers ? "[<opener>] " : "";
+  text += "<request> = " + opener + "[please] [<prefix>] [the] " + (slot ? "(<destination> | <garbage>)" : "<destination>") +
           " [<suffix>];\n";
+  if (options.openers) text += "<opener> = " + alternatives(to_strings(request_openers())) + ";\n";
   text += "<prefix> = " + alternatives(to_strings(carrier_prefixes())) + ";\n";
   text += "<suffix> = " + alternatives(to_strings(carrier_suffixes())) + ";\n";
   text += "<destination> = " + alternatives(names) + ";\n";
@@ -252,7 +254,7 @@ Result<Grammar> build_grammar(std::span<const DestinationSpeech> destinations, c
   b.grammar.jsgf = jsgf_text(b, options);
   std::set<std::string> request_words;
   for (const DestinationPhrase& p : b.grammar.phrases) request_words.insert(p.words.begin(), p.words.end());
-  for (auto list : {carrier_prefixes(), carrier_suffixes()})
+  for (auto list : {request_openers(), carrier_prefixes(), carrier_suffixes()})
     for (std::string_view carrier : list)
       for (const std::string& w : speech_words(carrier)) request_words.insert(w);
   request_words.insert({"please", "the"});

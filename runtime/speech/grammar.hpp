@@ -1,7 +1,8 @@
 // The recognition grammar (JSGF) generated from the map's destinations:
 //
 //   public <utterance> = <request> | <garbage>;
-//   <request> = [please] [<prefix>] [the] (<destination> | <garbage>) [<suffix>];
+//   <request> = [<opener>] [please] [<prefix>] [the] (<destination> | <garbage>) [<suffix>];
+//   <opener> = excuse me | hello | ... ;                         ("excuse me, where is the gym")
 //   <destination> = central library | library | books | ... ;   (names and speech aliases)
 //   <garbage> = <filler>+;   <filler> = /W/ hello | /W/ what | ...   (common words, a phone
 //                                                                   loop, or both)
@@ -55,6 +56,8 @@ struct GrammarOptions {
   // AH as IH and AO (not before R) as AA (the cot-caught merger): "office" AO F AH S also as
   // AA F AH S, AO F IH S, AA F IH S. Measured on the tune split (README).
   bool vowel_variants = true;
+  // Openers before the request ("excuse me", "hello": grammar_words.hpp).
+  bool openers = true;
 };
 
 struct Grammar {

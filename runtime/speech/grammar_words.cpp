@@ -12,6 +12,13 @@ constexpr std::string_view kPrefixes[] = {
     "please show me", "go to", "directions to", "the way to", "which way to", "where can i find",
     "guide me to", "lead me to", "find", "to"};
 
+// How people open a question to a stranger; without them the opener's phones went to the
+// garbage loop and "excuse me, where is the main gate" was rejected as mostly garbage.
+// Hesitations ("um", "uh") are left out: free words that sound like one vowel would take the
+// garbage loop's place in front of out-of-grammar speech.
+constexpr std::string_view kOpeners[] = {"excuse me", "pardon me", "sorry", "hello", "hello there", "hi",
+                                         "hi there", "hey", "good morning", "good afternoon", "good evening"};
+
 constexpr std::string_view kSuffixes[] = {"please", "thank you", "thanks"};
 
 // Frequent English words (function words, everyday verbs and nouns). Chosen as a generic list,
@@ -41,6 +48,7 @@ constexpr std::string_view kPhones[] = {
 }  // namespace
 
 std::span<const std::string_view> carrier_prefixes() { return kPrefixes; }
+std::span<const std::string_view> request_openers() { return kOpeners; }
 std::span<const std::string_view> carrier_suffixes() { return kSuffixes; }
 std::span<const std::string_view> filler_words() { return kFillers; }
 std::span<const std::string_view> model_phones() { return kPhones; }

@@ -10,7 +10,10 @@
 #   split "tune": voices en-us, en-us+f3; 140/175 wpm; 3 carriers; white/pink noise floor.
 #   split "held": voices en, en-us+m7, en-us+f4 (none of them tuned on); 130/160/190 wpm;
 #                 6 other carriers; other noise levels; other out-of-grammar phrases.
-# --reduced: only part of "held" (2 voices, 1 speed, 2 carriers a destination), for the test.
+#   split "opener": held's voices, carriers and noise, 160 wpm, each request opened politely
+#                 ("excuse me, where is ..."), one a destination a voice.
+# --reduced: only part of "held" and "opener" (2 voices, 1 speed, 2 carriers a destination), for
+#            the test.
 # Generated at test time into the build folder; never committed.
 set -euo pipefail
 
@@ -41,6 +44,11 @@ HELD_OOG=("where is my phone" "take me home" "what time does the shop close" "I 
   "do you speak english" "excuse me" "what a beautiful day" "I have a question" "where is the exit"
   "goodbye" "where is the bus stop")
 if [ "$REDUCED" = "--reduced" ]; then HELD_VOICES=(en en-us+m7) HELD_SPEEDS=(160); fi
+# split "opener": a request opened the way people address a stranger, in held's voices, carriers
+# and noise at 160 wpm; the openers are the grammar's (runtime/speech/grammar_words.cpp), as the
+# carriers are.
+OPENERS=("excuse me" "hello" "hi" "sorry" "good morning" "pardon me" "hey")
+OPENER_VOICES=("${HELD_VOICES[@]}")
 
 n=0
 job() {  # split expected voice speed noise text
@@ -68,6 +76,20 @@ destinations() {  # split per_voice_speed carriers...
   done
 }
 
+# One recording a destination a voice: opener, held carrier, one of the destination's phrases.
+openers() {
+  local k=0
+  for id in $IDS; do
+    IFS='|' read -r -a names <<< "${PHRASES[$id]}"
+    for v in "${OPENER_VOICES[@]}"; do
+      local carrier=${HELD_CARRIERS[$(( (k + 1) % ${#HELD_CARRIERS[@]} ))]} name=${names[$(( (k / 2) % ${#names[@]} ))]}
+      # shellcheck disable=SC2059
+      job opener "$id" "$v" 160 "${HELD_NOISE[$((k % 2))]}" "${OPENERS[$((k % ${#OPENERS[@]}))]}, $(printf "$carrier" "$name")"
+      k=$((k + 1))
+    done
+  done
+}
+
 out_of_grammar() {  # split repeats
   local split=$1 repeats=$2
   local -n voices=${split^^}_VOICES speeds=${split^^}_SPEEDS noise=${split^^}_NOISE phrases=${split^^}_OOG
@@ -79,10 +101,11 @@ out_of_grammar() {  # split repeats
 }
 
 if [ "$REDUCED" = "--reduced" ]; then
-  destinations held 2; out_of_grammar held 1
+  destinations held 2; out_of_grammar held 1; openers
 else
   destinations tune 3; out_of_grammar tune 2
   destinations held 2; out_of_grammar held 2
+  openers
 fi
 
 # One recording: synthesise, resample, trim the synthesiser's silence, pad 0.5 s / 1.0 s, mix in

@@ -2,7 +2,7 @@
 // recording (for tuning the rejection thresholds on the "tune" split).
 //   speech_eval --map MAP.blob --manifest manifest.tsv [--split tune|held] [--every N] [--tsv OUT]
 //               [--garbage none|words|phones|both] [--garbage-weight W]
-//               [--min-speech-ms N] [--min-destination-ms N] [--max-garbage-share F] [--slot-garbage yes|no] [--vowel-variants yes|no] [--hangover-ms N]
+//               [--min-speech-ms N] [--min-destination-ms N] [--max-garbage-share F] [--slot-garbage yes|no] [--vowel-variants yes|no] [--openers yes|no] [--hangover-ms N]
 //               [--ps -name=value]...   (any pocketsphinx option, e.g. --ps -topn=8)
 #include <cstdio>
 #include <fstream>
@@ -46,6 +46,7 @@ bool parse(int argc, char** argv, Args& a) {
     else if (k == "--min-speech-ms") a.config.rejection.min_speech_ms = std::stoi(v);
     else if (k == "--min-destination-ms") a.config.rejection.min_destination_ms = std::stoi(v);
     else if (k == "--vowel-variants") a.config.grammar.vowel_variants = v == "yes";
+    else if (k == "--openers") a.config.grammar.openers = v == "yes";
     else if (k == "--slot-garbage") a.config.grammar.garbage_in_destination_slot = v == "yes";
     else if (k == "--max-garbage-share") a.config.rejection.max_garbage_share = std::stof(v);
     else if (k == "--hangover-ms") a.config.vad_hangover_ms = std::stoi(v);

@@ -1,6 +1,7 @@
 #include "test_set.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -42,6 +43,19 @@ std::int32_t index_of(std::span<const DestinationSpeech> destinations, const std
 }
 
 }  // namespace
+
+Result<std::string> ensure_test_set(const std::string& script, const std::string& listen, const std::string& map,
+                                    const std::string& folder, bool reduced) {
+  namespace fs = std::filesystem;
+  const std::string manifest = folder + "/manifest.tsv";
+  std::error_code ec;
+  if (fs::exists(manifest, ec) && fs::last_write_time(manifest, ec) >= fs::last_write_time(script, ec) && !ec)
+    return manifest;
+  fs::remove_all(folder, ec);
+  const std::string cmd = script + " " + listen + " " + map + " " + folder + (reduced ? " --reduced" : "");
+  if (std::system(cmd.c_str()) != 0) return make_error(cmd + ": failed");
+  return manifest;
+}
 
 Result<std::vector<TestItem>> read_manifest(const std::string& path, const std::string& split) {
   std::ifstream in(path);

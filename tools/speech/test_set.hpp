@@ -1,7 +1,8 @@
 // The synthetic speech test set (make_test_set.sh): its manifest and how the recognizer scores
 // on it. manifest.tsv, one recording a line, tab-separated:
 //   file  expected  split  voice  speed_wpm  noise  speech_end_s  text
-// expected is a destination id, or "-" for an out-of-grammar phrase; split is "tune" or "held";
+// expected is a destination id, or "-" for an out-of-grammar phrase; split is "tune", "held" or
+// "opener";
 // speech_end_s is where the speech ends in the file (the generator trims and pads it).
 #pragma once
 
@@ -27,6 +28,12 @@ struct TestItem {
   std::string text;
   bool in_grammar() const { return expected != "-"; }
 };
+
+// The manifest of the test set in `folder`, made by `script` (make_test_set.sh LISTEN MAP FOLDER
+// [--reduced]) when the folder has none or has one older than the script: a set made by an
+// earlier script would lack what the script makes now. Errors name the command that failed.
+Result<std::string> ensure_test_set(const std::string& script, const std::string& listen, const std::string& map,
+                                    const std::string& folder, bool reduced);
 
 // Items of `split` ("" for all). Errors name the manifest and the line.
 Result<std::vector<TestItem>> read_manifest(const std::string& path, const std::string& split);

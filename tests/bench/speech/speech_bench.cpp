@@ -3,8 +3,6 @@
 // RTF <= 0.05, end of utterance -> destination <= 300 ms. Counters, no assertions.
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
-#include <filesystem>
 
 #include "map/map_view.hpp"
 #include "speech/destination_speech.hpp"
@@ -17,18 +15,14 @@ using namespace kiosk::speech;
 const std::string kMap = std::string(KIOSK_BUILD_DIR) + "/data/map.blob";
 const std::string kSetDir = std::string(KIOSK_BUILD_DIR) + "/speech_bench_set";
 
-bool make_set() {
-  if (std::filesystem::exists(kSetDir + "/manifest.tsv")) return true;
-  const std::string cmd = std::string(KIOSK_SOURCE_DIR) + "/tools/speech/make_test_set.sh " +
-                          std::string(KIOSK_BUILD_DIR) + "/bin/listen " + kMap + " " + kSetDir;
-  return std::system(cmd.c_str()) == 0;
-}
-
-void BM_HeldOutSet(benchmark::State& state) {
+// One split of the full set, scored as issue 9's targets are stated.
+void score_split(benchmark::State& state, const std::string& split) {
   auto map = kiosk::map::MapFile::open(kMap);
   if (!map) return state.SkipWithError(map.error().message.c_str());
-  if (!make_set()) return state.SkipWithError("make_test_set.sh failed");
-  auto items = read_manifest(kSetDir + "/manifest.tsv", "held");
+  auto manifest = ensure_test_set(std::string(KIOSK_SOURCE_DIR) + "/tools/speech/make_test_set.sh",
+                                  std::string(KIOSK_BUILD_DIR) + "/bin/listen", kMap, kSetDir, false);
+  if (!manifest) return state.SkipWithError(manifest.error().message.c_str());
+  auto items = read_manifest(*manifest, split);
   if (!items) return state.SkipWithError(items.error().message.c_str());
   const auto dests = destination_speech(map->view());
   auto recognizer = Recognizer::create(RecognizerConfig{}, dests);
@@ -43,7 +37,7 @@ void BM_HeldOutSet(benchmark::State& state) {
     for (const Outcome& o : *outcomes) wall_s += o.selection.wall_s;
   }
   state.counters["accuracy"] = s.accuracy();
-  state.counters["rejection"] = s.rejection();
+  if (s.oog_total) state.counters["rejection"] = s.rejection();
   state.counters["wrong_destination"] = s.in_total ? double(s.in_wrong) / s.in_total : 0.0;
   state.counters["rtf_cpu"] = s.rtf();
   state.counters["rtf_wall"] = s.audio_s > 0 ? wall_s / s.audio_s : 0.0;
@@ -54,6 +48,11 @@ void BM_HeldOutSet(benchmark::State& state) {
   state.counters["out_of_grammar"] = s.oog_total;
   state.counters["audio_s"] = s.audio_s;
 }
+
+void BM_HeldOutSet(benchmark::State& state) { score_split(state, "held"); }
+// Requests opened politely ("excuse me, where is ..."): no target of its own; reported beside.
+void BM_OpenerSet(benchmark::State& state) { score_split(state, "opener"); }
 BENCHMARK(BM_HeldOutSet)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_OpenerSet)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

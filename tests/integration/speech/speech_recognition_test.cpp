@@ -24,16 +24,13 @@ const std::string kMap = std::string(KIOSK_BUILD_DIR) + "/data/map.blob";
 const std::string kSetDir = std::string(KIOSK_BUILD_DIR) + "/speech_test_set";
 const std::string kListen = std::string(KIOSK_BIN_DIR) + "/listen";
 
-// The reduced held-out set, made once per build folder (about 110 recordings).
+// The reduced set (held and opener), made once per build folder (about 160 recordings).
 const std::string& manifest() {
   static const std::string path = [] {
-    const std::string m = kSetDir + "/manifest.tsv";
-    if (!std::filesystem::exists(m)) {
-      const std::string cmd = std::string(KIOSK_SOURCE_DIR) + "/tools/speech/make_test_set.sh " + kListen + " " +
-                              kMap + " " + kSetDir + " --reduced";
-      EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    }
-    return m;
+    auto m = ensure_test_set(std::string(KIOSK_SOURCE_DIR) + "/tools/speech/make_test_set.sh", kListen, kMap, kSetDir,
+                             true);
+    EXPECT_TRUE(m) << m.error().message;
+    return m ? *m : kSetDir + "/manifest.tsv";
   }();
   return path;
 }
@@ -78,6 +75,20 @@ TEST(SpeechRecognition, HeldOutVoicesClearTheFloors) {
   EXPECT_GE(s.accuracy(), 0.87);  // target 0.97; this reduced set gives 0.909 (80/88; made repeatable, sox -R)
   EXPECT_GE(s.rejection(), 0.6);  // target 0.80; this reduced set gives 0.750 (18/24)
   EXPECT_LE(s.rtf(), 0.15);       // target 0.05 (CPU time; loose for shared CI machines)
+}
+
+TEST(SpeechRecognition, RequestsOpenedPolitelyAreHeard) {
+  auto items = read_manifest(manifest(), "opener");  // "excuse me, where is the library"
+  ASSERT_TRUE(items) << items.error().message;
+  Fixture f = make_fixture();
+  auto outcomes = run_items(*f.recognizer, f.destinations, *items);
+  ASSERT_TRUE(outcomes) << outcomes.error().message;
+  const Score s = score(*outcomes);
+  std::printf("opened requests: accuracy %.3f (%d/%d)\n", s.accuracy(), s.in_correct, s.in_total);
+  EXPECT_GE(s.in_total, 40);
+  // This reduced set gives 0.886 (39/44); without the grammar's openers 0.500 (the opener's
+  // phones went to the garbage loop and the request was rejected as mostly garbage).
+  EXPECT_GE(s.accuracy(), 0.75);
 }
 
 TEST(SpeechRecognition, ListenJsonSaysWhatTheBoxWouldSelect) {

@@ -63,11 +63,13 @@ TEST(Grammar, JsgfHasCarrierPhrasesDestinationsAndGarbage) {
   ASSERT_TRUE(g) << g.error().message;
   const std::string& j = g->jsgf;
   EXPECT_NE(j.find("<filler> = /0.00100/ "), std::string::npos);  // every garbage word carries the weight
-  EXPECT_TRUE(std::binary_search(g->garbage_words.begin(), g->garbage_words.end(), "hello"));
-  EXPECT_FALSE(std::binary_search(g->garbage_words.begin(), g->garbage_words.end(), "the"));  // a carrier word
+  EXPECT_TRUE(std::binary_search(g->garbage_words.begin(), g->garbage_words.end(), "what"));
+  EXPECT_FALSE(std::binary_search(g->garbage_words.begin(), g->garbage_words.end(), "the"));    // a carrier word
+  EXPECT_FALSE(std::binary_search(g->garbage_words.begin(), g->garbage_words.end(), "hello"));  // an opener
   EXPECT_EQ(j.rfind("#JSGF V1.0;\ngrammar kiosk;\n", 0), 0u);
   EXPECT_NE(j.find("public <utterance> = <request> | <garbage>;"), std::string::npos);
-  EXPECT_NE(j.find("<request> = [please] [<prefix>] [the] (<destination> | <garbage>) [<suffix>];"), std::string::npos);
+  EXPECT_NE(j.find("<request> = [<opener>] [please] [<prefix>] [the] (<destination> | <garbage>) [<suffix>];"),
+            std::string::npos);
   EXPECT_NE(j.find("take me to"), std::string::npos);
   EXPECT_NE(j.find("where is"), std::string::npos);
   EXPECT_NE(j.find("<suffix> = please"), std::string::npos);
@@ -76,6 +78,20 @@ TEST(Grammar, JsgfHasCarrierPhrasesDestinationsAndGarbage) {
   EXPECT_EQ(j.find("図書館"), std::string::npos);
   EXPECT_EQ(j.find("Dining"), std::string::npos);  // lowercased
   EXPECT_NE(j.find("<garbage> = <filler>+;"), std::string::npos);
+}
+
+TEST(Grammar, ARequestMayOpenPolitely) {
+  auto m = small_map();
+  auto g = build_grammar(destination_speech(m.view), any_word(), {});
+  ASSERT_TRUE(g);
+  EXPECT_NE(g->jsgf.find("<opener> = excuse me | "), std::string::npos);
+  EXPECT_NE(g->jsgf.find(" | good morning | "), std::string::npos);
+  GrammarOptions o;
+  o.openers = false;
+  auto plain = build_grammar(destination_speech(m.view), any_word(), o);
+  ASSERT_TRUE(plain);
+  EXPECT_EQ(plain->jsgf.find("<opener>"), std::string::npos);
+  EXPECT_NE(plain->jsgf.find("<request> = [please] [<prefix>]"), std::string::npos);
 }
 
 TEST(Grammar, PhrasesComeLongestFirstWithTheirDestination) {
