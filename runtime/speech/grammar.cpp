@@ -21,10 +21,10 @@ bool is_vowel(std::string_view phone) {
   return std::find(std::begin(kVowels), std::end(kVowels), phone) != std::end(kVowels);
 }
 
-// "JH IY M" -> {"JH", "IY", "M"}.
-std::vector<std::string> split_phones(const std::string& phones) {
+// "JH IY M" -> {"JH", "IY", "M"}; "i'd like to" -> {"i'd", "like", "to"}.
+std::vector<std::string> split_at_spaces(const std::string& text) {
   std::vector<std::string> out;
-  std::istringstream in(phones);
+  std::istringstream in(text);
   for (std::string p; in >> p;) out.push_back(p);
   return out;
 }
@@ -90,7 +90,7 @@ void add_vowel_variants(Builder& b) {
         if (!alt) break;
         known.push_back(std::move(*alt));
       }
-      const std::vector<std::string> ph = split_phones(*phones);
+      const std::vector<std::string> ph = split_at_spaces(*phones);
       const auto vowels = std::count_if(ph.begin(), ph.end(), [](const std::string& x) { return is_vowel(x); });
       if (vowels == 1 && p.words.size() != 1) continue;
       if (!done.insert(word).second) continue;
@@ -176,7 +176,7 @@ std::string jsgf_text(Builder& b, const GrammarOptions& options) {
 std::vector<std::string> vowel_variants(const std::string& phones, std::size_t max_variants) {
   static constexpr std::pair<std::string_view, std::string_view> kPartners[] = {
       {"IH", "IY"}, {"IY", "IH"}, {"EH", "EY"}, {"EY", "EH"}, {"UH", "UW"}, {"UW", "UH"}};
-  const std::vector<std::string> ph = split_phones(phones);
+  const std::vector<std::string> ph = split_at_spaces(phones);
   std::vector<std::size_t> vowel_at;
   for (std::size_t i = 0; i < ph.size(); ++i)
     if (is_vowel(ph[i])) vowel_at.push_back(i);
@@ -256,7 +256,7 @@ Result<Grammar> build_grammar(std::span<const DestinationSpeech> destinations, c
   for (const DestinationPhrase& p : b.grammar.phrases) request_words.insert(p.words.begin(), p.words.end());
   for (auto list : {request_openers(), carrier_prefixes(), carrier_suffixes()})
     for (std::string_view carrier : list)
-      for (const std::string& w : speech_words(carrier)) request_words.insert(w);
+      for (const std::string& w : split_at_spaces(std::string(carrier))) request_words.insert(w);  // as in the JSGF: "i'd"
   request_words.insert({"please", "the"});
   for (const std::string& w : b.garbage_alternatives)
     if (!request_words.count(w)) b.grammar.garbage_words.push_back(w);

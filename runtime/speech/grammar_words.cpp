@@ -10,7 +10,11 @@ constexpr std::string_view kPrefixes[] = {
     "how can i get to", "how do i go to", "i want to go to", "i would like to go to",
     "i need to go to", "i am looking for", "i need", "show me", "can you show me",
     "please show me", "go to", "directions to", "the way to", "which way to", "where can i find",
-    "guide me to", "lead me to", "find", "to"};
+    "guide me to", "lead me to", "find", "to",
+    // as they are said: contracted, or asked a little further round
+    "i'm looking for", "i'd like to go to", "what's the way to",
+    "could you show me", "can you tell me the way to", "could you tell me the way to", "how do i find",
+    "how can i find"};
 
 // How people open a question to a stranger; without them the opener's phones went to the
 // garbage loop and "excuse me, where is the main gate" was rejected as mostly garbage.

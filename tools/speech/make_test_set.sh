@@ -12,7 +12,8 @@
 #                 6 other carriers; other noise levels; other out-of-grammar phrases.
 #   split "opener": held's voices, carriers and noise, 160 wpm, each request opened politely
 #                 ("excuse me, where is ..."), one a destination a voice.
-# --reduced: only part of "held" and "opener" (2 voices, 1 speed, 2 carriers a destination), for
+#   split "contraction": the same voices and noise, contracted carriers ("I'd like to go to").
+# --reduced: only part of "held", "opener" and "contraction" (2 voices, 1 speed, 2 carriers a destination), for
 #            the test.
 # Generated at test time into the build folder; never committed.
 set -euo pipefail
@@ -49,6 +50,9 @@ if [ "$REDUCED" = "--reduced" ]; then HELD_VOICES=(en en-us+m7) HELD_SPEEDS=(160
 # carriers are.
 OPENERS=("excuse me" "hello" "hi" "sorry" "good morning" "pardon me" "hey")
 OPENER_VOICES=("${HELD_VOICES[@]}")
+# split "contraction": the same, the request said in contracted carriers; "where's" is not one
+# of the grammar's (its "where is" has to cover it).
+CONTRACTIONS=("where's the %s" "I'm looking for the %s" "I'd like to go to the %s" "what's the way to the %s")
 
 n=0
 job() {  # split expected voice speed noise text
@@ -76,15 +80,22 @@ destinations() {  # split per_voice_speed carriers...
   done
 }
 
-# One recording a destination a voice: opener, held carrier, one of the destination's phrases.
-openers() {
-  local k=0
+# One recording a destination a voice, at 160 wpm in held's noise: "opener" puts an opener
+# before one of held's carriers, "contraction" says a contracted carrier.
+everyday() {  # split
+  local split=$1 k=0 shift=0
+  [ "$split" = contraction ] && shift=1  # the other noise first
   for id in $IDS; do
     IFS='|' read -r -a names <<< "${PHRASES[$id]}"
     for v in "${OPENER_VOICES[@]}"; do
-      local carrier=${HELD_CARRIERS[$(( (k + 1) % ${#HELD_CARRIERS[@]} ))]} name=${names[$(( (k / 2) % ${#names[@]} ))]}
+      local text
       # shellcheck disable=SC2059
-      job opener "$id" "$v" 160 "${HELD_NOISE[$((k % 2))]}" "${OPENERS[$((k % ${#OPENERS[@]}))]}, $(printf "$carrier" "$name")"
+      if [ "$split" = opener ]; then
+        text="${OPENERS[$((k % ${#OPENERS[@]}))]}, $(printf "${HELD_CARRIERS[$(( (k + 1) % ${#HELD_CARRIERS[@]} ))]}" "${names[$(( (k / 2) % ${#names[@]} ))]}")"
+      else
+        text=$(printf "${CONTRACTIONS[$((k % ${#CONTRACTIONS[@]}))]}" "${names[$(( (k / 2 + 1) % ${#names[@]} ))]}")
+      fi
+      job "$split" "$id" "$v" 160 "${HELD_NOISE[$(( (k + shift) % 2 ))]}" "$text"
       k=$((k + 1))
     done
   done
@@ -101,11 +112,11 @@ out_of_grammar() {  # split repeats
 }
 
 if [ "$REDUCED" = "--reduced" ]; then
-  destinations held 2; out_of_grammar held 1; openers
+  destinations held 2; out_of_grammar held 1; everyday opener; everyday contraction
 else
   destinations tune 3; out_of_grammar tune 2
   destinations held 2; out_of_grammar held 2
-  openers
+  everyday opener; everyday contraction
 fi
 
 # One recording: synthesise, resample, trim the synthesiser's silence, pad 0.5 s / 1.0 s, mix in

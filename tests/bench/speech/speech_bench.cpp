@@ -52,7 +52,10 @@ void score_split(benchmark::State& state, const std::string& split) {
 void BM_HeldOutSet(benchmark::State& state) { score_split(state, "held"); }
 // Requests opened politely ("excuse me, where is ..."): no target of its own; reported beside.
 void BM_OpenerSet(benchmark::State& state) { score_split(state, "opener"); }
+// Requests in contracted carriers ("I'd like to go to the ..."): reported beside too.
+void BM_ContractionSet(benchmark::State& state) { score_split(state, "contraction"); }
 BENCHMARK(BM_HeldOutSet)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_OpenerSet)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_ContractionSet)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

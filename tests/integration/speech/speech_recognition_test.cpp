@@ -24,7 +24,7 @@ const std::string kMap = std::string(KIOSK_BUILD_DIR) + "/data/map.blob";
 const std::string kSetDir = std::string(KIOSK_BUILD_DIR) + "/speech_test_set";
 const std::string kListen = std::string(KIOSK_BIN_DIR) + "/listen";
 
-// The reduced set (held and opener), made once per build folder (about 160 recordings).
+// The reduced set (held, opener, contraction), made once per build folder (200 recordings).
 const std::string& manifest() {
   static const std::string path = [] {
     auto m = ensure_test_set(std::string(KIOSK_SOURCE_DIR) + "/tools/speech/make_test_set.sh", kListen, kMap, kSetDir,
@@ -77,18 +77,27 @@ TEST(SpeechRecognition, HeldOutVoicesClearTheFloors) {
   EXPECT_LE(s.rtf(), 0.15);       // target 0.05 (CPU time; loose for shared CI machines)
 }
 
-TEST(SpeechRecognition, RequestsOpenedPolitelyAreHeard) {
-  auto items = read_manifest(manifest(), "opener");  // "excuse me, where is the library"
-  ASSERT_TRUE(items) << items.error().message;
-  Fixture f = make_fixture();
-  auto outcomes = run_items(*f.recognizer, f.destinations, *items);
-  ASSERT_TRUE(outcomes) << outcomes.error().message;
-  const Score s = score(*outcomes);
-  std::printf("opened requests: accuracy %.3f (%d/%d)\n", s.accuracy(), s.in_correct, s.in_total);
-  EXPECT_GE(s.in_total, 40);
-  // This reduced set gives 0.886 (39/44); without the grammar's openers 0.500 (the opener's
-  // phones went to the garbage loop and the request was rejected as mostly garbage).
-  EXPECT_GE(s.accuracy(), 0.75);
+// Requests as people say them: opened politely ("excuse me, where is the library") and in
+// contracted carriers ("I'd like to go to the gym"). Each floor sits under what this reduced set
+// gives and over what it gave before the grammar had openers and contractions (the opener's
+// phones, or "I'd", went to the garbage loop and the request was rejected as mostly garbage).
+TEST(SpeechRecognition, RequestsAsPeopleSayThemAreHeard) {
+  struct Split {
+    const char* name;
+    double floor;  // this reduced set: now / before
+  };
+  for (const Split& split : {Split{"opener", 0.75},        // 0.886 (39/44) / 0.500
+                             Split{"contraction", 0.72}}) {  // 0.841 (37/44) / 0.636
+    auto items = read_manifest(manifest(), split.name);
+    ASSERT_TRUE(items) << items.error().message;
+    Fixture f = make_fixture();
+    auto outcomes = run_items(*f.recognizer, f.destinations, *items);
+    ASSERT_TRUE(outcomes) << outcomes.error().message;
+    const Score s = score(*outcomes);
+    std::printf("%s: accuracy %.3f (%d/%d)\n", split.name, s.accuracy(), s.in_correct, s.in_total);
+    EXPECT_GE(s.in_total, 40) << split.name;
+    EXPECT_GE(s.accuracy(), split.floor) << split.name;
+  }
 }
 
 TEST(SpeechRecognition, ListenJsonSaysWhatTheBoxWouldSelect) {

@@ -72,6 +72,7 @@ TEST(Grammar, JsgfHasCarrierPhrasesDestinationsAndGarbage) {
             std::string::npos);
   EXPECT_NE(j.find("take me to"), std::string::npos);
   EXPECT_NE(j.find("where is"), std::string::npos);
+  EXPECT_NE(j.find(" | i'd like to go to | "), std::string::npos);  // contracted, as cmudict spells it
   EXPECT_NE(j.find("<suffix> = please"), std::string::npos);
   for (const char* name : {"central library", "books", "student cafeteria", "lunch", "dining hall", "library"})
     EXPECT_NE(j.find(name), std::string::npos) << name;
