@@ -19,6 +19,15 @@ TEST(AlsaNull, PlaybackOpensQueuesAndStops) {
   EXPECT_TRUE((*sink)->play(0, tone));
 }
 
+TEST(AlsaNull, PlaybackQueuesAMinuteAndSaysWhatItDropped) {
+  auto sink = open_alsa_playback({"null", 8000});
+  if (!sink) GTEST_SKIP() << sink.error().message;
+  std::vector<std::int16_t> too_long(8000 * 61, 0);  // the queue holds 60 s
+  const Status s = (*sink)->play(0, too_long);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("queue full, 8000 samples dropped"), std::string::npos) << s.error().message;
+}
+
 TEST(AlsaNull, CaptureDeliversMonoAt16kHz) {
   auto capture = AlsaCapture::open({"null", 4, 512});
   if (!capture) GTEST_SKIP() << capture.error().message;
