@@ -11,7 +11,7 @@ add_library(kiosk_firmware
 target_include_directories(kiosk_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kiosk_firmware
   PUBLIC kiosk_board_config kiosk_planner kiosk_voice kiosk_speech kiosk_map kiosk_motion kiosk_render kiosk_image_io kiosk_tracking kiosk_input kiosk_config
-         kiosk_clock kiosk_systemd_notify kiosk_hal_sim kiosk_display_offscreen Threads::Threads
+         kiosk_clock kiosk_systemd_notify kiosk_hal_sim kiosk_display_offscreen kiosk_audio_alsa Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json kiosk_options)
 add_library(kiosk_alloc_counter OBJECT alloc_counter.cpp)
 target_link_libraries(kiosk_alloc_counter PRIVATE kiosk_options)

@@ -1,5 +1,6 @@
 #include "backends.hpp"
 
+#include "audio_alsa.hpp"
 #include "clock/monotonic_clock.hpp"
 #include "clock/sim_clock.hpp"
 #include "hal/display_offscreen.hpp"
@@ -39,6 +40,22 @@ Status open_sim_backends(ApplianceParts& p, const hal::sim::Scenario& scenario) 
   return {};
 }
 
+// The board's ALSA microphone and speaker, where it names them.
+Status open_alsa_audio(ApplianceParts& p) {
+  const BoardConfig& b = p.board;
+  if (b.audio_capture_backend == "alsa") {
+    auto mic = hal::AlsaCapture::open({b.audio_capture_device, b.audio_capture_channels});
+    if (!mic) return make_error(b.source.string() + ": audio.capture_device: " + mic.error().message);
+    p.microphone = std::move(*mic);
+  }
+  if (b.audio_playback_backend == "alsa") {
+    auto speaker = hal::open_alsa_playback({b.audio_playback_device, 22050});  // espeak-ng's rate
+    if (!speaker) return make_error(b.source.string() + ": audio.playback_device: " + speaker.error().message);
+    p.speaker = std::move(*speaker);
+  }
+  return {};
+}
+
 }  // namespace
 
 void open_clock_and_notifier(ApplianceParts& p) {
@@ -69,6 +86,7 @@ Status open_sensors_and_sound(ApplianceParts& p) {
     if (Status s = open_sim_backends(p, *kept); !s) return s;
     if (!p.options.duration_s) p.duration_ns = static_cast<std::int64_t>(kept->duration_s * 1e9);
   }
+  if (Status s = open_alsa_audio(p); !s) return s;
   if (p.options.duration_s) p.duration_ns = static_cast<std::int64_t>(*p.options.duration_s * 1e9);
   return {};
 }

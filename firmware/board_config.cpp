@@ -65,6 +65,9 @@ void read_tracking(TomlReader& r, BoardConfig& c) {
 void read_audio_and_guide(TomlReader& r, BoardConfig& c) {
   c.audio_capture_backend = r.string("audio.capture_backend", c.audio_capture_backend, {"sim", "alsa", "none"});
   c.audio_playback_backend = r.string("audio.playback_backend", c.audio_playback_backend, {"sim", "alsa", "none"});
+  c.audio_capture_device = r.string("audio.capture_device", c.audio_capture_device);
+  c.audio_capture_channels = static_cast<int>(r.number("audio.capture_channels", c.audio_capture_channels, {0, 8}));
+  c.audio_playback_device = r.string("audio.playback_device", c.audio_playback_device);
   c.listen_mode = r.string("audio.listen_mode", c.listen_mode, {"push-to-talk", "presence", "off"});
   c.variant = r.string("guide.variant", c.variant, {"full", "no-correction", "ik-only"});
   c.greet_s = r.number("guide.greet_s", c.greet_s, {0, 60});

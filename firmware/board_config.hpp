@@ -45,6 +45,11 @@ struct BoardConfig {
 
   std::string audio_capture_backend = "sim";
   std::string audio_playback_backend = "sim";
+  // ALSA PCM names when a backend is "alsa": "hw:CARD=Sensor" is the Kinect v2's microphone
+  // array; capture_channels 0 takes as many as the device offers (mixed down to mono).
+  std::string audio_capture_device = "default";
+  int audio_capture_channels = 0;
+  std::string audio_playback_device = "default";
   std::string listen_mode = "push-to-talk";  // or "presence"
 
   std::string variant = "full";
