@@ -1,15 +1,19 @@
 // listen: what the box would select from a recording.
 //   listen --map MAP.blob FILE.wav [--json]    destination, text, confidence, rtf
+//   listen --map MAP.blob --device PCM [--channels N] [--seconds S] [--json]
+//                                              live from an ALSA microphone, a line per utterance
 //   listen --map MAP.blob --phrases            the destination phrases of the grammar ("id<TAB>words")
 //   listen --map MAP.blob --grammar            the generated JSGF text and the build warnings
 // FILE.wav: 16 kHz PCM, mono or multichannel (mixed down like the box's microphone array).
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "live.hpp"
 #include "map/map_view.hpp"
 #include "recording.hpp"
 #include "speech/destination_speech.hpp"
@@ -21,24 +25,39 @@ using namespace kiosk::speech;
 
 constexpr const char* kUsage =
     "usage: listen --map MAP.blob FILE.wav [--json]\n"
+    "       listen --map MAP.blob --device PCM [--channels N] [--seconds S] [--json]\n"
     "       listen --map MAP.blob --phrases | --grammar\n";
 
 struct Args {
   std::string map, wav;
   bool json = false, phrases = false, grammar = false;
+  kiosk::listen::LiveOptions live;  // live.device set: listen to a microphone
 };
+
+bool number(const char* text, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text, &end);
+  return end != text && *end == '\0' && out >= 0;
+}
 
 bool parse(int argc, char** argv, Args& a) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view k = argv[i];
     if (k == "--map" && i + 1 < argc) a.map = argv[++i];
-    else if (k == "--json") a.json = true;
+    else if (k == "--json") a.json = a.live.json = true;
+    else if (k == "--device" && i + 1 < argc) a.live.device = argv[++i];
+    else if (k == "--seconds" && i + 1 < argc) { if (!number(argv[++i], a.live.seconds)) return false; }
+    else if (k == "--channels" && i + 1 < argc) {
+      double c = 0;
+      if (!number(argv[++i], c) || c > 8) return false;
+      a.live.channels = int(c);
+    }
     else if (k == "--phrases") a.phrases = true;
     else if (k == "--grammar") a.grammar = true;
     else if (!k.starts_with("--") && a.wav.empty()) a.wav = std::string(k);
     else return false;
   }
-  return !a.map.empty() && (a.phrases || a.grammar || !a.wav.empty());
+  return !a.map.empty() && (a.phrases || a.grammar || !a.wav.empty() || !a.live.device.empty());
 }
 
 void print_grammar(const Recognizer& r, const std::vector<DestinationSpeech>& dests, bool phrases) {
@@ -85,6 +104,7 @@ int main(int argc, char** argv) {
   auto recognizer = Recognizer::create(RecognizerConfig{}, dests);
   if (!recognizer) return std::fprintf(stderr, "listen: %s\n", recognizer.error().message.c_str()), 1;
   if (a.phrases || a.grammar) return print_grammar(**recognizer, dests, a.phrases), 0;
+  if (!a.live.device.empty()) return kiosk::listen::listen_live(**recognizer, dests, a.live);
   auto samples = load_mono_16k(a.wav);
   if (!samples) return std::fprintf(stderr, "listen: %s\n", samples.error().message.c_str()), 1;
   print_selection(run_recording(**recognizer, *samples), dests, a.json);

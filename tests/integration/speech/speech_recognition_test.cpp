@@ -45,6 +45,12 @@ std::string run(const std::string& cmd) {
   return out;
 }
 
+const TestItem& first_in_grammar(const std::vector<TestItem>& items) {
+  for (const TestItem& t : items)
+    if (t.in_grammar()) return t;
+  return items.front();
+}
+
 struct Fixture {
   map::MapFile map;
   std::vector<DestinationSpeech> destinations;
@@ -112,6 +118,32 @@ TEST(SpeechRecognition, ListenJsonSaysWhatTheBoxWouldSelect) {
   EXPECT_GT(j["rtf"].get<double>(), 0.0);
 }
 
+// listen --device: a recording played into ALSA's capture side (the "file" plugin reading it
+// raw over the "null" PCM, from an .asoundrc in a scratch HOME) is heard the way the box's
+// microphone would be, through the real libasound.
+TEST(SpeechRecognition, ListenHearsALiveAlsaMicrophone) {
+  auto items = read_manifest(manifest(), "held");
+  ASSERT_TRUE(items);
+  const TestItem& item = first_in_grammar(*items);
+  const std::string home = kSetDir + "/alsa-home", raw = home + "/request.raw";
+  std::filesystem::create_directories(home);
+  ASSERT_EQ(std::system(("sox " + item.path + " -t raw -r 16000 -c 1 -b 16 -e signed-integer " + raw + " pad 0 1.5").c_str()), 0);
+  std::ofstream(home + "/.asoundrc") << "pcm.kiosk_test {\n  type file\n  slave.pcm \"null\"\n  file \"/dev/null\"\n"
+                                     << "  infile \"" << raw << "\"\n  format \"raw\"\n}\n";
+  const std::string out = run("HOME=" + home + " " + kListen + " --map " + kMap +
+                              " --device kiosk_test --channels 1 --seconds 3 --json 2>&1");
+  if (out.find("snd_pcm_open") != std::string::npos) GTEST_SKIP() << "no ALSA null/file plugin here: " << out;
+  const auto line = out.find("{\"destination\"");
+  ASSERT_NE(line, std::string::npos) << out;
+  const auto j = nlohmann::json::parse(out.substr(line, out.find('\n', line) - line));
+  EXPECT_EQ(j["destination"], item.expected) << out;
+}
+
+TEST(SpeechRecognition, ListenNamesAMicrophoneThatIsNotThere) {
+  const std::string out = run(kListen + " --map " + kMap + " --device hw:CARD=NoSuchCard --seconds 1 2>&1");
+  EXPECT_NE(out.find("listen: hw:CARD=NoSuchCard: snd_pcm_open (capture)"), std::string::npos) << out;
+}
+
 TEST(SpeechRecognition, ListenRefusesAWrongRateNamingTheFile) {
   const std::string path = kSetDir + "/rate_8k.wav";
   auto items = read_manifest(manifest(), "held");
@@ -159,11 +191,6 @@ std::optional<SpeechEvent> wait_for(SpeechWorker& w, SpeechEvent::Kind kind, std
   return std::nullopt;
 }
 
-const TestItem& first_in_grammar(const std::vector<TestItem>& items) {
-  for (const TestItem& t : items)
-    if (t.in_grammar()) return t;
-  return items.front();
-}
 
 TEST(SpeechWorker, PresenceGatedListeningHandsTheDestinationToTheTickThread) {
   auto items = read_manifest(manifest(), "held");
