@@ -13,6 +13,8 @@
 namespace kiosk::firmware {
 namespace {
 
+constexpr int kVoiceRateHz = 22050;  // espeak-ng's rate: the speaker is opened for the guide's voice
+
 bool uses_sim(const BoardConfig& b) {
   return b.input_backend == "sim" || b.depth_backend == "sim" || b.audio_capture_backend == "sim" ||
          b.audio_playback_backend == "sim";
@@ -33,7 +35,7 @@ Status open_sim_backends(ApplianceParts& p, const hal::sim::Scenario& scenario) 
     p.microphone = std::move(*mic);
   }
   if (p.board.audio_playback_backend == "sim") {
-    auto sink = std::make_unique<hal::sim::SimAudioSink>(22050);  // espeak-ng's rate
+    auto sink = std::make_unique<hal::sim::SimAudioSink>(kVoiceRateHz);
     sink->reserve_seconds(scenario.duration_s + 30);
     p.speaker = std::move(sink);
   }
@@ -49,7 +51,7 @@ Status open_alsa_audio(ApplianceParts& p) {
     p.microphone = std::move(*mic);
   }
   if (b.audio_playback_backend == "alsa") {
-    auto speaker = hal::open_alsa_playback({b.audio_playback_device, 22050});  // espeak-ng's rate
+    auto speaker = hal::open_alsa_playback({b.audio_playback_device, kVoiceRateHz});
     if (!speaker) return make_error(b.source.string() + ": audio.playback_device: " + speaker.error().message);
     p.speaker = std::move(*speaker);
   }

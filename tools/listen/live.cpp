@@ -1,7 +1,6 @@
 #include "live.hpp"
 
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <limits>
@@ -10,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "audio_alsa.hpp"
+#include "clock/monotonic_clock.hpp"
 
 namespace kiosk::listen {
 
@@ -18,11 +18,6 @@ namespace {
 std::atomic<bool> g_stop{false};
 
 void on_signal(int) { g_stop.store(true); }
-
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 void print_heard(const speech::RecognitionResult& r, std::span<const speech::DestinationSpeech> dests, bool json) {
   const char* id = r.destination < 0 ? nullptr : dests[std::size_t(r.destination)].id.c_str();
@@ -52,9 +47,10 @@ int listen_live(speech::Recognizer& recognizer, std::span<const speech::Destinat
                (*mic)->info().channels);
   std::vector<std::int16_t> chunk(1600);  // 100 ms
   std::vector<speech::RecognitionResult> heard;
+  const hal::MonotonicClock clock;  // the capture stamps its samples on CLOCK_MONOTONIC too
   const std::int64_t end =
-      o.seconds > 0 ? now_ns() + std::int64_t(o.seconds * 1e9) : std::numeric_limits<std::int64_t>::max();
-  for (std::int64_t now = now_ns(); !g_stop.load() && now < end; now = now_ns()) {
+      o.seconds > 0 ? clock.now_ns() + std::int64_t(o.seconds * 1e9) : std::numeric_limits<std::int64_t>::max();
+  for (std::int64_t now = clock.now_ns(); !g_stop.load() && now < end; now = clock.now_ns()) {
     std::int64_t first_ns = 0;
     auto n = (*mic)->read(now, now + 100'000'000, chunk, &first_ns);
     if (!n) return std::fprintf(stderr, "listen: %s\n", n.error().message.c_str()), 1;

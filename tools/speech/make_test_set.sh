@@ -49,7 +49,6 @@ if [ "$REDUCED" = "--reduced" ]; then HELD_VOICES=(en en-us+m7) HELD_SPEEDS=(160
 # and noise at 160 wpm; the openers are the grammar's (runtime/speech/grammar_words.cpp), as the
 # carriers are.
 OPENERS=("excuse me" "hello" "hi" "sorry" "good morning" "pardon me" "hey")
-OPENER_VOICES=("${HELD_VOICES[@]}")
 # split "contraction": the same, the request said in contracted carriers; "where's" is not one
 # of the grammar's (its "where is" has to cover it).
 CONTRACTIONS=("where's the %s" "I'm looking for the %s" "I'd like to go to the %s" "what's the way to the %s")
@@ -87,7 +86,7 @@ everyday() {  # split
   [ "$split" = contraction ] && shift=1  # the other noise first
   for id in $IDS; do
     IFS='|' read -r -a names <<< "${PHRASES[$id]}"
-    for v in "${OPENER_VOICES[@]}"; do
+    for v in "${HELD_VOICES[@]}"; do
       local text
       # shellcheck disable=SC2059
       if [ "$split" = opener ]; then

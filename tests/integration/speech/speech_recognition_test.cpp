@@ -191,7 +191,6 @@ std::optional<SpeechEvent> wait_for(SpeechWorker& w, SpeechEvent::Kind kind, std
   return std::nullopt;
 }
 
-
 TEST(SpeechWorker, PresenceGatedListeningHandsTheDestinationToTheTickThread) {
   auto items = read_manifest(manifest(), "held");
   ASSERT_TRUE(items);
