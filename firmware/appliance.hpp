@@ -1,23 +1,18 @@
 // The appliance: boot, then the fixed-period loop that runs visits forever (or for a set
-// duration). Boot: board.toml -> content blobs -> HAL backends for this board -> planner,
-// renderer, state machine, tracking -> the first frame drawn and presented -> READY to
+// duration). Boot: board.toml -> content blobs -> the board's HAL backends (board/) -> the
+// Guide (guide/), tracking and renderer -> the first frame drawn and presented -> READY to
 // systemd. Each tick then runs the stages input, tracking hand-off, speech hand-off, state,
-// planner, pose, render, present, and pings the watchdog. Everything a tick touches is
-// allocated during boot; the tick allocates nothing (counted, see alloc_counter.hpp).
+// planner, pose, voice, render, present, and pings the watchdog. Everything a tick touches is
+// allocated during boot; the tick allocates nothing (counted, see loop/alloc_counter.hpp).
 #pragma once
 
-#include <array>
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <string>
-#include <vector>
 
-#include "board_config.hpp"
-#include "content.hpp"
 #include "core/result.hpp"
-#include "guide_state_machine.hpp"
-#include "stage_timer.hpp"
+#include "firmware/guide/content.hpp"
+#include "firmware/report/run_report.hpp"
 
 namespace kiosk::firmware {
 
@@ -32,69 +27,10 @@ struct ApplianceOptions {
   bool fast = false;                   // simulated clock, ticks back to back
 };
 
-struct StateEntry {
-  std::uint64_t tick = 0;
-  GuideState state = GuideState::kAttract;
-};
-
-// How closely the fingertip followed one leg while tracing it.
-struct LegTrace {
-  int trace_ticks = 0;
-  double distance_sum_mm = 0;
-  double distance_max_mm = 0;
-  double mean_mm() const { return trace_ticks ? distance_sum_mm / trace_ticks : 0; }
-};
-
-inline constexpr int kMaxLegsReported = 32;
-
-struct Visit {
-  int destination = -1;
-  int legs_total = 0;
-  int legs_explained = 0;    // legs whose tracing was started
-  bool completed = false;    // the explanation ran to its end
-  std::uint64_t start_tick = 0;
-  std::array<LegTrace, kMaxLegsReported> legs{};
-};
-
-// The sim board only: the tracked visitor against the scenario's true position, on ticks when
-// the visitor has been standing still for half a second (walking adds the smoothing's lag).
-struct TrackingTruth {
-  int samples = 0;
-  double error_sum_cm = 0;
-  double error_max_cm = 0;
-};
-
-struct RunReport {
-  double first_frame_ms = 0;
-  std::vector<std::pair<std::string, double>> boot_ms;  // phase -> ms since process start
-  std::uint64_t ticks = 0;
-  std::uint64_t overruns = 0;
-  std::uint64_t skipped_periods = 0;
-  std::uint64_t heap_allocations_in_ticks = 0;
-  std::vector<StateEntry> states;
-  std::array<StageSummary, kStageCount> stages{};
-  std::vector<Visit> visits;
-  double tracking_max_us = 0;
-  TrackingTruth tracking_truth;
-  struct SpeechEntry {
-    std::uint64_t tick = 0;
-    int destination = -1;  // -1: rejected
-    float confidence = 0;
-  };
-  std::vector<SpeechEntry> speech_events;
-  std::size_t sentences_spoken = 0;
-  bool voice_ready = false, speech_ready = false;
-  std::string speech_error;
-  std::uint64_t tracking_frames = 0;
-  std::uint64_t watchdog_pings = 0;
-  double wall_s = 0;
-  std::string board, device;
-};
-
-struct ApplianceParts;  // appliance_parts.hpp
-
 // Set from a signal handler (SIGTERM, SIGINT): the loop ends after the current tick.
 void request_stop();
+
+struct ApplianceParts;  // appliance_parts.hpp
 
 class Appliance {
  public:
@@ -112,7 +48,5 @@ class Appliance {
   explicit Appliance(std::unique_ptr<ApplianceParts> parts);
   std::unique_ptr<ApplianceParts> parts_;
 };
-
-Status write_report_json(const RunReport& report, const std::filesystem::path& file, const Content& content);
 
 }  // namespace kiosk::firmware

@@ -1,12 +1,11 @@
 // Boot: everything the loop needs, in the order that gets a first frame out soonest. Slow,
 // optional work (the poster for the sim's wall view) is started on a thread and picked up
 // after the first frame.
-#include <chrono>
 #include <thread>
 
-#include "appliance_parts.hpp"
-#include "backends.hpp"
-#include "clock/monotonic_clock.hpp"
+#include "firmware/appliance_parts.hpp"
+#include "firmware/appliance_steps.hpp"
+#include "hal/clock/monotonic_clock.hpp"
 #include "render/image_io/png_image.hpp"
 
 namespace kiosk::firmware {
@@ -25,40 +24,6 @@ class BootTimer {
   std::int64_t start_ns_;
 };
 
-LineRoles line_roles(const BoardConfig& board, const Content& content) {
-  LineRoles r;
-  r.up = board.line_index("up"), r.down = board.line_index("down");
-  r.select = board.line_index("select"), r.back = board.line_index("back");
-  r.talk = board.line_index("talk"), r.presence = board.line_index("presence");
-  const map::MapView& map = content.map.view();
-  for (const InputLineConfig& line : board.lines) {
-    int dest = -1;
-    if (line.name.rfind("dest:", 0) == 0)
-      for (std::uint32_t d = 0; d < map.destinations().size(); ++d)
-        if (map.text(map.destinations()[d].id) == std::string_view(line.name).substr(5)) dest = static_cast<int>(d);
-    r.destination_of_line.push_back(dest);
-  }
-  return r;
-}
-
-Status check_roles(const BoardConfig& board, const LineRoles& r) {
-  for (std::size_t i = 0; i < board.lines.size(); ++i)
-    if (board.lines[i].name.rfind("dest:", 0) == 0 && r.destination_of_line[i] < 0)
-      return make_error(board.source.string() + ": input line \"" + board.lines[i].name + "\": no such destination in the map");
-  const bool list_buttons = r.select >= 0 && (r.up >= 0 || r.down >= 0);
-  bool dest_buttons = false;
-  for (int d : r.destination_of_line) dest_buttons = dest_buttons || d >= 0;
-  if (!list_buttons && !dest_buttons)
-    return make_error(board.source.string() + ": input lines: a visitor could not choose anything (give up/down/select or dest:<id> lines)");
-  return {};
-}
-
-planner::Variant variant_of(const std::string& name) {
-  if (name == "ik-only") return planner::Variant::kIkOnly;
-  if (name == "no-correction") return planner::Variant::kNoCorrection;
-  return planner::Variant::kFull;
-}
-
 render::RendererConfig renderer_config(const map::BoardRecord& b, const BoardConfig& board) {
   render::RendererConfig config;
   config.board.lower_left_wall_m = Eigen::Vector2d(0.0, b.lower_edge_m);
@@ -68,46 +33,35 @@ render::RendererConfig renderer_config(const map::BoardRecord& b, const BoardCon
   return config;
 }
 
-Status make_runtime(ApplianceParts& p) {
-  std::vector<std::int64_t> debounce_ns;
-  for (const InputLineConfig& l : p.board.lines) debounce_ns.push_back(static_cast<std::int64_t>(l.debounce_ms * 1e6));
-  p.debouncer = std::make_unique<input::Debouncer>(debounce_ns);
-
+tracking::TrackerSettings tracker_settings(const BoardConfig& b) {
   tracking::TrackerSettings ts;
-  ts.min_blob_pixels = p.board.min_blob_pixels;
-  ts.presence_on_s = p.board.presence_on_s;
-  ts.presence_off_s = p.board.presence_off_s;
-  ts.zone = {static_cast<float>(p.board.zone_x_min_m), static_cast<float>(p.board.zone_x_max_m),
-             static_cast<float>(p.board.zone_z_min_m), static_cast<float>(p.board.zone_z_max_m)};
-  auto feed = VisitorFeed::create(*p.depth, ts);
+  ts.min_blob_pixels = b.min_blob_pixels;
+  ts.presence_on_s = b.presence_on_s;
+  ts.presence_off_s = b.presence_off_s;
+  ts.zone = {static_cast<float>(b.zone_x_min_m), static_cast<float>(b.zone_x_max_m), static_cast<float>(b.zone_z_min_m),
+             static_cast<float>(b.zone_z_max_m)};
+  return ts;
+}
+
+// Tracking, the Guide and the loop's machinery (on boot's second thread).
+Status make_runtime(ApplianceParts& p) {
+  auto feed = VisitorFeed::create(*p.board.depth, tracker_settings(p.board.config));
   if (!feed) return feed.error();
   p.visitor = std::move(*feed);
-
-  planner::PlayerSettings settings;
-  settings.variant = variant_of(p.board.variant);
-  auto player = planner::GuidePlayer::create(p.content.motion, settings);
-  if (!player) return player.error();
-  p.player = std::move(*player);
-
-  StateTimings timings{p.board.greet_s, p.board.select_timeout_s, p.board.confirm_timeout_s, p.board.farewell_s};
-  p.machine = std::make_unique<GuideStateMachine>(timings, static_cast<int>(p.content.routes.size()));
-  p.scene = std::make_unique<GuideScene>(p.content);
-  p.voice = std::make_unique<GuideVoice>(p.content);
-
-  const double period_us = 1e6 / p.board.fps;
+  auto guide = Guide::create(p.content, p.board.config, p.recorder);
+  if (!guide) return guide.error();
+  p.guide = std::move(*guide);
+  const double period_us = 1e6 / p.board.config.fps;
   // Budgets per stage (µs): the whole tick must fit in budget_share of the period.
   std::array<double, kStageCount> budgets{500, 200, 200, 200, 4000, 1500, 2000, period_us * 0.6, 5000};
   p.timer = std::make_unique<StageTimer>(16384, budgets);
-  p.loop = std::make_unique<TickLoop>(*p.clock, static_cast<std::int64_t>(1e9 / p.board.fps));
-  p.report.states.reserve(4096);
-  p.report.visits.reserve(1024);
-  p.report.speech_events.reserve(1024);
+  p.loop = std::make_unique<TickLoop>(*p.board.clock, static_cast<std::int64_t>(1e9 / p.board.config.fps));
   return {};
 }
 
 Status make_renderer(ApplianceParts& p) {
-  if (Status s = p.display->begin_frame(); !s) return s;
-  auto renderer = render::Renderer::create(p.content.motion.skeleton(), renderer_config(p.content.map.view().board(), p.board));
+  if (Status s = p.board.display->begin_frame(); !s) return s;
+  auto renderer = render::Renderer::create(p.content.motion.skeleton(), renderer_config(p.content.map.view().board(), p.board.config));
   if (!renderer) return renderer.error();
   p.renderer = std::move(*renderer);
   // The first frame (attract) shows no text but the marker label; the rest of the strings
@@ -117,9 +71,14 @@ Status make_renderer(ApplianceParts& p) {
     std::error_code ec;
     std::filesystem::create_directories(p.options.frames_out, ec);
     if (ec) return make_error(p.options.frames_out.string() + ": " + ec.message());
-    p.recorder = std::make_unique<FrameRecorder>(p.options.frames_out, p.options.frame_every, p.display->size());
+    p.frames = std::make_unique<FrameRecorder>(p.options.frames_out, p.options.frame_every, p.board.display->size());
   }
   return {};
+}
+
+std::int64_t duration_ns(const ApplianceOptions& options, const Board& board) {
+  const std::optional<double> s = options.duration_s ? options.duration_s : board.scripted_duration_s;
+  return s ? static_cast<std::int64_t>(*s * 1e9) : 0;
 }
 
 }  // namespace
@@ -127,29 +86,17 @@ Status make_renderer(ApplianceParts& p) {
 // After the first frame: decoding the printed map's image (a 17-megapixel PNG for the default
 // content, most of a core for ~0.2 s) would compete with the boot's two threads for the cores.
 void start_poster_loader(ApplianceParts& p) {
-  if (!p.board.show_poster || p.content.poster_png.empty()) return;
+  if (!p.board.config.show_poster || p.content.poster_png.empty()) return;
   p.poster_loader = std::thread([&p] {
-    auto img = render::read_png_at_most(p.content.poster_png.string(), p.board.display_width_px);
+    auto img = render::read_png_at_most(p.content.poster_png.string(), p.board.config.display_width_px);
     if (img) p.poster = std::make_unique<render::Image>(std::move(*img));
   });
 }
 
 // After the first frame: the recogniser on its own thread, then its worker, published to the tick.
 void start_speech(ApplianceParts& p) {
-  if (!p.microphone || p.board.listen_mode == "off") return;
-  p.speech_boot = std::thread([&p] {
-    auto recognizer = speech::Recognizer::create({}, speech::destination_speech(p.content.map.view()));
-    if (!recognizer) {
-      p.speech_error = recognizer.error().message;
-      return;
-    }
-    p.speech = std::make_unique<speech::SpeechWorker>(std::move(*recognizer), *p.microphone, *p.clock);
-    if (Status s = p.speech->start(); !s) {
-      p.speech_error = s.error().message;
-      return;
-    }
-    p.speech_ready.store(true, std::memory_order_release);
-  });
+  if (!p.board.microphone || p.board.config.listen_mode == "off") return;
+  p.speech.start(p.content.map.view(), *p.board.microphone, *p.board.clock);
 }
 
 Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& options, std::int64_t process_start_ns) {
@@ -160,29 +107,32 @@ Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& optio
   BootTimer phase(p.report.boot_ms, process_start_ns);
   auto board = load_board_config(options.board);
   if (!board) return board.error();
-  p.board = std::move(*board);
+  p.board.config = std::move(*board);
   auto content = load_content(options.content);
   if (!content) return content.error();
   p.content = std::move(*content);
-  p.roles = line_roles(p.board, p.content);
-  if (Status s = check_roles(p.board, p.roles); !s) return s.error();
+  auto roles = line_roles(p.board.config, p.content.map.view());
+  if (!roles) return roles.error();
+  p.buttons = std::make_unique<ButtonPanel>(p.board.config, std::move(*roles));
   phase.done("config_and_content");
-  open_clock_and_notifier(p);
+  const BoardOptions board_options{options.fast, options.scenario};
+  open_clock_and_notifier(p.board, board_options);
   // Sensors, tracking and the planner are made on a second thread while this one brings up
   // the display and the renderer (GL stays on this thread): the two halves take about as long.
   Status side_status;
-  std::thread side([&p, &side_status] {
-    side_status = open_sensors_and_sound(p);
+  std::thread side([&p, &side_status, &board_options] {
+    side_status = open_devices(p.board, board_options);
     if (side_status) side_status = make_runtime(p);
   });
-  Status gl_status = open_display(p);
+  Status gl_status = open_display(p.board);
   if (gl_status) gl_status = make_renderer(p);
   side.join();
   if (!gl_status) return gl_status.error();
   if (!side_status) return side_status.error();
+  p.duration_ns = duration_ns(options, p.board);
   phase.done("backends_runtime_renderer");
-  p.report.board = p.board.name;
-  p.report.device = p.display->describe();
+  p.report.board = p.board.config.name;
+  p.report.device = p.board.display->describe();
   return std::unique_ptr<Appliance>(new Appliance(std::move(parts)));
 }
 

@@ -7,8 +7,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "appliance.hpp"
-#include "clock/monotonic_clock.hpp"
+#include "firmware/appliance.hpp"
+#include "firmware/report/report_json.hpp"
+#include "hal/clock/monotonic_clock.hpp"
 
 namespace {
 

@@ -1,11 +1,11 @@
-#include "audio_alsa.hpp"
+#include "hal/audio_alsa/audio_alsa.hpp"
 
 #include <alsa/asoundlib.h>
 
 #include <algorithm>
 #include <ctime>
 
-#include "mixdown.hpp"
+#include "hal/audio_alsa/mixdown.hpp"
 
 namespace kiosk::hal {
 

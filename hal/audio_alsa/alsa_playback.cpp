@@ -6,7 +6,7 @@
 #include <thread>
 #include <vector>
 
-#include "audio_alsa.hpp"
+#include "hal/audio_alsa/audio_alsa.hpp"
 
 namespace kiosk::hal {
 

@@ -1,4 +1,4 @@
-#include "mixdown.hpp"
+#include "hal/audio_alsa/mixdown.hpp"
 
 #include <algorithm>
 

@@ -1,5 +1,4 @@
 # kiosk_clock: hal::Clock backends: CLOCK_MONOTONIC with absolute sleeps, and the simulated
 # clock of --fast runs and tests.
 add_library(kiosk_clock monotonic_clock.cpp)
-target_include_directories(kiosk_clock PUBLIC ${PROJECT_SOURCE_DIR}/hal/include ${PROJECT_SOURCE_DIR}/hal)
-target_link_libraries(kiosk_clock PUBLIC kiosk_core PRIVATE kiosk_options)
+target_link_libraries(kiosk_clock PUBLIC kiosk_hal kiosk_core PRIVATE kiosk_options)

@@ -1,4 +1,4 @@
-#include "clock/monotonic_clock.hpp"
+#include "hal/clock/monotonic_clock.hpp"
 
 #include <cerrno>
 #include <ctime>

@@ -1,5 +1,4 @@
 # kiosk_display_offscreen: hal::Display on EGL surfaceless/device + FBO (tests, CI, preview).
 pkg_check_modules(GFX REQUIRED IMPORTED_TARGET egl glesv2)
 add_library(kiosk_display_offscreen offscreen_display.cpp)
-target_include_directories(kiosk_display_offscreen PUBLIC ${PROJECT_SOURCE_DIR}/hal/include)
-target_link_libraries(kiosk_display_offscreen PUBLIC kiosk_core PRIVATE PkgConfig::GFX kiosk_options)
+target_link_libraries(kiosk_display_offscreen PUBLIC kiosk_hal kiosk_core PRIVATE PkgConfig::GFX kiosk_options)

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "hal/display_offscreen.hpp"
+#include "hal/display_offscreen/offscreen_display.hpp"
 
 namespace kiosk::hal {
 namespace {

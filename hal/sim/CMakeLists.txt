@@ -3,5 +3,4 @@
 add_library(kiosk_hal_sim scenario.cpp scenario_reader.cpp sim_input_lines.cpp body_model.cpp
             sim_depth_source.cpp gaussian_table.cpp sim_audio.cpp)
 # Users include "sim/scenario.hpp", "sim/sim_depth_source.hpp", ...
-target_include_directories(kiosk_hal_sim PUBLIC ${PROJECT_SOURCE_DIR}/hal/include ${PROJECT_SOURCE_DIR}/hal)
-target_link_libraries(kiosk_hal_sim PUBLIC kiosk_core kiosk_tracking Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(kiosk_hal_sim PUBLIC kiosk_hal kiosk_core kiosk_tracking Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)

@@ -1,4 +1,4 @@
-#include "body_model.hpp"
+#include "hal/sim/body_model.hpp"
 
 namespace kiosk::hal::sim {
 namespace {

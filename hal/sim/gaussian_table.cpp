@@ -1,4 +1,4 @@
-#include "gaussian_table.hpp"
+#include "hal/sim/gaussian_table.hpp"
 
 #include <array>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "body_model.hpp"
+#include "hal/sim/body_model.hpp"
 
 namespace kiosk::hal::sim {
 

@@ -1,11 +1,11 @@
 // The scenario reader (format in README.md); toml++ exceptions stop here and become Errors.
-#include "scenario.hpp"
+#include "hal/sim/scenario.hpp"
 
 #include <cmath>
 #include <sstream>
 
 #include "core/file_io.hpp"
-#include "scenario_reader.hpp"
+#include "hal/sim/scenario_reader.hpp"
 
 namespace kiosk::hal::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "scenario_reader.hpp"
+#include "hal/sim/scenario_reader.hpp"
 
 #include <cmath>
 

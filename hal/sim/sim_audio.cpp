@@ -1,11 +1,11 @@
-#include "sim_audio.hpp"
+#include "hal/sim/sim_audio.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/random.hpp"
 #include "core/wav.hpp"
-#include "gaussian_table.hpp"
+#include "hal/sim/gaussian_table.hpp"
 
 namespace kiosk::hal::sim {
 namespace {

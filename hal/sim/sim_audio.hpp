@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "hal/audio.hpp"
-#include "scenario.hpp"
+#include "hal/sim/scenario.hpp"
 
 namespace kiosk::hal::sim {
 

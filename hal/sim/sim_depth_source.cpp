@@ -1,11 +1,11 @@
-#include "sim_depth_source.hpp"
+#include "hal/sim/sim_depth_source.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/random.hpp"
-#include "gaussian_table.hpp"
-#include "ray_cast.hpp"
+#include "hal/sim/gaussian_table.hpp"
+#include "hal/sim/ray_cast.hpp"
 
 namespace kiosk::hal::sim {
 namespace {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "hal/depth_source.hpp"
-#include "scenario.hpp"
+#include "hal/sim/scenario.hpp"
 
 namespace kiosk::hal::sim {
 

@@ -1,4 +1,4 @@
-#include "sim_input_lines.hpp"
+#include "hal/sim/sim_input_lines.hpp"
 
 #include <algorithm>
 #include <cmath>

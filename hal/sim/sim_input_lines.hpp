@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "hal/input_lines.hpp"
-#include "scenario.hpp"
+#include "hal/sim/scenario.hpp"
 
 namespace kiosk::hal::sim {
 

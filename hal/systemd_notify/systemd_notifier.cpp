@@ -1,4 +1,4 @@
-#include "systemd_notify/systemd_notifier.hpp"
+#include "hal/systemd_notify/systemd_notifier.hpp"
 
 #include <unistd.h>
 

@@ -1,10 +1,9 @@
 # kiosk_speech: recognising a destination from speech (pocketsphinx + a JSGF grammar generated
-# from the map), rejection of out-of-grammar speech, and the worker thread that feeds it from a
-# hal::AudioSource. The guide's own voice is not here.
+# from the map) and rejection of out-of-grammar speech. The thread that feeds it from a
+# microphone is firmware's (firmware/workers/speech_worker); the guide's own voice is not here.
 add_library(kiosk_speech speech_text.cpp grammar_words.cpp grammar.cpp destination_speech.cpp rejection.cpp
   recognizer.cpp
-  sphinx_decoder.cpp speech_worker.cpp)
-target_include_directories(kiosk_speech PUBLIC ${PROJECT_SOURCE_DIR}/hal/include)
+  sphinx_decoder.cpp)
 # Debian's sphinxbase.pc names /usr/include/sphinxbase, which does not exist (the headers are in
 # /usr/include/x86_64-linux-gnu/sphinxbase), so PkgConfig::POCKETSPHINX fails at generate time:
 # take the folders that exist, as system headers (theirs warn under -Werror).

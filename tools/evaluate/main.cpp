@@ -18,7 +18,7 @@
 #include "metrics.hpp"
 #include "motion/motion_database.hpp"
 #include "planner/guide_player.hpp"
-#include "planner/route_segments.hpp"
+#include "planner/route_explanation.hpp"
 #include "scenarios.hpp"
 
 namespace {
@@ -64,14 +64,14 @@ double thread_cpu_s() {
 }
 
 // One route for one visitor: play it to the end (or 90 s), then a second of idle.
-void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, const planner::RouteSegments& segments,
+void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, const planner::RouteExplanation& route,
               const Eigen::Vector3f& visitor) {
   auto t0 = std::chrono::steady_clock::now();
   double cpu0 = thread_cpu_s();
-  if (!player.start_route(segments.segments, visitor)) return;
+  if (!player.start_route(route.segments.segments, visitor)) return;
   metrics.add_plan_seconds(seconds_since(t0), thread_cpu_s() - cpu0);
   player.tick(visitor);
-  metrics.begin_route(player);
+  metrics.begin_route(player, route);
   metrics.add_tick(player);
   for (int tick = 0; tick < 90 * 30 && player.explaining(); ++tick) {
     std::size_t planned = player.planned_legs();
@@ -126,11 +126,8 @@ int main(int argc, char** argv) {
     auto player = planner::GuidePlayer::create(*db, settings);
     if (!player) return usage(player.error().message.c_str());
     evaluate::VariantMetrics metrics(*db, (*player)->arm());
-    planner::RouteSegments segments;
-    for (const auto& route : *routes) {
-      planner::route_segments(route.legs, map->view().board(), segments);
-      for (const auto& visitor : visitors) run_case(**player, metrics, segments, visitor);
-    }
+    for (const auto& c : *routes)
+      for (const auto& visitor : visitors) run_case(**player, metrics, c.route, visitor);
     report["variants"][name] = metrics.report(captured_p99);
   }
   if (args.json.empty()) {

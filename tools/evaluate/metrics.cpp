@@ -97,7 +97,8 @@ VariantMetrics::VariantMetrics(const motion::MotionDatabase& db, const planner::
   }
 }
 
-void VariantMetrics::begin_route(const planner::GuidePlayer& player) {
+void VariantMetrics::begin_route(const planner::GuidePlayer& player, const planner::RouteExplanation& route) {
+  route_ = &route;
   const auto& out = player.output();
   route_start_root_ = out.root_position_m;
   route_start_shoulder_ = out.model_positions_m[arm_.joints[arm_.shoulder_index]];
@@ -107,11 +108,9 @@ void VariantMetrics::begin_route(const planner::GuidePlayer& player) {
 void VariantMetrics::add_pointing(const planner::GuidePlayer& player) {
   const auto& out = player.output();
   if (out.phase != planner::Phase::kTrace || out.leg < 0) return;
-  float lower = db_->board().lower_edge_m;
-  Eigen::Vector3f tip_uvn(out.fingertip_world_m.x(), out.fingertip_world_m.y() - lower, out.fingertip_world_m.z());
   ++pointing_ticks_;
-  if (tip_uvn.z() <= kPointingMaxN) ++touching_ticks_;
-  fingertip_error_mm_.push_back(player.legs()[out.leg].distance(tip_uvn) * 1000.0);
+  if (out.fingertip_world_m.z() <= kPointingMaxN) ++touching_ticks_;
+  fingertip_error_mm_.push_back(planner::fingertip_distance_m(*route_, out.leg, out.fingertip_world_m) * 1000.0);
   // The arm's length with the hand as it is: shoulder-elbow + elbow-wrist + wrist-fingertip.
   const auto& j = arm_.joints;
   int s = arm_.shoulder_index;

@@ -10,6 +10,7 @@
 
 #include "motion/motion_database.hpp"
 #include "planner/guide_player.hpp"
+#include "planner/route_explanation.hpp"
 
 namespace kiosk::evaluate {
 
@@ -29,8 +30,9 @@ class VariantMetrics {
  public:
   VariantMetrics(const motion::MotionDatabase& db, const planner::ArmChain& arm);
 
-  // Call at the start of each route with the player's first output after start_route().
-  void begin_route(const planner::GuidePlayer& player);
+  // Call at the start of each route with the player's first output after start_route();
+  // `route` (the one being explained) must outlive the route's ticks.
+  void begin_route(const planner::GuidePlayer& player, const planner::RouteExplanation& route);
   void add_tick(const planner::GuidePlayer& player);
   // Wall time and this thread's CPU time of one leg's planning.
   void add_plan_seconds(double seconds, double cpu_seconds) {
@@ -46,6 +48,7 @@ class VariantMetrics {
   void add_root_travel(const planner::GuidePlayer& player);
 
   const motion::MotionDatabase* db_;
+  const planner::RouteExplanation* route_ = nullptr;
   planner::ArmChain arm_;
   std::vector<int> feet_;
   int head_ = -1, chest_ = 0;

@@ -1,11 +1,9 @@
 #include "scenarios.hpp"
 
 #include "core/random.hpp"
-#include "map/route_finder.hpp"
 
 namespace kiosk::evaluate {
 namespace {
-
 
 float uniform(std::uint64_t& state, float lo, float hi) {
   return lo + (hi - lo) * static_cast<float>(splitmix64_next(state) >> 40) / static_cast<float>(1ull << 24);
@@ -16,9 +14,6 @@ float uniform(std::uint64_t& state, float lo, float hi) {
 Result<std::vector<RouteCase>> make_routes(const map::MapView& map, int count, std::uint64_t seed) {
   auto destinations = map.destinations();
   if (destinations.size() < 2) return make_error(map.name() + ": fewer than two destinations to route between");
-  map::RouteFinder finder(map);
-  map::LegBuilder builder;
-  map::Route route;
   std::vector<RouteCase> cases;
   std::uint64_t state = seed * 7919 + 1;
   for (int attempt = 0; static_cast<int>(cases.size()) < count && attempt < count * 20; ++attempt) {
@@ -26,12 +21,10 @@ Result<std::vector<RouteCase>> make_routes(const map::MapView& map, int count, s
     std::uint32_t from = static_cast<std::uint32_t>(splitmix64_next(state) % destinations.size());
     std::uint32_t to = static_cast<std::uint32_t>(splitmix64_next(state) % destinations.size());
     if (!from_here && from == to) continue;
-    std::uint32_t from_node = from_here ? map.here_node() : destinations[from].node;
-    if (!finder.find(from_node, destinations[to].node, route)) continue;
     RouteCase c;
     c.from = from_here ? "here" : std::string(map.text(destinations[from].id));
     c.to = std::string(map.text(destinations[to].id));
-    if (!builder.build(map, route, from_here ? map::kNone : from, to, c.legs) || c.legs.empty()) continue;
+    if (!planner::explain_route(map, from_here ? map::kNone : from, to, c.route) || c.route.legs.empty()) continue;
     cases.push_back(std::move(c));
   }
   if (cases.empty()) return make_error(map.name() + ": no route with legs between its destinations");

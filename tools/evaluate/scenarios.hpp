@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "core/result.hpp"
-#include "map/legs.hpp"
 #include "map/map_view.hpp"
+#include "planner/route_explanation.hpp"
 
 namespace kiosk::evaluate {
 
 struct RouteCase {
   std::string from, to;          // destination ids ("here" for you-are-here)
-  std::vector<map::Leg> legs;
+  planner::RouteExplanation route;
 };
 
 // N routes with at least one leg each.

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "audio_alsa.hpp"
-#include "clock/monotonic_clock.hpp"
+#include "hal/audio_alsa/audio_alsa.hpp"
+#include "hal/clock/monotonic_clock.hpp"
 
 namespace kiosk::listen {
 

@@ -1,6 +1,6 @@
 #include "gl_stage.hpp"
 
-#include "hal/display_offscreen.hpp"
+#include "hal/display_offscreen/offscreen_display.hpp"
 
 namespace kiosk::preview {
 

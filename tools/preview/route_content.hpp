@@ -1,7 +1,7 @@
 // What a route preview is about, loaded and checked once: the motion blob and the map (made
 // for the same board), the two ends resolved as `route` resolves them ("here", an id, a name
-// or alias in English or Japanese), the route's legs with their sentences, and the planner's
-// board segments (leg ends off the board clamped onto it, and counted).
+// or alias in English or Japanese), and the route explained as every user of it reads it
+// (planner::RouteExplanation: legs with their sentences, board segments, polyline, markers).
 #pragma once
 
 #include <cstdint>
@@ -12,17 +12,14 @@
 #include "map/legs.hpp"
 #include "map/map_view.hpp"
 #include "motion/motion_database.hpp"
-#include "planner/route_segments.hpp"
+#include "planner/route_explanation.hpp"
 
 namespace kiosk::preview {
 
 struct RouteContent {
   motion::MotionDatabase motion;
   map::MapFile map;
-  std::uint32_t from_dest = map::kNone;  // kNone: from "you are here"
-  std::uint32_t to_dest = map::kNone;
-  std::vector<map::Leg> legs;
-  planner::RouteSegments segments;
+  planner::RouteExplanation route;  // route.from is kNone: from "you are here"
 
   std::string from_name() const;  // English names ("You are here" for the kiosk)
   std::string to_name() const;

@@ -30,9 +30,6 @@ class RouteOverlay {
 
  private:
   const RouteContent* content_;
-  std::vector<Eigen::Vector3f> route_;       // every leg's start, then the last end
-  std::vector<float> leg_length_m_;
-  std::vector<Eigen::Vector3f> traced_;      // legs 0..current
   std::vector<render::Marker> markers_;
   std::string route_title_;
   std::vector<std::string> label_;           // the list's one item

@@ -14,6 +14,7 @@
 #include "core/result.hpp"
 #include "map/legs.hpp"
 #include "planner/guide_player.hpp"
+#include "planner/route_explanation.hpp"
 #include "planner/variant.hpp"
 #include "route_content.hpp"
 
@@ -25,8 +26,7 @@ struct PlayedTick {
   planner::Phase phase = planner::Phase::kIdle;
   bool explaining = false;
   int leg = -1;                                    // the leg being approached or traced
-  int legs_done = 0;                               // legs traced before `leg` (or all, at the end)
-  float leg_progress = 0;                          // 0..1: how far along `leg` the finger has got
+  planner::TraceProgress trace;                    // how far the finger has traced the route
   Eigen::Vector3f fingertip_m = Eigen::Vector3f::Zero();
   Eigen::Vector3f target_m = Eigen::Vector3f::Zero();
 };

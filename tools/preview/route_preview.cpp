@@ -55,7 +55,7 @@ Eigen::Vector3f visitor_of(const Options& a, const map::BoardRecord& b) {
 }
 
 void report_playback(const RouteContent& c, const Playback& p) {
-  std::fprintf(stderr, "%s -> %s: %zu legs", c.from_name().c_str(), c.to_name().c_str(), c.legs.size());
+  std::fprintf(stderr, "%s -> %s: %zu legs", c.from_name().c_str(), c.to_name().c_str(), c.route.legs.size());
   for (const PlayedVariant& v : p.variants) {
     // Where the guide's root went (x along the wall, z out of it): tells "beside the board"
     // from "in front of it" without looking.
@@ -136,7 +136,7 @@ Result<voice::UtteranceSet> synthesise_voice(const Options& a, const RouteConten
   if (a.voice == "none") return voice::UtteranceSet{};
   auto synth = voice::VoiceSynth::create({a.voice, a.rate_wpm, 50});
   if (!synth) return synth.error();
-  auto set = synth->synthesise_legs(c.legs);
+  auto set = synth->synthesise_legs(c.route.legs);
   if (!set) return set.error();
   double audio_s = 0;
   for (const voice::Utterance& u : set->utterances) audio_s += u.duration_s();
@@ -149,7 +149,7 @@ Result<voice::UtteranceSet> synthesise_voice(const Options& a, const RouteConten
 std::vector<VoiceTrack> place_voice(const voice::UtteranceSet& set, const RouteContent& c, const Playback& p) {
   std::vector<VoiceTrack> tracks;
   if (set.utterances.empty()) return tracks;
-  for (const PlayedVariant& v : p.variants) tracks.emplace_back(set, c.legs, v, p.fps);
+  for (const PlayedVariant& v : p.variants) tracks.emplace_back(set, c.route.legs, v, p.fps);
   return tracks;
 }
 

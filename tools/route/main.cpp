@@ -10,7 +10,7 @@
 #include "map/destination_lookup.hpp"
 #include "map/legs.hpp"
 #include "map/map_view.hpp"
-#include "map/route_finder.hpp"
+#include "planner/route_explanation.hpp"
 
 namespace {
 
@@ -79,24 +79,18 @@ int main(int argc, char** argv) {
   if (!file) return std::fprintf(stderr, "route: %s\n", file.error().message.c_str()), 1;
   const MapView& map = file->view();
 
-  std::uint32_t from = kNone, from_node = map.here_node();
+  std::uint32_t from = kNone;
   if (pos[1] != "here") {
     auto f = find_destination(map, pos[1]);
     if (!f) return std::fprintf(stderr, "route: %s: no destination '%s'\n", pos[0].c_str(), pos[1].c_str()), 1;
     from = *f;
-    from_node = map.destinations()[from].node;
   }
   auto to = find_destination(map, pos[2]);
   if (!to) return std::fprintf(stderr, "route: %s: no destination '%s'\n", pos[0].c_str(), pos[2].c_str()), 1;
 
-  RouteFinder finder(map);
-  Route route;
-  if (auto s = finder.find(from_node, map.destinations()[*to].node, route); !s)
+  kiosk::planner::RouteExplanation route;
+  if (auto s = kiosk::planner::explain_route(map, from, *to, route); !s)
     return std::fprintf(stderr, "route: %s\n", s.error().message.c_str()), 1;
-  LegBuilder builder;
-  std::vector<Leg> legs;
-  if (auto s = builder.build(map, route, from, *to, legs); !s)
-    return std::fprintf(stderr, "route: %s\n", s.error().message.c_str()), 1;
-  json ? print_json(map, route, legs, from, *to) : print_text(map, route, legs, from, *to);
+  json ? print_json(map, route.path, route.legs, from, *to) : print_text(map, route.path, route.legs, from, *to);
   return 0;
 }

@@ -3,7 +3,7 @@
 #include <chrono>
 
 #include "core/wav.hpp"
-#include "mixdown.hpp"
+#include "hal/audio_alsa/mixdown.hpp"
 
 namespace kiosk::speech {
 

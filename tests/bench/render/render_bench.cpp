@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "demo_scene.hpp"
-#include "hal/display_offscreen.hpp"
+#include "hal/display_offscreen/offscreen_display.hpp"
 #include "human_figure.hpp"
 #include "render/renderer.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "sim/sim_depth_source.hpp"
+#include "hal/sim/sim_depth_source.hpp"
 #include "tracking/sensor_pose.hpp"
 #include "tracking/tracker.hpp"
 

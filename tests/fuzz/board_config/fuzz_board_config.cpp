@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "board_config.hpp"
+#include "firmware/board/board_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

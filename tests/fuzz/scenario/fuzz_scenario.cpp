@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/scenario.hpp"
-#include "sim/sim_input_lines.hpp"
+#include "hal/sim/scenario.hpp"
+#include "hal/sim/sim_input_lines.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

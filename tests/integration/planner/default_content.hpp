@@ -5,11 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "map/legs.hpp"
 #include "map/map_view.hpp"
-#include "map/route_finder.hpp"
 #include "motion/motion_database.hpp"
-#include "planner/route_segments.hpp"
+#include "planner/route_explanation.hpp"
 
 namespace kiosk::testing {
 
@@ -27,15 +25,9 @@ inline const DefaultContent& default_content() {
 
 // The legs from "you are here" to destination `index` of the default map, as board segments.
 inline std::vector<planner::BoardSegment> route_to(std::uint32_t index) {
-  const map::MapView& map = default_content().map.view();
-  map::RouteFinder finder(map);
-  map::Route route;
-  std::vector<map::Leg> legs;
-  if (!finder.find(map.here_node(), map.destinations()[index].node, route)) return {};
-  if (!map::LegBuilder().build(map, route, map::kNone, index, legs)) return {};
-  planner::RouteSegments segments;
-  planner::route_segments(legs, map.board(), segments);
-  return segments.segments;
+  planner::RouteExplanation route;
+  if (!planner::explain_route(default_content().map.view(), map::kNone, index, route)) return {};
+  return route.segments.segments;
 }
 
 }  // namespace kiosk::testing

@@ -1,6 +1,5 @@
-// The planner on the default content: eq. (1), the graph search's paths, the full method's
-// fingertip on the route, the wall, bad input, the behaviour states (play_state), and no heap
-// allocation while it plays.
+// The guide player on the default content: the full method's fingertip on the route, the wall,
+// bad input, the behaviour states (play_state), and no heap allocation while it plays.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -10,10 +9,8 @@
 #include <string_view>
 
 #include "default_content.hpp"
-#include "planner/graph_search.hpp"
+#include "planner_fixtures.hpp"
 #include "planner/guide_player.hpp"
-#include "planner/nearest_pose.hpp"
-#include "planner/pose_query.hpp"
 
 // Counts every heap allocation of the process while `counting` is set. (GCC cannot see that the
 // replaced new and delete below are a matching pair.)
@@ -36,115 +33,8 @@ namespace {
 
 using testing::default_content;
 using testing::route_to;
-
-const Eigen::Vector3f kVisitor(0.6f, 0.0f, 1.5f);
-
-std::unique_ptr<GuidePlayer> make_player(Variant variant) {
-  PlayerSettings settings;
-  settings.variant = variant;
-  return GuidePlayer::create(default_content().motion, settings).value();
-}
-
-TEST(PoseQuery, FindsTheCheapestContactFrame) {
-  const auto& db = default_content().motion;
-  PoseQuery query(db);
-  ASSERT_FALSE(query.empty());
-  EXPECT_TRUE(query.contact_only());
-  Eigen::Vector3f point(0.3f, 0.5f, 0.0f);
-  std::uint32_t best = query.find(point, kVisitor);
-  for (std::uint32_t f : query.candidates()) EXPECT_LE(query.cost(best, point, kVisitor), query.cost(f, point, kVisitor));
-  EXPECT_LT((motion::to_eigen(db.fingertip_board_m()[best]) - point).norm(), 0.08f);
-}
-
-// find() visits only the cells near the point: it must pick what a scan of every candidate
-// picks (the lowest frame of equal cost), for points on, beside and far off the board, visitors
-// near and far, and weights that make either term matter most.
-TEST(PoseQuery, PicksWhatAScanOfEveryCandidatePicks) {
-  const auto& db = default_content().motion;
-  for (PoseQueryWeights weights : {PoseQueryWeights{}, PoseQueryWeights{1.0f, 2.0f}, PoseQueryWeights{0.0f, 1.0f}}) {
-    PoseQuery query(db, weights);
-    std::uint64_t rng = 12345;
-    auto uniform = [&](float lo, float hi) {
-      rng = rng * 6364136223846793005ull + 1442695040888963407ull;
-      return lo + (hi - lo) * static_cast<float>(rng >> 40) / static_cast<float>(1ull << 24);
-    };
-    for (int trial = 0; trial < 200; ++trial) {
-      Eigen::Vector3f point(uniform(-0.5f, 2.0f), uniform(-0.5f, 1.5f), trial % 5 == 0 ? uniform(0.0f, 0.3f) : 0.0f);
-      Eigen::Vector3f visitor(uniform(-1.0f, 2.0f), 0.0f, uniform(0.3f, 4.0f));
-      std::uint32_t scan = query.candidates().front();
-      for (std::uint32_t f : query.candidates())
-        if (query.cost(f, point, visitor) < query.cost(scan, point, visitor)) scan = f;
-      ASSERT_EQ(query.find(point, visitor), scan) << "point " << point.transpose() << " visitor " << visitor.transpose()
-                                                  << " alpha " << weights.alpha << " beta " << weights.beta;
-    }
-  }
-}
-
-// NearestPose searches outward by the root's x: it must pick what a scan of the whole set
-// picks (the lowest frame of equal distance), from frames of every state.
-TEST(NearestPose, PicksWhatAScanOfTheSetPicks) {
-  const auto& db = default_content().motion;
-  auto explain = db.explain_state()->graph_frames;
-  NearestPose nearest(db, explain);
-  for (std::uint32_t trial = 0; trial < 300; ++trial) {
-    std::uint32_t frame = (trial * 7919u) % db.frame_count();
-    std::uint32_t scan = explain.front();
-    for (std::uint32_t f : explain)
-      if (NearestPose::distance(db, frame, f) < NearestPose::distance(db, frame, scan)) scan = f;
-    ASSERT_EQ(nearest.find(frame), scan) << "from frame " << frame;
-  }
-  EXPECT_EQ(NearestPose().find(3), 0u);
-}
-
-TEST(GraphSearch, PathsFollowTheGraphWithJumpsApartUnlessARunEnds) {
-  const auto& db = default_content().motion;
-  GraphSearch search(db);
-  auto frames = db.explain_state()->graph_frames;
-  std::vector<std::uint32_t> path;
-  BoardSegment segment{{0.3f, 0.4f}, {0.8f, 0.7f}};
-  for (int trial = 0; trial < 20; ++trial) {
-    std::uint32_t from = frames[(trial * 7919) % frames.size()], to = frames[(trial * 104729 + 13) % frames.size()];
-    // Odd trials trace a segment: that search runs from both ends.
-    ASSERT_TRUE(search.search(from, to, trial % 2 ? &segment : nullptr, 100000, path)) << from << " -> " << to;
-    ASSERT_EQ(path.front(), from);
-    ASSERT_EQ(path.back(), to);
-    int since_jump = 1000;
-    for (std::size_t i = 1; i < path.size(); ++i) {
-      bool natural = db.next_frame(path[i - 1]) == path[i];
-      bool jump = false;
-      for (const auto& t : db.transitions(path[i - 1])) jump = jump || t.to_frame == path[i];
-      ASSERT_TRUE(natural || jump) << "step " << path[i - 1] << " -> " << path[i] << " is not an edge";
-      if (!natural) {
-        // Only the end of a captured run (no next frame) may force an earlier jump.
-        bool run_ended = !db.next_frame(path[i - 1]).has_value();
-        EXPECT_TRUE(since_jump >= SearchCosts{}.min_frames_after_jump || run_ended) << "jumps too close";
-        since_jump = 0;
-      }
-      ++since_jump;
-    }
-  }
-}
-
-// A* with the landmarks' bounds, and the trace search from both ends, find paths as cheap as
-// plain Dijkstra, with and without a segment's stray cost.
-TEST(GraphSearch, LandmarkBoundsKeepThePathsOptimal) {
-  const auto& db = default_content().motion;
-  GraphSearch fast(db);
-  SearchCosts plain_costs;
-  plain_costs.use_landmarks = false;
-  plain_costs.both_ways = false;
-  GraphSearch plain(db, plain_costs);
-  auto frames = db.explain_state()->graph_frames;
-  BoardSegment segment{{0.4f, 0.6f}, {0.9f, 0.5f}};
-  std::vector<std::uint32_t> path;
-  for (int trial = 0; trial < 30; ++trial) {
-    std::uint32_t from = frames[(trial * 6007 + 5) % frames.size()], to = frames[(trial * 7451 + 101) % frames.size()];
-    const BoardSegment* seg = trial % 2 ? &segment : nullptr;
-    ASSERT_TRUE(plain.search(from, to, seg, 100000, path));
-    ASSERT_TRUE(fast.search(from, to, seg, 100000, path));
-    EXPECT_NEAR(fast.last_cost(), plain.last_cost(), 1e-3f * plain.last_cost()) << from << " -> " << to;
-  }
-}
+using testing_support::kVisitor;
+using testing_support::make_player;
 
 TEST(GuidePlayer, FullMethodKeepsTheFingertipOnTheRouteAndOutOfTheWall) {
   auto player = make_player(Variant::kFull);

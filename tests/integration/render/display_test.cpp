@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "hal/display_offscreen.hpp"
+#include "hal/display_offscreen/offscreen_display.hpp"
 
 namespace kiosk::hal {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "hal/display_offscreen.hpp"
+#include "hal/display_offscreen/offscreen_display.hpp"
 #include "human_figure.hpp"
 
 namespace kiosk::render::testing {

@@ -14,11 +14,14 @@
 
 #include "map/map_view.hpp"
 #include "speech/destination_speech.hpp"
-#include "speech/speech_worker.hpp"
+#include "firmware/workers/speech_worker.hpp"
 #include "test_set.hpp"
 
 namespace kiosk::speech {
 namespace {
+
+using firmware::SpeechEvent;
+using firmware::SpeechWorker;
 
 const std::string kMap = std::string(KIOSK_BUILD_DIR) + "/data/map.blob";
 const std::string kSetDir = std::string(KIOSK_BUILD_DIR) + "/speech_test_set";

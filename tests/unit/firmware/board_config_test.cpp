@@ -1,4 +1,4 @@
-#include "board_config.hpp"
+#include "firmware/board/board_config.hpp"
 
 #include <gtest/gtest.h>
 

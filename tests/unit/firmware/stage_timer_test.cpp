@@ -1,4 +1,4 @@
-#include "stage_timer.hpp"
+#include "firmware/loop/stage_timer.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "guide_state_machine.hpp"
+#include "firmware/guide/guide_state_machine.hpp"
 
 #include <gtest/gtest.h>
 

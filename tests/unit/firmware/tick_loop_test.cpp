@@ -1,8 +1,8 @@
-#include "tick_loop.hpp"
+#include "firmware/loop/tick_loop.hpp"
 
 #include <gtest/gtest.h>
 
-#include "clock/sim_clock.hpp"
+#include "hal/clock/sim_clock.hpp"
 
 namespace kiosk::firmware {
 namespace {

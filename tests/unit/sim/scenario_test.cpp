@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "core/wav.hpp"
-#include "sim/scenario.hpp"
+#include "hal/sim/scenario.hpp"
 
 namespace kiosk::hal::sim {
 namespace {

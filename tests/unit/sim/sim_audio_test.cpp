@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/wav.hpp"
-#include "sim/sim_audio.hpp"
+#include "hal/sim/sim_audio.hpp"
 
 namespace kiosk::hal::sim {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sim/sim_depth_source.hpp"
+#include "hal/sim/sim_depth_source.hpp"
 #include "tracking/sensor_pose.hpp"
 
 namespace kiosk::hal::sim {

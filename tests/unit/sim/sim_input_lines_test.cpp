@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/sim_input_lines.hpp"
+#include "hal/sim/sim_input_lines.hpp"
 
 namespace kiosk::hal::sim {
 namespace {

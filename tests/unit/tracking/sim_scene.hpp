@@ -5,8 +5,8 @@
 #include <functional>
 #include <memory>
 
-#include "sim/scenario.hpp"
-#include "sim/sim_depth_source.hpp"
+#include "hal/sim/scenario.hpp"
+#include "hal/sim/sim_depth_source.hpp"
 #include "tracking/sensor_pose.hpp"
 #include "tracking/tracker.hpp"
 

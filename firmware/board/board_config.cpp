@@ -1,0 +1,111 @@
+#include "firmware/board/board_config.hpp"
+
+#include <cmath>
+
+#include "config/toml_reader.hpp"
+#include "core/file_io.hpp"
+#include "tracking/sensor_pose.hpp"
+
+namespace kiosk::firmware {
+namespace {
+
+using config::Range;
+using config::TomlReader;
+
+void read_display(TomlReader& r, BoardConfig& c) {
+  c.display_backend = r.string("display.backend", c.display_backend, {"offscreen"});
+  c.display_width_px = static_cast<int>(r.number("display.width_px", c.display_width_px, {16, 7680}));
+  c.display_height_px = static_cast<int>(r.number("display.height_px", c.display_height_px, {16, 4320}));
+  c.show_poster = r.boolean("display.show_poster", c.show_poster);
+  c.fps = r.number("loop.fps", c.fps, {1, 240});
+  c.budget_share = r.number("loop.budget_share", c.budget_share, {0.1, 1.0});
+}
+
+Status read_lines(TomlReader& r, BoardConfig& c) {
+  c.input_backend = r.string("input.backend", c.input_backend, {"sim"});
+  double debounce_ms = r.number("input.debounce_ms", 20, {0, 2000});
+  auto tables = r.tables("input.line");
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    TomlReader line = r.nested(*tables[i], "input.line[" + std::to_string(i) + "]");
+    InputLineConfig l{line.string("name", ""), line.number("debounce_ms", debounce_ms, {0, 2000})};
+    if (line.ok() && l.name.empty()) line.fail(tables[i], "name", "missing (every line needs a name)");
+    if (line.ok() && c.line_index(l.name) >= 0) line.fail(tables[i], "name", "\"" + l.name + "\" is named twice");
+    if (!line.ok()) return line.error();
+    c.lines.push_back(l);
+  }
+  return {};
+}
+
+void read_depth(TomlReader& r, BoardConfig& c) {
+  c.depth_backend = r.string("depth.backend", c.depth_backend, {"sim"});
+  tracking::DepthIntrinsics& in = c.depth_intrinsics;
+  in.width_px = static_cast<int>(r.number("depth.width_px", in.width_px, {16, 4096}));
+  in.height_px = static_cast<int>(r.number("depth.height_px", in.height_px, {16, 4096}));
+  in.fx_px = static_cast<float>(r.number("depth.fx_px", in.fx_px, {1, 1e5}));
+  in.fy_px = static_cast<float>(r.number("depth.fy_px", in.fy_px, {1, 1e5}));
+  in.cx_px = static_cast<float>(r.number("depth.cx_px", in.width_px / 2.0, {0, 4096}));
+  in.cy_px = static_cast<float>(r.number("depth.cy_px", in.height_px / 2.0, {0, 4096}));
+  std::vector<double> position = r.numbers("depth.position_m", {0.6, 2.2, 0.05}, 3);
+  double pitch = r.number("depth.pitch_down_deg", 35, {-90, 90});
+  double yaw = r.number("depth.yaw_deg", 0, {-180, 180});
+  c.depth_pose = tracking::sensor_pose_from_mount(Eigen::Vector3d(position[0], position[1], position[2]).cast<float>(),
+                                                 static_cast<float>(pitch), static_cast<float>(yaw));
+}
+
+void read_tracking(TomlReader& r, BoardConfig& c) {
+  c.min_blob_pixels = static_cast<int>(r.number("tracking.min_blob_pixels", c.min_blob_pixels, {1, 1e6}));
+  c.presence_on_s = r.number("tracking.presence_on_s", c.presence_on_s, {0, 60});
+  c.presence_off_s = r.number("tracking.presence_off_s", c.presence_off_s, {0, 60});
+  std::vector<double> zone = r.numbers("tracking.interaction_zone_m", {c.zone_x_min_m, c.zone_x_max_m, c.zone_z_min_m, c.zone_z_max_m}, 4);
+  c.zone_x_min_m = zone[0], c.zone_x_max_m = zone[1], c.zone_z_min_m = zone[2], c.zone_z_max_m = zone[3];
+  if (r.ok() && (zone[0] >= zone[1] || zone[2] >= zone[3]))
+    r.fail(nullptr, "tracking.interaction_zone_m", "must be [x_min, x_max, z_min, z_max] with min < max");
+}
+
+void read_audio_and_guide(TomlReader& r, BoardConfig& c) {
+  c.audio_capture_backend = r.string("audio.capture_backend", c.audio_capture_backend, {"sim", "alsa", "none"});
+  c.audio_playback_backend = r.string("audio.playback_backend", c.audio_playback_backend, {"sim", "alsa", "none"});
+  c.audio_capture_device = r.string("audio.capture_device", c.audio_capture_device);
+  c.audio_capture_channels = static_cast<int>(r.number("audio.capture_channels", c.audio_capture_channels, {0, 8}));
+  c.audio_playback_device = r.string("audio.playback_device", c.audio_playback_device);
+  c.listen_mode = r.string("audio.listen_mode", c.listen_mode, {"push-to-talk", "presence", "off"});
+  c.variant = r.string("guide.variant", c.variant, {"full", "no-correction", "ik-only"});
+  c.greet_s = r.number("guide.greet_s", c.greet_s, {0, 60});
+  c.select_timeout_s = r.number("guide.select_timeout_s", c.select_timeout_s, {1, 600});
+  c.confirm_timeout_s = r.number("guide.confirm_timeout_s", c.confirm_timeout_s, {1, 600});
+  c.farewell_s = r.number("guide.farewell_s", c.farewell_s, {0, 60});
+}
+
+}  // namespace
+
+int BoardConfig::line_index(std::string_view line_name) const {
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (lines[i].name == line_name) return static_cast<int>(i);
+  return -1;
+}
+
+Result<BoardConfig> parse_board_config(std::string_view toml_text, const std::string& source_name) {
+  auto root = config::parse_toml(toml_text, source_name);
+  if (!root) return root.error();
+  TomlReader r(*root, source_name);
+  BoardConfig c;
+  c.source = source_name;
+  c.name = r.string("board.name", "");
+  if (r.ok() && c.name.empty()) r.fail(&*root, "board.name", "missing (every board has a name)");
+  read_display(r, c);
+  if (Status s = read_lines(r, c); !s) return s.error();
+  read_depth(r, c);
+  read_tracking(r, c);
+  read_audio_and_guide(r, c);
+  if (r.ok()) r.refuse_unread_keys();
+  if (!r.ok()) return r.error();
+  return c;
+}
+
+Result<BoardConfig> load_board_config(const std::filesystem::path& file) {
+  auto text = read_file_text(file.string());
+  if (!text) return text.error();
+  return parse_board_config(*text, file.string());
+}
+
+}  // namespace kiosk::firmware

@@ -1,0 +1,33 @@
+// Which backend serves each interface, by the board config's backend names. Each backend's
+// opening lives in its own board_<backend>.cpp; this file only dispatches.
+#include "firmware/board/board.hpp"
+#include "firmware/board/board_alsa.hpp"
+#include "firmware/board/board_sim.hpp"
+#include "hal/clock/monotonic_clock.hpp"
+#include "hal/clock/sim_clock.hpp"
+#include "hal/display_offscreen/offscreen_display.hpp"
+#include "hal/systemd_notify/systemd_notifier.hpp"
+
+namespace kiosk::firmware {
+
+void open_clock_and_notifier(Board& board, const BoardOptions& options) {
+  if (options.simulated_clock) board.clock = std::make_unique<hal::SimClock>();
+  else board.clock = std::make_unique<hal::MonotonicClock>();
+  board.notifier = std::make_unique<hal::SystemdNotifier>();
+}
+
+Status open_display(Board& board) {
+  const BoardConfig& c = board.config;
+  auto display = hal::open_offscreen_display({c.display_width_px, c.display_height_px, hal::EglPlatform::kSurfaceless});
+  if (!display) return display.error();
+  board.display = std::move(*display);
+  return {};
+}
+
+Status open_devices(Board& board, const BoardOptions& options) {
+  if (board_uses_sim(board.config))
+    if (Status s = open_sim_devices(board, options.scenario); !s) return s;
+  return open_alsa_audio(board);
+}
+
+}  // namespace kiosk::firmware

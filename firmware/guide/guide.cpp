@@ -1,0 +1,114 @@
+#include "firmware/guide/guide.hpp"
+
+
+namespace kiosk::firmware {
+namespace {
+
+planner::Variant variant_of(const std::string& name) {
+  if (name == "ik-only") return planner::Variant::kIkOnly;
+  if (name == "no-correction") return planner::Variant::kNoCorrection;
+  return planner::Variant::kFull;
+}
+
+StateTimings timings_of(const BoardConfig& b) {
+  return {b.greet_s, b.select_timeout_s, b.confirm_timeout_s, b.farewell_s};
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Guide>> Guide::create(const Content& content, const BoardConfig& board, GuideObserver& observer) {
+  planner::PlayerSettings settings;
+  settings.variant = variant_of(board.variant);
+  auto player = planner::GuidePlayer::create(content.motion, settings);
+  if (!player) return player.error();
+  return std::unique_ptr<Guide>(new Guide(content, board, observer, std::move(*player)));
+}
+
+Guide::Guide(const Content& content, const BoardConfig& board, GuideObserver& observer,
+             std::unique_ptr<planner::GuidePlayer> player)
+    : content_(&content),
+      observer_(&observer),
+      machine_(timings_of(board), static_cast<int>(content.routes.size())),
+      player_(std::move(player)),
+      scene_(content),
+      voice_(content) {}
+
+Eigen::Vector3f Guide::visitor_or_default(const VisitorSnapshot& visitor) const {
+  return visitor.present ? visitor.position_world() : default_visitor_;
+}
+
+void Guide::decide(std::uint64_t tick, StateInputs& in, hal::AudioSink* speaker, std::int64_t now_ns) {
+  in.explanation_done = was_explaining_ && !player_->explaining();
+  if (in.explanation_done) {
+    was_explaining_ = false;
+    observer_->route_completed();
+  }
+  const StateActions& a = machine_.step(in);
+  actions_ = &a;
+  if (a.stop_route) {
+    was_explaining_ = false;
+    player_->stop_route();
+    voice_.stop(speaker, now_ns);
+  }
+  if (!a.motion_state.empty()) (void)player_->play_state(a.motion_state);
+  if (a.state_changed) observer_->state_entered(tick, machine_.state());
+}
+
+void Guide::plan(std::uint64_t tick, const VisitorSnapshot& visitor) {
+  if (actions_ && actions_->start_route_to >= 0) {
+    const int dest = actions_->start_route_to;
+    const planner::RouteExplanation& route = content_->routes[static_cast<std::size_t>(dest)];
+    if (!route.segments.segments.empty() && player_->start_route(route.segments.segments, visitor_or_default(visitor))) {
+      observer_->route_started(tick, dest, static_cast<int>(route.legs.size()));
+      was_explaining_ = true;
+      voice_.begin_route();
+      trace_.reset();
+    }
+  }
+  player_->plan_ahead();
+}
+
+void Guide::pose(const VisitorSnapshot& visitor) {
+  player_->tick(visitor_or_default(visitor));
+  note_trace_progress();
+}
+
+// While a leg is traced: how far the trace has got, and how far the fingertip is from the leg.
+void Guide::note_trace_progress() {
+  const int dest = machine_.destination();
+  if (!player_->explaining() || dest < 0) return;
+  const planner::TickOutput& out = player_->output();
+  const planner::RouteExplanation& route = content_->routes[static_cast<std::size_t>(dest)];
+  const bool tracing = out.phase == planner::Phase::kTrace;
+  trace_.update(route, out.leg, tracing, out.fingertip_world_m);
+  if (!tracing || out.leg < 0 || out.leg >= static_cast<int>(route.legs.size())) return;
+  observer_->leg_traced(out.leg, 1000.0 * planner::fingertip_distance_m(route, out.leg, out.fingertip_world_m));
+}
+
+void Guide::speak(hal::AudioSink* speaker, std::int64_t now_ns) {
+  voice_.update(player_->output(), machine_.destination(), player_->explaining(), speaker, now_ns);
+}
+
+render::RenderFrame Guide::frame(std::int64_t now_ns, bool listening, bool show_poster, render::CharacterPose& pose) {
+  const planner::TickOutput& out = player_->output();
+  pose = {out.model_positions_m, out.model_rotations, voice_.mouth_open(now_ns)};
+  render::RenderFrame frame;
+  frame.character = &pose;
+  frame.show_poster = show_poster;
+  SceneInputs in{&machine_, &out, &trace_, player_->explaining(), listening, voice_.ready(), voice_.subtitle_leg(),
+                 voice_.subtitle(now_ns)};
+  frame.overlays = scene_.scene(in);
+  return frame;
+}
+
+render::RenderFrame Guide::warm_up_frame(bool show_poster, render::CharacterPose& pose) {
+  const planner::TickOutput& out = player_->output();
+  pose = {out.model_positions_m, out.model_rotations};
+  render::RenderFrame frame;
+  frame.character = &pose;
+  frame.show_poster = show_poster;
+  frame.overlays = scene_.everything();
+  return frame;
+}
+
+}  // namespace kiosk::firmware

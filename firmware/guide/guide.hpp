@@ -1,0 +1,70 @@
+// The Guide: the behaviour of the kiosk over visits, independent of the board it runs on. It
+// owns the state machine (what the guide is doing), the player (the motion: planner, pose,
+// IK, gaze), the voice (the leg sentences on the speaker) and the scene (what the projector
+// shows), over one Content. The destination being explained is held once, by the state
+// machine; the others read it from there. What happens is told to a GuideObserver.
+//
+// A tick calls the stages in order (each is timed by the loop): decide (state), plan
+// (planner), pose, speak (voice), then frame() for the renderer. Nothing here allocates in a
+// tick; everything is made in create().
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "core/result.hpp"
+#include "firmware/board/board_config.hpp"
+#include "firmware/guide/content.hpp"
+#include "firmware/guide/guide_scene.hpp"
+#include "firmware/guide/guide_state_machine.hpp"
+#include "firmware/guide/guide_voice.hpp"
+#include "firmware/report/guide_observer.hpp"
+#include "firmware/workers/visitor_snapshot.hpp"
+#include "hal/audio.hpp"
+#include "planner/guide_player.hpp"
+#include "planner/route_explanation.hpp"
+#include "render/renderer.hpp"
+
+namespace kiosk::firmware {
+
+class Guide {
+ public:
+  static Result<std::unique_ptr<Guide>> create(const Content& content, const BoardConfig& board, GuideObserver& observer);
+
+  // State: the machine's step on this tick's inputs, and its actions carried out (the motion
+  // state to play; a dropped route stops the player and the voice).
+  void decide(std::uint64_t tick, StateInputs& in, hal::AudioSink* speaker, std::int64_t now_ns);
+  // Planner: a route chosen this tick plans its first leg; then one leg ahead.
+  void plan(std::uint64_t tick, const VisitorSnapshot& visitor);
+  // Pose: the player's tick (decode, blend, IK, gaze toward the visitor).
+  void pose(const VisitorSnapshot& visitor);
+  // Voice: the sentence of a leg the guide has just started on goes to the speaker.
+  void speak(hal::AudioSink* speaker, std::int64_t now_ns);
+  // What the projector shows this tick. `pose` is storage the frame points into.
+  render::RenderFrame frame(std::int64_t now_ns, bool listening, bool show_poster, render::CharacterPose& pose);
+  // Every overlay at once, drawn once before the counted ticks (shader warm-up).
+  render::RenderFrame warm_up_frame(bool show_poster, render::CharacterPose& pose);
+
+  const GuideStateMachine& machine() const { return machine_; }
+  GuideVoice& voice() { return voice_; }
+  const GuideScene& scene() const { return scene_; }
+
+ private:
+  Guide(const Content& content, const BoardConfig& board, GuideObserver& observer, std::unique_ptr<planner::GuidePlayer> player);
+  Eigen::Vector3f visitor_or_default(const VisitorSnapshot& visitor) const;
+  void note_trace_progress();
+
+  const Content* content_;
+  GuideObserver* observer_;
+  GuideStateMachine machine_;
+  std::unique_ptr<planner::GuidePlayer> player_;
+  GuideScene scene_;
+  GuideVoice voice_;
+  const StateActions* actions_ = nullptr;  // this tick's, from decide()
+  bool was_explaining_ = false;
+  planner::TraceProgress trace_;  // of the route being explained
+  // Where the guide assumes the visitor stands when the sensor sees nobody.
+  Eigen::Vector3f default_visitor_ = {0.6f, 0.0f, 1.5f};
+};
+
+}  // namespace kiosk::firmware

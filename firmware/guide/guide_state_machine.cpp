@@ -1,0 +1,154 @@
+#include "firmware/guide/guide_state_machine.hpp"
+
+namespace kiosk::firmware {
+
+std::string_view state_name(GuideState s) {
+  switch (s) {
+    case GuideState::kAttract: return "attract";
+    case GuideState::kGreet: return "greet";
+    case GuideState::kSelect: return "select";
+    case GuideState::kConfirm: return "confirm";
+    case GuideState::kExplain: return "explain";
+    case GuideState::kFarewell: return "farewell";
+  }
+  return "?";
+}
+
+GuideStateMachine::GuideStateMachine(StateTimings timings, int destination_count)
+    : timings_(timings), destination_count_(destination_count) {}
+
+bool GuideStateMachine::wants_speech() const {
+  return state_ == GuideState::kSelect || state_ == GuideState::kConfirm || state_ == GuideState::kExplain;
+}
+
+bool GuideStateMachine::any_button(const StateInputs& in) const {
+  return in.up || in.down || in.select || in.back || in.destination_button >= 0;
+}
+
+void GuideStateMachine::enter(GuideState s, double now_s) {
+  state_ = s;
+  beckoning_ = false;
+  entered_s_ = now_s;
+  last_input_s_ = now_s;
+  actions_.state_changed = true;
+  switch (s) {
+    case GuideState::kAttract: actions_.motion_state = "idle"; break;
+    case GuideState::kGreet: actions_.motion_state = "greet"; break;
+    case GuideState::kSelect:
+    case GuideState::kConfirm: actions_.motion_state = "listen"; break;
+    case GuideState::kExplain: actions_.motion_state = {}; break;  // the route plays
+    case GuideState::kFarewell: actions_.motion_state = "farewell"; break;
+  }
+}
+
+void GuideStateMachine::explain(int destination, double now_s) {
+  if (destination < 0 || destination >= destination_count_) return;
+  destination_ = destination;
+  confirming_ = -1;
+  highlighted_ = destination;
+  enter(GuideState::kExplain, now_s);
+  actions_.start_route_to = destination;
+}
+
+const StateActions& GuideStateMachine::step(const StateInputs& in) {
+  actions_ = {};
+  if (!in.present) awaiting_absence_ = false;
+  switch (state_) {
+    case GuideState::kAttract: step_attract(in); break;
+    case GuideState::kGreet: step_greet(in); break;
+    case GuideState::kSelect: step_select(in); break;
+    case GuideState::kConfirm: step_confirm(in); break;
+    case GuideState::kExplain: step_explain(in); break;
+    case GuideState::kFarewell: step_farewell(in); break;
+  }
+  return actions_;
+}
+
+void GuideStateMachine::step_attract(const StateInputs& in) {
+  if (any_button(in)) {  // someone went straight for the buttons
+    enter(GuideState::kSelect, in.now_s);
+    if (in.destination_button >= 0) explain(in.destination_button, in.now_s);
+    return;
+  }
+  if (in.present && !awaiting_absence_) return enter(GuideState::kGreet, in.now_s);
+  if (in.passer_by && in.now_s - last_beckon_s_ > timings_.beckon_cooldown_s) {
+    last_beckon_s_ = in.now_s;
+    beckoning_ = true;
+    actions_.motion_state = "greet";  // a welcoming gesture; the guide stays in attract
+  } else if (beckoning_ && in.now_s - last_beckon_s_ > timings_.greet_s) {
+    beckoning_ = false;
+    actions_.motion_state = "idle";
+  }
+}
+
+void GuideStateMachine::step_greet(const StateInputs& in) {
+  if (!in.present) return enter(GuideState::kAttract, in.now_s);
+  if (any_button(in) || in.heard_destination >= 0 || in.now_s - entered_s_ >= timings_.greet_s) {
+    highlighted_ = 0;  // a new visitor starts at the top of the list
+    enter(GuideState::kSelect, in.now_s);
+    step_select(in);  // the press or the request that ended the greeting counts
+  }
+}
+
+void GuideStateMachine::move_highlight(const StateInputs& in) {
+  if (destination_count_ <= 0) return;
+  if (in.down) highlighted_ = (highlighted_ + 1) % destination_count_;
+  if (in.up) highlighted_ = (highlighted_ + destination_count_ - 1) % destination_count_;
+}
+
+void GuideStateMachine::step_select(const StateInputs& in) {
+  if (!in.present && !any_button(in)) return enter(GuideState::kFarewell, in.now_s);
+  if (any_button(in) || in.heard_destination >= 0) last_input_s_ = in.now_s;
+  if (in.destination_button >= 0) return explain(in.destination_button, in.now_s);
+  if (in.heard_destination >= 0 && in.heard_destination < destination_count_) {
+    confirming_ = in.heard_destination;
+    highlighted_ = confirming_;
+    return enter(GuideState::kConfirm, in.now_s);
+  }
+  move_highlight(in);
+  if (in.select) return explain(highlighted_, in.now_s);
+  if (in.now_s - last_input_s_ >= timings_.select_timeout_s) enter(GuideState::kFarewell, in.now_s);
+}
+
+void GuideStateMachine::step_confirm(const StateInputs& in) {
+  if (!in.present && !any_button(in)) return enter(GuideState::kFarewell, in.now_s);
+  if (in.select) return explain(confirming_, in.now_s);
+  if (in.back || in.up || in.down || in.destination_button >= 0 ||
+      in.now_s - entered_s_ >= timings_.confirm_timeout_s) {
+    confirming_ = -1;
+    enter(GuideState::kSelect, in.now_s);
+    if (in.destination_button >= 0 || in.up || in.down) step_select(in);
+    return;
+  }
+  if (in.heard_destination >= 0 && in.heard_destination < destination_count_) {
+    confirming_ = highlighted_ = in.heard_destination;
+    entered_s_ = in.now_s;  // a new request restarts the wait
+  }
+}
+
+void GuideStateMachine::step_explain(const StateInputs& in) {
+  if (!in.present && !any_button(in)) {
+    actions_.stop_route = true;
+    return enter(GuideState::kFarewell, in.now_s);
+  }
+  if (in.explanation_done) return enter(GuideState::kFarewell, in.now_s);
+  if (any_button(in) || in.heard_destination >= 0) {  // a new choice interrupts
+    actions_.stop_route = true;
+    destination_ = -1;
+    enter(GuideState::kSelect, in.now_s);
+    StateInputs again = in;
+    again.select = false;  // "select" during an explanation reopens the list, it does not re-pick
+    step_select(again);
+    actions_.stop_route = true;
+  }
+}
+
+void GuideStateMachine::step_farewell(const StateInputs& in) {
+  if (in.now_s - entered_s_ < timings_.farewell_s) return;
+  destination_ = -1;
+  awaiting_absence_ = in.present;
+  enter(GuideState::kAttract, in.now_s);
+}
+
+}  // namespace kiosk::firmware
+

@@ -1,0 +1,98 @@
+// SpeechWorker: the recognizer (runtime/speech) on its own thread, fed by a hal::AudioSource, handing what it
+// heard to the tick thread through a lock-free SPSC queue. The tick thread only sets atomics
+// (push-to-talk, presence) and polls plain events: it never blocks and never allocates here.
+//
+// Listening is on while the push-to-talk button is held (or a window the tick thread opened is
+// running), or, when always-listening is enabled, while a visitor is present. Audio read while
+// not listening is dropped. When listening turns off mid-utterance, the utterance ends there
+// and is decided at once (releasing the button is the end of the request).
+//
+// Threads: start() spawns the worker; stop() (and the destructor) joins it. The recognizer and
+// the source belong to the worker thread from start() to stop().
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "core/result.hpp"
+#include "core/spsc_queue.hpp"
+#include "hal/audio.hpp"
+#include "hal/clock.hpp"
+#include "speech/recognizer.hpp"
+
+namespace kiosk::firmware {
+
+using speech::RecognitionResult;
+using speech::Recognizer;
+
+// What the tick thread receives. Plain and fixed-size: copied through the queue.
+struct SpeechEvent {
+  enum class Kind : std::uint8_t {
+    speech_started,  // the detector heard speech (overlay: "listening...")
+    heard,           // a destination: confirm it on the overlay before explaining
+    rejected,        // speech that selects nothing (overlay: "sorry?")
+    audio_error,     // the source failed; text says why (the worker retries every 0.5 s)
+  };
+  Kind kind = Kind::rejected;
+  std::int32_t destination = -1;    // index into map.destinations() for `heard`
+  float confidence = 0.0f;          // 0..1
+  std::int64_t speech_start_ns = 0; // stream time
+  std::int64_t decided_ns = 0;      // stream time of the sample that ended the utterance
+  char text[96] = {};               // what was heard (truncated, NUL-terminated)
+};
+
+struct SpeechWorkerConfig {
+  std::int64_t read_timeout_ns = 50'000'000;  // longest wait in AudioSource::read
+  std::size_t read_samples = 512;             // 32 ms a read at most
+};
+
+class SpeechWorker {
+ public:
+  SpeechWorker(std::unique_ptr<Recognizer> recognizer, hal::AudioSource& source, const hal::Clock& clock,
+               SpeechWorkerConfig config = {});
+  ~SpeechWorker();
+  SpeechWorker(const SpeechWorker&) = delete;
+  SpeechWorker& operator=(const SpeechWorker&) = delete;
+
+  Status start();
+  void stop();
+
+  // --- tick thread: lock-free, no allocation ---
+  void set_push_to_talk(bool held) { push_to_talk_.store(held, std::memory_order_relaxed); }
+  // Listen until stream time `until_ns` (a window opened by a button press); 0 closes it.
+  void open_window_until(std::int64_t until_ns) { window_until_ns_.store(until_ns, std::memory_order_relaxed); }
+  void set_always_listening(bool enabled) { always_listening_.store(enabled, std::memory_order_relaxed); }
+  void set_presence(bool present) { presence_.store(present, std::memory_order_relaxed); }
+  std::optional<SpeechEvent> poll() { return events_.pop(); }
+  bool listening() const { return listening_.load(std::memory_order_relaxed); }
+  // Events lost because the tick thread did not poll for a long time.
+  std::uint32_t dropped_events() const { return dropped_.load(std::memory_order_relaxed); }
+
+ private:
+  void run();
+  bool wants_listening(std::int64_t now_ns) const;
+  void handle(const RecognitionResult& r);
+  void publish(const SpeechEvent& e);
+
+  std::unique_ptr<Recognizer> recognizer_;
+  hal::AudioSource& source_;
+  const hal::Clock& clock_;
+  SpeechWorkerConfig config_;
+  SpscQueue<SpeechEvent, 32> events_;
+  std::atomic<bool> push_to_talk_{false}, always_listening_{false}, presence_{false}, listening_{false};
+  std::atomic<std::int64_t> window_until_ns_{0};
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint32_t> dropped_{0};
+  std::thread thread_;
+  std::vector<std::int16_t> buffer_;
+  std::vector<RecognitionResult> results_;
+};
+
+// A RecognitionResult as the event the tick thread gets (heard or rejected).
+SpeechEvent to_event(const RecognitionResult& r);
+
+}  // namespace kiosk::firmware
