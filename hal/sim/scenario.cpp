@@ -1,42 +1,45 @@
-// The scenario reader (format in README.md); toml++ exceptions stop here and become Errors.
+// The scenario reader (format in README.md), on the one checked TOML reader (runtime/config).
 #include "hal/sim/scenario.hpp"
 
 #include <cmath>
 #include <sstream>
 
 #include "core/file_io.hpp"
-#include "hal/sim/scenario_reader.hpp"
+#include "config/toml_reader.hpp"
 
 namespace kiosk::hal::sim {
 namespace {
 
 namespace fs = std::filesystem;
+using config::TomlReader;
+
+int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
 
 constexpr std::int64_t kMaxChatter = 100;
 constexpr double kMaxTimeS = 1e6;  // 11.6 days: far beyond any visit, far within int64 ns
 
 // A time key: >= 0 and not absurdly large (it becomes int64 nanoseconds).
 bool check_time(TomlReader& r, const toml::table& t, const std::string& prefix, const char* key, double value) {
-  if (value < 0) return r.fail(*t.get(key), prefix + key, "must be >= 0");
-  if (value > kMaxTimeS) return r.fail(*t.get(key), prefix + key, "must be <= 1000000");
+  if (value < 0) return r.refuse(*t.get(key), prefix + key, "must be >= 0");
+  if (value > kMaxTimeS) return r.refuse(*t.get(key), prefix + key, "must be <= 1000000");
   return true;
 }
 
 bool read_header(TomlReader& r, const toml::table& root, Scenario& s) {
   const toml::node* n = root.get("scenario");
-  if (!n) return r.fail(root, "scenario", "missing table [scenario]");
+  if (!n) return r.refuse(root, "scenario", "missing table [scenario]");
   const toml::table* t = n->as_table();
-  if (!t) return r.fail(*n, "scenario", "expected a table");
+  if (!t) return r.refuse(*n, "scenario", "must be a table");
   double noise = s.noise_floor_dbfs;
   std::int64_t seed = static_cast<std::int64_t>(s.seed);
   if (!r.only_keys(*t, "scenario.", {"name", "duration_s", "noise_floor_dbfs", "seed"}) ||
-      !r.string(*t, "scenario.", "name", s.name, true) ||
-      !r.number(*t, "scenario.", "duration_s", s.duration_s, false) ||
-      !r.number(*t, "scenario.", "noise_floor_dbfs", noise, false) || !r.integer(*t, "scenario.", "seed", seed, false))
+      !r.string_in(*t, "scenario.", "name", s.name, true) ||
+      !r.number_in(*t, "scenario.", "duration_s", s.duration_s, false) ||
+      !r.number_in(*t, "scenario.", "noise_floor_dbfs", noise, false) || !r.integer_in(*t, "scenario.", "seed", seed, false))
     return false;
   if (!check_time(r, *t, "scenario.", "duration_s", s.duration_s)) return false;
-  if (s.duration_s <= 0) return r.fail(*t->get("duration_s"), "scenario.duration_s", "must be > 0");
-  if (noise > 0 || noise < -140) return r.fail(*t->get("noise_floor_dbfs"), "scenario.noise_floor_dbfs", "must be in [-140, 0]");
+  if (s.duration_s <= 0) return r.refuse(*t->get("duration_s"), "scenario.duration_s", "must be > 0");
+  if (noise > 0 || noise < -140) return r.refuse(*t->get("noise_floor_dbfs"), "scenario.noise_floor_dbfs", "must be in [-140, 0]");
   s.noise_floor_dbfs = static_cast<float>(noise);
   s.seed = static_cast<std::uint64_t>(seed);
   return true;
@@ -45,9 +48,9 @@ bool read_header(TomlReader& r, const toml::table& root, Scenario& s) {
 bool read_chatter(TomlReader& r, const toml::table& t, const char* what, int& chatter, double& chatter_ms) {
   const std::string prefix = std::string(what) + ".";
   std::int64_t n = chatter;
-  if (!r.integer(t, prefix, "chatter", n, false) || !r.number(t, prefix, "chatter_ms", chatter_ms, false)) return false;
-  if (n < 0 || n > kMaxChatter) return r.fail(*t.get("chatter"), prefix + "chatter", "must be in [0, 100]");
-  if (chatter_ms <= 0 || chatter_ms > 1000) return r.fail(*t.get("chatter_ms"), prefix + "chatter_ms", "must be in (0, 1000]");
+  if (!r.integer_in(t, prefix, "chatter", n, false) || !r.number_in(t, prefix, "chatter_ms", chatter_ms, false)) return false;
+  if (n < 0 || n > kMaxChatter) return r.refuse(*t.get("chatter"), prefix + "chatter", "must be in [0, 100]");
+  if (chatter_ms <= 0 || chatter_ms > 1000) return r.refuse(*t.get("chatter_ms"), prefix + "chatter_ms", "must be in (0, 1000]");
   chatter = static_cast<int>(n);
   return true;
 }
@@ -56,13 +59,13 @@ bool read_press(TomlReader& r, const toml::table& t, Scenario& s) {
   LinePress p;
   p.source_line = line_of(t);
   if (!r.only_keys(t, "press.", {"at_s", "line", "hold_s", "chatter", "chatter_ms"}) ||
-      !r.number(t, "press.", "at_s", p.at_s, true) || !r.string(t, "press.", "line", p.line, true) ||
-      !r.number(t, "press.", "hold_s", p.hold_s, false) || !read_chatter(r, t, "press", p.chatter, p.chatter_ms))
+      !r.number_in(t, "press.", "at_s", p.at_s, true) || !r.string_in(t, "press.", "line", p.line, true) ||
+      !r.number_in(t, "press.", "hold_s", p.hold_s, false) || !read_chatter(r, t, "press", p.chatter, p.chatter_ms))
     return false;
   if (!check_time(r, t, "press.", "at_s", p.at_s) || !check_time(r, t, "press.", "hold_s", p.hold_s)) return false;
-  if (p.hold_s <= 0) return r.fail(*t.get("hold_s"), "press.hold_s", "must be > 0");
+  if (p.hold_s <= 0) return r.refuse(*t.get("hold_s"), "press.hold_s", "must be > 0");
   if (2.0 * p.chatter * p.chatter_ms >= p.hold_s * 1000.0)
-    return r.fail(*t.get("chatter"), "press.chatter", "the bounces (2 x chatter x chatter_ms) outlast hold_s");
+    return r.refuse(*t.get("chatter"), "press.chatter", "the bounces (2 x chatter x chatter_ms) outlast hold_s");
   s.presses.push_back(std::move(p));
   return true;
 }
@@ -71,8 +74,8 @@ bool read_level(TomlReader& r, const toml::table& t, Scenario& s) {
   LineLevel l;
   l.source_line = line_of(t);
   if (!r.only_keys(t, "level.", {"at_s", "line", "active", "chatter", "chatter_ms"}) ||
-      !r.number(t, "level.", "at_s", l.at_s, true) || !r.string(t, "level.", "line", l.line, true) ||
-      !r.boolean(t, "level.", "active", l.active, false) || !read_chatter(r, t, "level", l.chatter, l.chatter_ms))
+      !r.number_in(t, "level.", "at_s", l.at_s, true) || !r.string_in(t, "level.", "line", l.line, true) ||
+      !r.boolean_in(t, "level.", "active", l.active, false) || !read_chatter(r, t, "level", l.chatter, l.chatter_ms))
     return false;
   if (!check_time(r, t, "level.", "at_s", l.at_s)) return false;
   s.levels.push_back(std::move(l));
@@ -81,19 +84,19 @@ bool read_level(TomlReader& r, const toml::table& t, Scenario& s) {
 
 bool read_path_key(TomlReader& r, const toml::node& n, Person& p) {
   const toml::table* t = n.as_table();
-  if (!t) return r.fail(n, "person.path", "expected tables { at_s, x, z }");
+  if (!t) return r.refuse(n, "person.path", "must be tables { at_s, x, z }");
   PathKey k;
   double x = 0, z = 0;
-  if (!r.only_keys(*t, "person.path.", {"at_s", "x", "z"}) || !r.number(*t, "person.path.", "at_s", k.at_s, true) ||
-      !r.number(*t, "person.path.", "x", x, true) || !r.number(*t, "person.path.", "z", z, true))
+  if (!r.only_keys(*t, "person.path.", {"at_s", "x", "z"}) || !r.number_in(*t, "person.path.", "at_s", k.at_s, true) ||
+      !r.number_in(*t, "person.path.", "x", x, true) || !r.number_in(*t, "person.path.", "z", z, true))
     return false;
   if (!check_time(r, *t, "person.path.", "at_s", k.at_s)) return false;
-  if (std::abs(x) > 1000) return r.fail(*t->get("x"), "person.path.x", "must be within 1000 m of the origin");
-  if (std::abs(z) > 1000) return r.fail(*t->get("z"), "person.path.z", "must be within 1000 m of the origin");
+  if (std::abs(x) > 1000) return r.refuse(*t->get("x"), "person.path.x", "must be within 1000 m of the origin");
+  if (std::abs(z) > 1000) return r.refuse(*t->get("z"), "person.path.z", "must be within 1000 m of the origin");
   if (!p.path.empty() && k.at_s <= p.path.back().at_s) {
     std::ostringstream os;
     os << "keys must be sorted: " << k.at_s << " is not after " << p.path.back().at_s;
-    return r.fail(*t->get("at_s"), "person.path.at_s", os.str());
+    return r.refuse(*t->get("at_s"), "person.path.at_s", os.str());
   }
   k.floor_xz_m = Eigen::Vector2f(static_cast<float>(x), static_cast<float>(z));
   p.path.push_back(k);
@@ -105,15 +108,15 @@ bool read_person(TomlReader& r, const toml::table& t, Scenario& s) {
   p.source_line = line_of(t);
   p.name = "person " + std::to_string(s.people.size() + 1);
   double height = p.height_m;
-  if (!r.only_keys(t, "person.", {"name", "height_m", "path"}) || !r.string(t, "person.", "name", p.name, false) ||
-      !r.number(t, "person.", "height_m", height, false))
+  if (!r.only_keys(t, "person.", {"name", "height_m", "path"}) || !r.string_in(t, "person.", "name", p.name, false) ||
+      !r.number_in(t, "person.", "height_m", height, false))
     return false;
-  if (height < 0.5 || height > 2.5) return r.fail(*t.get("height_m"), "person.height_m", "must be in [0.5, 2.5]");
+  if (height < 0.5 || height > 2.5) return r.refuse(*t.get("height_m"), "person.height_m", "must be in [0.5, 2.5]");
   p.height_m = static_cast<float>(height);
   const toml::node* path = t.get("path");
-  if (!path) return r.fail(t, "person.path", "missing");
+  if (!path) return r.refuse(t, "person.path", "missing");
   const toml::array* keys = path->as_array();
-  if (!keys || keys->empty()) return r.fail(*path, "person.path", "expected a non-empty array of { at_s, x, z }");
+  if (!keys || keys->empty()) return r.refuse(*path, "person.path", "must be a non-empty array of { at_s, x, z }");
   for (const toml::node& k : *keys)
     if (!read_path_key(r, k, p)) return false;
   s.people.push_back(std::move(p));
@@ -124,13 +127,13 @@ bool read_audio(TomlReader& r, const toml::table& t, const fs::path& base_dir, S
   AudioClip c;
   c.source_line = line_of(t);
   std::string wav;
-  if (!r.only_keys(t, "audio.", {"at_s", "wav"}) || !r.number(t, "audio.", "at_s", c.at_s, true) ||
-      !r.string(t, "audio.", "wav", wav, true))
+  if (!r.only_keys(t, "audio.", {"at_s", "wav"}) || !r.number_in(t, "audio.", "at_s", c.at_s, true) ||
+      !r.string_in(t, "audio.", "wav", wav, true))
     return false;
   if (!check_time(r, t, "audio.", "at_s", c.at_s)) return false;
   c.wav = fs::path(wav).is_absolute() ? fs::path(wav) : (base_dir / wav).lexically_normal();
   std::error_code ec;
-  if (wav.empty() || !fs::is_regular_file(c.wav, ec)) return r.fail(*t.get("wav"), "audio.wav", "no such file: " + c.wav.string());
+  if (wav.empty() || !fs::is_regular_file(c.wav, ec)) return r.refuse(*t.get("wav"), "audio.wav", "no such file: " + c.wav.string());
   s.audio.push_back(std::move(c));
   return true;
 }
@@ -139,17 +142,17 @@ bool read_room(TomlReader& r, const toml::table& root, Room& room) {
   const toml::node* n = root.get("room");
   if (!n) return true;
   const toml::table* t = n->as_table();
-  if (!t) return r.fail(*n, "room", "expected a table");
+  if (!t) return r.refuse(*n, "room", "must be a table");
   double x_min = room.side_wall_x_min_m, x_max = room.side_wall_x_max_m, back = room.back_wall_z_m;
   if (!r.only_keys(*t, "room.", {"side_wall_x_min_m", "side_wall_x_max_m", "back_wall_z_m"}) ||
-      !r.number(*t, "room.", "side_wall_x_min_m", x_min, false) ||
-      !r.number(*t, "room.", "side_wall_x_max_m", x_max, false) || !r.number(*t, "room.", "back_wall_z_m", back, false))
+      !r.number_in(*t, "room.", "side_wall_x_min_m", x_min, false) ||
+      !r.number_in(*t, "room.", "side_wall_x_max_m", x_max, false) || !r.number_in(*t, "room.", "back_wall_z_m", back, false))
     return false;
   room.side_walls = t->contains("side_wall_x_min_m") || t->contains("side_wall_x_max_m");
-  if (x_min >= x_max) return r.fail(*t, "room.side_wall_x_max_m", "must be greater than side_wall_x_min_m");
+  if (x_min >= x_max) return r.refuse(*t, "room.side_wall_x_max_m", "must be greater than side_wall_x_min_m");
   if (std::abs(x_min) > 1000 || std::abs(x_max) > 1000 || back > 1000)
-    return r.fail(*t, "room", "walls must be within 1000 m of the origin");
-  if (back < 0) return r.fail(*t->get("back_wall_z_m"), "room.back_wall_z_m", "must be >= 0 (0: no back wall)");
+    return r.refuse(*t, "room", "walls must be within 1000 m of the origin");
+  if (back < 0) return r.refuse(*t->get("back_wall_z_m"), "room.back_wall_z_m", "must be >= 0 (0: no back wall)");
   room.side_wall_x_min_m = static_cast<float>(x_min);
   room.side_wall_x_max_m = static_cast<float>(x_max);
   room.back_wall_z_m = static_cast<float>(back);
@@ -158,8 +161,8 @@ bool read_room(TomlReader& r, const toml::table& root, Room& room) {
 
 template <class ReadOne>
 bool read_all(TomlReader& r, const toml::table& root, const char* key, ReadOne read_one) {
-  const toml::array* a = r.table_array(root, key);
-  if (r.failed()) return false;
+  const toml::array* a = r.table_array_in(root, "", key);
+  if (!r.ok()) return false;
   if (!a) return true;
   for (const toml::node& n : *a)
     if (!read_one(*n.as_table())) return false;
@@ -186,15 +189,10 @@ bool person_floor_at(const Person& person, double t_s, Eigen::Vector2f* floor_xz
 
 Result<Scenario> parse_scenario(std::string_view toml_text, const std::string& source_name,
                                 const std::filesystem::path& base_dir) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, source_name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << source_name << ":" << e.source().begin.line << ": " << e.description();
-    return make_error(os.str());
-  }
-  TomlReader r(source_name);
+  auto parsed = config::parse_toml(toml_text, source_name);
+  if (!parsed) return parsed.error();
+  const toml::table& root = *parsed;
+  TomlReader r(root, source_name);
   Scenario s;
   s.source_name = source_name;
   const bool ok =
@@ -204,7 +202,7 @@ Result<Scenario> parse_scenario(std::string_view toml_text, const std::string& s
       read_all(r, root, "level", [&](const toml::table& t) { return read_level(r, t, s); }) &&
       read_all(r, root, "press", [&](const toml::table& t) { return read_press(r, t, s); }) &&
       read_all(r, root, "audio", [&](const toml::table& t) { return read_audio(r, t, base_dir, s); });
-  if (!ok) return make_error(r.error());
+  if (!ok) return r.error();
   return s;
 }
 

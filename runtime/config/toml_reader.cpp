@@ -152,6 +152,77 @@ std::vector<const toml::table*> TomlReader::tables(std::string_view path) {
   return out;
 }
 
+bool TomlReader::refuse(const toml::node& at, std::string_view key, std::string_view what) {
+  fail(&at, key, what);
+  return false;
+}
+
+namespace {
+
+std::string key_in(std::string_view prefix, std::string_view key) { return std::string(prefix) + std::string(key); }
+
+}  // namespace
+
+bool TomlReader::number_in(const toml::table& t, std::string_view prefix, const char* key, double& out, bool required) {
+  const toml::node* n = t.get(key);
+  if (n) asked_->insert(n);
+  if (!n) return required ? refuse(t, key_in(prefix, key), "missing") : ok();
+  if (!n->is_number()) return refuse(*n, key_in(prefix, key), "must be a number");
+  const double v = n->value<double>().value_or(NAN);
+  if (!std::isfinite(v)) return refuse(*n, key_in(prefix, key), "must be a finite number");
+  out = v;
+  return ok();
+}
+
+bool TomlReader::integer_in(const toml::table& t, std::string_view prefix, const char* key, std::int64_t& out,
+                            bool required) {
+  const toml::node* n = t.get(key);
+  if (n) asked_->insert(n);
+  if (!n) return required ? refuse(t, key_in(prefix, key), "missing") : ok();
+  if (!n->is_integer()) return refuse(*n, key_in(prefix, key), "must be an integer");
+  out = n->as_integer()->get();
+  return ok();
+}
+
+bool TomlReader::boolean_in(const toml::table& t, std::string_view prefix, const char* key, bool& out, bool required) {
+  const toml::node* n = t.get(key);
+  if (n) asked_->insert(n);
+  if (!n) return required ? refuse(t, key_in(prefix, key), "missing") : ok();
+  if (!n->is_boolean()) return refuse(*n, key_in(prefix, key), "must be true or false");
+  out = n->as_boolean()->get();
+  return ok();
+}
+
+bool TomlReader::string_in(const toml::table& t, std::string_view prefix, const char* key, std::string& out,
+                           bool required) {
+  const toml::node* n = t.get(key);
+  if (n) asked_->insert(n);
+  if (!n) return required ? refuse(t, key_in(prefix, key), "missing") : ok();
+  if (!n->is_string()) return refuse(*n, key_in(prefix, key), "must be a string");
+  out = n->as_string()->get();
+  return ok();
+}
+
+bool TomlReader::only_keys(const toml::table& t, std::string_view prefix, std::initializer_list<std::string_view> allowed) {
+  for (const auto& [k, v] : t) {
+    bool known = false;
+    for (std::string_view a : allowed) known = known || k.str() == a;
+    if (!known) return refuse(v, key_in(prefix, k.str()), "unknown key (no such setting here: a typo?)");
+  }
+  return ok();
+}
+
+const toml::array* TomlReader::table_array_in(const toml::table& t, std::string_view prefix, const char* key) {
+  const toml::node* n = t.get(key);
+  if (!n) return nullptr;
+  const toml::array* a = n->as_array();
+  if (!a || !a->is_array_of_tables()) {
+    refuse(*n, key_in(prefix, key), "must be an array of tables ([[" + key_in(prefix, key) + "]])");
+    return nullptr;
+  }
+  return a;
+}
+
 TomlReader TomlReader::nested(const toml::table& table, std::string prefix) const {
   TomlReader r(table, source_);
   r.prefix_ = prefix_.empty() ? std::move(prefix) : prefix_ + "." + prefix;

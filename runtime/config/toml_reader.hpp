@@ -1,15 +1,24 @@
 // Reading checked values out of a parsed TOML document (toml++) with errors that name the
 // file, the line and the full key: "board.toml:14: depth.fx_px: must be > 0". Every config
-// reader (board.toml, scenarios) goes through this, so they all fail the same readable way.
+// reader (board.toml, scenarios, dataset.toml, map.toml) goes through this, so they all fail
+// the same readable way and all refuse keys they do not know.
+//
+// Two ways to read, on one reader (they share the first error and the keys asked for):
+//  - by dotted path from the root, with defaults and ranges (board.toml):
 //
 //   TomlReader r(table, "board.toml");
 //   double fps = r.number("loop.fps", 30.0, {1, 240});
 //   r.refuse_unread_keys();               // a key nobody asked for: a typo, or a stale setting
 //   if (!r.ok()) return r.error();        // the first problem found
+//  - key by key in a table the caller walks (scenarios, datasets, maps: arrays of tables):
+//       if (!r.only_keys(t, "press.", {"at_s", "line"}) || !r.number_in(t, "press.", "at_s", at, true)) ...
+//    each returns false once an error is recorded.
 #pragma once
 
 #include <toml++/toml.h>
 
+#include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,6 +60,20 @@ class TomlReader {
   void refuse_unread_keys();
 
   void fail(const toml::node* where, std::string_view path, std::string_view what);
+  // fail() at a node, returning false (for the key-by-key readers' chains).
+  bool refuse(const toml::node& at, std::string_view key, std::string_view what);
+
+  // Key by key in `t` (errors name prefix + key, e.g. "press.at_s"). An absent optional key
+  // leaves `out` as it was; a missing required one, a wrong type or a non-finite number is an
+  // error. Each returns whether the reader is still ok.
+  bool number_in(const toml::table& t, std::string_view prefix, const char* key, double& out, bool required);
+  bool integer_in(const toml::table& t, std::string_view prefix, const char* key, std::int64_t& out, bool required);
+  bool boolean_in(const toml::table& t, std::string_view prefix, const char* key, bool& out, bool required);
+  bool string_in(const toml::table& t, std::string_view prefix, const char* key, std::string& out, bool required);
+  // Refuses any key of `t` not in `allowed` (a typo would otherwise be silently ignored).
+  bool only_keys(const toml::table& t, std::string_view prefix, std::initializer_list<std::string_view> allowed);
+  // The array of tables at `key` of `t` ([[press]]), null when absent or not one (an error).
+  const toml::array* table_array_in(const toml::table& t, std::string_view prefix, const char* key);
   bool ok() const { return !error_; }
   Error error() const { return error_ ? *error_ : Error{}; }
   const std::string& source() const { return source_; }

@@ -3,4 +3,4 @@
 add_library(kiosk_dataset dataset.cpp dataset_write.cpp take.cpp)
 target_include_directories(kiosk_dataset PUBLIC ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(kiosk_dataset PUBLIC kiosk_capture kiosk_core Eigen3::Eigen
-                      PRIVATE tomlplusplus::tomlplusplus kiosk_options)
+                      PRIVATE kiosk_config kiosk_options)

@@ -1,4 +1,4 @@
-// dataset.toml reader and writer (toml++; its exceptions stop here and become Errors).
+// dataset.toml reader and writer, on the one checked TOML reader (runtime/config).
 #include "dataset/dataset.hpp"
 
 #include <cmath>
@@ -7,6 +7,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "config/toml_reader.hpp"
 #include "core/file_io.hpp"
 
 namespace kiosk::dataset {
@@ -14,46 +15,46 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Collects the first error; every reader below names "<file>: <key>: <problem>".
+// The dataset's readers over the one checked TOML reader (runtime/config): the first error,
+// as "<file>:<line>: <key>: <problem>", and every table's keys checked against what it may
+// have.
 struct Reader {
-  std::string file;
-  std::string error;
+  Reader(const toml::table& root, const std::string& file) : root(&root), toml(root, file) {}
 
+  const toml::table* root;
+  config::TomlReader toml;
+
+  // An error at `key` (a dotted path from the root, e.g. "takes[2].guide"): its line when it
+  // is there, else the line of the nearest table above it that is.
   bool fail(const std::string& key, const std::string& what) {
-    if (error.empty()) error = file + ": " + key + ": " + what;
+    const toml::node* at = root->at_path(key).node();
+    for (std::string up = key; !at && !up.empty();) {
+      const std::size_t cut = up.find_last_of(".[");
+      up = cut == std::string::npos ? "" : up.substr(0, cut);
+      at = up.empty() ? root : root->at_path(up).node();
+    }
+    toml.fail(at, key, what);
     return false;
   }
-
-  bool string(const toml::table& t, const std::string& prefix, const char* key, std::string& out,
-              bool required) {
-    const toml::node* n = t.get(key);
-    if (!n) return required ? fail(prefix + key, "missing") : true;
-    if (!n->is_string()) return fail(prefix + key, "expected a string");
-    out = n->as_string()->get();
-    return true;
+  bool only_keys(const toml::table& t, const std::string& prefix, std::initializer_list<std::string_view> allowed) {
+    return toml.only_keys(t, prefix, allowed);
   }
-
-  bool number(const toml::table& t, const std::string& prefix, const char* key, double& out,
-              bool required) {
-    const toml::node* n = t.get(key);
-    if (!n) return required ? fail(prefix + key, "missing") : true;
-    if (auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer())) {
-      if (!std::isfinite(*v)) return fail(prefix + key, "not a finite number");
-      out = *v;
-      return true;
-    }
-    return fail(prefix + key, "expected a number");
+  bool string(const toml::table& t, const std::string& prefix, const char* key, std::string& out, bool required) {
+    return toml.string_in(t, prefix, key, out, required);
+  }
+  bool number(const toml::table& t, const std::string& prefix, const char* key, double& out, bool required) {
+    return toml.number_in(t, prefix, key, out, required);
   }
 
   bool vec3(const toml::table& t, const std::string& prefix, const char* key, Eigen::Vector3d& out,
             bool required) {
     const toml::node* n = t.get(key);
-    if (!n) return required ? fail(prefix + key, "missing") : true;
+    if (!n) return required ? toml.refuse(t, prefix + key, "missing") : true;
     const toml::array* a = n->as_array();
-    if (!a || a->size() != 3) return fail(prefix + key, "expected 3 numbers");
+    if (!a || a->size() != 3) return toml.refuse(*n, prefix + key, "must be 3 numbers");
     for (int i = 0; i < 3; ++i) {
       auto v = (*a)[static_cast<std::size_t>(i)].value<double>();
-      if (!v || !std::isfinite(*v)) return fail(prefix + key, "expected 3 numbers");
+      if (!v || !std::isfinite(*v)) return toml.refuse(*n, prefix + key, "must be 3 numbers");
       out[i] = *v;
     }
     return true;
@@ -62,12 +63,12 @@ struct Reader {
   bool strings(const toml::table& t, const std::string& prefix, const char* key,
                std::vector<std::string>& out, bool required) {
     const toml::node* n = t.get(key);
-    if (!n) return required ? fail(prefix + key, "missing") : true;
+    if (!n) return required ? toml.refuse(t, prefix + key, "missing") : true;
     const toml::array* a = n->as_array();
-    if (!a) return fail(prefix + key, "expected an array of strings");
+    if (!a) return toml.refuse(*n, prefix + key, "must be an array of strings");
     out.clear();
     for (const auto& e : *a) {
-      if (!e.is_string()) return fail(prefix + key, "expected an array of strings");
+      if (!e.is_string()) return toml.refuse(e, prefix + key, "must be an array of strings");
       out.push_back(e.as_string()->get());
     }
     return true;
@@ -76,11 +77,11 @@ struct Reader {
   const toml::table* table(const toml::table& t, const char* key, bool required) {
     const toml::node* n = t.get(key);
     if (!n) {
-      if (required) fail(key, "missing table [" + std::string(key) + "]");
+      if (required) toml.refuse(t, key, "missing table [" + std::string(key) + "]");
       return nullptr;
     }
     if (!n->is_table()) {
-      fail(key, "expected a table");
+      toml.refuse(*n, key, "must be a table");
       return nullptr;
     }
     return n->as_table();
@@ -97,6 +98,8 @@ std::string resolve(const std::string& dir, const std::string& file) {
 bool read_header(Reader& r, const toml::table& root, Dataset& d) {
   const toml::table* t = r.table(root, "dataset", true);
   if (!t) return false;
+  if (!r.only_keys(*t, "dataset.", {"format_version", "name", "description", "fps", "up_axis", "units", "metres_per_unit"}))
+    return false;
   double version = kFormatVersion;
   if (!r.number(*t, "dataset.", "format_version", version, true)) return false;
   if (version != kFormatVersion)
@@ -130,6 +133,7 @@ bool read_header(Reader& r, const toml::table& root, Dataset& d) {
 bool read_board(Reader& r, const toml::table& root, Dataset& d) {
   const toml::table* t = r.table(root, "board", true);
   if (!t) return false;
+  if (!r.only_keys(*t, "board.", {"origin", "u_axis", "v_axis", "width_m", "height_m", "lower_edge_m"})) return false;
   BoardPose& b = d.board;
   Eigen::Vector3d origin_units;
   if (!r.vec3(*t, "board.", "origin", origin_units, true)) return false;
@@ -154,9 +158,10 @@ bool read_board(Reader& r, const toml::table& root, Dataset& d) {
 bool read_paths(Reader& r, const toml::table& root, const std::string& base_dir,
                 const LoadOptions& options, Dataset& d) {
   if (const toml::table* t = r.table(root, "paths", false)) {
+    if (!r.only_keys(*t, "paths.", {"captures", "annotations"})) return false;
     if (!r.string(*t, "paths.", "captures", d.captures_dir, false)) return false;
     if (!r.string(*t, "paths.", "annotations", d.annotations_dir, false)) return false;
-  } else if (!r.error.empty()) {
+  } else if (!r.toml.ok()) {
     return false;
   }
   d.captures_dir_resolved =
@@ -168,6 +173,7 @@ bool read_paths(Reader& r, const toml::table& root, const std::string& base_dir,
 bool read_skeleton(Reader& r, const toml::table& root, Dataset& d) {
   const toml::table* t = r.table(root, "skeleton", true);
   if (!t) return false;
+  if (!r.only_keys(*t, "skeleton.", {"fingertip", "joints"})) return false;
   if (!r.string(*t, "skeleton.", "fingertip", d.fingertip, true)) return false;
   if (d.fingertip.empty()) return r.fail("skeleton.fingertip", "empty");
   const toml::node* j = t->get("joints");
@@ -184,6 +190,8 @@ bool read_skeleton(Reader& r, const toml::table& root, Dataset& d) {
 bool read_states(Reader& r, const toml::table& root, Dataset& d) {
   const toml::table* t = r.table(root, "states", true);
   if (!t) return false;
+  if (!r.only_keys(*t, "states.", {"names", "explain", "track", "contact_track", "contact_label", "label_attribute"}))
+    return false;
   if (!r.strings(*t, "states.", "names", d.states, true)) return false;
   if (d.states.empty()) return r.fail("states.names", "no states");
   std::set<std::string> seen;
@@ -212,6 +220,7 @@ bool read_take(Reader& r, const toml::table& t, std::size_t index, const LoadOpt
                Dataset& d) {
   const std::string prefix = "takes[" + std::to_string(index) + "].";
   Take take;
+  if (!r.only_keys(t, prefix, {"name", "guide", "visitor", "annotation", "state"})) return false;
   if (!r.string(t, prefix, "name", take.name, true)) return false;
   if (take.name.empty()) return r.fail(prefix + "name", "empty");
   if (!r.string(t, prefix, "guide", take.guide, true)) return false;
@@ -291,22 +300,17 @@ double metres_per_unit_for(std::string_view units) {
 
 Result<Dataset> parse_dataset(std::string_view text, const std::string& name,
                               const std::string& base_dir, const LoadOptions& options) {
-  toml::table root;
-  try {
-    root = toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-       << e.description();
-    return make_error(os.str());
-  }
-  Reader r{name, {}};
+  auto parsed = config::parse_toml(text, name);
+  if (!parsed) return parsed.error();
+  const toml::table& root = *parsed;
+  Reader r(root, name);
   Dataset d;
   d.source = name;
-  const bool ok = read_header(r, root, d) && read_board(r, root, d) &&
+  const bool ok = r.only_keys(root, "", {"dataset", "board", "paths", "skeleton", "states", "takes"}) &&
+                  read_header(r, root, d) && read_board(r, root, d) &&
                   read_paths(r, root, base_dir, options, d) && read_skeleton(r, root, d) &&
                   read_states(r, root, d) && read_takes(r, root, options, d);
-  if (!ok) return make_error(r.error);
+  if (!ok) return r.toml.error();
   return d;
 }
 

@@ -4,6 +4,7 @@
 #include <map>
 #include <toml++/toml.h>
 
+#include "config/toml_reader.hpp"
 #include "core/file_io.hpp"
 
 namespace kiosk::mapsrc {
@@ -12,7 +13,7 @@ namespace {
 // Collects the source name so every error carries "<file>:<line>: ".
 class Parser {
  public:
-  explicit Parser(std::string name) : name_(std::move(name)) {}
+  Parser(const toml::table& root, std::string name) : name_(name), reader_(root, std::move(name)) {}
 
   Result<MapSource> run(const toml::table& root);
 
@@ -39,7 +40,14 @@ class Parser {
   Result<std::vector<Vec2d>> polygon(const toml::node& n, const std::string& what) const;
   Result<std::uint32_t> node_ref(const toml::node& n, const std::string& what) const;
 
+  // Keys a table may have; any other is refused as "file:line: table.key: unknown key".
+  Status known_keys(const toml::table& t, std::string_view prefix, std::initializer_list<std::string_view> allowed) {
+    if (reader_.only_keys(t, prefix, allowed)) return {};
+    return reader_.error();
+  }
+
   std::string name_;
+  config::TomlReader reader_;
   std::map<std::string, std::uint32_t, std::less<>> node_index_;
 };
 
@@ -98,7 +106,9 @@ Result<std::uint32_t> Parser::node_ref(const toml::node& n, const std::string& w
 Status Parser::read_map(const toml::table& root, MapSource& out) {
   const toml::table* m = root["map"].as_table();
   if (!m) return error_at(nullptr, "missing [map] table");
-  Status s;
+  Status s = known_keys(*m, "map.", {"title_en", "title_ja", "attribution", "rotation_deg", "margin_m",
+                                     "landmark_radius_m", "extent_min", "extent_max", "here"});
+  if (!s) return s;
   if (s = opt_string(*m, "title_en", out.title_en); !s) return s;
   if (s = opt_string(*m, "title_ja", out.title_ja); !s) return s;
   if (s = opt_string(*m, "attribution", out.attribution); !s) return s;
@@ -126,7 +136,8 @@ Status Parser::read_map(const toml::table& root, MapSource& out) {
 Status Parser::read_board(const toml::table& root, MapSource& out) {
   const toml::table* b = root["board"].as_table();
   if (!b) return {};  // the default board
-  Status s;
+  Status s = known_keys(*b, "board.", {"width_m", "height_m", "lower_edge_m"});
+  if (!s) return s;
   if (s = opt_number(*b, "width_m", out.board.width_m); !s) return s;
   if (s = opt_number(*b, "height_m", out.board.height_m); !s) return s;
   if (s = opt_number(*b, "lower_edge_m", out.board.lower_edge_m); !s) return s;
@@ -138,6 +149,7 @@ Status Parser::read_board(const toml::table& root, MapSource& out) {
 Status Parser::read_weights(const toml::table& root, MapSource& out) {
   const toml::table* w = root["weights"].as_table();
   if (!w) return {};
+  if (Status s = known_keys(*w, "weights.", {"footway", "steps", "road", "ramp"}); !s) return s;
   const char* keys[] = {"footway", "steps", "road", "ramp"};
   for (std::uint32_t k = 0; k < map::kPathKindCount; ++k) {
     if (auto s = opt_number(*w, keys[k], out.weights[k]); !s) return s;
@@ -174,6 +186,7 @@ Status Parser::read_paths(const toml::table& root, MapSource& out) {
   for (const toml::node& p : *paths) {
     const toml::table* t = p.as_table();
     if (!t) return error_at(&p, "[[path]] must be a table");
+    if (Status s = known_keys(*t, "path.", {"kind", "nodes"}); !s) return s;
     std::string kind_text = "footway";
     if (auto s = opt_string(*t, "kind", kind_text); !s) return s;
     bool ok = false;
@@ -203,7 +216,8 @@ Status Parser::read_destinations(const toml::table& root, MapSource& out) {
     const toml::table* t = d.as_table();
     if (!t) return error_at(&d, "[[destination]] must be a table");
     SourceDestination dest;
-    Status s;
+    Status s = known_keys(*t, "destination.", {"id", "name_en", "name_ja", "category", "node", "marker", "outline", "aliases"});
+    if (!s) return s;
     if (s = opt_string(*t, "id", dest.id); !s) return s;
     if (dest.id.empty()) return error_at(t, "destination needs an id");
     if (!seen.emplace(dest.id, t).second)
@@ -248,7 +262,8 @@ Status Parser::read_buildings(const toml::table& root, MapSource& out) {
     const toml::table* t = b.as_table();
     if (!t) return error_at(&b, "[[building]] must be a table");
     SourceBuilding bld;
-    Status s;
+    Status s = known_keys(*t, "building.", {"label_en", "label_ja", "outline"});
+    if (!s) return s;
     if (s = opt_string(*t, "label_en", bld.label_en); !s) return s;
     if (s = opt_string(*t, "label_ja", bld.label_ja); !s) return s;
     const toml::node* o = t->get("outline");
@@ -264,7 +279,8 @@ Status Parser::read_buildings(const toml::table& root, MapSource& out) {
 Result<MapSource> Parser::run(const toml::table& root) {
   MapSource out;
   out.name = name_;
-  Status s;
+  Status s = known_keys(root, "", {"map", "board", "weights", "nodes", "path", "destination", "building"});
+  if (!s) return s.error();
   if (s = read_nodes(root, out); !s) return s.error();
   if (s = read_map(root, out); !s) return s.error();
   if (s = read_board(root, out); !s) return s.error();
@@ -278,12 +294,10 @@ Result<MapSource> Parser::run(const toml::table& root) {
 }  // namespace
 
 Result<MapSource> parse_map_toml(std::string_view text, const std::string& name) {
+  auto root = config::parse_toml(text, name);
+  if (!root) return root.error();
   try {
-    toml::table root = toml::parse(text, name);
-    return Parser(name).run(root);
-  } catch (const toml::parse_error& e) {
-    return make_error(name + ":" + std::to_string(e.source().begin.line) + ": " +
-                      std::string(e.description()));
+    return Parser(*root, name).run(*root);
   } catch (const std::exception& e) {
     return make_error(name + ": " + e.what());
   }

@@ -66,9 +66,9 @@ void report_playback(const RouteContent& c, const Playback& p) {
                  v.jumps, lo.x(), hi.x(), lo.z(), hi.z(), 100 * v.mean_trace_distance_m());
   }
   std::fprintf(stderr, "\n");
-  if (c.segments.clamped_points > 0)
+  if (c.route.segments.clamped_points > 0)
     std::fprintf(stderr, "preview: %zu leg end(s) lay off the board and were clamped onto its edge\n",
-                 c.segments.clamped_points);
+                 c.route.segments.clamped_points);
 }
 
 // The ticks to write: every N-th, at most max_frames.

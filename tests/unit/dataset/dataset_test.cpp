@@ -91,18 +91,21 @@ struct BadCase {
   std::string from, to, expect;
 };
 
-TEST(Dataset, ErrorsNameTheFileAndTheKey) {
+TEST(Dataset, ErrorsNameTheFileTheLineAndTheKey) {
   const BadCase cases[] = {
-      {"units = \"cm\"", "units = \"furlong\"", "tiny.toml: dataset.units"},
-      {"u_axis = [0, 0, -1]", "u_axis = [0, 1]", "tiny.toml: board.u_axis"},
-      {"v_axis = [0, 1, 0]", "v_axis = [0, 0, -1]", "tiny.toml: board.v_axis"},
-      {"explain = \"explain\"", "explain = \"walk\"", "tiny.toml: states.explain"},
-      {"state = \"idle\"", "state = \"dance\"", "tiny.toml: takes[1].state"},
-      {"fps = 30", "fps = -1", "tiny.toml: dataset.fps"},
-      {"fingertip = \"RightIndex3_end\"", "fingertip = 3", "tiny.toml: skeleton.fingertip"},
-      {"name = \"t2\"", "name = \"t1\"", "tiny.toml: takes[1].name"},
-      {"format_version = 1", "format_version = 2", "tiny.toml: dataset.format_version"},
+      {"units = \"cm\"", "units = \"furlong\"", ": dataset.units"},
+      {"u_axis = [0, 0, -1]", "u_axis = [0, 1]", ": board.u_axis"},
+      {"v_axis = [0, 1, 0]", "v_axis = [0, 0, -1]", ": board.v_axis"},
+      {"explain = \"explain\"", "explain = \"walk\"", ": states.explain"},
+      {"state = \"idle\"", "state = \"dance\"", ": takes[1].state"},
+      {"fps = 30", "fps = -1", ": dataset.fps"},
+      {"fingertip = \"RightIndex3_end\"", "fingertip = 3", ": skeleton.fingertip"},
+      {"name = \"t2\"", "name = \"t1\"", ": takes[1].name"},
+      {"format_version = 1", "format_version = 2", ": dataset.format_version"},
       {"[board]", "[board]\n[board]", "tiny.toml:"},
+      {"fps = 30", "fps = 30\nfsp = 31", ": dataset.fsp: unknown key"},
+      {"[board]", "[board]\nwidht_m = 1", ": board.widht_m: unknown key"},
+      {"state = \"idle\"", "state = \"idle\"\nanotation = \"a\"", ": takes[1].anotation: unknown key"},
   };
   for (const auto& c : cases) {
     std::string text = kMinimal;
@@ -112,6 +115,7 @@ TEST(Dataset, ErrorsNameTheFileAndTheKey) {
     auto d = parse_dataset(text, "tiny.toml", "/data", no_files());
     ASSERT_FALSE(d) << c.to;
     EXPECT_NE(d.error().message.find(c.expect), std::string::npos) << d.error().message;
+    EXPECT_EQ(d.error().message.rfind("tiny.toml:", 0), 0u) << d.error().message;  // file:line: key: what
   }
 }
 

@@ -106,6 +106,16 @@ TEST(MapToml, MissingHereAndBadKinds) {
   EXPECT_NE(e.find("finite number"), std::string::npos) << e;
 }
 
+// A misspelt key would otherwise be dropped silently (a station's aliases lost, mapc exit 0).
+TEST(MapToml, UnknownKeysAreRefusedNamingFileLineAndKey) {
+  std::string e = error_of(replace(kGood, "aliases = [", "alises = ["));
+  EXPECT_EQ(e.rfind("bad.toml:17: destination.alises: unknown key", 0), 0u) << e;
+  e = error_of(replace(kGood, "[map]\n", "[map]\ntitel_en = \"x\"\n"));
+  EXPECT_EQ(e.rfind("bad.toml:3: map.titel_en: unknown key", 0), 0u) << e;
+  e = error_of("[mapp]\n" + kGood);
+  EXPECT_EQ(e.rfind("bad.toml:1: mapp: unknown key", 0), 0u) << e;
+}
+
 TEST(MapToml, MissingFileIsAnError) {
   auto src = read_map_toml("/nonexistent/map.toml");
   ASSERT_FALSE(src.ok());

@@ -75,25 +75,25 @@ TEST(Scenario, UnsortedPathKeysAreRefused) {
 }
 
 TEST(Scenario, WrongTypesAreRefused) {
-  EXPECT_EQ(error_of("[scenario]\nname = 3\n"), "s.toml:2: scenario.name: expected a string");
+  EXPECT_EQ(error_of("[scenario]\nname = 3\n"), "s.toml:2: scenario.name: must be a string");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[press]]\nat_s = \"soon\"\nline = \"up\"\n"),
-            "s.toml:4: press.at_s: expected a number");
+            "s.toml:4: press.at_s: must be a number");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[press]]\nat_s = 1\nline = \"up\"\nchatter = 1.5\n"),
-            "s.toml:6: press.chatter: expected an integer");
+            "s.toml:6: press.chatter: must be an integer");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[level]]\nat_s = 1\nline = \"up\"\nactive = 1\n"),
-            "s.toml:6: level.active: expected true or false");
-  EXPECT_EQ(error_of("press = 4\n[scenario]\nname = \"x\"\n"), "s.toml:1: press: expected [[press]] tables");
+            "s.toml:6: level.active: must be true or false");
+  EXPECT_EQ(error_of("press = 4\n[scenario]\nname = \"x\"\n"), "s.toml:1: press: must be an array of tables ([[press]])");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[person]]\npath = [1, 2]\n"),
-            "s.toml:4: person.path: expected tables { at_s, x, z }");
+            "s.toml:4: person.path: must be tables { at_s, x, z }");
 }
 
 TEST(Scenario, MissingKeysAndUnknownKeysAreRefused) {
-  EXPECT_EQ(error_of("name = \"x\"\n"), "s.toml:1: name: unknown key");
-  EXPECT_EQ(error_of("[other]\n"), "s.toml:1: other: unknown key");
+  EXPECT_EQ(error_of("name = \"x\"\n"), "s.toml:1: name: unknown key (no such setting here: a typo?)");
+  EXPECT_EQ(error_of("[other]\n"), "s.toml:1: other: unknown key (no such setting here: a typo?)");
   EXPECT_EQ(error_of(""), "s.toml:1: scenario: missing table [scenario]");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[press]]\nat_s = 1\n"), "s.toml:3: press.line: missing");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[press]]\nat_s = 1\nline = \"up\"\nhold = 2\n"),
-            "s.toml:6: press.hold: unknown key");
+            "s.toml:6: press.hold: unknown key (no such setting here: a typo?)");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[person]]\nname = \"v\"\n"), "s.toml:3: person.path: missing");
 }
 
