@@ -163,10 +163,16 @@ std::string key_in(std::string_view prefix, std::string_view key) { return std::
 
 }  // namespace
 
-bool TomlReader::number_in(const toml::table& t, std::string_view prefix, const char* key, double& out, bool required) {
+const toml::node* TomlReader::present(const toml::table& t, std::string_view prefix, const char* key, bool required) {
   const toml::node* n = t.get(key);
   if (n) asked_->insert(n);
-  if (!n) return required ? refuse(t, key_in(prefix, key), "missing") : ok();
+  else if (required) refuse(t, key_in(prefix, key), "missing");
+  return n;
+}
+
+bool TomlReader::number_in(const toml::table& t, std::string_view prefix, const char* key, double& out, bool required) {
+  const toml::node* n = present(t, prefix, key, required);
+  if (!n) return ok();
   if (!n->is_number()) return refuse(*n, key_in(prefix, key), "must be a number");
   const double v = n->value<double>().value_or(NAN);
   if (!std::isfinite(v)) return refuse(*n, key_in(prefix, key), "must be a finite number");
@@ -176,18 +182,16 @@ bool TomlReader::number_in(const toml::table& t, std::string_view prefix, const 
 
 bool TomlReader::integer_in(const toml::table& t, std::string_view prefix, const char* key, std::int64_t& out,
                             bool required) {
-  const toml::node* n = t.get(key);
-  if (n) asked_->insert(n);
-  if (!n) return required ? refuse(t, key_in(prefix, key), "missing") : ok();
+  const toml::node* n = present(t, prefix, key, required);
+  if (!n) return ok();
   if (!n->is_integer()) return refuse(*n, key_in(prefix, key), "must be an integer");
   out = n->as_integer()->get();
   return ok();
 }
 
 bool TomlReader::boolean_in(const toml::table& t, std::string_view prefix, const char* key, bool& out, bool required) {
-  const toml::node* n = t.get(key);
-  if (n) asked_->insert(n);
-  if (!n) return required ? refuse(t, key_in(prefix, key), "missing") : ok();
+  const toml::node* n = present(t, prefix, key, required);
+  if (!n) return ok();
   if (!n->is_boolean()) return refuse(*n, key_in(prefix, key), "must be true or false");
   out = n->as_boolean()->get();
   return ok();
@@ -195,9 +199,8 @@ bool TomlReader::boolean_in(const toml::table& t, std::string_view prefix, const
 
 bool TomlReader::string_in(const toml::table& t, std::string_view prefix, const char* key, std::string& out,
                            bool required) {
-  const toml::node* n = t.get(key);
-  if (n) asked_->insert(n);
-  if (!n) return required ? refuse(t, key_in(prefix, key), "missing") : ok();
+  const toml::node* n = present(t, prefix, key, required);
+  if (!n) return ok();
   if (!n->is_string()) return refuse(*n, key_in(prefix, key), "must be a string");
   out = n->as_string()->get();
   return ok();

@@ -80,6 +80,8 @@ class TomlReader {
 
  private:
   const toml::node* find(std::string_view path) const;
+  // The value at `key` of `t` (noted as asked for), or null; a missing required key is an error.
+  const toml::node* present(const toml::table& t, std::string_view prefix, const char* key, bool required);
   std::string full_key(std::string_view path) const;
   void refuse_unread_in(const toml::table& table, const std::string& path);
 

@@ -78,46 +78,43 @@ TEST(Gaze, FindsTheHeadOfTheDefaultSkeleton) {
   EXPECT_TRUE(gaze.enabled());
 }
 
+// The captured standing frame the tests turn the head of: where its eyes are, where its face points.
+struct Standing {
+  Standing() : frame(a_standing_frame()), pose(default_content().motion, frame) {
+    Gaze probe;
+    probe.init(default_content().motion);
+    const int head = head_joint(default_content().motion);
+    eyes = pose.positions[head];
+    face = probe.face_forward(pose.rotations[head]);
+  }
+  std::uint32_t frame;
+  Posed pose;
+  Eigen::Vector3f eyes, face;
+};
+
 TEST(Gaze, TurnsTheFaceTowardTheVisitor) {
-  const auto& db = default_content().motion;
-  const std::uint32_t frame = a_standing_frame();
-  Posed captured(db, frame);
-  const int head = head_joint(db);
-  Gaze probe;
-  probe.init(db);
+  const Standing s;
   // A visitor off to one side of where the face points, at eye height, in the room.
-  const Eigen::Vector3f eyes = captured.positions[head];
-  const Eigen::Vector3f visitor(eyes.x() + 1.2f, 1.6f, eyes.z() + 1.5f);
-  const float before = angle_between(probe.face_forward(captured.rotations[head]), visitor - eyes);
-  const Looked after = look(frame, visitor, 60);
+  const Eigen::Vector3f visitor(s.eyes.x() + 1.2f, 1.6f, s.eyes.z() + 1.5f);
+  const float before = angle_between(s.face, visitor - s.eyes);
+  const Looked after = look(s.frame, visitor, 60);
   EXPECT_LT(after.off_target_rad, 0.5f * before) << "before " << before << " rad";
 }
 
 TEST(Gaze, StaysWithinTheNecksRangeOfTheCapturedHead) {
-  const auto& db = default_content().motion;
-  const std::uint32_t frame = a_standing_frame();
-  Posed captured(db, frame);
-  const int head = head_joint(db);
-  Gaze probe;
-  probe.init(db);
-  const Eigen::Vector3f captured_face = probe.face_forward(captured.rotations[head]);
+  const Standing s;
   const GazeSettings settings;
   // Straight behind the guide (through the wall) and straight up: far outside any neck's reach.
-  for (const Eigen::Vector3f& target : {Eigen::Vector3f(captured.positions[head] - 3.0f * captured_face),
-                                        Eigen::Vector3f(captured.positions[head] + Eigen::Vector3f(0, 5, 0))}) {
-    const Looked l = look(frame, target, 90);
-    EXPECT_LE(angle_between(l.face, captured_face), settings.max_angle_rad + 0.02f);
+  for (const Eigen::Vector3f& target : {Eigen::Vector3f(s.eyes - 3.0f * s.face), Eigen::Vector3f(s.eyes + Eigen::Vector3f(0, 5, 0))}) {
+    const Looked l = look(s.frame, target, 90);
+    EXPECT_LE(angle_between(l.face, s.face), settings.max_angle_rad + 0.02f);
   }
 }
 
 TEST(Gaze, TurnsNoFasterThanItsSpeedLimit) {
-  const auto& db = default_content().motion;
-  const std::uint32_t frame = a_standing_frame();
-  Posed captured(db, frame);
-  const int head = head_joint(db);
-  const Eigen::Vector3f eyes = captured.positions[head];
+  const Standing s;
   const GazeSettings settings;
-  const Looked l = look(frame, Eigen::Vector3f(eyes.x() - 2.0f, 1.0f, eyes.z() + 0.5f), 30);
+  const Looked l = look(s.frame, Eigen::Vector3f(s.eyes.x() - 2.0f, 1.0f, s.eyes.z() + 0.5f), 30);
   EXPECT_LE(l.max_step_rad, settings.max_speed_rad_s * kDt + 0.01f);
 }
 

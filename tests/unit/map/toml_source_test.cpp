@@ -101,7 +101,7 @@ TEST(MapToml, DisconnectedNetworkNamesTheUnreachableDestinations) {
 TEST(MapToml, MissingHereAndBadKinds) {
   EXPECT_NE(error_of(replace(kGood, "here = \"a\"", "")).find("here"), std::string::npos);
   auto e = error_of(replace(kGood, "nodes = [\"a\", \"b\", \"c\"]", "kind = \"lava\"\nnodes = [\"a\", \"b\", \"c\"]"));
-  EXPECT_NE(e.find("unknown path kind 'lava'"), std::string::npos) << e;
+  EXPECT_EQ(e.rfind("bad.toml:12: path.kind: unknown path kind 'lava'", 0), 0u) << e;  // file:line: key: what
   e = error_of(replace(kGood, "a = [10, 10]", "a = [10, \"x\"]"));
   EXPECT_NE(e.find("finite number"), std::string::npos) << e;
 }
