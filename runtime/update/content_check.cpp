@@ -1,0 +1,70 @@
+#include "update/content_check.hpp"
+
+#include <cstring>
+#include <vector>
+
+#include "core/file_io.hpp"
+#include "map/legs.hpp"
+#include "map/map_view.hpp"
+#include "map/route_finder.hpp"
+#include "motion/motion_database.hpp"
+#include "planner/route_segments.hpp"
+
+namespace kiosk::update {
+namespace {
+
+Status plan_every_route(const map::MapView& map, ContentFacts& facts) {
+  map::RouteFinder finder(map);
+  map::LegBuilder builder;
+  map::Route route;
+  std::vector<map::Leg> legs;
+  for (std::uint32_t d = 0; d < map.destinations().size(); ++d) {
+    if (Status s = finder.find(map.here_node(), map.destinations()[d].node, route); !s)
+      return make_error(map.name() + ": destination " + std::to_string(d) + " cannot be planned: " + s.error().message);
+    if (Status s = builder.build(map, route, map::kNone, d, legs); !s)
+      return make_error(map.name() + ": destination " + std::to_string(d) + ": " + s.error().message);
+    ++facts.routes_planned;
+  }
+  return {};
+}
+
+Status check_png(const std::filesystem::path& path) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  auto file = MappedFile::open(path.string());
+  if (!file) return file.error();
+  if (file->bytes().size() < 8 || std::memcmp(file->bytes().data(), kSignature, 8) != 0)
+    return make_error(path.string() + ": not a PNG image");
+  return {};
+}
+
+}  // namespace
+
+Result<ContentFacts> check_content(std::span<const std::byte> motion_bytes, const std::string& motion_name,
+                                   std::span<const std::byte> map_bytes, const std::string& map_name) {
+  auto motion = motion::MotionDatabase::open(motion_bytes, motion_name);
+  if (!motion) return motion.error();
+  auto map = map::MapView::open(map_bytes, map_name);
+  if (!map) return map.error();
+  if (Status s = planner::check_same_board(*map, *motion); !s) return s.error();
+  if (map->destinations().empty()) return make_error(map_name + ": no destinations: nothing to choose from");
+  ContentFacts facts;
+  facts.motion_frames = motion->frame_count();
+  facts.motion_states = motion->state_count();
+  facts.destinations = static_cast<std::uint32_t>(map->destinations().size());
+  if (Status s = plan_every_route(*map, facts); !s) return s.error();
+  return facts;
+}
+
+Result<ContentFacts> check_content_dir(const std::filesystem::path& dir) {
+  auto motion = MappedFile::open((dir / "motion.blob").string());
+  if (!motion) return motion.error();
+  auto map = MappedFile::open((dir / "map.blob").string());
+  if (!map) return map.error();
+  auto facts = check_content(motion->bytes(), motion->path(), map->bytes(), map->path());
+  if (!facts) return facts.error();
+  if (std::filesystem::exists(dir / "poster.png"))
+    if (Status s = check_png(dir / "poster.png"); !s) return s.error();
+  return facts;
+}
+
+}  // namespace kiosk::update

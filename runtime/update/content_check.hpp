@@ -1,0 +1,30 @@
+// Semantic validation of a content's blobs, with the runtime's own readers: what a signature
+// cannot prove. A bundle whose hashes are right can still carry blobs a buggy compiler wrote
+// (indices out of range, NaN costs, transitions pointing nowhere); MotionDatabase::open() and
+// MapView::open() refuse those, and then every route the box can explain must plan from "you
+// are here" and the two blobs must be made for the same board. Runs before any switch.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include "core/result.hpp"
+
+namespace kiosk::update {
+
+struct ContentFacts {
+  std::uint32_t motion_frames = 0;
+  std::uint32_t motion_states = 0;
+  std::uint32_t destinations = 0;
+  std::uint32_t routes_planned = 0;
+};
+
+// `motion` and `map` must be 8-byte aligned (a mapping, or a 64-aligned place in one).
+Result<ContentFacts> check_content(std::span<const std::byte> motion, const std::string& motion_name,
+                                   std::span<const std::byte> map, const std::string& map_name);
+// DIR/motion.blob, DIR/map.blob (mapped), and DIR/poster.png when present (PNG signature).
+Result<ContentFacts> check_content_dir(const std::filesystem::path& dir);
+
+}  // namespace kiosk::update
