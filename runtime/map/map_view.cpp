@@ -66,6 +66,7 @@ Status MapView::validate_board() const {
     return view_.section_error(kTagBoard, "board size must be positive");
   if (!finite(b.lower_edge_m) || !finite(b.ground_m_per_board_m) || !finite(b.north_deg))
     return view_.section_error(kTagBoard, "non-finite value");
+  if (!(b.ground_m_per_board_m > 0)) return view_.section_error(kTagBoard, "map scale is not positive");
   for (float m : b.map_to_board)
     if (!finite(m)) return view_.section_error(kTagBoard, "non-finite map transform");
   if (nodes_.empty()) return view_.section_error(kTagNodes, "no nodes");

@@ -50,6 +50,9 @@ Status MotionDatabase::read_sections() {
   if (h.state_count > kMaxStates) return view_.section_error(kTagHeader, "too many states");
   if (!(std::isfinite(h.board_width_m) && std::isfinite(h.board_height_m) && std::isfinite(h.board_lower_edge_m)))
     return view_.section_error(kTagHeader, "board size is not finite");
+  if (!(h.board_width_m > 0 && h.board_height_m > 0)) return view_.section_error(kTagHeader, "board size is not positive");
+  if (!(h.max_fingertip_quantisation_error_m >= 0 && std::isfinite(h.max_fingertip_quantisation_error_m)))
+    return view_.section_error(kTagHeader, "fingertip quantisation error is negative or not finite");
   std::span<const char> meta;
   const bool ok = read_array(view_, kTagStrings, strings_) && read_array(view_, kTagSkeleton, joints_) &&
                   read_array(view_, kTagJointQuant, quant_) && read_array(view_, kTagFrames, frames_) &&
@@ -190,6 +193,8 @@ Status MotionDatabase::validate_states() {
     auto name = blob::string_at(strings_, s.name_offset);
     if (!name) return view_.section_error(kTagStates, at(i) + "name offset outside STRS");
     if (!names.insert(*name).second) return view_.section_error(kTagStates, at(i) + "duplicate state name");
+    if (!(std::isfinite(s.threshold_m) && s.threshold_m >= 0))
+      return view_.section_error(kTagStates, at(i) + "threshold negative or not finite");
     if (std::uint64_t{s.node_offset} + s.node_count > state_nodes_.size() || s.node_offset != nodes_total)
       return view_.section_error(kTagStates, at(i) + "node range outside SNOD or not in order");
     nodes_total += s.node_count;
@@ -235,8 +240,8 @@ Status MotionDatabase::validate_graph() {
       if (t.to_frame >= n || frame_states_[t.to_frame] != frame_states_[f] || !(frame_flags_[t.to_frame] & kFrameInGraph))
         return view_.section_error(kTagGraphEdges, at(k) + "target frame " + std::to_string(t.to_frame) +
                                                        " is not an in-graph frame of the same state");
-      if (!std::isfinite(t.distance_m) || t.blend_frames == 0)
-        return view_.section_error(kTagGraphEdges, at(k) + "blend data not finite or empty");
+      if (!std::isfinite(t.distance_m) || t.distance_m < 0 || t.blend_frames == 0)
+        return view_.section_error(kTagGraphEdges, at(k) + "distance negative or not finite, or no blend");
     }
   }
   return {};

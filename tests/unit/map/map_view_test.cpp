@@ -121,6 +121,18 @@ TEST(MapView, RefusesANonFiniteNodeAndALandmarkOutOfRange) {
   EXPECT_NE(e.find("NODE"), std::string::npos) << e;
 }
 
+TEST(MapView, RefusesNegativeOrNaNLengthsAndCostsAndANonPositiveScale) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (auto corrupt : std::vector<std::function<void(Sections&)>>{
+           [](Sections& s) { s.edges[0].length_m = -1.0f; }, [&](Sections& s) { s.edges[0].cost = nan; },
+           [](Sections& s) { s.edges[0].cost = -std::numeric_limits<float>::infinity(); }}) {
+    auto e = open_error(corrupt);
+    EXPECT_NE(e.find("EDGE"), std::string::npos) << e;
+  }
+  auto e = open_error([](Sections& s) { s.board[0].ground_m_per_board_m = 0.0f; });
+  EXPECT_NE(e.find("BORD"), std::string::npos) << e;
+}
+
 TEST(MapView, RefusesAnotherBlobKind) {
   auto m = small_map();
   blob::BlobWriter w(blob::fourcc("MOTN"));

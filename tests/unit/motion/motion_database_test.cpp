@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 
 #include "blob/reader.hpp"
 #include "blob/writer.hpp"
@@ -148,6 +149,37 @@ TEST(MotionDatabase, RefusesAStringOffsetOutsideTheTable) {
   auto db = MotionDatabase::open(with_section(f.bytes, kTagTakes, bad), "tiny.blob");
   ASSERT_FALSE(db.ok());
   EXPECT_NE(db.error().message.find("TAKE"), std::string::npos) << db.error().message;
+}
+
+TEST(MotionDatabase, RefusesANegativeOrNonFiniteTransitionDistance) {
+  Fixture f = compiled();
+  auto view = blob::BlobView::open(f.bytes, "tiny.blob");
+  auto edges = view->required_array<TransitionRecord>(kTagGraphEdges);
+  ASSERT_TRUE(edges.ok() && !edges->empty());
+  for (float bad_distance : {-0.5f, std::numeric_limits<float>::infinity()}) {
+    std::vector<TransitionRecord> bad(edges->begin(), edges->end());
+    bad[0].distance_m = bad_distance;
+    auto db = MotionDatabase::open(with_section(f.bytes, kTagGraphEdges, bad), "tiny.blob");
+    ASSERT_FALSE(db.ok()) << bad_distance;
+    EXPECT_NE(db.error().message.find("GEDG"), std::string::npos) << db.error().message;
+  }
+}
+
+TEST(MotionDatabase, RefusesANaNStateThresholdAndANonPositiveBoard) {
+  Fixture f = compiled();
+  auto view = blob::BlobView::open(f.bytes, "tiny.blob");
+  auto states = view->required_array<StateRecord>(kTagStates);
+  std::vector<StateRecord> bad_states(states->begin(), states->end());
+  bad_states[0].threshold_m = std::numeric_limits<float>::quiet_NaN();
+  auto db = MotionDatabase::open(with_section(f.bytes, kTagStates, bad_states), "tiny.blob");
+  ASSERT_FALSE(db.ok());
+  EXPECT_NE(db.error().message.find("STAT"), std::string::npos) << db.error().message;
+  auto header = view->required_array<MotionHeader>(kTagHeader);
+  std::vector<MotionHeader> bad_header(header->begin(), header->end());
+  bad_header[0].board_width_m = -1.0f;
+  db = MotionDatabase::open(with_section(f.bytes, kTagHeader, bad_header), "tiny.blob");
+  ASSERT_FALSE(db.ok());
+  EXPECT_NE(db.error().message.find("MHDR"), std::string::npos) << db.error().message;
 }
 
 // Writes the fuzz seeds (tests/fuzz/motion_blob/seeds) when KIOSK_WRITE_MOTION_SEEDS names a
