@@ -1,0 +1,2 @@
+kiosk_add_test(update_bundle_test SOURCES manifest_test.cpp bundle_reader_test.cpp firmware_version_test.cpp LIBS kiosk_bundle)
+kiosk_add_test(update_slot_state_test SOURCES slot_state_test.cpp local_sources_test.cpp LIBS kiosk_update)
