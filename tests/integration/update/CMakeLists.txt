@@ -1,0 +1,12 @@
+# Content updates end to end on the default content (build/data): installs and refusals,
+# 200 SIGKILLs during install, libfiu I/O faults, and a fleet pulling from a real nginx.
+if(TARGET default_motion AND TARGET default_map)
+  kiosk_add_test(update_install_test SOURCES install_test.cpp LIBS kiosk_update kiosk_blob LABELS integration)
+  kiosk_add_test(update_kill_test SOURCES kill_test.cpp LIBS kiosk_update kiosk_blob LABELS integration)
+  kiosk_add_test(update_faults_test SOURCES faults_test.cpp LIBS kiosk_update kiosk_blob LABELS integration)
+  kiosk_add_test(update_bundle_tool_test SOURCES bundle_tool_test.cpp LIBS kiosk_update kiosk_blob LABELS integration)
+  kiosk_add_test(update_fleet_test SOURCES fleet_test.cpp LIBS kiosk_update kiosk_blob LABELS integration)
+  foreach(t update_bundle_tool_test update_install_test update_kill_test update_faults_test update_fleet_test)
+    add_dependencies(${t} kiosk-update bundle default_motion default_map)
+  endforeach()
+endif()
