@@ -37,6 +37,14 @@ Status DurableWriter::write(std::span<const std::byte> bytes) {
     if (n == 0) return make_error(path_.string() + ": write: no progress");
     done += static_cast<std::size_t>(n);
   }
+  written_ += bytes.size();
+  // Start writeback of what is complete so far, without waiting for it: the disk works while the
+  // next chunks are read and hashed, and finish()'s fsync has little left to wait for.
+  if (written_ - flushed_ >= kWritebackBytes) {
+    (void)::sync_file_range(fd_, static_cast<off_t>(flushed_), static_cast<off_t>(written_ - flushed_),
+                            SYNC_FILE_RANGE_WRITE);
+    flushed_ = written_;
+  }
   return {};
 }
 

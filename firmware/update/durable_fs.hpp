@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -12,7 +13,8 @@
 
 namespace kiosk::update {
 
-// A file being written: created (truncated), written in chunks, then fsynced and closed.
+// A file being written: created (truncated), written in chunks (writeback started every 8 MiB,
+// so the disk works while the next chunks are hashed), then fsynced and closed.
 class DurableWriter {
  public:
   static Result<DurableWriter> create(const std::filesystem::path& path);
@@ -26,8 +28,10 @@ class DurableWriter {
 
  private:
   DurableWriter(int fd, std::filesystem::path path) : fd_(fd), path_(std::move(path)) {}
+  static constexpr std::uint64_t kWritebackBytes = 8u << 20;
   int fd_ = -1;
   std::filesystem::path path_;
+  std::uint64_t written_ = 0, flushed_ = 0;
 };
 
 Status fsync_dir(const std::filesystem::path& dir);

@@ -4,12 +4,11 @@
 // (skipped by the motion reader, but hashed by the container and by the bundle).
 //   BM_VerifyInstall/warm   the bundle in the page cache
 //   BM_VerifyInstall/cold   the bundle's pages dropped first (posix_fadvise DONTNEED)
-//   BM_InstallerMemoryPeak  kiosk-update install as a child: ru_maxrss (all resident pages,
+//   BM_InstallerMemoryPeak  kiosk-update install as a child: its VmHWM (all resident pages,
 //                           the mapped blobs under validation included) and the largest
-//                           RssAnon seen while it ran (sampled every millisecond)
+//                           RssAnon seen while it ran (sampled every 0.5 ms)
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -107,12 +106,22 @@ void BM_VerifyInstall(benchmark::State& state) {
 }
 BENCHMARK(BM_VerifyInstall)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 
-long rss_anon_kb(pid_t pid) {
+// VmHWM and RssAnon of `pid` once it runs kiosk-update (before exec it is a copy of this
+// process, whose pages must not count; VmHWM belongs to the new image after exec).
+struct Sample {
+  long hwm_kb = 0, anon_kb = 0;
+};
+Sample sample(pid_t pid) {
   std::ifstream status("/proc/" + std::to_string(pid) + "/status");
   std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("RssAnon:", 0) == 0) return std::atol(line.c_str() + 8);
-  return 0;
+  Sample s;
+  bool ours = false;
+  while (std::getline(status, line)) {
+    if (line.rfind("Name:", 0) == 0) ours = line.find("kiosk-update") != std::string::npos;
+    if (line.rfind("VmHWM:", 0) == 0) s.hwm_kb = std::atol(line.c_str() + 6);
+    if (line.rfind("RssAnon:", 0) == 0) s.anon_kb = std::atol(line.c_str() + 8);
+  }
+  return ours ? s : Sample{};
 }
 
 void BM_InstallerMemoryPeak(benchmark::State& state) {
@@ -136,13 +145,13 @@ void BM_InstallerMemoryPeak(benchmark::State& state) {
       ::_exit(127);
     }
     int status = 0;
-    rusage usage{};
-    while (::wait4(pid, &status, WNOHANG, &usage) == 0) {
-      max_anon_kb = std::max(max_anon_kb, rss_anon_kb(pid));
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    while (::waitpid(pid, &status, WNOHANG) == 0) {
+      const Sample s = sample(pid);
+      max_rss_kb = std::max(max_rss_kb, s.hwm_kb);
+      max_anon_kb = std::max(max_anon_kb, s.anon_kb);
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
     }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) state.SkipWithError("kiosk-update install failed");
-    max_rss_kb = std::max(max_rss_kb, usage.ru_maxrss);
     fs::remove_all(data);
   }
   state.counters["bundle_MB"] = static_cast<double>(fs::file_size(bundle)) / (1 << 20);
