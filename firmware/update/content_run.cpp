@@ -33,6 +33,8 @@ Result<SlotState> fall_back(const UpdateConfig& config, SlotState s, const std::
 }  // namespace
 
 Result<ContentChoice> start_content_run(const UpdateConfig& config) {
+  auto lock = StateLock::acquire(config.content_root());
+  if (!lock) return lock.error();
   auto state = read_state(config.state_path());
   if (!state) return state.error();
   SlotState s = *state;
@@ -60,6 +62,8 @@ Result<ContentChoice> start_content_run(const UpdateConfig& config) {
 }
 
 Status mark_good(const UpdateConfig& config) {
+  auto lock = StateLock::acquire(config.content_root());
+  if (!lock) return lock.error();
   auto state = read_state(config.state_path());
   if (!state) return state.error();
   if (!state->trial) return {};
@@ -72,6 +76,8 @@ Status mark_good(const UpdateConfig& config) {
 }
 
 Result<ContentChoice> roll_back(const UpdateConfig& config, const std::string& reason) {
+  auto lock = StateLock::acquire(config.content_root());
+  if (!lock) return lock.error();
   auto state = read_state(config.state_path());
   if (!state) return state.error();
   auto back = fall_back(config, *state, "health", reason);

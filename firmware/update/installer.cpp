@@ -70,6 +70,8 @@ void record_refusal(const UpdateConfig& config, SlotState state, const std::stri
 }  // namespace
 
 Result<Installed> install_bundle(const UpdateConfig& config, const std::filesystem::path& bundle, const std::string& source) {
+  auto lock = StateLock::acquire(config.content_root());
+  if (!lock) return lock.error();
   auto state = read_state(config.state_path());
   if (!state) return state.error();
   auto reader = BundleReader::open_file(bundle.string(), config.trusted_keys);

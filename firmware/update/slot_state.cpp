@@ -1,6 +1,12 @@
 #include "slot_state.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <map>
 #include <sstream>
 
@@ -116,6 +122,26 @@ Result<SlotState> parse_state(const std::string& text, const std::string& name) 
   s.last.source = text_of("last-source");
   s.last.message = text_of("last-message");
   return s;
+}
+
+Result<StateLock> StateLock::acquire(const std::filesystem::path& content_root) {
+  std::error_code ec;
+  std::filesystem::create_directories(content_root, ec);
+  if (ec) return make_error(content_root.string() + ": " + ec.message());
+  const auto path = content_root / "lock";
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return make_error(path.string() + ": " + std::strerror(errno));
+  while (::flock(fd, LOCK_EX) != 0) {
+    if (errno == EINTR) continue;
+    const int err = errno;
+    ::close(fd);
+    return make_error(path.string() + ": lock: " + std::strerror(err));
+  }
+  return StateLock(fd);
+}
+
+StateLock::~StateLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
 }
 
 Result<SlotState> read_state(const std::filesystem::path& path) {

@@ -42,6 +42,21 @@ struct SlotState {
 std::string format_state(const SlotState& state);
 Result<SlotState> parse_state(const std::string& text, const std::string& name);
 
+// Serialises every read-modify-write of the state between threads and processes (the update
+// agent, the content swap, kiosk-update): an exclusive flock on <content>/lock, released by the
+// kernel when a holder dies.
+class StateLock {
+ public:
+  static Result<StateLock> acquire(const std::filesystem::path& content_root);
+  StateLock(StateLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+  StateLock& operator=(StateLock&&) = delete;
+  ~StateLock();
+
+ private:
+  explicit StateLock(int fd) : fd_(fd) {}
+  int fd_ = -1;
+};
+
 // A missing file is the initial state (factory content); a damaged one is an error.
 Result<SlotState> read_state(const std::filesystem::path& path);
 Status write_state(const std::filesystem::path& path, const SlotState& state);
