@@ -28,16 +28,13 @@ Status plan_every_route(const map::MapView& map, ContentFacts& facts) {
   return {};
 }
 
-Status check_png(const std::filesystem::path& path) {
+}  // namespace
+
+Status check_poster(std::span<const std::byte> png, const std::string& name) {
   static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  auto file = MappedFile::open(path.string());
-  if (!file) return file.error();
-  if (file->bytes().size() < 8 || std::memcmp(file->bytes().data(), kSignature, 8) != 0)
-    return make_error(path.string() + ": not a PNG image");
+  if (png.size() < 8 || std::memcmp(png.data(), kSignature, 8) != 0) return make_error(name + ": not a PNG image");
   return {};
 }
-
-}  // namespace
 
 Result<ContentFacts> check_content(std::span<const std::byte> motion_bytes, const std::string& motion_name,
                                    std::span<const std::byte> map_bytes, const std::string& map_name) {
@@ -62,8 +59,11 @@ Result<ContentFacts> check_content_dir(const std::filesystem::path& dir) {
   if (!map) return map.error();
   auto facts = check_content(motion->bytes(), motion->path(), map->bytes(), map->path());
   if (!facts) return facts.error();
-  if (std::filesystem::exists(dir / "poster.png"))
-    if (Status s = check_png(dir / "poster.png"); !s) return s.error();
+  if (std::filesystem::exists(dir / "poster.png")) {
+    auto poster = MappedFile::open((dir / "poster.png").string());
+    if (!poster) return poster.error();
+    if (Status s = check_poster(poster->bytes(), poster->path()); !s) return s.error();
+  }
   return facts;
 }
 

@@ -24,7 +24,9 @@ struct ContentFacts {
 // `motion` and `map` must be 8-byte aligned (a mapping, or a 64-aligned place in one).
 Result<ContentFacts> check_content(std::span<const std::byte> motion, const std::string& motion_name,
                                    std::span<const std::byte> map, const std::string& map_name);
-// DIR/motion.blob, DIR/map.blob (mapped), and DIR/poster.png when present (PNG signature).
+// The poster is only drawn: it must be a PNG (signature), nothing more is checked here.
+Status check_poster(std::span<const std::byte> png, const std::string& name);
+// DIR/motion.blob, DIR/map.blob (mapped), and DIR/poster.png when present.
 Result<ContentFacts> check_content_dir(const std::filesystem::path& dir);
 
 }  // namespace kiosk::update

@@ -104,6 +104,11 @@ int create(const Args& a) {
   if (!map) return fail(map.error().message);
   if (auto facts = check_content(motion->bytes(), motion->path(), map->bytes(), map->path()); !facts)
     return fail(facts.error().message);
+  if (!a.one("--poster").empty()) {
+    auto poster = MappedFile::open(a.one("--poster"));
+    if (!poster) return fail(poster.error().message);
+    if (Status s = check_poster(poster->bytes(), poster->path()); !s) return fail(s.error().message);
+  }
   auto written = write_bundle(spec, a.one("-o"));
   if (!written) return fail(written.error().message);
   std::printf("%s: content v%llu, %zu blobs\n", a.one("-o").c_str(), static_cast<unsigned long long>(spec.content_version),
@@ -169,6 +174,8 @@ int verify(const Args& a) {
   auto facts = check_content(blob_bytes(BlobKind::motion), a.file + ": motion blob", blob_bytes(BlobKind::map),
                              a.file + ": map blob");
   if (!facts) return fail(facts.error().message);
+  if (r->manifest().find(BlobKind::poster))
+    if (Status s = check_poster(blob_bytes(BlobKind::poster), a.file + ": poster"); !s) return fail(s.error().message);
   std::printf("%s: intact, signed by key %s; content v%llu: %u motion frames, %u destinations, every route planned\n",
               a.file.c_str(), key_id(r->summary().signer).c_str(),
               static_cast<unsigned long long>(r->manifest().content_version), facts->motion_frames, facts->destinations);

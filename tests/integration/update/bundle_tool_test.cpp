@@ -52,6 +52,11 @@ TEST_F(BundleTool, CreateRefusesBlobsTheBoxWouldRefuse) {
             1);
   EXPECT_NE(out.find("EDGE"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir_ / "x.bundle"));
+  EXPECT_EQ(bundle_tool("create --map " + content("map.blob") + " --motion " + content("motion.blob") + " --poster " +
+                            content("map.blob") + " --version 2 --key " + d("k/bundle.key") + " -o " + d("x.bundle"),
+                        &out),
+            1);
+  EXPECT_NE(out.find("not a PNG image"), std::string::npos) << out;
 }
 
 TEST_F(BundleTool, UsageAndHelp) {
