@@ -5,6 +5,9 @@
 # alloc_counter.cpp (the counting operator new) is linked into the program and the appliance
 # tests only, never into a library.
 
+# Content updates (update/): kiosk_update and kiosk-update, on runtime/ only.
+add_subdirectory(update)
+
 # board.toml on its own, so that its fuzz target needs nothing else.
 add_library(kiosk_board_config board/board_config.cpp)
 target_include_directories(kiosk_board_config PUBLIC ${PROJECT_SOURCE_DIR})
@@ -22,13 +25,14 @@ add_library(kiosk_firmware
   guide/guide_voice.cpp
   report/report_recorder.cpp report/report_json.cpp report/frame_recorder.cpp
   loop/tick_loop.cpp loop/stage_timer.cpp
-  appliance_boot.cpp appliance_run.cpp)
+  appliance_boot.cpp appliance_run.cpp appliance_update.cpp)
 target_include_directories(kiosk_firmware PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_firmware
   PUBLIC kiosk_board_config kiosk_workers kiosk_planner kiosk_voice kiosk_speech kiosk_map kiosk_motion kiosk_render
          kiosk_image_io kiosk_tracking kiosk_input kiosk_config kiosk_hal
-         kiosk_clock kiosk_systemd_notify kiosk_hal_sim kiosk_display_offscreen kiosk_audio_alsa Threads::Threads
+         kiosk_clock kiosk_systemd_notify kiosk_hal_sim kiosk_display_offscreen kiosk_audio_alsa kiosk_update Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json kiosk_options)
+target_compile_definitions(kiosk_firmware PRIVATE KIOSK_FIRMWARE_VERSION="${PROJECT_VERSION}")
 add_library(kiosk_alloc_counter OBJECT loop/alloc_counter.cpp)
 target_include_directories(kiosk_alloc_counter PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_alloc_counter PRIVATE kiosk_options)

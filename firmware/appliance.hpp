@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "core/result.hpp"
+#include "firmware/appliance_update.hpp"
 #include "firmware/guide/content.hpp"
 #include "firmware/report/run_report.hpp"
 
@@ -25,6 +26,7 @@ struct ApplianceOptions {
   std::filesystem::path report;        // JSON report when set
   std::optional<double> duration_s;    // default: the scenario's, or forever without one
   bool fast = false;                   // simulated clock, ticks back to back
+  ApplianceUpdateOptions update;       // A/B content slots and the update agent (off by default)
 };
 
 // Set from a signal handler (SIGTERM, SIGINT): the loop ends after the current tick.

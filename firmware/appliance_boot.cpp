@@ -108,7 +108,12 @@ Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& optio
   auto board = load_board_config(options.board);
   if (!board) return board.error();
   p.board.config = std::move(*board);
-  auto content = load_content(options.content);
+  if (!options.update.data_dir.empty()) {
+    auto updates = ApplianceUpdates::open(options.update, options.content);
+    if (!updates) return updates.error();
+    p.updates = std::move(*updates);
+  }
+  auto content = p.updates ? p.updates->load_boot_content() : load_content(options.content);
   if (!content) return content.error();
   p.content = std::move(*content);
   auto roles = line_roles(p.board.config, p.content.map.view());

@@ -38,6 +38,7 @@ struct ApplianceParts {
   std::int64_t start_ns = 0;     // the loop's first tick (clock time)
 
   Board board;
+  std::unique_ptr<ApplianceUpdates> updates;  // with --update-data: the slots and the agent
   Content content;
   RunReport report;
   ReportRecorder recorder;  // the Guide's observer, into `report`

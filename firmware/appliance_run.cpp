@@ -148,6 +148,11 @@ Result<RunReport> Appliance::run() {
   board.notifier->ready("guide on the wall, attract");
   if (Status s = get_ready_for_visitors(p, runner); !s) return s.error();
   p.report.boot_ms.emplace_back("ready_for_visitors", static_cast<double>(real_now_ns() - p.process_start_ns) * 1e-6);
+  if (p.updates) {  // the content drew its frames: health check passed; then bundles are looked for
+    p.updates->frames_presented();
+    p.updates->start_agent();
+    board.notifier->status(p.updates->status_line());
+  }
   std::uint64_t ticks = 1;
   const std::int64_t ping_every_ns = board.notifier->watchdog_interval_us() * 500;  // half the interval
   std::int64_t last_ping_ns = 0;

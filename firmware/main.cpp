@@ -2,6 +2,9 @@
 //
 //   guide-appliance --board board/sim/board.toml [--content DIR] [--scenario S]
 //                   [--frames-out DIR] [--frame-every N] [--report R.json] [--duration SECONDS] [--fast]
+//                   [--update-data DIR [--update-key PUB]... [--update-inbox DIR] [--update-usb]
+//                    [--update-url URL [--update-ca PEM]] [--update-allow-rollback]]
+//   guide-appliance --update-status --update-data DIR     which slot and version run, the last attempt
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -20,8 +23,13 @@ void usage() {
   std::fprintf(stderr,
                "usage: guide-appliance --board BOARD.toml [--content DIR] [--scenario SCENARIO.toml]\n"
                "                       [--frames-out DIR] [--frame-every N] [--report REPORT.json]\n"
-               "                       [--duration SECONDS] [--fast]\n");
+               "                       [--duration SECONDS] [--fast]\n"
+               "                       [--update-data DIR [--update-key PUB]... [--update-inbox DIR] [--update-usb]\n"
+               "                        [--update-url URL [--update-ca PEM]] [--update-allow-rollback]]\n"
+               "       guide-appliance --update-status --update-data DIR\n");
 }
+
+bool g_update_status = false;
 
 bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
   for (int i = 1; i < argc; ++i) {
@@ -35,6 +43,14 @@ bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
     };
     const char* v = nullptr;
     if (a == "--fast") o.fast = true;
+    else if (a == "--update-status") g_update_status = true;
+    else if (a == "--update-usb") o.update.usb = true;
+    else if (a == "--update-allow-rollback") o.update.allow_rollback_bundles = true;
+    else if (a == "--update-data" && (v = value("--update-data"))) o.update.data_dir = v;
+    else if (a == "--update-key" && (v = value("--update-key"))) o.update.keys.emplace_back(v);
+    else if (a == "--update-inbox" && (v = value("--update-inbox"))) o.update.inbox = v;
+    else if (a == "--update-url" && (v = value("--update-url"))) o.update.channel_url = v;
+    else if (a == "--update-ca" && (v = value("--update-ca"))) o.update.pinned_ca = v;
     else if (a == "--board" && (v = value("--board"))) o.board = v;
     else if (a == "--content" && (v = value("--content"))) o.content = v;
     else if (a == "--scenario" && (v = value("--scenario"))) o.scenario = v;
@@ -66,6 +82,16 @@ void on_signal(int) { kiosk::firmware::request_stop(); }
 int main(int argc, char** argv) {
   kiosk::firmware::ApplianceOptions options;
   if (!parse(argc, argv, options)) return 2;
+  if (g_update_status) {
+    if (options.update.data_dir.empty()) return usage(), 2;
+    auto text = kiosk::firmware::update_status_text(options.update.data_dir);
+    if (!text) {
+      std::fprintf(stderr, "guide-appliance: %s\n", text.error().message.c_str());
+      return 1;
+    }
+    std::fputs(text->c_str(), stdout);
+    return 0;
+  }
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
   auto appliance = kiosk::firmware::Appliance::boot(options, g_process_start_ns);

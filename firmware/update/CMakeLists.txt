@@ -6,7 +6,7 @@ pkg_check_modules(CURL REQUIRED IMPORTED_TARGET libcurl)
 add_library(kiosk_update
   durable_fs.cpp slot_state.cpp slot_manifest.cpp installer.cpp content_run.cpp update_status.cpp
   local_sources.cpp http_pull.cpp update_agent.cpp)
-target_include_directories(kiosk_update PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(kiosk_update PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_update PUBLIC kiosk_bundle kiosk_core Threads::Threads
   PRIVATE PkgConfig::CURL PkgConfig::SODIUM nlohmann_json::nlohmann_json kiosk_options)
 kiosk_add_program(kiosk-update SOURCES kiosk_update_main.cpp LIBS kiosk_update)

@@ -1,6 +1,6 @@
-#include "content_run.hpp"
+#include "firmware/update/content_run.hpp"
 
-#include "slot_manifest.hpp"
+#include "firmware/update/slot_manifest.hpp"
 #include "update/bundle_writer.hpp"
 
 namespace kiosk::update {

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "core/result.hpp"
-#include "update_config.hpp"
+#include "firmware/update/update_config.hpp"
 
 namespace kiosk::update {
 

@@ -22,9 +22,9 @@
 #include <string>
 #include <thread>
 
-#include "content_run.hpp"
+#include "firmware/update/content_run.hpp"
 #include "core/result.hpp"
-#include "update_config.hpp"
+#include "firmware/update/update_config.hpp"
 
 namespace kiosk::update {
 

@@ -1,4 +1,4 @@
-#include "durable_fs.hpp"
+#include "firmware/update/durable_fs.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "http_pull.hpp"
+#include "firmware/update/http_pull.hpp"
 
 #include <curl/curl.h>
 #include <fcntl.h>
@@ -10,7 +10,7 @@
 #include <mutex>
 
 #include "core/file_io.hpp"
-#include "durable_fs.hpp"
+#include "firmware/update/durable_fs.hpp"
 
 namespace kiosk::update {
 namespace {

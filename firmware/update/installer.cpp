@@ -1,7 +1,7 @@
-#include "installer.hpp"
+#include "firmware/update/installer.hpp"
 
-#include "durable_fs.hpp"
-#include "slot_manifest.hpp"
+#include "firmware/update/durable_fs.hpp"
+#include "firmware/update/slot_manifest.hpp"
 #include "update/bundle_reader.hpp"
 #include "update/bundle_writer.hpp"
 

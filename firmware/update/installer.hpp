@@ -13,7 +13,7 @@
 
 #include "core/result.hpp"
 #include "update/content_check.hpp"
-#include "update_config.hpp"
+#include "firmware/update/update_config.hpp"
 
 namespace kiosk::update {
 

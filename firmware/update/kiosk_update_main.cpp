@@ -18,12 +18,12 @@
 #include <thread>
 #include <vector>
 
-#include "content_run.hpp"
-#include "installer.hpp"
-#include "slot_manifest.hpp"
+#include "firmware/update/content_run.hpp"
+#include "firmware/update/installer.hpp"
+#include "firmware/update/slot_manifest.hpp"
 #include "update/keys.hpp"
-#include "update_agent.hpp"
-#include "update_status.hpp"
+#include "firmware/update/update_agent.hpp"
+#include "firmware/update/update_status.hpp"
 
 namespace {
 

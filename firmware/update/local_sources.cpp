@@ -1,4 +1,4 @@
-#include "local_sources.hpp"
+#include "firmware/update/local_sources.hpp"
 
 #include <algorithm>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "slot_manifest.hpp"
+#include "firmware/update/slot_manifest.hpp"
 
 #include <sodium.h>
 

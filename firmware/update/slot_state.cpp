@@ -1,4 +1,4 @@
-#include "slot_state.hpp"
+#include "firmware/update/slot_state.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "core/file_io.hpp"
-#include "durable_fs.hpp"
+#include "firmware/update/durable_fs.hpp"
 
 namespace kiosk::update {
 namespace {

@@ -1,9 +1,9 @@
-#include "update_agent.hpp"
+#include "firmware/update/update_agent.hpp"
 
 #include <chrono>
 #include <thread>
 
-#include "installer.hpp"
+#include "firmware/update/installer.hpp"
 
 namespace kiosk::update {
 
@@ -38,6 +38,9 @@ void UpdateAgent::poll_http(std::uint64_t now_ms, std::vector<AgentEvent>& event
 
 std::vector<AgentEvent> UpdateAgent::poll(std::uint64_t now_ms) {
   std::vector<AgentEvent> events;
+  // Content on trial waits for its health check, and bundles wait with it (untouched: an inbox
+  // file stays, a stick stays "newly mounted", the channel is not asked).
+  if (auto state = read_state(config_.state_path()); state && state->trial) return events;
   if (now_ms >= next_local_ms_) {
     next_local_ms_ = now_ms + options_.local_interval_ms;
     if (!options_.inbox.empty())

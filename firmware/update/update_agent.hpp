@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "core/result.hpp"
-#include "http_pull.hpp"
-#include "local_sources.hpp"
-#include "update_config.hpp"
+#include "firmware/update/http_pull.hpp"
+#include "firmware/update/local_sources.hpp"
+#include "firmware/update/update_config.hpp"
 
 namespace kiosk::update {
 
@@ -39,7 +39,8 @@ class UpdateAgent {
   UpdateAgent(UpdateConfig config, AgentOptions options);
 
   Status start();
-  // One round over the sources at time now_ms (any monotonic milliseconds).
+  // One round over the sources at time now_ms (any monotonic milliseconds); none while the
+  // running content is on trial.
   std::vector<AgentEvent> poll(std::uint64_t now_ms);
   // How long to sleep before the next round worth doing.
   std::uint64_t next_poll_ms(std::uint64_t now_ms) const;

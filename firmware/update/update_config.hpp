@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "slot_state.hpp"
+#include "firmware/update/slot_state.hpp"
 #include "update/bundle_format.hpp"
 #include "update/firmware_version.hpp"
 

@@ -1,4 +1,4 @@
-#include "update_status.hpp"
+#include "firmware/update/update_status.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "slot_state.hpp"
+#include "firmware/update/slot_state.hpp"
 
 namespace kiosk::update {
 

@@ -20,7 +20,7 @@
 #include "blob/reader.hpp"
 #include "blob/writer.hpp"
 #include "core/file_io.hpp"
-#include "installer.hpp"
+#include "firmware/update/installer.hpp"
 #include "update/bundle_writer.hpp"
 #include "update/keys.hpp"
 

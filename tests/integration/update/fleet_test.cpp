@@ -96,8 +96,9 @@ TEST_F(Fleet, TwentyPullersSurviveAServerRestartAndAllResume) {
   std::printf("bundle %llu bytes, %d kiosks; nginx answered %ld x 200, %ld x 206\n",
               static_cast<unsigned long long>(bundle_size), kPullers, static_cast<long>(count("\" 200 ")),
               static_cast<long>(count("\" 206 ")));
-  // A second round: nothing new, answered 304.
+  // A second round, once kiosk0's content passed its health check: nothing new, answered 304.
   std::string out;
+  ASSERT_EQ(run_tool({"mark-good", "--data", (dir_ / "kiosk0").string()}, &out), 0) << out;
   ASSERT_EQ(run_tool({"watch", "--data", (dir_ / "kiosk0").string(), "--key", (dir_ / "keys/bundle.pub").string(),
                       "--firmware-version", "1.0", "--url", url, "--timeout-s", "1"},
                      &out),

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <optional>
 
-#include "http_pull.hpp"
+#include "firmware/update/http_pull.hpp"
 #include "nginx_server.hpp"
 #include "update_fixture.hpp"
 

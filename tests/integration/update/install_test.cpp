@@ -4,13 +4,13 @@
 #include <fstream>
 #include <limits>
 
-#include "local_sources.hpp"
+#include "firmware/update/local_sources.hpp"
 #include "map/map_format.hpp"
 #include "motion/motion_format.hpp"
 #include "update/bundle_reader.hpp"
-#include "update_agent.hpp"
+#include "firmware/update/update_agent.hpp"
 #include "update_fixture.hpp"
-#include "update_status.hpp"
+#include "firmware/update/update_status.hpp"
 
 namespace kiosk::update::testing {
 namespace {

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <thread>
 
-#include "content_swap.hpp"
+#include "firmware/update/content_swap.hpp"
 #include "update/content_check.hpp"
 #include "update_fixture.hpp"
 

@@ -16,10 +16,10 @@
 
 #include "blob/reader.hpp"
 #include "blob/writer.hpp"
-#include "content_run.hpp"
+#include "firmware/update/content_run.hpp"
 #include "core/file_io.hpp"
-#include "installer.hpp"
-#include "slot_manifest.hpp"
+#include "firmware/update/installer.hpp"
+#include "firmware/update/slot_manifest.hpp"
 #include "update/bundle_writer.hpp"
 #include "update/keys.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <fstream>
 
-#include "local_sources.hpp"
+#include "firmware/update/local_sources.hpp"
 
 namespace kiosk::update {
 namespace {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "slot_state.hpp"
-#include "update_status.hpp"
+#include "firmware/update/slot_state.hpp"
+#include "firmware/update/update_status.hpp"
 
 namespace kiosk::update {
 namespace {
