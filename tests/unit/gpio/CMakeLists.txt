@@ -1,0 +1,1 @@
+kiosk_add_test(gpio_test SOURCES gpio_config_test.cpp sim_output_lines_test.cpp LIBS kiosk_hal_gpio kiosk_hal_sim)
