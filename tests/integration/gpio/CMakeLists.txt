@@ -12,4 +12,6 @@ target_link_libraries(kiosk_test_fake_gpiochip PUBLIC PkgConfig::UMOCKDEV PRIVAT
 
 kiosk_add_test(gpio_integration_test SOURCES gpio_lines_test.cpp
   LIBS kiosk_hal_gpio kiosk_input kiosk_test_fake_gpiochip LABELS integration)
-set_tests_properties(gpio_integration_test PROPERTIES ENVIRONMENT "LD_PRELOAD=libumockdev-preload.so.0")
+# In the asan preset the sanitizer runtime is not first in the preload list; it works anyway.
+set_tests_properties(gpio_integration_test PROPERTIES ENVIRONMENT
+  "LD_PRELOAD=libumockdev-preload.so.0;ASAN_OPTIONS=verify_asan_link_order=0")

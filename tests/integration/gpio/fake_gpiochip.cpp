@@ -17,10 +17,15 @@ namespace {
 
 constexpr int kHandleNodes = 8;  // output handles one chip can give out at once
 
-// One testbed per process: umockdev_testbed_new points the preload at a fresh root.
+// One testbed per process: umockdev_testbed_new points the preload at a fresh root, which
+// the testbed removes when it is freed at exit.
 UMockdevTestbed* testbed() {
-  static UMockdevTestbed* bed = umockdev_testbed_new();
-  return bed;
+  struct Bed {
+    UMockdevTestbed* bed = umockdev_testbed_new();
+    ~Bed() { g_object_unref(bed); }
+  };
+  static Bed instance;
+  return instance.bed;
 }
 
 void copy_name(char (&dst)[GPIO_MAX_NAME_SIZE], const std::string& src) {
