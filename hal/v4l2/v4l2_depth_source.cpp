@@ -56,6 +56,11 @@ Result<std::unique_ptr<V4l2DepthSource>> V4l2DepthSource::open(V4l2DepthConfig c
   return source;
 }
 
+Result<std::unique_ptr<V4l2DepthSource>> V4l2DepthSource::open(V4l2DepthConfig config) {
+  static SystemV4l2Io kernel;  // stateless: one for every source
+  return open(std::move(config), kernel);
+}
+
 std::string V4l2DepthSource::where() const {
   std::string s = path_;
   if (!stream_.driver.empty()) s += " (" + stream_.driver + ", " + stream_.card + ")";

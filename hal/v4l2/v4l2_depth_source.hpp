@@ -51,6 +51,8 @@ class V4l2DepthSource final : public DepthSource {
   // `io` outlives the source (SystemV4l2Io for the kernel). Errors name the config key and the
   // device: "depth.format: /dev/video2 (uvcvideo, Intel RealSense...) offers YUYV, Y8I , not Z16 ".
   static Result<std::unique_ptr<V4l2DepthSource>> open(V4l2DepthConfig config, V4l2Io& io);
+  // On the kernel (SystemV4l2Io).
+  static Result<std::unique_ptr<V4l2DepthSource>> open(V4l2DepthConfig config);
   ~V4l2DepthSource() override;
 
   tracking::DepthIntrinsics intrinsics() const override { return config_.intrinsics; }
