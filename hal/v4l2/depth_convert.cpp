@@ -8,13 +8,11 @@
 namespace kiosk::hal::v4l2 {
 namespace {
 
-std::uint16_t load_le16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | (p[1] << 8)); }
-
 void copy_row_le16(const std::uint8_t* row, int width, std::uint16_t* out) {
   if constexpr (std::endian::native == std::endian::little) {
     std::memcpy(out, row, 2 * static_cast<std::size_t>(width));
   } else {
-    for (int x = 0; x < width; ++x) out[x] = load_le16(row + 2 * x);
+    for (int x = 0; x < width; ++x) out[x] = static_cast<std::uint16_t>(row[2 * x] | (row[2 * x + 1] << 8));
   }
 }
 

@@ -181,6 +181,10 @@ bool answer(UMockdevIoctlClient* client, Fn fn) {
 gboolean on_chip_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer user) {
   auto* s = static_cast<FakeGpioChip::State*>(user);
   std::lock_guard lock(s->mutex);
+  if (!s->present) {  // an fd opened before the chip went: the kernel answers ENODEV
+    umockdev_ioctl_client_complete(client, -1, ENODEV);
+    return true;
+  }
   s->forget_released_lines();
   switch (umockdev_ioctl_client_get_request(client)) {
     case GPIO_GET_CHIPINFO_IOCTL:
@@ -207,6 +211,10 @@ int handle_index(const FakeGpioChip::State& s, UMockdevIoctlClient* client) {
 gboolean on_handle_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer user) {
   auto* s = static_cast<FakeGpioChip::State*>(user);
   std::lock_guard lock(s->mutex);
+  if (!s->present) {
+    umockdev_ioctl_client_complete(client, -1, ENODEV);
+    return true;
+  }
   const unsigned long request = umockdev_ioctl_client_get_request(client);
   const int k = handle_index(*s, client);
   if (k < 0 || (request != GPIOHANDLE_SET_LINE_VALUES_IOCTL && request != GPIOHANDLE_GET_LINE_VALUES_IOCTL)) {
@@ -277,22 +285,25 @@ void FakeGpioChip::reappear() {
     attach(state_->handle_path(k), state_->handle_handler);
   }
   g_free(root);
+  std::lock_guard lock(state_->mutex);
   state_->present = true;
 }
 
+// `present` is written under the mutex (the handlers read it on umockdev's thread) and only
+// by the test thread, which may read it without.
 void FakeGpioChip::vanish() {
   if (!state_->present) return;
   umockdev_testbed_detach_ioctl(testbed(), state_->dev_path().c_str(), nullptr);
   for (int k = 0; k < kHandleNodes; ++k) umockdev_testbed_detach_ioctl(testbed(), state_->handle_path(k).c_str(), nullptr);
   umockdev_testbed_remove_device(testbed(), state_->syspath.c_str());
   std::lock_guard lock(state_->mutex);
+  state_->present = false;
   for (Line& l : state_->lines) {
     state_->close_events(l);  // the requester's fd hangs up, as on an unplugged chip
     l.request = {};
     l.handle = -1;
   }
   for (auto& h : state_->handles) h.clear();
-  state_->present = false;
 }
 
 void FakeGpioChip::hold_line(std::uint32_t offset, const std::string& consumer) {

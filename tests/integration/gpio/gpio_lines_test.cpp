@@ -200,5 +200,35 @@ TEST_F(GpioLines, OutputsAreDrivenWithActiveLowAndOnlyOnChange) {
 
 }
 
+TEST_F(GpioLines, OutputsOfAVanishedChipAreReportedOnceAndRestoredWhenItIsBack) {
+  GpioChipConfig c;
+  c.config_key = "output";
+  c.chip = "/dev/gpiochip3";
+  c.retry_interval_ns = 500 * kMs;
+  c.lines = {{"backlight:select", 5u, "", false, Bias::as_is}, {"listening", 6u, "", false, Bias::as_is}};
+  auto out = GpioOutputLines::open(c);
+  ASSERT_TRUE(out.ok()) << out.error().message;
+  ASSERT_TRUE((*out)->set(0, true, 0).ok());
+  chip_->vanish();
+  Status lost = (*out)->set(1, true, 100 * kMs);
+  ASSERT_FALSE(lost.ok());
+  EXPECT_NE(lost.error().message.find("output.chip /dev/gpiochip3: lost"), std::string::npos) << lost.error().message;
+  EXPECT_TRUE((*out)->set(1, true, 200 * kMs).ok()) << "reported once";
+  EXPECT_FALSE((*out)->link().connected);
+  chip_->reappear();
+  EXPECT_TRUE((*out)->set(1, true, 700 * kMs).ok());
+  EXPECT_TRUE((*out)->link().connected);
+  EXPECT_EQ((*out)->link().reconnects, 1u);
+  EXPECT_EQ(chip_->physical_value(5), 1) << "the levels asked for are back";
+  EXPECT_EQ(chip_->physical_value(6), 1);
+}
+
+TEST_F(GpioLines, LevelsAtOpenThatCannotBeReadAreCounted) {
+  // The fake's event fds are pipes, which do not answer GPIOHANDLE_GET_LINE_VALUES_IOCTL.
+  auto lines = GpioInputLines::open(buttons("/dev/gpiochip3"), 0);
+  ASSERT_TRUE(lines.ok()) << lines.error().message;
+  EXPECT_EQ((*lines)->link().levels_unknown_at_open, 3u);
+}
+
 }  // namespace
 }  // namespace kiosk::hal::gpio
