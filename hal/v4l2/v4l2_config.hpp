@@ -17,7 +17,7 @@ struct V4l2DepthConfig {
   // A path ("/dev/video2", "/dev/v4l/by-id/usb-Intel...-video-index0") or a bare
   // /dev/v4l/by-id name, which stays the same across reboots and ports.
   std::string device;
-  std::uint32_t pixel_format = V4L2_PIX_FMT_Z16;  // or another 16-bit little-endian format (Y16)
+  std::uint32_t pixel_format = V4L2_PIX_FMT_Z16;  // or Y16 (same layout: vivid, test devices)
   int fps = 30;
   int buffer_count = 4;              // the ring of mmap buffers asked for (the driver may give more)
   float depth_units_mm = 1.0f;       // millimetres per count

@@ -25,7 +25,10 @@ std::int64_t to_ns(const timeval& tv) { return std::int64_t(tv.tv_sec) * 1'000'0
 Status validate(const V4l2DepthConfig& c) {
   const std::string k = c.config_key + ".";
   if (c.device.empty()) return make_error(k + "device: empty (a path or a /dev/v4l/by-id name)");
-  if (fourcc_name(c.pixel_format).empty()) return make_error(k + "format: not a fourcc");
+  // Single-channel 16-bit little-endian formats only: what the conversion reads.
+  if (c.pixel_format != V4L2_PIX_FMT_Z16 && c.pixel_format != V4L2_PIX_FMT_Y16)
+    return make_error(k + "format: \"" + fourcc_name(c.pixel_format) +
+                      "\" is not a 16-bit depth format (Z16, or Y16 for test devices)");
   if (c.fps < 1 || c.fps > 300) return make_error(k + "fps: " + std::to_string(c.fps) + " is outside 1..300");
   if (c.buffer_count < 2 || c.buffer_count > 32)
     return make_error(k + "buffers: " + std::to_string(c.buffer_count) + " is outside 2..32");

@@ -169,6 +169,9 @@ TEST_F(V4l2Source, ConfigErrorsNameTheKey) {
   c.device.clear();
   EXPECT_EQ(open_error(c), "depth.device: empty (a path or a /dev/v4l/by-id name)");
   c = d435();
+  c.pixel_format = V4L2_PIX_FMT_YUYV;
+  EXPECT_EQ(open_error(c), "depth.format: \"YUYV\" is not a 16-bit depth format (Z16, or Y16 for test devices)");
+  c = d435();
   c.buffer_count = 1;
   EXPECT_EQ(open_error(c), "depth.buffers: 1 is outside 2..32");
 }
