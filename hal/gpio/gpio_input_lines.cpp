@@ -12,6 +12,18 @@ std::int64_t to_ns(const timespec& ts) { return std::int64_t(ts.tv_sec) * 1'000'
 constexpr short kHangUp = POLLERR | POLLHUP | POLLNVAL;
 constexpr unsigned kReadBatch = 16;  // events per read(); libgpiod's own limit
 
+// Lines are read one after another: merge them into time order, keeping each line's own order.
+// An insertion sort: stable, in place (std::stable_sort takes a heap buffer), and the spans
+// are a few edges long.
+void sort_by_time(std::span<LineEvent> edges) {
+  for (std::size_t i = 1; i < edges.size(); ++i) {
+    const LineEvent e = edges[i];
+    std::size_t j = i;
+    for (; j > 0 && edges[j - 1].timestamp_ns > e.timestamp_ns; --j) edges[j] = edges[j - 1];
+    edges[j] = e;
+  }
+}
+
 }  // namespace
 
 GpioInputLines::GpioInputLines(GpioChipConfig config) : config_(std::move(config)) {
@@ -96,9 +108,7 @@ std::size_t GpioInputLines::read_ready(std::int64_t now_ns, std::span<LineEvent>
       active_[i] = active;
     }
   }
-  // Lines were read one after another: merge them into time order (per line it already is).
-  std::stable_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(n),
-                   [](const LineEvent& a, const LineEvent& b) { return a.timestamp_ns < b.timestamp_ns; });
+  sort_by_time(out.first(n));
   return n;
 }
 

@@ -10,7 +10,7 @@ add_library(kiosk_test_fake_gpiochip STATIC fake_gpiochip.cpp)
 target_include_directories(kiosk_test_fake_gpiochip PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kiosk_test_fake_gpiochip PUBLIC PkgConfig::UMOCKDEV PRIVATE kiosk_options)
 
-kiosk_add_test(gpio_integration_test SOURCES gpio_lines_test.cpp
+kiosk_add_test(gpio_integration_test SOURCES gpio_lines_test.cpp gpio_no_allocation_test.cpp
   LIBS kiosk_hal_gpio kiosk_input kiosk_test_fake_gpiochip LABELS integration)
 # In the asan preset the sanitizer runtime is not first in the preload list; it works anyway.
 set_tests_properties(gpio_integration_test PROPERTIES ENVIRONMENT
