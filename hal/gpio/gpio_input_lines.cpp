@@ -10,7 +10,8 @@ namespace {
 std::int64_t to_ns(const timespec& ts) { return std::int64_t(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec; }
 
 constexpr short kHangUp = POLLERR | POLLHUP | POLLNVAL;
-constexpr unsigned kReadBatch = 16;  // events per read(); libgpiod's own limit
+constexpr std::size_t kReadBatch = 16;  // events per read(); libgpiod's own limit
+constexpr std::size_t kHeldEdges = 256;  // read and not yet handed out
 
 // Lines are read one after another: merge them into time order, keeping each line's own order.
 // An insertion sort: stable, in place (std::stable_sort takes a heap buffer), and the spans
@@ -30,7 +31,8 @@ GpioInputLines::GpioInputLines(GpioChipConfig config) : config_(std::move(config
   for (const GpioLineConfig& l : config_.lines) names_.push_back(l.key);
   fds_.resize(config_.lines.size());
   active_.assign(config_.lines.size(), 0);
-  pending_.reserve(2 * config_.lines.size());  // a boot edge and a release per line at most
+  // Read edges, and the synthetic ones (boot levels, releases on a loss: two per line at most).
+  held_.reserve(kHeldEdges + 2 * config_.lines.size());
 }
 
 Result<std::unique_ptr<GpioInputLines>> GpioInputLines::open(GpioChipConfig config, std::int64_t now_ns) {
@@ -52,18 +54,17 @@ Status GpioInputLines::connect(std::int64_t now_ns) {
     // A line already active (someone standing there at boot) is reported as an edge now.
     const int level = gpiod_line_get_value(line);
     if (level < 0) ++link_.levels_unknown_at_open;
-    if (level == 1 && !active_[i]) push_pending({now_ns, static_cast<std::uint16_t>(i), true});
+    if (level == 1 && !active_[i]) hold({now_ns, static_cast<std::uint16_t>(i), true});
   }
   chip_ = std::move(*chip);
   link_.connected = true;
   return {};
 }
 
-bool GpioInputLines::push_pending(const LineEvent& e) {
-  if (pending_.size() == pending_.capacity()) return false;  // never grows (see the constructor)
-  pending_.push_back(e);
+void GpioInputLines::hold(const LineEvent& e) {
+  if (held_.size() == held_.capacity()) return;  // never grows (see the constructor)
+  held_.push_back(e);
   active_[e.line] = e.active;
-  return true;
 }
 
 void GpioInputLines::lose(std::int64_t now_ns, const std::string& why) {
@@ -73,59 +74,49 @@ void GpioInputLines::lose(std::int64_t now_ns, const std::string& why) {
   link_.next_retry_ns = now_ns + config_.retry_interval_ns;
   chip_.reset();  // closes the chip and every line fd
   for (std::size_t i = 0; i < active_.size(); ++i)
-    if (active_[i]) push_pending({now_ns, static_cast<std::uint16_t>(i), false});
+    if (active_[i]) hold({now_ns, static_cast<std::uint16_t>(i), false});
 }
 
-std::size_t GpioInputLines::flush_pending(std::span<LineEvent> out) {
-  const std::size_t n = std::min(out.size(), pending_.size());
-  std::copy_n(pending_.begin(), n, out.begin());
-  pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
-  return n;
-}
-
-std::size_t GpioInputLines::read_ready(std::int64_t now_ns, std::span<LineEvent> out) {
-  if (::poll(fds_.data(), fds_.size(), 0) <= 0) return 0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < fds_.size() && n < out.size(); ++i) {
+void GpioInputLines::read_ready(std::int64_t now_ns) {
+  if (::poll(fds_.data(), fds_.size(), 0) <= 0) return;
+  for (std::size_t i = 0; i < fds_.size(); ++i) {
     const short revents = fds_[i].revents;
     if (!(revents & POLLIN)) {
-      if (revents & kHangUp) {
-        lose(now_ns, "line " + names_[i] + " hung up");
-        return n;
-      }
+      if (revents & kHangUp) return lose(now_ns, "line " + names_[i] + " hung up");
       continue;
     }
+    const std::size_t room = kHeldEdges - std::min(kHeldEdges, held_.size());
+    if (room == 0) return;  // the rest waits in the kernel's queue
     gpiod_line_event events[kReadBatch];
-    const unsigned want = static_cast<unsigned>(std::min<std::size_t>(kReadBatch, out.size() - n));
-    const int got = gpiod_line_event_read_fd_multiple(fds_[i].fd, events, want);
-    if (got < 0) {
-      lose(now_ns, "reading line " + names_[i] + ": " + std::strerror(errno));
-      return n;
-    }
-    for (int k = 0; k < got; ++k) {
-      const bool active = events[k].event_type == GPIOD_LINE_EVENT_RISING_EDGE;
-      out[n++] = {to_ns(events[k].ts), static_cast<std::uint16_t>(i), active};
-      active_[i] = active;
-    }
+    const int got = gpiod_line_event_read_fd_multiple(fds_[i].fd, events, static_cast<unsigned>(std::min(room, kReadBatch)));
+    if (got < 0) return lose(now_ns, "reading line " + names_[i] + ": " + std::strerror(errno));
+    for (int k = 0; k < got; ++k)
+      hold({to_ns(events[k].ts), static_cast<std::uint16_t>(i), events[k].event_type == GPIOD_LINE_EVENT_RISING_EDGE});
   }
-  sort_by_time(out.first(n));
+}
+
+std::size_t GpioInputLines::hand_out(std::int64_t now_ns, std::span<LineEvent> out) {
+  sort_by_time(held_);
+  std::size_t n = 0;
+  while (n < out.size() && n < held_.size() && held_[n].timestamp_ns <= now_ns) {
+    out[n] = held_[n];
+    ++n;
+  }
+  held_.erase(held_.begin(), held_.begin() + static_cast<std::ptrdiff_t>(n));
   return n;
 }
 
 Result<std::size_t> GpioInputLines::poll(std::int64_t now_ns, std::span<LineEvent> out) {
-  std::size_t n = flush_pending(out);
   if (!link_.connected && now_ns >= link_.next_retry_ns) {
     if (Status ok = connect(now_ns); ok) {
       ++link_.reconnects;
-      n += flush_pending(out.subspan(n));
     } else {
       link_.last_error = ok.error().message;
       link_.next_retry_ns = now_ns + config_.retry_interval_ns;
     }
   }
-  if (link_.connected) n += read_ready(now_ns, out.subspan(n));
-  if (!link_.connected) n += flush_pending(out.subspan(n));  // releases of a loss just now
-  return n;
+  if (link_.connected) read_ready(now_ns);
+  return hand_out(now_ns, out);
 }
 
 }  // namespace kiosk::hal::gpio

@@ -1,8 +1,9 @@
 // GpioInputLines: hal::InputLines on a GPIO chip through libgpiod 1.6 (the kernel's v1 uAPI).
 // Each line is requested for both edges with its active-low and bias flags; the kernel stamps
 // every edge (CLOCK_MONOTONIC since Linux 5.7) and that stamp is the LineEvent's. poll() polls
-// the event fds with a zero timeout and reads what is there into the caller's span: no
-// blocking, no allocation per event.
+// the event fds with a zero timeout, reads what is there into a buffer made at open, and hands
+// out the edges stamped up to now_ns in time order (the rest, and what does not fit the
+// caller's span, stays for the next call): no blocking, no allocation per event.
 //
 // A chip that goes away (an unplugged GPIO expander: the fds hang up or read ENODEV) is
 // reported in link(), every line that was active gets a release edge (a held button must not
@@ -41,16 +42,16 @@ class GpioInputLines final : public InputLines {
   explicit GpioInputLines(GpioChipConfig config);
   Status connect(std::int64_t now_ns);
   void lose(std::int64_t now_ns, const std::string& why);
-  std::size_t read_ready(std::int64_t now_ns, std::span<LineEvent> out);
-  std::size_t flush_pending(std::span<LineEvent> out);
-  bool push_pending(const LineEvent& e);
+  void read_ready(std::int64_t now_ns);
+  void hold(const LineEvent& e);
+  std::size_t hand_out(std::int64_t now_ns, std::span<LineEvent> out);
 
   GpioChipConfig config_;
   std::vector<std::string> names_;
   ChipHandle chip_;
   std::vector<pollfd> fds_;           // one per line, allocated at open
-  std::vector<char> active_;          // the level last reported per line
-  std::vector<LineEvent> pending_;    // synthetic edges (boot levels, releases on loss), capacity 2 per line
+  std::vector<char> active_;          // the level after the last edge read per line
+  std::vector<LineEvent> held_;       // edges read and not handed out yet, in time order
   GpioLink link_;
 };
 

@@ -68,7 +68,7 @@ void GpioPollOneEdge(benchmark::State& state) {
   for (auto _ : state) {
     ++t;
     rig->chip->inject_edge(2, (t & 1) != 0, t);
-    auto n = rig->lines->poll(0, rig->out);
+    auto n = rig->lines->poll(static_cast<std::int64_t>(t), rig->out);
     edges += n ? *n : 0;
   }
   state.counters["edges_per_poll"] = benchmark::Counter(double(edges) / double(state.iterations()));
@@ -82,7 +82,7 @@ void WriteOneEdge(benchmark::State& state) {
     ++t;
     rig->chip->inject_edge(2, (t & 1) != 0, t);
     state.PauseTiming();
-    (void)rig->lines->poll(0, rig->out);  // drain
+    (void)rig->lines->poll(static_cast<std::int64_t>(t), rig->out);  // drain
     state.ResumeTiming();
   }
 }

@@ -83,6 +83,22 @@ TEST_F(GpioLines, EdgesCarryTheKernelTimestampAndActiveLowMeansPressed) {
   EXPECT_EQ(poll_all(**lines, 7'000 * kMs), 0u);
 }
 
+TEST_F(GpioLines, EdgesAreHandedOutUpToNowAndWhatDoesNotFitWaits) {
+  auto lines = GpioInputLines::open(buttons("/dev/gpiochip3"), 0);
+  ASSERT_TRUE(lines.ok()) << lines.error().message;
+  for (int k = 0; k < 6; ++k) chip_->inject_edge(4, k % 2 == 0, static_cast<std::uint64_t>(100 + k * 10) * kMs);
+  EXPECT_EQ(poll_all(**lines, 125 * kMs), 3u) << "edges at 100, 110, 120 ms";
+  std::array<LineEvent, 2> two{};
+  auto n = (*lines)->poll(500 * kMs, two);
+  ASSERT_TRUE(n.ok());
+  ASSERT_EQ(*n, 2u);
+  EXPECT_EQ(two[0].timestamp_ns, 130 * kMs);
+  EXPECT_EQ(two[1].timestamp_ns, 140 * kMs);
+  ASSERT_EQ(poll_all(**lines, 500 * kMs), 1u);
+  EXPECT_EQ(edges_[0].timestamp_ns, 150 * kMs);
+  EXPECT_FALSE(edges_[0].active);
+}
+
 TEST_F(GpioLines, ChatterThroughTheDebouncerGivesOnePress) {
   auto lines = GpioInputLines::open(buttons("/dev/gpiochip3"), 0);
   ASSERT_TRUE(lines.ok()) << lines.error().message;
