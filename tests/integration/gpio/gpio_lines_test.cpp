@@ -148,6 +148,8 @@ TEST_F(GpioLines, AMissingChipOrLineIsRefusedNamingTheKey) {
   ASSERT_FALSE(by_path.ok());
   EXPECT_NE(by_path.error().message.find("input.chip: no GPIO chip \"/dev/gpiochip9\""), std::string::npos)
       << by_path.error().message;
+  EXPECT_NE(by_path.error().message.find("present: gpiochip3 [fake-kiosk-gpio])"), std::string::npos)
+      << by_path.error().message;
   auto by_label = GpioInputLines::open(buttons("pinctrl-bcm2711"), 0);
   ASSERT_FALSE(by_label.ok());
   EXPECT_NE(by_label.error().message.find("\"pinctrl-bcm2711\""), std::string::npos) << by_label.error().message;
