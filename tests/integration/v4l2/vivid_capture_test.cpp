@@ -12,6 +12,7 @@
 #include <cstring>
 #include <ctime>
 
+#include "fake_v4l2_io.hpp"
 #include "hal/v4l2/v4l2_depth_source.hpp"
 #include "tracking/sensor_pose.hpp"
 #include "tracking/tracker.hpp"
@@ -41,53 +42,106 @@ std::string find_vivid() {
   return "";
 }
 
-TEST(VividCapture, StreamsY16InOrderCountsGapsAndFeedsTheTracker) {
-  const std::string device = find_vivid();
-  if (device.empty()) GTEST_SKIP() << "no vivid capture node (runs in the VM harness: ./dev vm-test)";
+struct CaptureResult {
+  int frames = 0;
+  std::uint64_t last_sequence = 0;
+};
+
+// Reads `want` frames (60 s at most), checking order and stamps, the tracker on each.
+CaptureResult capture(V4l2DepthSource& source, int want, tracking::Tracker& tracker) {
+  tracking::DepthImage image;
+  image.allocate(source.intrinsics());
+  CaptureResult r;
+  std::int64_t last_timestamp = 0;
+  const std::int64_t give_up = monotonic_ns() + 60'000'000'000;  // TCG runs vivid at ~5 fps
+  while (r.frames < want && monotonic_ns() < give_up) {
+    const std::int64_t now = monotonic_ns();
+    auto got = source.read_frame(now, now + 2'000'000'000, image);
+    EXPECT_TRUE(got.ok()) << got.error().message;
+    if (!got) break;
+    if (!*got) continue;
+    if (r.frames > 0) {
+      EXPECT_GT(image.sequence, r.last_sequence) << "frames in order";
+      EXPECT_GT(image.timestamp_ns, last_timestamp) << "monotonic buffer timestamps";
+    }
+    EXPECT_LE(image.timestamp_ns, monotonic_ns()) << "CLOCK_MONOTONIC, not realtime";
+    r.last_sequence = image.sequence;
+    last_timestamp = image.timestamp_ns;
+    (void)tracker.update(image.view());
+    ++r.frames;
+  }
+  return r;
+}
+
+V4l2DepthConfig vivid_config(const std::string& device) {
   V4l2DepthConfig c;
   c.device = device;
   c.pixel_format = V4L2_PIX_FMT_Y16;
   c.fps = 30;
   c.intrinsics = {640, 480, 525.0f, 525.0f, 320.0f, 240.0f};
   c.pose = tracking::sensor_pose_from_mount({0.6f, 2.2f, 0.05f}, 35.0f, 0.0f);
-  auto source = V4l2DepthSource::open(c);
-  ASSERT_TRUE(source.ok()) << source.error().message;
-  auto tracker = tracking::Tracker::create({}, (*source)->intrinsics(), (*source)->pose());
-  ASSERT_TRUE(tracker.ok()) << tracker.error().message;
-  tracking::DepthImage image;
-  image.allocate((*source)->intrinsics());
+  return c;
+}
 
+void check_stream(V4l2DepthSource& source, const std::string& device) {
+  auto tracker = tracking::Tracker::create({}, source.intrinsics(), source.pose());
+  ASSERT_TRUE(tracker.ok()) << tracker.error().message;
   constexpr int kFrames = 40;
-  int frames = 0;
-  std::uint64_t last_sequence = 0;
-  std::int64_t last_timestamp = 0;
-  const std::int64_t give_up = monotonic_ns() + 60'000'000'000;  // TCG runs vivid at ~5 fps
-  while (frames < kFrames && monotonic_ns() < give_up) {
-    const std::int64_t now = monotonic_ns();
-    auto got = (*source)->read_frame(now, now + 2'000'000'000, image);
-    ASSERT_TRUE(got.ok()) << got.error().message;
-    if (!*got) continue;
-    if (frames > 0) {
-      EXPECT_GT(image.sequence, last_sequence) << "frames in order";
-      EXPECT_GT(image.timestamp_ns, last_timestamp) << "monotonic buffer timestamps";
-    }
-    EXPECT_LE(image.timestamp_ns, monotonic_ns()) << "CLOCK_MONOTONIC, not realtime";
-    last_sequence = image.sequence;
-    last_timestamp = image.timestamp_ns;
-    (void)tracker->update(image.view());
-    ++frames;
-  }
-  const V4l2Stats& s = (*source)->stats();
-  std::printf("vivid %s (%s): %d frames, %llu sequence gaps, %llu short, %llu error buffers, %llu timeouts, %.1f fps set\n",
-              device.c_str(), (*source)->stream().card.c_str(), frames, (unsigned long long)s.sequence_gaps,
-              (unsigned long long)s.short_buffers, (unsigned long long)s.error_buffers, (unsigned long long)s.timeouts,
-              (*source)->stream().fps);
+  const CaptureResult r = capture(source, kFrames, *tracker);
+  const V4l2Stats& s = source.stats();
+  std::printf("%s (%s, %s): %d frames, %llu sequence gaps, %llu short, %llu error buffers, %llu timeouts, %.1f fps set\n",
+              device.c_str(), source.stream().driver.c_str(), source.stream().card.c_str(), r.frames,
+              (unsigned long long)s.sequence_gaps, (unsigned long long)s.short_buffers,
+              (unsigned long long)s.error_buffers, (unsigned long long)s.timeouts, source.stream().fps);
   ::testing::Test::RecordProperty("sequence_gaps", std::to_string(s.sequence_gaps));
-  EXPECT_EQ(frames, kFrames);
-  EXPECT_EQ(s.frames, std::uint64_t(frames));
-  EXPECT_EQ(last_sequence + 1, std::uint64_t(frames) + s.sequence_gaps + s.short_buffers + s.error_buffers)
+  EXPECT_EQ(r.frames, kFrames);
+  EXPECT_EQ(s.frames, std::uint64_t(r.frames));
+  EXPECT_EQ(r.last_sequence + 1, std::uint64_t(r.frames) + s.sequence_gaps + s.short_buffers + s.error_buffers)
       << "every sequence number is a frame, a gap or a skipped buffer";
   EXPECT_EQ(tracker->rejected_frames(), 0u);
+}
+
+TEST(VividCapture, StreamsY16InOrderCountsGapsAndFeedsTheTracker) {
+  const std::string device = find_vivid();
+  if (device.empty()) GTEST_SKIP() << "no vivid capture node (runs in the VM harness: ./dev vm-test)";
+  auto source = V4l2DepthSource::open(vivid_config(device));
+  ASSERT_TRUE(source.ok()) << source.error().message;
+  check_stream(**source, device);
+}
+
+// The same checks against the in-memory node of tests/unit/v4l2 streaming a vivid-like Y16
+// with dropped frames, so that the VM run starts from checks that are known to hold.
+TEST(VividCapture, TheChecksHoldOnTheFakeNodeWithDroppedFrames) {
+  test::FakeV4l2Device vivid_like;
+  vivid_like.driver = "vivid";
+  vivid_like.card = "vivid-000-vid-cap";
+  vivid_like.formats = {V4L2_PIX_FMT_YUYV, V4L2_PIX_FMT_Y16};
+  vivid_like.path = "/dev/video0";
+  test::FakeV4l2Io io(vivid_like);
+  // A "driver" that fills a buffer whenever the source polls, and drops every fifth frame.
+  std::vector<std::uint16_t> frame(640 * 480, 2000);
+  struct Driver final : hal::v4l2::V4l2Io {
+    test::FakeV4l2Io* io;
+    std::vector<std::uint16_t>* frame;
+    int n = 0;
+    int open(const char* p, int f) override { return io->open(p, f); }
+    int close(int fd) override { return io->close(fd); }
+    int ioctl(int fd, unsigned long r, void* a) override { return io->ioctl(fd, r, a); }
+    void* mmap(std::size_t l, int fd, off_t o) override { return io->mmap(l, fd, o); }
+    int munmap(void* a, std::size_t l) override { return io->munmap(a, l); }
+    int poll(pollfd* fds, nfds_t c, int t) override {
+      if (++n % 5 == 0) io->skip_sequence(1);
+      io->deliver(*frame, monotonic_ns());
+      return io->poll(fds, c, t);
+    }
+  };
+  Driver driver;
+  driver.io = &io;
+  driver.frame = &frame;
+  auto driven = V4l2DepthSource::open(vivid_config("/dev/video0"), driver);
+  ASSERT_TRUE(driven.ok()) << driven.error().message;
+  check_stream(**driven, "/dev/video0");
+  EXPECT_GT((*driven)->stats().sequence_gaps, 0u);
 }
 
 }  // namespace
