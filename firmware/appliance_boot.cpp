@@ -113,6 +113,7 @@ Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& optio
   p.content = std::move(*content);
   auto roles = line_roles(p.board.config, p.content.map.view());
   if (!roles) return roles.error();
+  p.lamps = std::make_unique<Lamps>(p.board.config, *roles);
   p.buttons = std::make_unique<ButtonPanel>(p.board.config, std::move(*roles));
   phase.done("config_and_content");
   const BoardOptions board_options{options.fast, options.scenario};

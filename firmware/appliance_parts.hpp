@@ -10,6 +10,7 @@
 #include "firmware/board/board.hpp"
 #include "firmware/guide/button_panel.hpp"
 #include "firmware/guide/guide.hpp"
+#include "firmware/guide/lamps.hpp"
 #include "firmware/loop/stage_timer.hpp"
 #include "firmware/loop/tick_loop.hpp"
 #include "firmware/report/frame_recorder.hpp"
@@ -42,6 +43,7 @@ struct ApplianceParts {
   RunReport report;
   ReportRecorder recorder;  // the Guide's observer, into `report`
   std::unique_ptr<ButtonPanel> buttons;
+  std::unique_ptr<Lamps> lamps;  // drives board.outputs when the board has lamps
   std::unique_ptr<Guide> guide;
 
   std::unique_ptr<VisitorFeed> visitor;

@@ -30,6 +30,7 @@ class TickRunner {
 
  private:
   void hear(StateInputs& in);
+  void light(std::int64_t now_ns);
   Status submit(const render::RenderFrame& frame);
 
   ApplianceParts& p_;
@@ -38,7 +39,16 @@ class TickRunner {
   std::uint64_t tick_ = 0;
   VisitorSnapshot visitor_;
   render::CharacterPose pose_;
+  bool listening_ = false;  // the recogniser is told to listen this tick
 };
+
+// The lamps for the state just decided; a lost chip is said once (the backend retries).
+void TickRunner::light(std::int64_t now_ns) {
+  if (!board_.outputs) return;
+  const GuideStateMachine& m = guide_.machine();
+  if (Status s = p_.lamps->update(*board_.outputs, m.state(), m.wants_speech(), listening_, now_ns); !s)
+    std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
+}
 
 // Speech hand-off: tell the worker when to listen, take what it heard.
 void TickRunner::hear(StateInputs& in) {
@@ -49,7 +59,9 @@ void TickRunner::hear(StateInputs& in) {
   w->set_presence(in.present);
   // Always listening only while a request makes sense and the guide is not speaking itself
   // (the sim has no echo, a real room does: there is no echo canceller yet).
-  w->set_always_listening(board_.config.listen_mode == "presence" && m.wants_speech() && m.state() != GuideState::kExplain);
+  const bool always = board_.config.listen_mode == "presence" && m.wants_speech() && m.state() != GuideState::kExplain;
+  w->set_always_listening(always);
+  listening_ = p_.buttons->talk_held() || (always && in.present);
   while (auto e = w->poll()) {
     const bool heard = e->kind == SpeechEvent::Kind::heard;
     if (heard) in.heard_destination = e->destination;
@@ -82,6 +94,7 @@ Status TickRunner::tick(std::int64_t now_ns) {
   hear(in);
   t.end(Stage::kSpeech);
   guide_.decide(tick_, in, board_.speaker.get(), now_ns);
+  light(now_ns);
   t.end(Stage::kState);
   guide_.plan(tick_, visitor_);
   t.end(Stage::kPlanner);
@@ -121,6 +134,11 @@ void finish_report(ApplianceParts& p, std::uint64_t ticks, double wall_s) {
   for (std::size_t s = 0; s < kStageCount; ++s) r.stages[s] = p.timer->summary(static_cast<Stage>(s));
   r.tracking_max_us = p.visitor->max_track_us();
   r.tracking_frames = p.visitor->frames();
+  const std::int64_t end_ns = p.board.clock->now_ns();
+  for (std::size_t i = 0; p.board.outputs && i < p.board.config.outputs.size(); ++i) {
+    const LampUse u = p.lamps->use(i, end_ns);
+    r.lamps.push_back({p.board.config.outputs[i].name, u.switched_on, static_cast<double>(u.on_ns) * 1e-9});
+  }
   r.tracking_truth = p.board.checks->tracking_truth();
   r.sentences_spoken = p.guide->voice().sentences_spoken();
   r.voice_ready = p.guide->voice().ready();

@@ -5,7 +5,7 @@
 //
 // Opening happens in two halves so boot can run them side by side: the display (its GL context
 // becomes current on the calling thread, which must be the tick's thread) and the devices
-// (input lines, depth sensor, microphone, speaker).
+// (input lines, lamps, depth sensor, microphone, speaker).
 #pragma once
 
 #include <filesystem>
@@ -20,6 +20,7 @@
 #include "hal/depth_source.hpp"
 #include "hal/display.hpp"
 #include "hal/input_lines.hpp"
+#include "hal/output_lines.hpp"
 #include "hal/service_notifier.hpp"
 
 namespace kiosk::firmware {
@@ -38,6 +39,7 @@ struct Board {
   std::unique_ptr<hal::ServiceNotifier> notifier;
   std::unique_ptr<hal::Display> display;
   std::unique_ptr<hal::InputLines> lines;
+  std::unique_ptr<hal::OutputLines> outputs;     // null: the board has no lamps
   std::unique_ptr<hal::DepthSource> depth;
   std::unique_ptr<hal::AudioSource> microphone;  // null: the board has none (buttons only)
   std::unique_ptr<hal::AudioSink> speaker;       // null: the guide explains silently
@@ -50,7 +52,7 @@ struct Board {
 void open_clock_and_notifier(Board& board, const BoardOptions& options);
 // The display; its GL context is current on the calling thread afterwards.
 Status open_display(Board& board);
-// Input lines, depth sensor, microphone and speaker.
+// Input lines, lamps, depth sensor, microphone and speaker.
 Status open_devices(Board& board, const BoardOptions& options);
 
 }  // namespace kiosk::firmware

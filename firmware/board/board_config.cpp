@@ -21,13 +21,30 @@ void read_display(TomlReader& r, BoardConfig& c) {
   c.budget_share = r.number("loop.budget_share", c.budget_share, {0.1, 1.0});
 }
 
+// A line's place on its GPIO chip; with a gpio backend exactly one of offset / chip_line.
+GpioWiring read_wiring(TomlReader& line, const toml::table* where, bool gpio, bool input) {
+  GpioWiring w;
+  w.offset = static_cast<int>(line.number("offset", -1, {-1, 4095}));
+  w.chip_line = line.string("chip_line", "");
+  w.active_low = line.boolean("active_low", false);
+  if (input) w.bias = line.string("bias", w.bias, {"as-is", "disable", "pull-up", "pull-down"});
+  if (line.ok() && gpio && (w.offset >= 0) == !w.chip_line.empty())
+    line.fail(where, "offset", "give exactly one of offset and chip_line (the line's name on the chip)");
+  return w;
+}
+
 Status read_lines(TomlReader& r, BoardConfig& c) {
-  c.input_backend = r.string("input.backend", c.input_backend, {"sim"});
+  c.input_backend = r.string("input.backend", c.input_backend, {"sim", "gpio"});
+  c.input_chip = r.string("input.chip", "");
+  c.gpio_retry_s = r.number("input.retry_s", c.gpio_retry_s, {0.01, 600});
+  if (r.ok() && c.input_backend == "gpio" && c.input_chip.empty())
+    r.fail(nullptr, "input.chip", "missing (backend \"gpio\" needs the chip: a path, a /dev name or its label)");
   double debounce_ms = r.number("input.debounce_ms", 20, {0, 2000});
   auto tables = r.tables("input.line");
   for (std::size_t i = 0; i < tables.size(); ++i) {
     TomlReader line = r.nested(*tables[i], "input.line[" + std::to_string(i) + "]");
-    InputLineConfig l{line.string("name", ""), line.number("debounce_ms", debounce_ms, {0, 2000})};
+    InputLineConfig l{line.string("name", ""), line.number("debounce_ms", debounce_ms, {0, 2000}), {}};
+    l.gpio = read_wiring(line, tables[i], c.input_backend == "gpio", true);
     if (line.ok() && l.name.empty()) line.fail(tables[i], "name", "missing (every line needs a name)");
     if (line.ok() && c.line_index(l.name) >= 0) line.fail(tables[i], "name", "\"" + l.name + "\" is named twice");
     if (!line.ok()) return line.error();
@@ -36,8 +53,38 @@ Status read_lines(TomlReader& r, BoardConfig& c) {
   return {};
 }
 
+Status read_outputs(TomlReader& r, BoardConfig& c) {
+  c.output_backend = r.string("output.backend", c.output_backend, {"sim", "gpio", "none"});
+  c.output_chip = r.string("output.chip", c.input_chip);
+  if (r.ok() && c.output_backend == "gpio" && c.output_chip.empty())
+    r.fail(nullptr, "output.chip", "missing (backend \"gpio\" needs the chip)");
+  auto tables = r.tables("output.line");
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    TomlReader line = r.nested(*tables[i], "output.line[" + std::to_string(i) + "]");
+    OutputLineConfig o{line.string("name", ""), read_wiring(line, tables[i], c.output_backend == "gpio", false)};
+    const bool backlight = o.name.rfind("backlight:", 0) == 0;
+    if (line.ok() && o.name != "listening" && !backlight)
+      line.fail(tables[i], "name", "\"" + o.name + "\" is neither \"listening\" nor \"backlight:<input line>\"");
+    if (line.ok() && backlight && c.line_index(o.name.substr(10)) < 0)
+      line.fail(tables[i], "name", "\"" + o.name + "\": the board has no input line \"" + o.name.substr(10) + "\"");
+    for (const OutputLineConfig& other : c.outputs)
+      if (line.ok() && other.name == o.name) line.fail(tables[i], "name", "\"" + o.name + "\" is named twice");
+    if (!line.ok()) return line.error();
+    c.outputs.push_back(o);
+  }
+  return {};
+}
+
 void read_depth(TomlReader& r, BoardConfig& c) {
-  c.depth_backend = r.string("depth.backend", c.depth_backend, {"sim"});
+  c.depth_backend = r.string("depth.backend", c.depth_backend, {"sim", "v4l2"});
+  c.depth_device = r.string("depth.device", "");
+  if (r.ok() && c.depth_backend == "v4l2" && c.depth_device.empty())
+    r.fail(nullptr, "depth.device", "missing (backend \"v4l2\" needs the node: a path or a /dev/v4l/by-id name)");
+  c.depth_format = r.string("depth.format", c.depth_format, {"Z16", "Y16"});
+  c.depth_fps = static_cast<int>(r.number("depth.fps", c.depth_fps, {1, 300}));
+  c.depth_buffers = static_cast<int>(r.number("depth.buffers", c.depth_buffers, {2, 32}));
+  c.depth_units_mm = r.number("depth.depth_units_mm", c.depth_units_mm, {0.001, 1000});
+  c.depth_retry_s = r.number("depth.retry_s", c.depth_retry_s, {0.01, 600});
   tracking::DepthIntrinsics& in = c.depth_intrinsics;
   in.width_px = static_cast<int>(r.number("depth.width_px", in.width_px, {16, 4096}));
   in.height_px = static_cast<int>(r.number("depth.height_px", in.height_px, {16, 4096}));
@@ -94,6 +141,7 @@ Result<BoardConfig> parse_board_config(std::string_view toml_text, const std::st
   if (r.ok() && c.name.empty()) r.fail(&*root, "board.name", "missing (every board has a name)");
   read_display(r, c);
   if (Status s = read_lines(r, c); !s) return s.error();
+  if (Status s = read_outputs(r, c); !s) return s.error();
   read_depth(r, c);
   read_tracking(r, c);
   read_audio_and_guide(r, c);

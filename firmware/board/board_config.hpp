@@ -13,9 +13,26 @@
 
 namespace kiosk::firmware {
 
+// Where a line is on a GPIO chip (input.backend / output.backend = "gpio"): its offset or its
+// name on the chip, active-low, and (inputs) the pull resistor.
+struct GpioWiring {
+  int offset = -1;           // -1: by chip_line
+  std::string chip_line;     // the line's name on the chip ("BTN_SELECT")
+  bool active_low = false;
+  std::string bias = "as-is";  // "as-is", "disable", "pull-up", "pull-down"
+};
+
 struct InputLineConfig {
   std::string name;         // "up", "down", "select", "back", "talk", "presence", "dest:<id>"
   double debounce_ms = 20;
+  GpioWiring gpio;
+};
+
+// A lamp: "listening" (lit while the recogniser listens) or "backlight:<input line>" (lit
+// while that button does something).
+struct OutputLineConfig {
+  std::string name;
+  GpioWiring gpio;
 };
 
 struct BoardConfig {
@@ -30,12 +47,27 @@ struct BoardConfig {
   double fps = 30;
   double budget_share = 0.8;
 
-  std::string input_backend = "sim";
+  std::string input_backend = "sim";  // or "gpio"
   std::vector<InputLineConfig> lines;
+  std::string input_chip;             // gpio: a path, a /dev name or the chip's label
+  double gpio_retry_s = 1.0;          // gpio: a lost chip is reopened this often
 
-  std::string depth_backend = "sim";
+  std::string output_backend = "none";  // "sim" (recorded), "gpio" or "none"
+  std::vector<OutputLineConfig> outputs;
+  std::string output_chip;              // gpio
+
+
+  std::string depth_backend = "sim";  // or "v4l2"
   tracking::DepthIntrinsics depth_intrinsics;
   tracking::SensorPose depth_pose;
+  // v4l2: the node (a path or a /dev/v4l/by-id name), its 16-bit format, rate, ring of
+  // buffers and mm per count.
+  std::string depth_device;
+  std::string depth_format = "Z16";
+  int depth_fps = 30;
+  int depth_buffers = 4;
+  double depth_units_mm = 1.0;
+  double depth_retry_s = 1.0;
 
   int min_blob_pixels = 400;
   double presence_on_s = 0.5;

@@ -2,10 +2,13 @@
 // opening lives in its own board_<backend>.cpp; this file only dispatches.
 #include "firmware/board/board.hpp"
 #include "firmware/board/board_alsa.hpp"
+#include "firmware/board/board_gpio.hpp"
 #include "firmware/board/board_sim.hpp"
+#include "firmware/board/board_v4l2.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 #include "hal/clock/sim_clock.hpp"
 #include "hal/display_offscreen/offscreen_display.hpp"
+#include "hal/sim/sim_output_lines.hpp"
 #include "hal/systemd_notify/systemd_notifier.hpp"
 
 namespace kiosk::firmware {
@@ -24,9 +27,27 @@ Status open_display(Board& board) {
   return {};
 }
 
+namespace {
+
+std::vector<std::string> output_names(const BoardConfig& c) {
+  std::vector<std::string> names;
+  for (const OutputLineConfig& o : c.outputs) names.push_back(o.name);
+  return names;
+}
+
+}  // namespace
+
 Status open_devices(Board& board, const BoardOptions& options) {
-  if (board_uses_sim(board.config))
+  const BoardConfig& c = board.config;
+  if (board_uses_sim(c))
     if (Status s = open_sim_devices(board, options.scenario); !s) return s;
+  if (c.input_backend == "gpio")
+    if (Status s = open_gpio_inputs(board, board.clock->now_ns()); !s) return s;
+  if (c.output_backend == "gpio")
+    if (Status s = open_gpio_outputs(board); !s) return s;
+  if (c.output_backend == "sim") board.outputs = std::make_unique<hal::sim::SimOutputLines>(output_names(c));
+  if (c.depth_backend == "v4l2")
+    if (Status s = open_v4l2_depth(board); !s) return s;
   return open_alsa_audio(board);
 }
 

@@ -71,12 +71,16 @@ Status open_sim_devices(Board& board, const std::filesystem::path& scenario_file
   auto loaded = hal::sim::load_scenario(scenario_file);
   if (!loaded) return loaded.error();
   auto scenario = std::make_shared<const hal::sim::Scenario>(std::move(*loaded));
-  auto lines = hal::sim::SimInputLines::create(*scenario, line_names(c));
-  if (!lines) return lines.error();
-  board.lines = std::move(*lines);
-  auto depth = hal::sim::SimDepthSource::create(*scenario, c.depth_intrinsics, c.depth_pose);
-  if (!depth) return depth.error();
-  board.depth = std::move(*depth);
+  if (c.input_backend == "sim") {
+    auto lines = hal::sim::SimInputLines::create(*scenario, line_names(c));
+    if (!lines) return lines.error();
+    board.lines = std::move(*lines);
+  }
+  if (c.depth_backend == "sim") {
+    auto depth = hal::sim::SimDepthSource::create(*scenario, c.depth_intrinsics, c.depth_pose);
+    if (!depth) return depth.error();
+    board.depth = std::move(*depth);
+  }
   if (c.audio_capture_backend == "sim") {
     auto mic = hal::sim::SimAudioSource::create(*scenario);
     if (!mic) return mic.error();

@@ -52,6 +52,9 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
                            {"legs", legs}});
   }
   j["tracking"] = {{"frames", r.tracking_frames}, {"max_us", r.tracking_max_us}};
+  nlohmann::json lamps = nlohmann::json::array();
+  for (const LampEntry& l : r.lamps) lamps.push_back({{"name", l.name}, {"switched_on", l.switched_on}, {"on_s", l.on_s}});
+  j["lamps"] = lamps;
   if (r.tracking_truth.samples > 0)
     j["tracking"]["truth"] = {{"samples", r.tracking_truth.samples},
                               {"error_mean_cm", r.tracking_truth.error_sum_cm / r.tracking_truth.samples},

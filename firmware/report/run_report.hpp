@@ -53,6 +53,13 @@ struct SpeechEntry {
   float confidence = 0;
 };
 
+// A lamp of the board (hal::OutputLines) over the run: as the guide drove it.
+struct LampEntry {
+  std::string name;
+  std::uint32_t switched_on = 0;
+  double on_s = 0;
+};
+
 struct RunReport {
   double first_frame_ms = 0;
   std::vector<std::pair<std::string, double>> boot_ms;  // phase -> ms since process start
@@ -70,6 +77,7 @@ struct RunReport {
   bool voice_ready = false, speech_ready = false;
   std::string speech_error;
   std::uint64_t tracking_frames = 0;
+  std::vector<LampEntry> lamps;
   std::uint64_t watchdog_pings = 0;
   double wall_s = 0;
   std::string board, device;

@@ -15,3 +15,15 @@ kiosk_add_test(gpio_integration_test SOURCES gpio_lines_test.cpp gpio_no_allocat
 # In the asan preset the sanitizer runtime is not first in the preload list; it works anyway.
 set_tests_properties(gpio_integration_test PROPERTIES ENVIRONMENT
   "LD_PRELOAD=libumockdev-preload.so.0;ASAN_OPTIONS=verify_asan_link_order=0")
+
+# The whole appliance on a board whose buttons, presence sensor and lamps are on the emulated
+# chip: guide-appliance's main (renamed) in a process holding the chip, driven by the main
+# scenario's presses (appliance_on_fake_gpio.cpp).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/firmware/main.cpp DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  PROPERTIES COMPILE_DEFINITIONS main=guide_appliance_main)
+kiosk_add_program(appliance-on-fake-gpio
+  SOURCES appliance_on_fake_gpio.cpp ${PROJECT_SOURCE_DIR}/firmware/main.cpp $<TARGET_OBJECTS:kiosk_alloc_counter>
+  LIBS kiosk_firmware kiosk_test_fake_gpiochip)
+kiosk_add_test(gpio_appliance_test SOURCES appliance_gpio_test.cpp LIBS nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(gpio_appliance_test appliance-on-fake-gpio default_motion default_map)
+set_tests_properties(gpio_appliance_test PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
