@@ -21,13 +21,13 @@ const std::string kScenario = std::string(KIOSK_SOURCE_DIR) + "/tests/scenarios/
 // The default content (build/data); KIOSK_CONTENT_DIR points elsewhere (a checkout's build).
 const std::string kContent = std::getenv("KIOSK_CONTENT_DIR") ? std::getenv("KIOSK_CONTENT_DIR") : std::string(KIOSK_BUILD_DIR) + "/data";
 
-struct Run {
+struct ProgramRun {
   int exit_code = -1;
   std::string output;
 };
 
-Run run(const std::string& args) {
-  Run r;
+ProgramRun run(const std::string& args) {
+  ProgramRun r;
   const std::string command = "LD_PRELOAD=libumockdev-preload.so.0 " + kProgram + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -47,7 +47,7 @@ std::filesystem::path scratch(const std::string& name) {
 
 TEST(GpioAppliance, TheMainVisitRunsOnEmulatedButtonsPresenceAndLamps) {
   const auto dir = scratch("main-visit");
-  const Run r = run("--board " + kBoard + " --content " + kContent + " --scenario " + kScenario +
+  const ProgramRun r = run("--board " + kBoard + " --content " + kContent + " --scenario " + kScenario +
                     " --fast --report " + (dir / "report.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(dir / "report.json");
@@ -77,7 +77,7 @@ TEST(GpioAppliance, AMissingChipIsRefusedAtBootNamingTheKey) {
   text.replace(text.find("chip = \"kiosk-buttons\""), 22, "chip = \"pinctrl-bcm2711\"");
   const auto board = dir / "board.toml";
   std::ofstream(board) << text;
-  const Run r = run("--board " + board.string() + " --content " + kContent + " --scenario " + kScenario + " --fast");
+  const ProgramRun r = run("--board " + board.string() + " --content " + kContent + " --scenario " + kScenario + " --fast");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("board.toml: input.chip: no GPIO chip \"pinctrl-bcm2711\""), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("present: gpiochip0 [kiosk-buttons]"), std::string::npos) << r.output;
