@@ -3,5 +3,4 @@
 pkg_check_modules(LIBGPIOD REQUIRED IMPORTED_TARGET GLOBAL libgpiod>=1.6)
 
 add_library(kiosk_hal_gpio gpio_chip.cpp gpio_input_lines.cpp gpio_output_lines.cpp)
-target_include_directories(kiosk_hal_gpio PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/hal/include)
-target_link_libraries(kiosk_hal_gpio PUBLIC kiosk_core kiosk_input PkgConfig::LIBGPIOD PRIVATE kiosk_options)
+target_link_libraries(kiosk_hal_gpio PUBLIC kiosk_hal PkgConfig::LIBGPIOD PRIVATE kiosk_options)

@@ -1,4 +1,4 @@
-#include "sim_output_lines.hpp"
+#include "hal/sim/sim_output_lines.hpp"
 
 namespace kiosk::hal::sim {
 

@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "sim/sim_output_lines.hpp"
+#include "hal/sim/sim_output_lines.hpp"
 
 namespace kiosk::hal::sim {
 namespace {
