@@ -134,9 +134,12 @@ void KmsPresenter::leave_outage() {
 }
 
 void KmsPresenter::try_regain_master() {
-  if (outage_frames_ % kMasterRetryFrames != 1) return;  // the 1st, 16th, 31st... frame
-  if (io_.set_master() == 0) state_ = OutputState::kNeedModeset;  // another master may have
-}                                                                    // changed the CRTC
+  const std::int64_t now = io_.now_ns();
+  if (outage_frames_ > 1 && now - last_master_try_ns_ < kMasterRetryNs) return;
+  last_master_try_ns_ = now;
+  // Another master may have changed the CRTC meanwhile: modeset, not flip.
+  if (io_.set_master() == 0) state_ = OutputState::kNeedModeset;
+}
 
 void KmsPresenter::handle_hotplug(int events) {
   stats_.hotplug_events += static_cast<std::uint64_t>(events);

@@ -165,11 +165,11 @@ TEST(KmsPresenter, LostMasterIsSurvivedBySetMasterRetries) {
   r.frames(1);
   EXPECT_EQ(r.presenter.outage_cause(), OutageCause::kMasterLost);
   r.io.next_flip_result = 0;
-  r.frames(40);
-  EXPECT_EQ(r.io.master_calls, 3);  // outage frames 1, 16, 31
+  r.frames(40);  // 33.3 ms apart: a retry at once, then every 500 ms (outage frames 1, 17, 33)
+  EXPECT_EQ(r.io.master_calls, 3);
   EXPECT_EQ(r.presenter.state(), OutputState::kOutage);
   r.io.set_master_result = 0;
-  r.frames(16);  // the next retry (frame 46) succeeds, the frame after modesets
+  r.frames(17);  // the next retry (outage frame 49) succeeds, the frame after modesets
   EXPECT_EQ(r.presenter.state(), OutputState::kActive);
   EXPECT_EQ(r.io.modesets, 2);
   EXPECT_EQ(r.presenter.stats().outages, 1u);
