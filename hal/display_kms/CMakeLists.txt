@@ -4,7 +4,7 @@
 # benchmark link only that.
 pkg_check_modules(KMS REQUIRED IMPORTED_TARGET egl glesv2 gbm libdrm libudev)
 
-add_library(kiosk_display_kms_logic output_pick.cpp mounting.cpp kms_presenter.cpp)
+add_library(kiosk_display_kms_logic output_pick.cpp mounting.cpp kms_presenter.cpp kms_options.cpp)
 target_include_directories(kiosk_display_kms_logic
   PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/hal/include)
 target_link_libraries(kiosk_display_kms_logic PUBLIC kiosk_core PRIVATE kiosk_options)

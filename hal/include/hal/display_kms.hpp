@@ -66,6 +66,13 @@ class KmsDisplay : public Display {
   virtual std::string output_name() const = 0;
 };
 
+// Board values to options (for board.toml's [display]); the error says what is accepted, and
+// the caller prefixes the file, line and key.
+Result<Rotation> kms_rotation_from_degrees(int degrees);      // 0, 90, 180, 270
+Result<KmsApi> kms_api_from_name(const std::string& name);    // "auto", "atomic", "legacy"
+// "1920x1080@60", "1920x1080" (highest refresh) or "preferred" into width/height/refresh.
+Status kms_mode_from_text(const std::string& text, KmsDisplayOptions& options);
+
 // Opens everything; an error names the device, connector or mode asked for and, when a
 // connector is absent, lists the ones that exist.
 Result<std::unique_ptr<KmsDisplay>> open_kms_display(const KmsDisplayOptions& options);
