@@ -43,7 +43,7 @@ Status KmsPresenter::present() {
       io_.release_buffer(buffer);
       ++stats_.frames_dropped_outage;
       ++outage_frames_;
-      if (cause_ == OutageCause::kMasterLost) try_regain_master();
+      retry_output();
       break;
     case OutputState::kNeedModeset: modeset_with(buffer); break;
     case OutputState::kActive:
@@ -116,7 +116,7 @@ void KmsPresenter::modeset_with(ScanoutBuffer buffer) {
 }
 
 void KmsPresenter::enter_outage(OutageCause cause, int error) {
-  if (state_ != OutputState::kOutage) {
+  if (cause_ == OutageCause::kNone) {  // counted once, however many retries fail
     ++stats_.outages;
     outage_start_ns_ = io_.now_ns();
     outage_frames_ = 0;
@@ -131,14 +131,18 @@ void KmsPresenter::enter_outage(OutageCause cause, int error) {
 void KmsPresenter::leave_outage() {
   stats_.outage_ns += io_.now_ns() - outage_start_ns_;
   cause_ = OutageCause::kNone;
+  outage_frames_ = 0;
 }
 
-void KmsPresenter::try_regain_master() {
+void KmsPresenter::retry_output() {
+  // A connector that is gone or has no fitting mode waits for the next uevent.
+  if (cause_ != OutageCause::kMasterLost && cause_ != OutageCause::kFlipFailed) return;
   const std::int64_t now = io_.now_ns();
-  if (outage_frames_ > 1 && now - last_master_try_ns_ < kMasterRetryNs) return;
-  last_master_try_ns_ = now;
+  if (outage_frames_ > 1 && now - last_retry_ns_ < kRetryNs) return;
+  last_retry_ns_ = now;
   // Another master may have changed the CRTC meanwhile: modeset, not flip.
-  if (io_.set_master() == 0) state_ = OutputState::kNeedModeset;
+  if (cause_ == OutageCause::kFlipFailed || io_.set_master() == 0)
+    state_ = OutputState::kNeedModeset;
 }
 
 void KmsPresenter::handle_hotplug(int events) {

@@ -8,7 +8,8 @@
 //   hotplug            the connector gone: outage (frames rendered and dropped, the loop keeps
 //                      its period); back with a mode of the surface's size: modeset again
 //   lost master        a flip or modeset answering EACCES/EPERM: outage, drmSetMaster retried
-//                      at most every kMasterRetryNs (first at once), then modeset again
+//                      at most every kRetryNs (first at once), then modeset again; a flip
+//                      or modeset failing otherwise (EINVAL...) retries the modeset as often
 // Nothing here allocates per frame; probing (on a hotplug event) does.
 #pragma once
 
@@ -31,7 +32,7 @@ enum class OutageCause { kNone, kDisconnected, kMasterLost, kFlipFailed, kNoMode
 
 class KmsPresenter {
  public:
-  static constexpr std::int64_t kMasterRetryNs = 500'000'000;
+  static constexpr std::int64_t kRetryNs = 500'000'000;
 
   // `output` was picked on the device at open; `request` is what the board asked for, used to
   // pick the mode again after a hotplug (the surface's size must stay the same).
@@ -60,7 +61,7 @@ class KmsPresenter {
   void complete_flip(std::int64_t completed_ns);
   void enter_outage(OutageCause cause, int error);
   void leave_outage();
-  void try_regain_master();
+  void retry_output();
   int refresh_timeout_ms() const;
 
   KmsIo& io_;
@@ -72,7 +73,7 @@ class KmsPresenter {
   ScanoutBuffer pending_;
   bool seen_disconnected_ = false;
   std::int64_t outage_start_ns_ = 0;
-  std::int64_t last_master_try_ns_ = 0;
+  std::int64_t last_retry_ns_ = 0;
   std::uint64_t outage_frames_ = 0;
   KmsStats stats_;
   std::string last_problem_;

@@ -179,15 +179,35 @@ TEST(KmsPresenter, LostMasterIsSurvivedBySetMasterRetries) {
 TEST(KmsPresenter, FailedFirstModesetIsAnOutageNotACrash) {
   Rig r;
   r.io.next_modeset_result = -EINVAL;
-  r.frames(2);
-  EXPECT_EQ(r.presenter.state(), OutputState::kOutage);
+  r.frames(2);  // frame 1 fails its modeset; frame 2 is dropped and schedules a retry
+  EXPECT_EQ(r.presenter.state(), OutputState::kNeedModeset);
+  EXPECT_EQ(r.presenter.outage_cause(), OutageCause::kFlipFailed);
   EXPECT_EQ(r.presenter.stats().first_flip_ns, -1);
+  EXPECT_FALSE(r.presenter.stats().on_screen);
   EXPECT_NE(r.presenter.last_problem().find("Invalid argument"), std::string::npos);
   EXPECT_EQ(r.io.locked_count(), 0);
   r.io.next_modeset_result = 0;
   r.replug();
   r.frames(1);
   EXPECT_EQ(r.presenter.state(), OutputState::kActive);
+}
+
+TEST(KmsPresenter, AFailedFlipIsRetriedByAModesetEvery500Ms) {
+  Rig r;
+  r.frames(3);
+  r.io.next_flip_result = -EINVAL;
+  r.io.next_modeset_result = -EINVAL;
+  r.frames(1);
+  EXPECT_EQ(r.presenter.outage_cause(), OutageCause::kFlipFailed);
+  r.frames(20);  // retries at outage frames 1 and 17, each a failed modeset
+  EXPECT_EQ(r.io.modesets, 3);
+  EXPECT_EQ(r.presenter.stats().outages, 1u);  // still the one outage
+  r.io.next_flip_result = 0;
+  r.io.next_modeset_result = 0;
+  r.frames(17);
+  EXPECT_EQ(r.presenter.state(), OutputState::kActive);
+  EXPECT_EQ(r.io.modesets, 4);
+  EXPECT_EQ(r.presenter.stats().outages, 1u);
 }
 
 TEST(KmsPresenter, SettleCompletesThePendingFlip) {
