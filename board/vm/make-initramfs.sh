@@ -2,7 +2,8 @@
 # make-initramfs.sh OUT.cpio SUITE BIN_DIR: the VM's whole root file system as one initramfs.
 #   busybox (static), /init (init.sh), the suite's guest script as /suite.sh, the suite's
 #   programs from BIN_DIR with their ldd closure, Mesa's EGL vendor (libEGL_mesa + glvnd's
-#   50_mesa.json) and DRI drivers (kms_swrast, swrast) with their closure, the suite's data
+#   50_mesa.json) and DRI drivers (kms_swrast, swrast) with their closure when a program
+#   links libEGL, the suite's data
 #   files, and the kernel modules the suite names with their dependencies (modprobe
 #   --show-depends against the installed linux-image-amd64), in load order.
 # The suite file says what it needs in header lines:  # modules: bochs
@@ -38,12 +39,15 @@ install -m 755 "$here/init.sh" "$stage/init"
 install -m 755 "$suite" "$stage/suite.sh"
 for p in $(header programs); do copy_with_libs "$bin_dir/$p"; cp "$bin_dir/$p" "$stage/usr/bin/$p"; done
 
-# Mesa: glvnd picks libEGL_mesa from its JSON; libgbm loads the DRI driver (kms_swrast).
+# Mesa, when a program uses EGL: glvnd picks libEGL_mesa from its JSON; libgbm loads the DRI
+# driver (kms_swrast on a KMS card, swrast surfaceless).
 multiarch=/usr/lib/x86_64-linux-gnu
-copy_with_libs "$multiarch/libEGL_mesa.so.0"
-copy_file /usr/share/glvnd/egl_vendor.d/50_mesa.json
-copy_with_libs "$multiarch/dri/kms_swrast_dri.so"
-ln -f "$stage$multiarch/dri/kms_swrast_dri.so" "$stage$multiarch/dri/swrast_dri.so"  # one megadriver
+if [ -e "$stage$multiarch/libEGL.so.1" ]; then
+  copy_with_libs "$multiarch/libEGL_mesa.so.0"
+  copy_file /usr/share/glvnd/egl_vendor.d/50_mesa.json
+  copy_with_libs "$multiarch/dri/kms_swrast_dri.so"
+  ln -f "$stage$multiarch/dri/kms_swrast_dri.so" "$stage$multiarch/dri/swrast_dri.so"  # one megadriver
+fi
 for f in $(header data); do copy_file "$f"; done
 
 # Kernel modules in dependency order.
