@@ -19,5 +19,5 @@ echo "VM-UPTIME atomic-done $(cut -d' ' -f1 /proc/uptime)"
 kms_vm_check --name legacy --api legacy --mode 640x480 --frames 10 --capture 3 \
   --unplug-at 5 --unplug-frames 2 || rc=1
 echo "VM-UPTIME legacy-done $(cut -d' ' -f1 /proc/uptime)"
-kms_vm_check --name rotated --mode 640x480 --rotation 90 --mirror --frames 3 --capture 2 || rc=1
+kms_vm_check --name rotated --mode 640x480 --rotation 90 --mirror --frames 6 --capture 2 || rc=1
 exit $rc

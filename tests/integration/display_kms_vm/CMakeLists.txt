@@ -2,7 +2,7 @@
 # by board/vm/vm-test.sh, which builds the initramfs and collects the VMTEST lines from the
 # serial console. Label "vm": skipped (exit 77) where qemu or the kernel image is missing.
 kiosk_add_program(kms_vm_check
-  SOURCES kms_vm_check.cpp scanout_reader.cpp
+  SOURCES kms_vm_check.cpp scanout_reader.cpp malloc_counter.cpp
   LIBS kiosk_hal_display_kms kiosk_display_offscreen kiosk_render kiosk_render_fixture)
 
 add_test(NAME vm_display_kms

@@ -28,6 +28,7 @@
 #include "hal/display_kms/mounting.hpp"
 #include "hal/display_offscreen.hpp"
 #include "human_figure.hpp"
+#include "malloc_counter.hpp"
 #include "render/renderer.hpp"
 #include "scanout_reader.hpp"
 
@@ -250,7 +251,8 @@ int run(const Args& args) {
   std::vector<std::uint8_t> via_backend(static_cast<std::size_t>(logical.width_px) * logical.height_px * 4);
   std::vector<std::uint8_t> via_dumb;
   int last_seen = -1, distinct_seen = 0, lagging = 0;
-  std::int64_t frame_ns_sum = 0;
+  std::int64_t frame_ns_sum = 0, present_ns_sum = 0;
+  long present_frames = 0, present_mallocs = 0;
   for (int i = 0; i < args.frames; ++i) {
     if (i == args.unplug_at && !force_connector("card0", connector, "off")) result.fail("cannot force the connector off");
     if (i == args.unplug_at + args.unplug_frames && args.unplug_at >= 0 &&
@@ -263,7 +265,19 @@ int run(const Args& args) {
     if (i == args.steal_master_at + args.steal_frames && args.steal_master_at >= 0) drmDropMaster(reader.fd());
     const std::int64_t t0 = now_ns();
     if (Status s = scene.draw(i, *display); !s) { result.fail("draw: " + s.error().message); break; }
-    if (Status s = display->present(); !s) { result.fail("present: " + s.error().message); break; }
+    glFinish();  // the rasterising done, so present() below is the KMS path alone
+    const std::int64_t t1 = now_ns();
+    // Steady frames only: a hotplug's probe or a modeset may allocate (rare, not per frame).
+    const hal::KmsStats before = display->stats();
+    const long mallocs_before = malloc_count();
+    count_mallocs(true);
+    const Status presented = display->present();
+    count_mallocs(false);
+    const hal::KmsStats after = display->stats();
+    const bool steady = i >= 2 && after.modesets == before.modesets &&
+                        after.hotplug_events == before.hotplug_events && after.on_screen;
+    if (steady) present_ns_sum += now_ns() - t1, ++present_frames, present_mallocs += malloc_count() - mallocs_before;
+    if (!presented) { result.fail("present: " + presented.error().message); break; }
     frame_ns_sum += now_ns() - t0;
     if (args.verbose) std::printf("vm-check %s: frame %d %.1f ms\n", args.name.c_str(), i, (now_ns() - t0) / 1e6);
     if (i == 0) std::printf("vm-check %s: first frame on screen %.1f ms after start\n", args.name.c_str(), (now_ns() - start_ns) / 1e6);
@@ -316,7 +330,7 @@ int run(const Args& args) {
               "outage_ms=%.1f first_flip_since_boot_ms=%.0f start_to_first_flip_ms=%.1f "
               "open_ms=%.1f renderer_ms=%.1f frame_ms_mean=%.1f distinct_frames_seen=%d lagging=%d "
               "readback_max_diff=%d readback_over_tol=%ld scanout_max_diff=%d scanout_over_tol=%ld "
-              "pixels=%ld%s%s\n",
+              "pixels=%ld steady_frames=%ld present_ms_mean=%.2f present_mallocs_per_frame=%.2f%s%s\n",
               args.name.c_str(), result.ok ? "PASS" : "FAIL", output.c_str(),
               (unsigned long long)stats.frames_presented, (unsigned long long)stats.flips_requested,
               (unsigned long long)stats.flips_completed, (unsigned long long)stats.flips_missed,
@@ -326,7 +340,10 @@ int run(const Args& args) {
               (opened_ns - start_ns) / 1e6, (renderer_ns - opened_ns) / 1e6,
               frame_ns_sum / 1e6 / std::max(1, args.frames), distinct_seen, lagging,
               backend_cmp.max_diff, backend_cmp.over_tolerance, dumb_cmp.max_diff,
-              dumb_cmp.over_tolerance, backend_cmp.pixels, result.ok ? "" : " why=",
+              dumb_cmp.over_tolerance, backend_cmp.pixels,
+              present_frames, present_frames ? present_ns_sum / 1e6 / present_frames : 0.0,
+              present_frames ? double(present_mallocs) / present_frames : 0.0,
+              result.ok ? "" : " why=",
               result.failures.c_str());
   return result.ok ? 0 : 1;
 }
