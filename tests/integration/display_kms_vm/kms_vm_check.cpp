@@ -252,7 +252,7 @@ int run(const Args& args) {
   std::vector<std::uint8_t> via_dumb;
   int last_seen = -1, distinct_seen = 0, lagging = 0;
   std::int64_t frame_ns_sum = 0, present_ns_sum = 0;
-  long present_frames = 0, present_mallocs = 0;
+  long present_frames = 0, present_mallocs = 0, draw_frames = 0, draw_mallocs = 0;
   for (int i = 0; i < args.frames; ++i) {
     if (i == args.unplug_at && !force_connector("card0", connector, "off")) result.fail("cannot force the connector off");
     if (i == args.unplug_at + args.unplug_frames && args.unplug_at >= 0 &&
@@ -264,8 +264,13 @@ int run(const Args& args) {
     }
     if (i == args.steal_master_at + args.steal_frames && args.steal_master_at >= 0) drmDropMaster(reader.fd());
     const std::int64_t t0 = now_ns();
-    if (Status s = scene.draw(i, *display); !s) { result.fail("draw: " + s.error().message); break; }
+    const long draw_mallocs_before = malloc_count();
+    count_mallocs(true);
+    const Status drawn = scene.draw(i, *display);
     glFinish();  // the rasterising done, so present() below is the KMS path alone
+    count_mallocs(false);
+    if (i >= 2) draw_mallocs += malloc_count() - draw_mallocs_before, ++draw_frames;
+    if (!drawn) { result.fail("draw: " + drawn.error().message); break; }
     const std::int64_t t1 = now_ns();
     // Steady frames only: a hotplug's probe or a modeset may allocate (rare, not per frame).
     const hal::KmsStats before = display->stats();
@@ -330,7 +335,7 @@ int run(const Args& args) {
               "outage_ms=%.1f first_flip_since_boot_ms=%.0f start_to_first_flip_ms=%.1f "
               "open_ms=%.1f renderer_ms=%.1f frame_ms_mean=%.1f distinct_frames_seen=%d lagging=%d "
               "readback_max_diff=%d readback_over_tol=%ld scanout_max_diff=%d scanout_over_tol=%ld "
-              "pixels=%ld steady_frames=%ld present_ms_mean=%.2f present_mallocs_per_frame=%.2f%s%s\n",
+              "pixels=%ld steady_frames=%ld present_ms_mean=%.2f present_mallocs_per_frame=%.2f draw_mallocs_per_frame=%.1f%s%s\n",
               args.name.c_str(), result.ok ? "PASS" : "FAIL", output.c_str(),
               (unsigned long long)stats.frames_presented, (unsigned long long)stats.flips_requested,
               (unsigned long long)stats.flips_completed, (unsigned long long)stats.flips_missed,
@@ -343,6 +348,7 @@ int run(const Args& args) {
               dumb_cmp.over_tolerance, backend_cmp.pixels,
               present_frames, present_frames ? present_ns_sum / 1e6 / present_frames : 0.0,
               present_frames ? double(present_mallocs) / present_frames : 0.0,
+              draw_frames ? double(draw_mallocs) / draw_frames : 0.0,
               result.ok ? "" : " why=",
               result.failures.c_str());
   return result.ok ? 0 : 1;
