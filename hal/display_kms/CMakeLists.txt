@@ -5,13 +5,9 @@
 pkg_check_modules(KMS REQUIRED IMPORTED_TARGET egl glesv2 gbm libdrm libudev)
 
 add_library(kiosk_display_kms_logic output_pick.cpp mounting.cpp kms_presenter.cpp kms_options.cpp)
-target_include_directories(kiosk_display_kms_logic
-  PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/hal/include)
-target_link_libraries(kiosk_display_kms_logic PUBLIC kiosk_core PRIVATE kiosk_options)
+target_link_libraries(kiosk_display_kms_logic PUBLIC kiosk_hal kiosk_core PRIVATE kiosk_options)
 
 add_library(kiosk_hal_display_kms
   drm_probe.cpp drm_kms_io.cpp udev_hotplug.cpp mounting_blit.cpp kms_display.cpp)
-target_include_directories(kiosk_hal_display_kms
-  PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/hal/include)
 target_link_libraries(kiosk_hal_display_kms
-  PUBLIC kiosk_display_kms_logic kiosk_core PkgConfig::KMS PRIVATE kiosk_options)
+  PUBLIC kiosk_hal kiosk_display_kms_logic kiosk_core PkgConfig::KMS PRIVATE kiosk_options)

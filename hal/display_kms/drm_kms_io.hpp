@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "hal/display_kms.hpp"
+#include "hal/display_kms/kms_display.hpp"
 #include "hal/display_kms/kms_io.hpp"
 #include "hal/display_kms/output_pick.hpp"
 #include "hal/display_kms/udev_hotplug.hpp"

@@ -1,7 +1,7 @@
 // Board values for the KMS display, checked: what board.toml's [display] keys turn into.
 #include <cstdio>
 
-#include "hal/display_kms.hpp"
+#include "hal/display_kms/kms_display.hpp"
 
 namespace kiosk::hal {
 

@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <string>
 
-#include "hal/display_kms.hpp"
+#include "hal/display_kms/kms_display.hpp"
 #include "hal/display_kms/kms_io.hpp"
 #include "hal/display_kms/output_pick.hpp"
 

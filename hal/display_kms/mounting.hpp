@@ -7,7 +7,7 @@
 
 #include <array>
 
-#include "hal/display_kms.hpp"
+#include "hal/display_kms/kms_display.hpp"
 
 namespace kiosk::hal::kms {
 

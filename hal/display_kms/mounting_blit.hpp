@@ -7,7 +7,7 @@
 #include <GLES3/gl3.h>
 
 #include "core/result.hpp"
-#include "hal/display_kms.hpp"
+#include "hal/display_kms/kms_display.hpp"
 
 namespace kiosk::hal::kms {
 

@@ -24,9 +24,9 @@
 #include <vector>
 
 #include "demo_scene.hpp"
-#include "hal/display_kms.hpp"
+#include "hal/display_kms/kms_display.hpp"
 #include "hal/display_kms/mounting.hpp"
-#include "hal/display_offscreen.hpp"
+#include "hal/display_offscreen/offscreen_display.hpp"
 #include "human_figure.hpp"
 #include "malloc_counter.hpp"
 #include "render/renderer.hpp"

@@ -1,7 +1,7 @@
 // The real backend's refusals on a machine with no such card (no kernel device needed).
 #include <gtest/gtest.h>
 
-#include "hal/display_kms.hpp"
+#include "hal/display_kms/kms_display.hpp"
 
 namespace kiosk::hal {
 namespace {

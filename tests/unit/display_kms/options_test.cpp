@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "hal/display_kms.hpp"
+#include "hal/display_kms/kms_display.hpp"
 
 namespace kiosk::hal {
 namespace {
