@@ -10,6 +10,7 @@
 #include "firmware/appliance.hpp"
 #include "firmware/report/report_json.hpp"
 #include "hal/clock/monotonic_clock.hpp"
+#include "hal/display_kms/kms_display.hpp"
 
 namespace {
 
@@ -20,7 +21,8 @@ void usage() {
   std::fprintf(stderr,
                "usage: guide-appliance --board BOARD.toml [--content DIR] [--scenario SCENARIO.toml]\n"
                "                       [--frames-out DIR] [--frame-every N] [--report REPORT.json]\n"
-               "                       [--duration SECONDS] [--fast]\n");
+               "                       [--duration SECONDS] [--fast]\n"
+               "       guide-appliance --list-outputs   (the DRM cards, connectors and modes the box sees)\n");
 }
 
 bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
@@ -64,6 +66,15 @@ void on_signal(int) { kiosk::firmware::request_stop(); }
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--list-outputs") {
+    auto outputs = kiosk::hal::list_kms_outputs();
+    if (!outputs) {
+      std::fprintf(stderr, "guide-appliance: %s\n", outputs.error().message.c_str());
+      return 1;
+    }
+    std::fputs(outputs->c_str(), stdout);
+    return 0;
+  }
   kiosk::firmware::ApplianceOptions options;
   if (!parse(argc, argv, options)) return 2;
   std::signal(SIGTERM, on_signal);

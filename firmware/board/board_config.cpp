@@ -4,6 +4,7 @@
 
 #include "config/toml_reader.hpp"
 #include "core/file_io.hpp"
+#include "hal/display_kms/kms_display.hpp"
 #include "tracking/sensor_pose.hpp"
 
 namespace kiosk::firmware {
@@ -12,10 +13,29 @@ namespace {
 using config::Range;
 using config::TomlReader;
 
-void read_display(TomlReader& r, BoardConfig& c) {
-  c.display_backend = r.string("display.backend", c.display_backend, {"offscreen"});
-  c.display_width_px = static_cast<int>(r.number("display.width_px", c.display_width_px, {16, 7680}));
-  c.display_height_px = static_cast<int>(r.number("display.height_px", c.display_height_px, {16, 4320}));
+// [display] with backend "kms": the mode, not width_px/height_px, gives the size.
+void read_kms_display(TomlReader& r, const toml::table& root, BoardConfig& c) {
+  c.display_device = r.string("display.device", c.display_device);
+  c.display_connector = r.string("display.connector", c.display_connector);
+  c.display_mode = r.string("display.mode", c.display_mode);
+  hal::KmsDisplayOptions mode;
+  if (Status s = hal::kms_mode_from_text(c.display_mode, mode); !s)
+    r.fail(root.at_path("display.mode").node(), "display.mode", s.error().message);
+  c.display_rotation_deg = static_cast<int>(r.number("display.rotation", c.display_rotation_deg, {0, 270}));
+  if (auto rotation = hal::kms_rotation_from_degrees(c.display_rotation_deg); !rotation)
+    r.fail(root.at_path("display.rotation").node(), "display.rotation", rotation.error().message);
+  c.display_mirror = r.boolean("display.mirror", c.display_mirror);
+  c.display_api = r.string("display.api", c.display_api, {"auto", "atomic", "legacy"});
+}
+
+void read_display(TomlReader& r, const toml::table& root, BoardConfig& c) {
+  c.display_backend = r.string("display.backend", c.display_backend, {"offscreen", "kms"});
+  if (c.display_backend == "kms") {
+    read_kms_display(r, root, c);
+  } else {
+    c.display_width_px = static_cast<int>(r.number("display.width_px", c.display_width_px, {16, 7680}));
+    c.display_height_px = static_cast<int>(r.number("display.height_px", c.display_height_px, {16, 4320}));
+  }
   c.show_poster = r.boolean("display.show_poster", c.show_poster);
   c.fps = r.number("loop.fps", c.fps, {1, 240});
   c.budget_share = r.number("loop.budget_share", c.budget_share, {0.1, 1.0});
@@ -92,7 +112,7 @@ Result<BoardConfig> parse_board_config(std::string_view toml_text, const std::st
   c.source = source_name;
   c.name = r.string("board.name", "");
   if (r.ok() && c.name.empty()) r.fail(&*root, "board.name", "missing (every board has a name)");
-  read_display(r, c);
+  read_display(r, *root, c);
   if (Status s = read_lines(r, c); !s) return s.error();
   read_depth(r, c);
   read_tracking(r, c);

@@ -26,6 +26,13 @@ struct BoardConfig {
   int display_width_px = 960;
   int display_height_px = 540;
   bool show_poster = false;      // the sim's wall view: the printed map drawn under the projection
+  // backend "kms": the projector through DRM/KMS (hal/display_kms). The mode gives the size.
+  std::string display_device;     // "/dev/dri/card0"; empty: the first card with a connected connector
+  std::string display_connector;  // "HDMI-A-1"; empty: the first connected one
+  std::string display_mode = "preferred";  // "1920x1080@60", "1920x1080" or "preferred"
+  int display_rotation_deg = 0;   // 0, 90, 180, 270 (clockwise on the wall)
+  bool display_mirror = false;    // rear projection: flipped left-right after the rotation
+  std::string display_api = "auto";  // "auto", "atomic", "legacy" (forces the legacy API)
 
   double fps = 30;
   double budget_share = 0.8;

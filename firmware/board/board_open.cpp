@@ -2,6 +2,7 @@
 // opening lives in its own board_<backend>.cpp; this file only dispatches.
 #include "firmware/board/board.hpp"
 #include "firmware/board/board_alsa.hpp"
+#include "firmware/board/board_kms.hpp"
 #include "firmware/board/board_sim.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 #include "hal/clock/sim_clock.hpp"
@@ -18,6 +19,7 @@ void open_clock_and_notifier(Board& board, const BoardOptions& options) {
 
 Status open_display(Board& board) {
   const BoardConfig& c = board.config;
+  if (c.display_backend == "kms") return open_kms_display(board);
   auto display = hal::open_offscreen_display({c.display_width_px, c.display_height_px, hal::EglPlatform::kSurfaceless});
   if (!display) return display.error();
   board.display = std::move(*display);

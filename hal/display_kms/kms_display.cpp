@@ -152,7 +152,13 @@ Status KmsDisplayImpl::begin_frame() {
 
 Status KmsDisplayImpl::present() {
   if (blit_.active()) blit_.draw(scanout_);
-  return presenter_->present();
+  const bool first = presenter_->stats().frames_presented == 0;
+  if (Status s = presenter_->present(); !s) return s;
+  // READY=1 follows the first present: it must leave a frame on screen, or say why not.
+  if (first && !presenter_->stats().on_screen)
+    return make_error("display kms: the first frame could not be shown: " +
+                      presenter_->last_problem());
+  return {};
 }
 
 Status KmsDisplayImpl::read_pixels(std::span<std::uint8_t> out_rgba) {

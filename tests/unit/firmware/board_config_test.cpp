@@ -60,3 +60,52 @@ TEST(BoardConfig, AMissingFileIsNamed) {
 
 }  // namespace
 }  // namespace kiosk::firmware
+
+namespace kiosk::firmware {
+namespace {
+
+constexpr const char* kKmsBoard = "[board]\nname = \"box\"\n[display]\nbackend = \"kms\"\n";
+
+TEST(BoardConfig, TheVmBoardLoads) {
+  auto c = load_board_config(KIOSK_SOURCE_DIR "/board/vm/board.toml");
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->display_backend, "kms");
+  EXPECT_EQ(c->display_mode, "640x480");
+}
+
+TEST(BoardConfig, KmsDisplayKeys) {
+  const std::string toml = std::string(kKmsBoard) +
+                           "device = \"/dev/dri/card1\"\nconnector = \"HDMI-A-1\"\nmode = \"1920x1080@60\"\n"
+                           "rotation = 180\nmirror = true\napi = \"legacy\"\n";
+  auto c = parse_board_config(toml, "board.toml");
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->display_backend, "kms");
+  EXPECT_EQ(c->display_device, "/dev/dri/card1");
+  EXPECT_EQ(c->display_connector, "HDMI-A-1");
+  EXPECT_EQ(c->display_mode, "1920x1080@60");
+  EXPECT_EQ(c->display_rotation_deg, 180);
+  EXPECT_TRUE(c->display_mirror);
+  EXPECT_EQ(c->display_api, "legacy");
+  auto defaults = parse_board_config(kKmsBoard, "board.toml");
+  ASSERT_TRUE(defaults) << defaults.error().message;
+  EXPECT_EQ(defaults->display_mode, "preferred");
+  EXPECT_EQ(defaults->display_api, "auto");
+}
+
+TEST(BoardConfig, BadKmsValuesAreRefusedNamingTheKey) {
+  EXPECT_EQ(error_of(std::string(kKmsBoard) + "rotation = 45\n"),
+            "board.toml:5: display.rotation: 45 is not a rotation (0, 90, 180 or 270 degrees)");
+  EXPECT_EQ(error_of(std::string(kKmsBoard) + "mode = \"1920x\"\n"),
+            "board.toml:5: display.mode: \"1920x\" is not a mode (WIDTHxHEIGHT, WIDTHxHEIGHT@HZ or preferred)");
+  EXPECT_EQ(error_of(std::string(kKmsBoard) + "api = \"fast\"\n"),
+            "board.toml:5: display.api: is \"fast\"; expected one of \"auto\", \"atomic\", \"legacy\"");
+  EXPECT_EQ(error_of(std::string(kKmsBoard) + "mirror = 1\n"), "board.toml:5: display.mirror: must be true or false");
+  // The KMS mode gives the size; an offscreen board has no connector.
+  EXPECT_NE(error_of(std::string(kKmsBoard) + "width_px = 1920\n").find("display.width_px: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of("[board]\nname = \"x\"\n[display]\nconnector = \"HDMI-A-1\"\n").find("display.connector: unknown key"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace kiosk::firmware
