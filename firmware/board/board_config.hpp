@@ -26,7 +26,8 @@ struct BoardConfig {
   int display_width_px = 960;
   int display_height_px = 540;
   bool show_poster = false;      // the sim's wall view: the printed map drawn under the projection
-  // backend "kms": the projector through DRM/KMS (hal/display_kms). The mode gives the size.
+  // backend "kms": the projector through DRM/KMS (hal/display_kms). The mode gives the size:
+  // width_px/height_px are not read and are set to the opened mode's (rotated) size.
   std::string display_device;     // "/dev/dri/card0"; empty: the first card with a connected connector
   std::string display_connector;  // "HDMI-A-1"; empty: the first connected one
   std::string display_mode = "preferred";  // "1920x1080@60", "1920x1080" or "preferred"

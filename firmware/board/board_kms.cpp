@@ -22,6 +22,10 @@ Status open_kms_display(Board& board) {
     return make_error(c.source.string() + ": [display] backend \"kms\" (device \"" + c.display_device +
                       "\", connector \"" + c.display_connector + "\", mode \"" + c.display_mode +
                       "\"): " + display.error().message);
+  // The rest of the firmware (calibration, poster) sizes itself from these: the mode decides.
+  const hal::DisplaySize size = (*display)->size();
+  board.config.display_width_px = size.width_px;
+  board.config.display_height_px = size.height_px;
   board.display = std::move(*display);
   return {};
 }
