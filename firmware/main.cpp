@@ -13,6 +13,7 @@
 #include "firmware/appliance.hpp"
 #include "firmware/report/report_json.hpp"
 #include "hal/clock/monotonic_clock.hpp"
+#include "hal/display_kms/kms_display.hpp"
 
 namespace {
 
@@ -26,7 +27,8 @@ void usage() {
                "                       [--duration SECONDS] [--fast]\n"
                "                       [--update-data DIR [--update-key PUB]... [--update-inbox DIR] [--update-usb]\n"
                "                        [--update-url URL [--update-ca PEM]] [--update-allow-rollback]]\n"
-               "       guide-appliance --update-status --update-data DIR\n");
+               "       guide-appliance --update-status --update-data DIR\n"
+               "       guide-appliance --list-outputs   (the DRM cards, connectors and modes the box sees)\n");
 }
 
 bool g_update_status = false;
@@ -80,6 +82,15 @@ void on_signal(int) { kiosk::firmware::request_stop(); }
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--list-outputs") {
+    auto outputs = kiosk::hal::list_kms_outputs();
+    if (!outputs) {
+      std::fprintf(stderr, "guide-appliance: %s\n", outputs.error().message.c_str());
+      return 1;
+    }
+    std::fputs(outputs->c_str(), stdout);
+    return 0;
+  }
   kiosk::firmware::ApplianceOptions options;
   if (!parse(argc, argv, options)) return 2;
   if (g_update_status) {
