@@ -10,6 +10,7 @@
 #include "firmware/board/board.hpp"
 #include "firmware/guide/button_panel.hpp"
 #include "firmware/guide/guide.hpp"
+#include "firmware/guide/lamps.hpp"
 #include "firmware/loop/stage_timer.hpp"
 #include "firmware/loop/tick_loop.hpp"
 #include "firmware/report/frame_recorder.hpp"
@@ -38,10 +39,12 @@ struct ApplianceParts {
   std::int64_t start_ns = 0;     // the loop's first tick (clock time)
 
   Board board;
+  std::unique_ptr<ApplianceUpdates> updates;  // with --update-data: the slots and the agent
   Content content;
   RunReport report;
   ReportRecorder recorder;  // the Guide's observer, into `report`
   std::unique_ptr<ButtonPanel> buttons;
+  std::unique_ptr<Lamps> lamps;  // drives board.outputs when the board has lamps
   std::unique_ptr<Guide> guide;
 
   std::unique_ptr<VisitorFeed> visitor;

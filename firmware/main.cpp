@@ -2,6 +2,9 @@
 //
 //   guide-appliance --board board/sim/board.toml [--content DIR] [--scenario S]
 //                   [--frames-out DIR] [--frame-every N] [--report R.json] [--duration SECONDS] [--fast]
+//                   [--update-data DIR [--update-key PUB]... [--update-inbox DIR] [--update-usb]
+//                    [--update-url URL [--update-ca PEM]] [--update-allow-rollback]]
+//   guide-appliance --update-status --update-data DIR     which slot and version run, the last attempt
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +13,7 @@
 #include "firmware/appliance.hpp"
 #include "firmware/report/report_json.hpp"
 #include "hal/clock/monotonic_clock.hpp"
+#include "hal/display_kms/kms_display.hpp"
 
 namespace {
 
@@ -20,8 +24,14 @@ void usage() {
   std::fprintf(stderr,
                "usage: guide-appliance --board BOARD.toml [--content DIR] [--scenario SCENARIO.toml]\n"
                "                       [--frames-out DIR] [--frame-every N] [--report REPORT.json]\n"
-               "                       [--duration SECONDS] [--fast]\n");
+               "                       [--duration SECONDS] [--fast]\n"
+               "                       [--update-data DIR [--update-key PUB]... [--update-inbox DIR] [--update-usb]\n"
+               "                        [--update-url URL [--update-ca PEM]] [--update-allow-rollback]]\n"
+               "       guide-appliance --update-status --update-data DIR\n"
+               "       guide-appliance --list-outputs   (the DRM cards, connectors and modes the box sees)\n");
 }
+
+bool g_update_status = false;
 
 bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
   for (int i = 1; i < argc; ++i) {
@@ -35,6 +45,14 @@ bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
     };
     const char* v = nullptr;
     if (a == "--fast") o.fast = true;
+    else if (a == "--update-status") g_update_status = true;
+    else if (a == "--update-usb") o.update.usb = true;
+    else if (a == "--update-allow-rollback") o.update.allow_rollback_bundles = true;
+    else if (a == "--update-data" && (v = value("--update-data"))) o.update.data_dir = v;
+    else if (a == "--update-key" && (v = value("--update-key"))) o.update.keys.emplace_back(v);
+    else if (a == "--update-inbox" && (v = value("--update-inbox"))) o.update.inbox = v;
+    else if (a == "--update-url" && (v = value("--update-url"))) o.update.channel_url = v;
+    else if (a == "--update-ca" && (v = value("--update-ca"))) o.update.pinned_ca = v;
     else if (a == "--board" && (v = value("--board"))) o.board = v;
     else if (a == "--content" && (v = value("--content"))) o.content = v;
     else if (a == "--scenario" && (v = value("--scenario"))) o.scenario = v;
@@ -64,8 +82,27 @@ void on_signal(int) { kiosk::firmware::request_stop(); }
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--list-outputs") {
+    auto outputs = kiosk::hal::list_kms_outputs();
+    if (!outputs) {
+      std::fprintf(stderr, "guide-appliance: %s\n", outputs.error().message.c_str());
+      return 1;
+    }
+    std::fputs(outputs->c_str(), stdout);
+    return 0;
+  }
   kiosk::firmware::ApplianceOptions options;
   if (!parse(argc, argv, options)) return 2;
+  if (g_update_status) {
+    if (options.update.data_dir.empty()) return usage(), 2;
+    auto text = kiosk::firmware::update_status_text(options.update.data_dir);
+    if (!text) {
+      std::fprintf(stderr, "guide-appliance: %s\n", text.error().message.c_str());
+      return 1;
+    }
+    std::fputs(text->c_str(), stdout);
+    return 0;
+  }
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
   auto appliance = kiosk::firmware::Appliance::boot(options, g_process_start_ns);

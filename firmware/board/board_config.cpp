@@ -4,6 +4,7 @@
 
 #include "config/toml_reader.hpp"
 #include "core/file_io.hpp"
+#include "hal/display_kms/kms_display.hpp"
 #include "tracking/sensor_pose.hpp"
 
 namespace kiosk::firmware {
@@ -12,22 +13,58 @@ namespace {
 using config::Range;
 using config::TomlReader;
 
-void read_display(TomlReader& r, BoardConfig& c) {
-  c.display_backend = r.string("display.backend", c.display_backend, {"offscreen"});
-  c.display_width_px = static_cast<int>(r.number("display.width_px", c.display_width_px, {16, 7680}));
-  c.display_height_px = static_cast<int>(r.number("display.height_px", c.display_height_px, {16, 4320}));
+// [display] with backend "kms": the mode, not width_px/height_px, gives the size.
+void read_kms_display(TomlReader& r, const toml::table& root, BoardConfig& c) {
+  c.display_device = r.string("display.device", c.display_device);
+  c.display_connector = r.string("display.connector", c.display_connector);
+  c.display_mode = r.string("display.mode", c.display_mode);
+  hal::KmsDisplayOptions mode;
+  if (Status s = hal::kms_mode_from_text(c.display_mode, mode); !s)
+    r.fail(root.at_path("display.mode").node(), "display.mode", s.error().message);
+  c.display_rotation_deg = static_cast<int>(r.number("display.rotation", c.display_rotation_deg, {0, 270}));
+  if (auto rotation = hal::kms_rotation_from_degrees(c.display_rotation_deg); !rotation)
+    r.fail(root.at_path("display.rotation").node(), "display.rotation", rotation.error().message);
+  c.display_mirror = r.boolean("display.mirror", c.display_mirror);
+  c.display_api = r.string("display.api", c.display_api, {"auto", "atomic", "legacy"});
+}
+
+void read_display(TomlReader& r, const toml::table& root, BoardConfig& c) {
+  c.display_backend = r.string("display.backend", c.display_backend, {"offscreen", "kms"});
+  if (c.display_backend == "kms") {
+    read_kms_display(r, root, c);
+  } else {
+    c.display_width_px = static_cast<int>(r.number("display.width_px", c.display_width_px, {16, 7680}));
+    c.display_height_px = static_cast<int>(r.number("display.height_px", c.display_height_px, {16, 4320}));
+  }
   c.show_poster = r.boolean("display.show_poster", c.show_poster);
   c.fps = r.number("loop.fps", c.fps, {1, 240});
   c.budget_share = r.number("loop.budget_share", c.budget_share, {0.1, 1.0});
 }
 
+// A line's place on its GPIO chip; with a gpio backend exactly one of offset / chip_line.
+GpioWiring read_wiring(TomlReader& line, const toml::table* where, bool gpio, bool input) {
+  GpioWiring w;
+  w.offset = static_cast<int>(line.number("offset", -1, {-1, 4095}));
+  w.chip_line = line.string("chip_line", "");
+  w.active_low = line.boolean("active_low", false);
+  if (input) w.bias = line.string("bias", w.bias, {"as-is", "disable", "pull-up", "pull-down"});
+  if (line.ok() && gpio && (w.offset >= 0) == !w.chip_line.empty())
+    line.fail(where, "offset", "give exactly one of offset and chip_line (the line's name on the chip)");
+  return w;
+}
+
 Status read_lines(TomlReader& r, BoardConfig& c) {
-  c.input_backend = r.string("input.backend", c.input_backend, {"sim"});
+  c.input_backend = r.string("input.backend", c.input_backend, {"sim", "gpio"});
+  c.input_chip = r.string("input.chip", "");
+  c.gpio_retry_s = r.number("input.retry_s", c.gpio_retry_s, {0.01, 600});
+  if (r.ok() && c.input_backend == "gpio" && c.input_chip.empty())
+    r.fail(nullptr, "input.chip", "missing (backend \"gpio\" needs the chip: a path, a /dev name or its label)");
   double debounce_ms = r.number("input.debounce_ms", 20, {0, 2000});
   auto tables = r.tables("input.line");
   for (std::size_t i = 0; i < tables.size(); ++i) {
     TomlReader line = r.nested(*tables[i], "input.line[" + std::to_string(i) + "]");
-    InputLineConfig l{line.string("name", ""), line.number("debounce_ms", debounce_ms, {0, 2000})};
+    InputLineConfig l{line.string("name", ""), line.number("debounce_ms", debounce_ms, {0, 2000}), {}};
+    l.gpio = read_wiring(line, tables[i], c.input_backend == "gpio", true);
     if (line.ok() && l.name.empty()) line.fail(tables[i], "name", "missing (every line needs a name)");
     if (line.ok() && c.line_index(l.name) >= 0) line.fail(tables[i], "name", "\"" + l.name + "\" is named twice");
     if (!line.ok()) return line.error();
@@ -36,8 +73,38 @@ Status read_lines(TomlReader& r, BoardConfig& c) {
   return {};
 }
 
+Status read_outputs(TomlReader& r, BoardConfig& c) {
+  c.output_backend = r.string("output.backend", c.output_backend, {"sim", "gpio", "none"});
+  c.output_chip = r.string("output.chip", c.input_chip);
+  if (r.ok() && c.output_backend == "gpio" && c.output_chip.empty())
+    r.fail(nullptr, "output.chip", "missing (backend \"gpio\" needs the chip)");
+  auto tables = r.tables("output.line");
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    TomlReader line = r.nested(*tables[i], "output.line[" + std::to_string(i) + "]");
+    OutputLineConfig o{line.string("name", ""), read_wiring(line, tables[i], c.output_backend == "gpio", false)};
+    const bool backlight = o.name.rfind("backlight:", 0) == 0;
+    if (line.ok() && o.name != "listening" && !backlight)
+      line.fail(tables[i], "name", "\"" + o.name + "\" is neither \"listening\" nor \"backlight:<input line>\"");
+    if (line.ok() && backlight && c.line_index(o.name.substr(10)) < 0)
+      line.fail(tables[i], "name", "\"" + o.name + "\": the board has no input line \"" + o.name.substr(10) + "\"");
+    for (const OutputLineConfig& other : c.outputs)
+      if (line.ok() && other.name == o.name) line.fail(tables[i], "name", "\"" + o.name + "\" is named twice");
+    if (!line.ok()) return line.error();
+    c.outputs.push_back(o);
+  }
+  return {};
+}
+
 void read_depth(TomlReader& r, BoardConfig& c) {
-  c.depth_backend = r.string("depth.backend", c.depth_backend, {"sim"});
+  c.depth_backend = r.string("depth.backend", c.depth_backend, {"sim", "v4l2"});
+  c.depth_device = r.string("depth.device", "");
+  if (r.ok() && c.depth_backend == "v4l2" && c.depth_device.empty())
+    r.fail(nullptr, "depth.device", "missing (backend \"v4l2\" needs the node: a path or a /dev/v4l/by-id name)");
+  c.depth_format = r.string("depth.format", c.depth_format, {"Z16", "Y16"});
+  c.depth_fps = static_cast<int>(r.number("depth.fps", c.depth_fps, {1, 300}));
+  c.depth_buffers = static_cast<int>(r.number("depth.buffers", c.depth_buffers, {2, 32}));
+  c.depth_units_mm = r.number("depth.depth_units_mm", c.depth_units_mm, {0.001, 1000});
+  c.depth_retry_s = r.number("depth.retry_s", c.depth_retry_s, {0.01, 600});
   tracking::DepthIntrinsics& in = c.depth_intrinsics;
   in.width_px = static_cast<int>(r.number("depth.width_px", in.width_px, {16, 4096}));
   in.height_px = static_cast<int>(r.number("depth.height_px", in.height_px, {16, 4096}));
@@ -92,8 +159,9 @@ Result<BoardConfig> parse_board_config(std::string_view toml_text, const std::st
   c.source = source_name;
   c.name = r.string("board.name", "");
   if (r.ok() && c.name.empty()) r.fail(&*root, "board.name", "missing (every board has a name)");
-  read_display(r, c);
+  read_display(r, *root, c);
   if (Status s = read_lines(r, c); !s) return s.error();
+  if (Status s = read_outputs(r, c); !s) return s.error();
   read_depth(r, c);
   read_tracking(r, c);
   read_audio_and_guide(r, c);
