@@ -11,5 +11,7 @@ target_link_libraries(kiosk_hal_kinect2_core PUBLIC kiosk_core kiosk_tracking PR
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/kinect2_depth_source.cpp)
   add_library(kiosk_hal_kinect2 usb_device.cpp iso_stream.cpp kinect2_depth_source.cpp)
   target_include_directories(kiosk_hal_kinect2 PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/hal/include)
-  target_link_libraries(kiosk_hal_kinect2 PUBLIC kiosk_hal_kinect2_core Threads::Threads PRIVATE PkgConfig::LIBUSB kiosk_options)
+  target_link_libraries(kiosk_hal_kinect2 PUBLIC kiosk_hal_kinect2_core Threads::Threads PkgConfig::LIBUSB PRIVATE kiosk_options)
 endif()
+# The per-pixel decode loops: vectorised at -O3; sqrt inlined without errno.
+set_source_files_properties(depth_decoder.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")

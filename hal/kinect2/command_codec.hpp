@@ -84,4 +84,9 @@ struct DeviceTables {
   P0Tables p0;
 };
 
+// The raw answers behind DeviceTables, as a record file keeps them.
+struct RecordedResponses {
+  std::vector<std::uint8_t> firmware, serial_page, depth_params, p0_page;
+};
+
 }  // namespace kiosk::hal::kinect2

@@ -17,8 +17,9 @@ namespace {
 constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
 constexpr float kP0Scale = 0.000031f * std::numbers::pi_v<float>;  // p0' = -P0 * kP0Scale rad
 constexpr std::array<float, 3> kWavelengthMm = {1875.0f, 9375.0f, 1250.0f};  // c / (2 f)
+constexpr float kInvWavelength1 = 1.0f / 9375.0f;
+constexpr float kInvWavelength2 = 1.0f / 1250.0f;
 constexpr float kPeriod02Mm = 3750.0f;  // common period of 80 and 120 MHz
-constexpr int kPeriodsIn16Mhz = 5;      // 18.75 m unambiguous range / 3.75 m
 constexpr std::array<float, 3> kAmplitudePerFrequency = {1.322581f, 1.0f, 1.612903f};
 constexpr float kAmplitudeScale = 0.6666667f;
 constexpr float kSin120 = 0.8660254f;
@@ -41,7 +42,10 @@ inline float cycles(float b, float a) {
   return t < 0.0f ? t + 1.0f : t;
 }
 
-inline float wrap_half(float v) { return v - std::nearbyint(v); }
+// Round to nearest without a libm call (nearbyint is one on baseline x86-64); |v| < 2^30.
+inline float round_near(float v) { return static_cast<float>(static_cast<int>(v + (v >= 0.0f ? 0.5f : -0.5f))); }
+
+inline float wrap_half(float v) { return v - round_near(v); }
 
 // exp(-x) for x >= 0 as (1 - x/64)^64 (0 beyond 64): within ~40 % at x = 7 where the weight is
 // already < 0.002, exact at 0; a filter weight needs no more, and it vectorises.
@@ -196,9 +200,9 @@ float DepthDecoder::depth_of(const float* a, const float* b, const float* amp, f
   const float t0 = cycles(b[0], a[0]), t1 = cycles(b[1], a[1]), t2 = cycles(b[2], a[2]);
   // 80 and 120 MHz agree every 3.75 m: two 80 MHz wraps to try, the nearest 120 MHz wrap each.
   float r0 = kWavelengthMm[0] * t0;
-  float r2 = kWavelengthMm[2] * (std::nearbyint(r0 / kWavelengthMm[2] - t2) + t2);
+  float r2 = kWavelengthMm[2] * (round_near(r0 * kInvWavelength2 - t2) + t2);
   const float r0b = kWavelengthMm[0] * (1.0f + t0);
-  const float r2b = kWavelengthMm[2] * (std::nearbyint(r0b / kWavelengthMm[2] - t2) + t2);
+  const float r2b = kWavelengthMm[2] * (round_near(r0b * kInvWavelength2 - t2) + t2);
   if (std::fabs(r0b - r2b) < std::fabs(r0 - r2)) {
     r0 = r0b;
     r2 = r2b;
@@ -208,16 +212,13 @@ float DepthDecoder::depth_of(const float* a, const float* b, const float* amp, f
   const float w2 = amp[2] * amp[2] / (kWavelengthMm[2] * kWavelengthMm[2]);
   float r02 = (w0 * r0 + w2 * r2) / (w0 + w2);
   if (r02 < 0.0f) r02 += kPeriod02Mm;
-  // 16 MHz picks which 3.75 m period (of five in its 18.75 m).
-  float best_r = r02, best_d1 = 1.0f;
-  for (int n = 0; n < kPeriodsIn16Mhz; ++n) {
-    const float r = r02 + kPeriod02Mm * static_cast<float>(n);
-    const float d1 = wrap_half(r / kWavelengthMm[1] - t1);
-    if (std::fabs(d1) < std::fabs(best_d1)) {
-      best_d1 = d1;
-      best_r = r;
-    }
-  }
+  // 16 MHz picks which 3.75 m period (of five in its 18.75 m): r02 + 3750 n must match its
+  // phase. 3750 n mod 9375 steps through multiples j of 1875 as n = 3 j mod 5.
+  const float q = round_near((kWavelengthMm[1] * t1 - r02) * (1.0f / 1875.0f));
+  const int j = ((static_cast<int>(q) % 5) + 5) % 5;
+  const int n = (3 * j) % 5;
+  const float best_r = r02 + kPeriod02Mm * static_cast<float>(n);
+  const float best_d1 = wrap_half(best_r * kInvWavelength1 - t1);
   const float allowed = threshold_(std::max(amp[0], std::max(amp[1], amp[2])));
   if (kTwoPi * std::fabs(r0 - r2) / kWavelengthMm[0] > allowed || kTwoPi * std::fabs(best_d1) > allowed) return 0.0f;
   const float r = best_r - best_d1 * kWavelengthMm[1] * w1 / (w0 + w1 + w2);

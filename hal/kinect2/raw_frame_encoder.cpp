@@ -15,7 +15,9 @@ namespace {
 
 constexpr double kSpeedOfLightMmPerS = 3e11;  // the sheet computes with c = 3e8 m/s
 constexpr std::array<double, 3> kFrequencyHz = {80e6, 16e6, 120e6};
-constexpr std::array<double, 3> kStepRad = {0.0, 2.0 * std::numbers::pi / 3.0, 4.0 * std::numbers::pi / 3.0};
+// cos and sin of the phase steps 0, 120, 240 degrees.
+constexpr std::array<double, 3> kStepCos = {1.0, -0.5, -0.5};
+constexpr std::array<double, 3> kStepSin = {0.0, 0.86602540378443865, -0.86602540378443865};
 
 void put_code(std::uint8_t* row, int x, std::uint16_t code) {
   const int bit = 11 * packed_slot(x);
@@ -76,14 +78,16 @@ void RawFrameEncoder::encode(std::span<const std::uint16_t> depth_mm, RawFrame& 
           : std::clamp(static_cast<double>(scene_.amplitude_at_1m) / std::max(r_m * r_m, 1e-6),
                        static_cast<double>(scene_.amplitude_min), static_cast<double>(scene_.amplitude_max));
       for (std::size_t k = 0; k < 3; ++k) {
-        const double phase = 2.0 * std::numbers::pi * r / (kSpeedOfLightMmPerS / (2.0 * kFrequencyHz[k]));
+        // m_j = B + A cos(psi + theta_j), psi = phase + p0': one sincos per frequency.
+        const double psi = 2.0 * std::numbers::pi * r / (kSpeedOfLightMmPerS / (2.0 * kFrequencyHz[k])) + p0_rad_[k][i];
+        const double c = std::cos(psi), sn = std::sin(psi);
         for (std::size_t j = 0; j < 3; ++j) {
           std::uint16_t code = kSaturatedCode;
           if (!saturated) {
-            const double m = amplitude * scene_.offset_share + amplitude * std::cos(phase + p0_rad_[k][i] + kStepRad[j]);
+            const double m = amplitude * (scene_.offset_share + c * kStepCos[j] - sn * kStepSin[j]);
             const int mag = std::min(kMaxMagnitude, static_cast<int>(std::lround(std::fabs(m))));
-            const std::uint16_t c = code_of_magnitude_[static_cast<std::size_t>(mag)];
-            code = (m < 0 && c != 0) ? static_cast<std::uint16_t>(c | 1024) : c;
+            const std::uint16_t cm = code_of_magnitude_[static_cast<std::size_t>(mag)];
+            code = (m < 0 && cm != 0) ? static_cast<std::uint16_t>(cm | 1024) : cm;
           }
           std::uint8_t* row = frame.bytes.data() + static_cast<std::size_t>(sub_image_of(static_cast<int>(k), static_cast<int>(j))) * kSubImageBytes + row_offset;
           put_code(row, x, code);
@@ -141,6 +145,24 @@ void IsoStreamWriter::start_frame() {
   // 30 Hz in 125 us microframes: 266.67 per frame.
   frame_end_microframe_ = (static_cast<std::uint64_t>(sequence_) + 1) * 800 / 3;
   ++sequence_;
+}
+
+void IsoStreamWriter::skip_packets(std::uint64_t count, std::span<std::uint8_t> scratch) {
+  const std::uint64_t target = microframe_ + count;
+  // Whole frames (and the rest of the current one) are skipped without making their content.
+  for (;;) {
+    if (microframe_ >= frame_end_microframe_) {
+      const std::uint64_t next_end = (static_cast<std::uint64_t>(sequence_) + 1) * 800 / 3;
+      if (next_end > target) break;
+      ++sequence_;
+      microframe_ = frame_end_microframe_ = next_end;
+      order_index_ = current_order_.size();
+    } else {
+      if (frame_end_microframe_ > target) break;
+      microframe_ = frame_end_microframe_;
+    }
+  }
+  while (microframe_ < target) next_packet(scratch);
 }
 
 std::size_t IsoStreamWriter::next_packet(std::span<std::uint8_t> out) {

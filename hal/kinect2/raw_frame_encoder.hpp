@@ -63,6 +63,9 @@ class IsoStreamWriter {
   void set_plan(std::vector<int> order) { order_ = std::move(order); }
   // Writes the next packet into out (capacity >= kIsoPacketBytes), returns its length.
   std::size_t next_packet(std::span<std::uint8_t> out);
+  // Advances `count` microframes (packets lost on the bus), making only the frame content the
+  // stream resumes in.
+  void skip_packets(std::uint64_t count, std::span<std::uint8_t> scratch);
   std::uint64_t microframe() const { return microframe_; }
   std::uint32_t frames_started() const { return sequence_; }
 

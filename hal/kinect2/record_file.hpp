@@ -28,10 +28,6 @@ namespace kiosk::hal::kinect2 {
 inline constexpr std::uint16_t kRecordFormatMajor = 1;
 inline constexpr std::uint16_t kRecordFormatMinor = 0;
 
-struct RecordedResponses {
-  std::vector<std::uint8_t> firmware, serial_page, depth_params, p0_page;
-};
-
 struct PacketView {
   std::int64_t host_time_ns = 0;
   bool status_ok = true;

@@ -1,0 +1,14 @@
+# Integration tests of hal/kinect2 against an emulated Kinect v2 (umockdev, in this process)
+# through the real libusb-1.0: enumeration, the open and start sequences, every command, the
+# stream at 30 fps decoded against the scene, and each fault of issue 17. The test binary
+# re-executes itself under umockdev-wrapper.
+pkg_check_modules(UMOCKDEV REQUIRED IMPORTED_TARGET umockdev-1.0)
+
+add_library(kiosk_kinect2_emulator STATIC emulated_kinect.cpp)
+target_link_libraries(kiosk_kinect2_emulator PUBLIC kiosk_hal_kinect2_core PkgConfig::UMOCKDEV PRIVATE kiosk_options)
+target_include_directories(kiosk_kinect2_emulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+kiosk_add_test(kinect2_integration_test
+  SOURCES kinect2_device_test.cpp kinect2_stream_test.cpp kinect2_fault_test.cpp
+  LIBS kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim
+  LABELS integration)
