@@ -12,3 +12,8 @@ kiosk_add_test(kinect2_integration_test
   SOURCES kinect2_device_test.cpp kinect2_stream_test.cpp kinect2_fault_test.cpp
   LIBS kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim
   LABELS integration)
+
+kiosk_add_test(kinect2_timing_test
+  SOURCES kinect2_timing_test.cpp
+  LIBS kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim
+  LABELS slow)

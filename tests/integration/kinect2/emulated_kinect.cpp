@@ -5,6 +5,7 @@
 #include <sys/ioctl.h>
 #include <stdlib.h>
 #include <sys/stat.h>
+#include <termios.h>
 #include <umockdev.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include <deque>
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
 
 #include "hal/kinect2/bytes.hpp"
 
@@ -70,6 +72,10 @@ struct EmulatedKinect::State {
   std::string syspath, devnode;
   int devnum = 2;
   int pty_master = -1;
+  int pty_slave = -1;      // the emulator's own end, kept full while no URB is reapable
+  bool writable = true;    // what libusb's poll() sees on the node
+  std::thread ticker;      // makes the node writable when an iso URB's time has come
+  bool stop_ticker = false;
   UMockdevIoctlBase* handler = nullptr;
   bool gone = false;
   bool claimed[2] = {false, false};
@@ -109,6 +115,26 @@ struct EmulatedKinect::State {
   void discard(UMockdevIoctlClient* client, void* urb);
   void answer(const DecodedRequest& r);
   void make_writer();
+  // The node's POLLOUT as the kernel gives it: set while a URB can be reaped. umockdev nodes
+  // are otherwise always writable and libusb would poll in a busy loop.
+  void make_ready() {
+    if (writable || pty_master < 0) return;
+    char buf[4096];
+    while (read(pty_master, buf, sizeof buf) > 0) {
+    }
+    writable = true;
+  }
+  void make_busy() {
+    if (!writable || pty_slave < 0) return;
+    static const char junk[4096] = {};
+    while (write(pty_slave, junk, sizeof junk) > 0) {
+    }
+    writable = false;
+  }
+  void tick() {
+    std::lock_guard lock(mutex);
+    if (!ready.empty() || (!iso.empty() && iso.front().ready_mf <= now_mf())) make_ready();
+  }
 };
 
 namespace {
@@ -165,6 +191,7 @@ void EmulatedKinect::State::submit(UMockdevIoctlClient* client, usbdevfs_urb* ur
   urb->actual_length = 0;
   if (urb->type == USBDEVFS_URB_TYPE_CONTROL) {
     control(urb);
+    make_ready();
     return umockdev_ioctl_client_complete(client, 0, 0);
   }
   if (urb->type == USBDEVFS_URB_TYPE_BULK) {
@@ -173,6 +200,7 @@ void EmulatedKinect::State::submit(UMockdevIoctlClient* client, usbdevfs_urb* ur
     else if (urb->endpoint == 0x81) bulk_in.push_back({urb, 0, 0});
     else return umockdev_ioctl_client_complete(client, -1, EINVAL);
     feed_bulk_in();
+    if (!ready.empty()) make_ready();
     return umockdev_ioctl_client_complete(client, 0, 0);
   }
   if (urb->type == USBDEVFS_URB_TYPE_ISO) {
@@ -270,7 +298,7 @@ void EmulatedKinect::State::feed_bulk_in() {
 }
 
 void EmulatedKinect::State::make_writer() {
-  encoder = std::make_unique<RawFrameEncoder>(options.tables);
+  if (!encoder) encoder = std::make_unique<RawFrameEncoder>(options.tables);
   depth.assign(kPixels, 0);
   writer = std::make_unique<IsoStreamWriter>([this](std::uint32_t sequence, RawFrame& frame) {
     ++counters.frames_started;
@@ -293,14 +321,17 @@ int EmulatedKinect::State::submit_iso(usbdevfs_urb* urb) {
   if (total != static_cast<std::size_t>(urb->buffer_length)) return EINVAL;
   if (!stream_started) {
     stream_started = true;
-    stream_t0 = std::chrono::steady_clock::now();
-    iso_next_mf = 0;
     make_writer();
+    iso_next_mf = 0;
+    stream_t0 = std::chrono::steady_clock::now();
   }
-  // Microframes that passed with no URB queued are lost, as on the bus.
+  // strict_bus_timing: microframes that passed with no URB queued are lost, as on the bus.
+  // Otherwise the device waits for a late host (a loaded CI machine is not a real-time host).
   const std::uint64_t now = options.paced ? now_mf() : iso_next_mf;
-  if (now > iso_next_mf) {
+  if (options.strict_bus_timing && now > iso_next_mf) {
     counters.microframes_without_urb += now - iso_next_mf;
+    if (getenv("KINECT2_EMU_DEBUG")) std::fprintf(stderr, "gap of %llu microframes at %llu (iso queued %zu, ready %zu, writable %d)\n",
+                                                  static_cast<unsigned long long>(now - iso_next_mf), static_cast<unsigned long long>(now), iso.size(), ready.size(), writable);
     std::vector<std::uint8_t> sink(kIsoPacketBytes);
     writer->skip_packets(now - iso_next_mf, sink);
     iso_next_mf = now;
@@ -353,7 +384,10 @@ void EmulatedKinect::State::reap(UMockdevIoctlClient* client) {
     bulk_in.pop_front();
     have = true;
   }
-  if (!have) return umockdev_ioctl_client_complete(client, -1, gone ? ENODEV : EAGAIN);
+  if (!have) {
+    if (!gone) make_busy();
+    return umockdev_ioctl_client_complete(client, -1, gone ? ENODEV : EAGAIN);
+  }
   p.urb->status = gone ? -ESHUTDOWN : p.status;
   if (gone) p.urb->actual_length = 0;
   *client_pointer<usbdevfs_urb*>(client) = p.urb;
@@ -369,6 +403,7 @@ void EmulatedKinect::State::discard(UMockdevIoctlClient* client, void* urb) {
       p.status = -ENOENT;
       p.urb->actual_length = 0;
       ready.push_back(p);
+      make_ready();
       return umockdev_ioctl_client_complete(client, 0, 0);
     }
   }
@@ -378,6 +413,13 @@ void EmulatedKinect::State::discard(UMockdevIoctlClient* client, void* urb) {
 EmulatedKinect::EmulatedKinect(DeviceOptions options, Scene scene) : options_(std::move(options)), state_(std::make_unique<State>()) {
   state_->options = options_;
   state_->scene = std::move(scene);
+  // The forward model's tables and the first frame now, so that the stream starts on time.
+  state_->encoder = std::make_unique<RawFrameEncoder>(options_.tables);
+  state_->depth.assign(kPixels, 0);
+  state_->scene(0, 0.0, state_->depth);
+  state_->encoder->encode(state_->depth, state_->encoded);
+  state_->encoded_depth = state_->depth;
+  state_->have_encoded = true;
   state_->testbed = umockdev_testbed_new();
   add_device();
 }
@@ -418,11 +460,28 @@ void EmulatedKinect::add_device() {
   const std::filesystem::path node = std::filesystem::path(root) / ("dev/bus/usb/001/" + std::string(devnum));
   g_free(root);
   std::filesystem::create_directories(node.parent_path());
-  s.pty_master = posix_openpt(O_RDWR | O_NOCTTY);
+  s.pty_master = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
   grantpt(s.pty_master);
   unlockpt(s.pty_master);
+  s.pty_slave = open(ptsname(s.pty_master), O_RDWR | O_NOCTTY | O_NONBLOCK);
+  termios raw{};
+  tcgetattr(s.pty_slave, &raw);
+  cfmakeraw(&raw);
+  tcsetattr(s.pty_slave, TCSANOW, &raw);
+  s.writable = true;
   std::filesystem::remove(node);
   std::filesystem::create_symlink(ptsname(s.pty_master), node);
+  s.stop_ticker = false;
+  s.ticker = std::thread([&s] {
+    while (true) {
+      {
+        std::lock_guard lock(s.mutex);
+        if (s.stop_ticker) return;
+      }
+      s.tick();
+      std::this_thread::sleep_for(std::chrono::microseconds(250));
+    }
+  });
   s.gone = false;
   s.claimed[0] = s.claimed[1] = false;
   s.alt1 = 0;
@@ -436,9 +495,13 @@ void EmulatedKinect::remove_device() {
   {
     std::lock_guard lock(s.mutex);
     s.gone = true;
+    s.stop_ticker = true;
+    // Hang up: libusb sees POLLERR and runs its disconnect path.
+    if (s.pty_master >= 0) close(s.pty_master);
+    if (s.pty_slave >= 0) close(s.pty_slave);
+    s.pty_master = s.pty_slave = -1;
   }
-  if (s.pty_master >= 0) close(s.pty_master);
-  s.pty_master = -1;
+  if (s.ticker.joinable()) s.ticker.join();
   umockdev_testbed_uevent(s.testbed, s.syspath.c_str(), "remove");
   umockdev_testbed_detach_ioctl(s.testbed, s.devnode.c_str(), nullptr);
   umockdev_testbed_remove_device(s.testbed, s.syspath.c_str());

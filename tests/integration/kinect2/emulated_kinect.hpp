@@ -36,7 +36,8 @@ struct DeviceOptions {
   DeviceTables tables = make_synthetic_tables(17, "057120633647");
   bool has_depth_interface = true;  // false: the adapter hub's look
   int ready_after_polls = 2;        // READ_STATUS(0x90000) bit 0 from this poll on
-  bool paced = true;                // iso URBs complete at real microframe time
+  bool paced = true;                // iso URBs complete at real microframe time (never earlier)
+  bool strict_bus_timing = false;   // microframes with no URB queued are lost (timing tests)
 };
 
 // Per-packet fault: may change the length (shorten, empty), the bytes, or the iso status

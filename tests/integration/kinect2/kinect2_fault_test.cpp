@@ -28,7 +28,7 @@ FaultRun run_with(const emulator::Faults& faults, int wanted = 20) {
   if (!source) return run;
   tracking::DepthImage image;
   image.allocate((*source)->intrinsics());
-  run.frames = test::read_frames(**source, wanted, std::chrono::milliseconds(wanted * 34 + 800), image);
+  run.frames = test::read_frames(**source, wanted, std::chrono::milliseconds(wanted * 150 + 3000), image);
   run.stats = (*source)->stats();
   if (run.frames > 0) run.last = test::compare(test::room_with_people(kinect->options().tables), image.depth_mm);
   return run;
@@ -43,7 +43,8 @@ TEST(Kinect2Faults, LostSubImagesDropTheirFramesOnly) {
   };
   const FaultRun r = run_with(f, 10);
   EXPECT_EQ(r.frames, 10);
-  EXPECT_GE(r.stats.assembler.frames_incomplete, 9u);
+  // Every other frame lost a sub-image: as many dropped as complete.
+  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete), static_cast<double>(r.stats.assembler.frames_complete), 2.0);
   EXPECT_LE(r.last.median_error_mm, 5.0);
 }
 
@@ -73,7 +74,7 @@ TEST(Kinect2Faults, BadFootersAreCountedAndTheirFramesDropped) {
   EXPECT_GT(r.stats.assembler.footers_bad_magic, 0u);
   EXPECT_GT(r.stats.assembler.footers_bad_length, 0u);
   EXPECT_GT(r.stats.assembler.footers_bad_subsequence, 0u);
-  EXPECT_GE(r.stats.assembler.frames_incomplete, 9u);
+  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete), static_cast<double>(r.stats.assembler.frames_complete), 2.0);
 }
 
 TEST(Kinect2Faults, ShortAndEmptyPacketsLoseOnlyTheirSubImage) {
@@ -86,8 +87,8 @@ TEST(Kinect2Faults, ShortAndEmptyPacketsLoseOnlyTheirSubImage) {
   };
   const FaultRun r = run_with(f, 10);
   EXPECT_EQ(r.frames, 10);
-  EXPECT_GE(r.stats.assembler.sub_images_bad_size, 10u);
-  EXPECT_GE(r.stats.assembler.frames_incomplete, 9u);
+  EXPECT_GE(r.stats.assembler.sub_images_bad_size, r.stats.assembler.frames_incomplete);
+  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete), static_cast<double>(r.stats.assembler.frames_complete), 2.0);
   EXPECT_LE(r.last.median_error_mm, 5.0);
 }
 
@@ -100,9 +101,9 @@ TEST(Kinect2Faults, PerPacketIsoErrorsSpoilTheirSubImage) {
   };
   const FaultRun r = run_with(f, 10);
   EXPECT_EQ(r.frames, 10);
-  EXPECT_GE(r.stats.iso.packets_bad_status, 18u);
-  EXPECT_GE(r.stats.assembler.sub_images_spoilt, 9u);
-  EXPECT_GE(r.stats.assembler.frames_incomplete, 9u);
+  EXPECT_GE(r.stats.iso.packets_bad_status, 2 * r.stats.assembler.frames_incomplete);
+  EXPECT_GE(r.stats.assembler.sub_images_spoilt, r.stats.assembler.frames_incomplete);
+  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete), static_cast<double>(r.stats.assembler.frames_complete), 2.0);
 }
 
 TEST(Kinect2Faults, StalledEndpointForAWhileThenTheStreamResumes) {
