@@ -258,6 +258,16 @@ Status UsbSensor::wait_until_ready() {
   return make_error(name_ + ": READ_STATUS(0x90000): not ready after 5 s");
 }
 
+Result<FirmwareVersions> UsbSensor::read_firmware() {
+  if (auto s = function_suspend(false); !s) return s.error();
+  auto fw = channel_->run(Command::kReadFirmwareVersions, kFirmwareResponseBytes, 16 * (kMainFirmwareRecord + 1));
+  if (!fw) return fw.error();
+  auto versions = parse_firmware_versions(*fw);
+  (void)function_suspend(true);
+  if (!versions) return make_error(name_ + ": " + versions.error().message);
+  return versions;
+}
+
 Result<DeviceTables> UsbSensor::start(RecordedResponses* keep) {
   if (auto s = function_suspend(false); !s) return s.error();
   DeviceTables t;

@@ -52,6 +52,8 @@ class UsbSensor {
   // Start sequence up to (not including) submitting the iso transfers: reads the firmware,
   // serial, depth parameters and P0 tables, waits until ready, starts the depth stream.
   Result<DeviceTables> start(RecordedResponses* keep = nullptr);
+  // Only the firmware versions (for listing sensors without starting them).
+  Result<FirmwareVersions> read_firmware();
   // Stop sequence (after the transfers are back); skips the alt setting once the sensor is gone.
   Status stop();
   void mark_gone() { gone_ = true; }
