@@ -9,11 +9,22 @@ target_link_libraries(kiosk_kinect2_emulator PUBLIC kiosk_hal_kinect2_core PkgCo
 target_include_directories(kiosk_kinect2_emulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 kiosk_add_test(kinect2_integration_test
-  SOURCES kinect2_device_test.cpp kinect2_stream_test.cpp kinect2_fault_test.cpp
+  SOURCES kinect2_device_test.cpp kinect2_stream_test.cpp kinect2_fault_test.cpp kinect2_preload.cpp
   LIBS kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim
   LABELS integration)
 
 kiosk_add_test(kinect2_timing_test
-  SOURCES kinect2_timing_test.cpp
+  SOURCES kinect2_timing_test.cpp kinect2_preload.cpp
   LIBS kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim
   LABELS slow)
+
+# Its own binary: it replaces the global operator new.
+kiosk_add_test(kinect2_allocation_test
+  SOURCES kinect2_allocation_test.cpp counting_new.cpp kinect2_preload.cpp
+  LIBS kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim
+  LABELS integration)
+
+# kinect2-probe: a synthetic recording replayed (decode + track offline), as text and JSON.
+add_test(NAME kinect2_probe_replay_test
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/probe_replay_test.sh $<TARGET_FILE:kinect2-probe>)
+set_tests_properties(kinect2_probe_replay_test PROPERTIES LABELS integration)

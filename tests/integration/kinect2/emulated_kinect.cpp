@@ -154,7 +154,11 @@ gboolean on_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer user
 
 }  // namespace
 
+// Defined by a test that counts allocations: the emulator's own threads are not the driver's.
+extern "C" void kinect2_emulator_thread_started() __attribute__((weak));
+
 void EmulatedKinect::State::handle(UMockdevIoctlClient* client) {
+  if (kinect2_emulator_thread_started) kinect2_emulator_thread_started();
   std::lock_guard lock(mutex);
   const unsigned long request = umockdev_ioctl_client_get_request(client);
   if (request == USBDEVFS_REAPURBNDELAY) return reap(client);
@@ -473,6 +477,7 @@ void EmulatedKinect::add_device() {
   std::filesystem::create_symlink(ptsname(s.pty_master), node);
   s.stop_ticker = false;
   s.ticker = std::thread([&s] {
+    if (kinect2_emulator_thread_started) kinect2_emulator_thread_started();
     while (true) {
       {
         std::lock_guard lock(s.mutex);

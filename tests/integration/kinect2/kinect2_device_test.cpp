@@ -9,12 +9,6 @@
 #include "emulator_fixture.hpp"
 #include "hal/kinect2/usb_device.hpp"
 
-namespace {
-// Runs before main: the test needs umockdev's preload (libusb's ioctls go to the emulator).
-__attribute__((constructor)) void under_umockdev(int, char** argv, char**) {
-  kiosk::hal::kinect2::emulator::ensure_umockdev_preload(argv);
-}
-}  // namespace
 
 namespace kiosk::hal::kinect2 {
 namespace {

@@ -6,11 +6,6 @@
 
 #include "emulator_fixture.hpp"
 
-namespace {
-__attribute__((constructor)) void under_umockdev(int, char** argv, char**) {
-  kiosk::hal::kinect2::emulator::ensure_umockdev_preload(argv);
-}
-}  // namespace
 
 namespace kiosk::hal::kinect2 {
 namespace {
