@@ -17,7 +17,7 @@ target_link_libraries(kiosk_workers PUBLIC kiosk_hal kiosk_tracking kiosk_speech
   PRIVATE kiosk_options)
 
 add_library(kiosk_firmware
-  board/board_open.cpp board/board_sim.cpp board/board_alsa.cpp
+  board/board_open.cpp board/board_sim.cpp board/board_alsa.cpp board/board_kinect2.cpp
   guide/content.cpp guide/guide.cpp guide/button_panel.cpp guide/guide_state_machine.cpp guide/guide_scene.cpp
   guide/guide_voice.cpp
   report/report_recorder.cpp report/report_json.cpp report/frame_recorder.cpp
@@ -27,7 +27,7 @@ target_include_directories(kiosk_firmware PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_firmware
   PUBLIC kiosk_board_config kiosk_workers kiosk_planner kiosk_voice kiosk_speech kiosk_map kiosk_motion kiosk_render
          kiosk_image_io kiosk_tracking kiosk_input kiosk_config kiosk_hal
-         kiosk_clock kiosk_systemd_notify kiosk_hal_sim kiosk_display_offscreen kiosk_audio_alsa Threads::Threads
+         kiosk_clock kiosk_systemd_notify kiosk_hal_sim kiosk_display_offscreen kiosk_audio_alsa kiosk_hal_kinect2 Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json kiosk_options)
 add_library(kiosk_alloc_counter OBJECT loop/alloc_counter.cpp)
 target_include_directories(kiosk_alloc_counter PRIVATE ${PROJECT_SOURCE_DIR})

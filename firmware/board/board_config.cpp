@@ -37,7 +37,10 @@ Status read_lines(TomlReader& r, BoardConfig& c) {
 }
 
 void read_depth(TomlReader& r, BoardConfig& c) {
-  c.depth_backend = r.string("depth.backend", c.depth_backend, {"sim"});
+  c.depth_backend = r.string("depth.backend", c.depth_backend, {"sim", "kinect2"});
+  c.depth_serial = r.string("depth.serial", c.depth_serial);
+  c.depth_bilateral_filter = r.boolean("depth.bilateral_filter", c.depth_bilateral_filter);
+  c.depth_edge_filter = r.boolean("depth.edge_filter", c.depth_edge_filter);
   tracking::DepthIntrinsics& in = c.depth_intrinsics;
   in.width_px = static_cast<int>(r.number("depth.width_px", in.width_px, {16, 4096}));
   in.height_px = static_cast<int>(r.number("depth.height_px", in.height_px, {16, 4096}));

@@ -33,7 +33,12 @@ struct BoardConfig {
   std::string input_backend = "sim";
   std::vector<InputLineConfig> lines;
 
-  std::string depth_backend = "sim";
+  std::string depth_backend = "sim";  // or "kinect2" (hal/kinect2: a Kinect v2 on USB 3)
+  // "kinect2": the sensor's serial ("" = the only one), and the decoder's optional filters. The
+  // intrinsics below are then the sensor's own (read from it); the keys serve the sim only.
+  std::string depth_serial;
+  bool depth_bilateral_filter = false;
+  bool depth_edge_filter = false;
   tracking::DepthIntrinsics depth_intrinsics;
   tracking::SensorPose depth_pose;
 

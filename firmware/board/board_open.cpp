@@ -2,6 +2,7 @@
 // opening lives in its own board_<backend>.cpp; this file only dispatches.
 #include "firmware/board/board.hpp"
 #include "firmware/board/board_alsa.hpp"
+#include "firmware/board/board_kinect2.hpp"
 #include "firmware/board/board_sim.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 #include "hal/clock/sim_clock.hpp"
@@ -27,6 +28,8 @@ Status open_display(Board& board) {
 Status open_devices(Board& board, const BoardOptions& options) {
   if (board_uses_sim(board.config))
     if (Status s = open_sim_devices(board, options.scenario); !s) return s;
+  if (board.config.depth_backend == "kinect2")
+    if (Status s = open_kinect2_depth(board); !s) return s;
   return open_alsa_audio(board);
 }
 

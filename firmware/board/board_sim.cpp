@@ -74,9 +74,11 @@ Status open_sim_devices(Board& board, const std::filesystem::path& scenario_file
   auto lines = hal::sim::SimInputLines::create(*scenario, line_names(c));
   if (!lines) return lines.error();
   board.lines = std::move(*lines);
-  auto depth = hal::sim::SimDepthSource::create(*scenario, c.depth_intrinsics, c.depth_pose);
-  if (!depth) return depth.error();
-  board.depth = std::move(*depth);
+  if (c.depth_backend == "sim") {
+    auto depth = hal::sim::SimDepthSource::create(*scenario, c.depth_intrinsics, c.depth_pose);
+    if (!depth) return depth.error();
+    board.depth = std::move(*depth);
+  }
   if (c.audio_capture_backend == "sim") {
     auto mic = hal::sim::SimAudioSource::create(*scenario);
     if (!mic) return mic.error();

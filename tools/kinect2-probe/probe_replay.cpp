@@ -7,7 +7,7 @@
 #include "hal/kinect2/raw_frame_encoder.hpp"
 #include "hal/kinect2/record_file.hpp"
 #include "probe.hpp"
-#include "sim/sim_depth_source.hpp"
+#include "hal/sim/sim_depth_source.hpp"
 #include "tracking/sensor_pose.hpp"
 #include "tracking/tracker.hpp"
 

@@ -28,3 +28,13 @@ kiosk_add_test(kinect2_allocation_test
 add_test(NAME kinect2_probe_replay_test
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/probe_replay_test.sh $<TARGET_FILE:kinect2-probe>)
 set_tests_properties(kinect2_probe_replay_test PROPERTIES LABELS integration)
+
+# The appliance's main visit with its depth from the emulated Kinect (real time, ~40 s).
+kiosk_add_test(kinect2_appliance_test
+  SOURCES kinect2_appliance_test.cpp kinect2_preload.cpp
+  LIBS kiosk_firmware kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim
+  LABELS slow)
+if(TARGET kinect2_appliance_test)
+  add_dependencies(kinect2_appliance_test default_motion default_map)
+  set_tests_properties(kinect2_appliance_test PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
+endif()

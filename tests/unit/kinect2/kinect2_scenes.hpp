@@ -11,8 +11,8 @@
 
 #include "hal/kinect2/command_codec.hpp"
 #include "hal/kinect2/raw_frame_encoder.hpp"
-#include "sim/scenario.hpp"
-#include "sim/sim_depth_source.hpp"
+#include "hal/sim/scenario.hpp"
+#include "hal/sim/sim_depth_source.hpp"
 #include "tracking/sensor_pose.hpp"
 
 namespace kiosk::hal::kinect2::test {
