@@ -36,6 +36,20 @@ TEST(BoardConfig, ErrorsNameTheLineAndTheKey) {
   EXPECT_EQ(error_of("[board]\nname = \"x\"\n[loop]\nfps = \"thirty\"\n"), "board.toml:4: loop.fps: must be a number");
 }
 
+TEST(BoardConfig, Kinect2DepthKeys) {
+  auto c = parse_board_config("[board]\nname = \"box\"\n[depth]\nbackend = \"kinect2\"\nserial = \"057120633647\"\n"
+                              "bilateral_filter = true\nedge_filter = true\n",
+                              "board.toml");
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->depth_backend, "kinect2");
+  EXPECT_EQ(c->depth_serial, "057120633647");
+  EXPECT_TRUE(c->depth_bilateral_filter);
+  EXPECT_TRUE(c->depth_edge_filter);
+  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[depth]\nbackend = \"kinect2\"\nedge_filter = \"yes\"\n"),
+            "board.toml:5: depth.edge_filter: must be true or false");
+  EXPECT_NE(error_of("[board]\nname = \"x\"\n[depth]\nbackend = \"kinect1\"\n").find("depth.backend"), std::string::npos);
+}
+
 // A misspelt or stale setting would otherwise keep its default without a word.
 TEST(BoardConfig, UnknownKeysAreRefused) {
   EXPECT_EQ(error_of("[board]\nname = \"x\"\n[display]\nwidht_px = 640\n"),
