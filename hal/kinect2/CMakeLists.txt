@@ -14,4 +14,4 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/kinect2_depth_source.cpp)
   target_link_libraries(kiosk_hal_kinect2 PUBLIC kiosk_hal_kinect2_core Threads::Threads PkgConfig::LIBUSB PRIVATE kiosk_options)
 endif()
 # The per-pixel decode loops: vectorised at -O3; sqrt inlined without errno.
-set_source_files_properties(depth_decoder.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+set_source_files_properties(depth_decoder.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")

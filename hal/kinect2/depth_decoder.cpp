@@ -29,11 +29,11 @@ constexpr float kEmitterBaselineTerm = 22.5f;  // mm: z = r^2 / (r s - 22.5 xu)
 inline float fast_atan2(float y, float x) {
   const float ax = std::fabs(x), ay = std::fabs(y);
   const float mx = std::max(ax, ay), mn = std::min(ax, ay);
-  const float z = mx > 0.0f ? mn / mx : 0.0f;
+  const float z = mn / std::max(mx, 1e-30f);
   const float s = z * z;
   float r = z * (0.99997726f + s * (-0.33262347f + s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f + s * -0.01172120f)))));
-  if (ay > ax) r = 1.5707963f - r;
-  if (x < 0.0f) r = 3.1415927f - r;
+  r = ay > ax ? 1.5707963f - r : r;  // selects, not branches: the row loop vectorises
+  r = x < 0.0f ? 3.1415927f - r : r;
   return y < 0.0f ? -r : r;
 }
 
@@ -227,6 +227,46 @@ float DepthDecoder::depth_of(const float* a, const float* b, const float* amp, f
   return r * r / denominator;
 }
 
+// depth_of for a whole row, written without branches so that the compiler vectorises it:
+// a, b, amp hold the three frequencies at k * stride + x.
+void DepthDecoder::depth_row(const float* a, const float* b, const float* amp, std::size_t stride, const float* s,
+                             const float* e, float* z_out, float* amp_mean_out) const {
+  const float amp_min = settings_.individual_amplitude_min, total_min = settings_.total_amplitude_min;
+  const float thr_lo = settings_.min_disagreement_rad, thr_hi = settings_.max_disagreement_rad;
+  for (std::size_t x = 0; x < static_cast<std::size_t>(kWidth); ++x) {
+    const float m0 = amp[x], m1 = amp[stride + x], m2 = amp[2 * stride + x];
+    const float t0 = cycles(b[x], a[x]), t1 = cycles(b[stride + x], a[stride + x]), t2 = cycles(b[2 * stride + x], a[2 * stride + x]);
+    const float r0a = kWavelengthMm[0] * t0;
+    const float r2a = kWavelengthMm[2] * (round_near(r0a * kInvWavelength2 - t2) + t2);
+    const float r0b = r0a + kWavelengthMm[0];
+    const float r2b = kWavelengthMm[2] * (round_near(r0b * kInvWavelength2 - t2) + t2);
+    const bool second = std::fabs(r0b - r2b) < std::fabs(r0a - r2a);
+    const float r0 = second ? r0b : r0a, r2 = second ? r2b : r2a;
+    const float w0 = m0 * m0 * (1.0f / (1875.0f * 1875.0f)), w1 = m1 * m1 * (1.0f / (9375.0f * 9375.0f));
+    const float w2 = m2 * m2 * (1.0f / (1250.0f * 1250.0f));
+    float r02 = (w0 * r0 + w2 * r2) / (w0 + w2 + 1e-30f);
+    r02 = r02 < 0.0f ? r02 + kPeriod02Mm : r02;
+    const float q = round_near((kWavelengthMm[1] * t1 - r02) * (1.0f / 1875.0f));
+    // j = q mod 5 and n = 3 j mod 5 in float arithmetic (exact on these small integers).
+    const float qf = q + 5000.0f;
+    const float j = qf - 5.0f * static_cast<float>(static_cast<int>(qf * 0.2f + 0.01f));
+    const float n = 3.0f * j - 5.0f * static_cast<float>(static_cast<int>(3.0f * j * 0.2f + 0.01f));
+    const float r_best = r02 + kPeriod02Mm * n;
+    const float d1 = wrap_half(r_best * kInvWavelength1 - t1);
+    const float amax = std::max(m0, std::max(m1, m2));
+    // The disagreement threshold, linear between its clamps (A ~305 -> 0.611, A ~871 -> 0.349).
+    const float allowed = std::min(thr_hi, std::max(thr_lo, thr_hi + (amax - 305.0f) * ((thr_lo - thr_hi) / (871.0f - 305.0f))));
+    const float r = r_best - d1 * kWavelengthMm[1] * w1 / (w0 + w1 + w2 + 1e-30f);
+    const float denominator = r * s[x] - e[x];
+    const bool valid = (m0 >= amp_min) & (m1 >= amp_min) & (m2 >= amp_min) & (m0 + m1 + m2 >= total_min) &
+                       (kTwoPi * std::fabs(r0 - r2) * (1.0f / 1875.0f) <= allowed) & (kTwoPi * std::fabs(d1) <= allowed) &
+                       (r > 0.0f) & (denominator > 0.0f);
+    const float z = r * r / (valid ? denominator : 1.0f);
+    z_out[x] = valid ? z : 0.0f;
+    amp_mean_out[x] = (m0 + m1 + m2) * (1.0f / 3.0f);
+  }
+}
+
 DecodeStats DepthDecoder::decode(const RawFrame& frame, std::span<std::uint16_t> depth_mm) {
   if (settings_.bilateral_filter) {
     for (int y = 0; y < kHeight; ++y) {
@@ -250,13 +290,8 @@ DecodeStats DepthDecoder::decode(const RawFrame& frame, std::span<std::uint16_t>
     for (int y = 0; y < kHeight; ++y) {
       phasors_row(frame, y, row_a_.data(), row_b_.data(), row_amp_.data());
       const std::size_t o = static_cast<std::size_t>(y) * kWidth;
-      for (std::size_t x = 0; x < kWidth; ++x) {
-        const float a[3] = {row_a_[x], row_a_[kWidth + x], row_a_[2 * kWidth + x]};
-        const float b[3] = {row_b_[x], row_b_[kWidth + x], row_b_[2 * kWidth + x]};
-        const float m[3] = {row_amp_[x], row_amp_[kWidth + x], row_amp_[2 * kWidth + x]};
-        depth_f_[o + x] = depth_of(a, b, m, ray_scale_[o + x], emitter_term_mm_[o + x]);
-        amp_mean_[o + x] = (m[0] + m[1] + m[2]) * (1.0f / 3.0f);
-      }
+      depth_row(row_a_.data(), row_b_.data(), row_amp_.data(), kWidth, ray_scale_.data() + o, emitter_term_mm_.data() + o,
+                depth_f_.data() + o, amp_mean_.data() + o);
     }
   }
   if (settings_.edge_filter) edge_filter();

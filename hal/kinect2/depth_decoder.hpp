@@ -81,6 +81,8 @@ class DepthDecoder {
   void phasors_row(const RawFrame& frame, int y, float* a, float* b, float* amp) const;
   void bilateral();
   float depth_of(const float* a, const float* b, const float* amp, float s, float e) const;
+  void depth_row(const float* a, const float* b, const float* amp, std::size_t stride, const float* s, const float* e,
+                 float* z_out, float* amp_mean_out) const;
   void edge_filter();
   DecodeStats finish(std::span<std::uint16_t> depth_mm) const;
 
