@@ -96,7 +96,7 @@ Status read_outputs(TomlReader& r, BoardConfig& c) {
 }
 
 void read_depth(TomlReader& r, BoardConfig& c) {
-  c.depth_backend = r.string("depth.backend", c.depth_backend, {"sim", "v4l2"});
+  c.depth_backend = r.string("depth.backend", c.depth_backend, {"sim", "v4l2", "kinect2"});
   c.depth_device = r.string("depth.device", "");
   if (r.ok() && c.depth_backend == "v4l2" && c.depth_device.empty())
     r.fail(nullptr, "depth.device", "missing (backend \"v4l2\" needs the node: a path or a /dev/v4l/by-id name)");
@@ -105,6 +105,9 @@ void read_depth(TomlReader& r, BoardConfig& c) {
   c.depth_buffers = static_cast<int>(r.number("depth.buffers", c.depth_buffers, {2, 32}));
   c.depth_units_mm = r.number("depth.depth_units_mm", c.depth_units_mm, {0.001, 1000});
   c.depth_retry_s = r.number("depth.retry_s", c.depth_retry_s, {0.01, 600});
+  c.depth_serial = r.string("depth.serial", c.depth_serial);
+  c.depth_bilateral_filter = r.boolean("depth.bilateral_filter", c.depth_bilateral_filter);
+  c.depth_edge_filter = r.boolean("depth.edge_filter", c.depth_edge_filter);
   tracking::DepthIntrinsics& in = c.depth_intrinsics;
   in.width_px = static_cast<int>(r.number("depth.width_px", in.width_px, {16, 4096}));
   in.height_px = static_cast<int>(r.number("depth.height_px", in.height_px, {16, 4096}));

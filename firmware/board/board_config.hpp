@@ -65,7 +65,12 @@ struct BoardConfig {
   std::string output_chip;              // gpio
 
 
-  std::string depth_backend = "sim";  // or "v4l2"
+  std::string depth_backend = "sim";  // or "v4l2", or "kinect2" (hal/kinect2: a Kinect v2 on USB 3)
+  // "kinect2": the sensor's serial ("" = the only one), and the decoder's optional filters. The
+  // intrinsics below are then the sensor's own (read from it); the keys serve the sim only.
+  std::string depth_serial;
+  bool depth_bilateral_filter = false;
+  bool depth_edge_filter = false;
   tracking::DepthIntrinsics depth_intrinsics;
   tracking::SensorPose depth_pose;
   // v4l2: the node (a path or a /dev/v4l/by-id name), its 16-bit format, rate, ring of

@@ -4,6 +4,7 @@
 #include "firmware/board/board_alsa.hpp"
 #include "firmware/board/board_gpio.hpp"
 #include "firmware/board/board_kms.hpp"
+#include "firmware/board/board_kinect2.hpp"
 #include "firmware/board/board_sim.hpp"
 #include "firmware/board/board_v4l2.hpp"
 #include "hal/clock/monotonic_clock.hpp"
@@ -50,6 +51,8 @@ Status open_devices(Board& board, const BoardOptions& options) {
   if (c.output_backend == "sim") board.outputs = std::make_unique<hal::sim::SimOutputLines>(output_names(c));
   if (c.depth_backend == "v4l2")
     if (Status s = open_v4l2_depth(board); !s) return s;
+  if (c.depth_backend == "kinect2")
+    if (Status s = open_kinect2_depth(board); !s) return s;
   return open_alsa_audio(board);
 }
 
