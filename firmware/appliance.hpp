@@ -20,13 +20,13 @@ namespace kiosk::firmware {
 struct ApplianceOptions {
   std::filesystem::path board = "board/sim/board.toml";
   std::filesystem::path content = "build/data";
-  std::filesystem::path scenario;      // the sim board's script (required by sim backends)
-  std::filesystem::path frames_out;    // PNG frames (and voice.wav) go here when set
-  int frame_every = 1;                 // every Nth tick is written
-  std::filesystem::path report;        // JSON report when set
-  std::optional<double> duration_s;    // default: the scenario's, or forever without one
-  bool fast = false;                   // simulated clock, ticks back to back
-  ApplianceUpdateOptions update;       // A/B content slots and the update agent (off by default)
+  std::filesystem::path scenario;    // the sim board's script (required by sim backends)
+  std::filesystem::path frames_out;  // PNG frames (and voice.wav) go here when set
+  int frame_every = 1;               // every Nth tick is written
+  std::filesystem::path report;      // JSON report when set
+  std::optional<double> duration_s;  // default: the scenario's, or forever without one
+  bool fast = false;                 // simulated clock, ticks back to back
+  ApplianceUpdateOptions update;     // A/B content slots and the update agent (off by default)
 };
 
 // Set from a signal handler (SIGTERM, SIGINT): the loop ends after the current tick.

@@ -14,7 +14,8 @@ namespace {
 // Boot phases in ms since process start, for the report.
 class BootTimer {
  public:
-  BootTimer(std::vector<std::pair<std::string, double>>& out, std::int64_t start_ns) : out_(&out), start_ns_(start_ns) {}
+  BootTimer(std::vector<std::pair<std::string, double>>& out, std::int64_t start_ns)
+      : out_(&out), start_ns_(start_ns) {}
   void done(const char* phase) {
     out_->emplace_back(phase, static_cast<double>(hal::MonotonicClock().now_ns() - start_ns_) * 1e-6);
   }
@@ -61,7 +62,8 @@ Status make_runtime(ApplianceParts& p) {
 
 Status make_renderer(ApplianceParts& p) {
   if (Status s = p.board.display->begin_frame(); !s) return s;
-  auto renderer = render::Renderer::create(p.content.motion.skeleton(), renderer_config(p.content.map.view().board(), p.board.config));
+  auto renderer = render::Renderer::create(p.content.motion.skeleton(),
+                                           renderer_config(p.content.map.view().board(), p.board.config));
   if (!renderer) return renderer.error();
   p.renderer = std::move(*renderer);
   // The first frame (attract) shows no text but the marker label; the rest of the strings

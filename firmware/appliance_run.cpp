@@ -120,7 +120,8 @@ Status get_ready_for_visitors(ApplianceParts& p, TickRunner& runner) {
   start_speech(p);
   if (p.frames) (void)p.frames->capture(*p.board.display, 0);
   if (p.poster_loader.joinable()) p.poster_loader.join();
-  if (p.poster) p.poster_uploaded = static_cast<bool>(p.renderer->set_poster(p.poster->rgba, p.poster->width, p.poster->height));
+  if (p.poster)
+    p.poster_uploaded = static_cast<bool>(p.renderer->set_poster(p.poster->rgba, p.poster->width, p.poster->height));
   for (const std::string& text : p.guide->scene().strings()) p.renderer->prepare_text(text);
   return runner.warm_up();
 }

@@ -79,7 +79,8 @@ void ApplianceUpdates::mark_booted_content_good() {
   marked_ = true;
   auto state = update::read_state(config_.state_path());
   if (!state || state->active != booted_.slot || state->active_version != booted_.version) return;
-  if (Status s = update::mark_good(config_); !s) std::fprintf(stderr, "guide-appliance: updates: %s\n", s.error().message.c_str());
+  if (Status s = update::mark_good(config_); !s)
+    std::fprintf(stderr, "guide-appliance: updates: %s\n", s.error().message.c_str());
 }
 
 void ApplianceUpdates::run_agent() {

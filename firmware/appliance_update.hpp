@@ -21,12 +21,12 @@
 namespace kiosk::firmware {
 
 struct ApplianceUpdateOptions {
-  std::filesystem::path data_dir;          // empty: updates off, --content runs as before
+  std::filesystem::path data_dir;           // empty: updates off, --content runs as before
   std::vector<std::filesystem::path> keys;  // trusted public keys (several: rotation)
-  std::filesystem::path inbox;             // empty: none
-  bool usb = false;                        // bundles at the root of newly mounted filesystems
-  std::string channel_url;                 // empty: no fleet channel
-  std::string pinned_ca;                   // PEM; empty: the system's CAs
+  std::filesystem::path inbox;              // empty: none
+  bool usb = false;                         // bundles at the root of newly mounted filesystems
+  std::string channel_url;                  // empty: no fleet channel
+  std::string pinned_ca;                    // PEM; empty: the system's CAs
   bool allow_rollback_bundles = false;
 };
 

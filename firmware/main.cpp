@@ -120,9 +120,11 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
       return 1;
     }
-  std::fprintf(stderr, "guide-appliance: %llu ticks, first frame %.1f ms, %llu overruns, %llu heap allocations in ticks, %zu visits\n",
-               static_cast<unsigned long long>(report->ticks), report->first_frame_ms,
-               static_cast<unsigned long long>(report->overruns),
-               static_cast<unsigned long long>(report->heap_allocations_in_ticks), report->visits.size());
+  std::fprintf(
+      stderr,
+      "guide-appliance: %llu ticks, first frame %.1f ms, %llu overruns, %llu heap allocations in ticks, %zu visits\n",
+      static_cast<unsigned long long>(report->ticks), report->first_frame_ms,
+      static_cast<unsigned long long>(report->overruns),
+      static_cast<unsigned long long>(report->heap_allocations_in_ticks), report->visits.size());
   return 0;
 }

@@ -39,13 +39,13 @@ struct Board {
   std::unique_ptr<hal::ServiceNotifier> notifier;
   std::unique_ptr<hal::Display> display;
   std::unique_ptr<hal::InputLines> lines;
-  std::unique_ptr<hal::OutputLines> outputs;     // null: the board has no lamps
+  std::unique_ptr<hal::OutputLines> outputs;  // null: the board has no lamps
   std::unique_ptr<hal::DepthSource> depth;
   std::unique_ptr<hal::AudioSource> microphone;  // null: the board has none (buttons only)
   std::unique_ptr<hal::AudioSink> speaker;       // null: the guide explains silently
   // What only this board can check or keep (the sim: ground truth, recordings). Never null.
   std::unique_ptr<BoardChecks> checks = std::make_unique<BoardChecks>();
-  std::optional<double> scripted_duration_s;     // a scripted board's visit length
+  std::optional<double> scripted_duration_s;  // a scripted board's visit length
 };
 
 // The clock and the service notifier (cheap, first).

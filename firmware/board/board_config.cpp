@@ -119,14 +119,15 @@ void read_depth(TomlReader& r, BoardConfig& c) {
   double pitch = r.number("depth.pitch_down_deg", 35, {-90, 90});
   double yaw = r.number("depth.yaw_deg", 0, {-180, 180});
   c.depth_pose = tracking::sensor_pose_from_mount(Eigen::Vector3d(position[0], position[1], position[2]).cast<float>(),
-                                                 static_cast<float>(pitch), static_cast<float>(yaw));
+                                                  static_cast<float>(pitch), static_cast<float>(yaw));
 }
 
 void read_tracking(TomlReader& r, BoardConfig& c) {
   c.min_blob_pixels = static_cast<int>(r.number("tracking.min_blob_pixels", c.min_blob_pixels, {1, 1e6}));
   c.presence_on_s = r.number("tracking.presence_on_s", c.presence_on_s, {0, 60});
   c.presence_off_s = r.number("tracking.presence_off_s", c.presence_off_s, {0, 60});
-  std::vector<double> zone = r.numbers("tracking.interaction_zone_m", {c.zone_x_min_m, c.zone_x_max_m, c.zone_z_min_m, c.zone_z_max_m}, 4);
+  std::vector<double> zone =
+      r.numbers("tracking.interaction_zone_m", {c.zone_x_min_m, c.zone_x_max_m, c.zone_z_min_m, c.zone_z_max_m}, 4);
   c.zone_x_min_m = zone[0], c.zone_x_max_m = zone[1], c.zone_z_min_m = zone[2], c.zone_z_max_m = zone[3];
   if (r.ok() && (zone[0] >= zone[1] || zone[2] >= zone[3]))
     r.fail(nullptr, "tracking.interaction_zone_m", "must be [x_min, x_max, z_min, z_max] with min < max");

@@ -16,14 +16,14 @@ namespace kiosk::firmware {
 // Where a line is on a GPIO chip (input.backend / output.backend = "gpio"): its offset or its
 // name on the chip, active-low, and (inputs) the pull resistor.
 struct GpioWiring {
-  int offset = -1;           // -1: by chip_line
-  std::string chip_line;     // the line's name on the chip ("BTN_SELECT")
+  int offset = -1;        // -1: by chip_line
+  std::string chip_line;  // the line's name on the chip ("BTN_SELECT")
   bool active_low = false;
   std::string bias = "as-is";  // "as-is", "disable", "pull-up", "pull-down"
 };
 
 struct InputLineConfig {
-  std::string name;         // "up", "down", "select", "back", "talk", "presence", "dest:<id>"
+  std::string name;  // "up", "down", "select", "back", "talk", "presence", "dest:<id>"
   double debounce_ms = 20;
   GpioWiring gpio;
 };
@@ -42,28 +42,27 @@ struct BoardConfig {
   std::string display_backend = "offscreen";
   int display_width_px = 960;
   int display_height_px = 540;
-  bool show_poster = false;      // the sim's wall view: the printed map drawn under the projection
+  bool show_poster = false;  // the sim's wall view: the printed map drawn under the projection
   // backend "kms": the projector through DRM/KMS (hal/display_kms). The mode gives the size:
   // width_px/height_px are not read and are set to the opened mode's (rotated) size.
-  std::string display_device;     // "/dev/dri/card0"; empty: the first card with a connected connector
-  std::string display_connector;  // "HDMI-A-1"; empty: the first connected one
+  std::string display_device;              // "/dev/dri/card0"; empty: the first card with a connected connector
+  std::string display_connector;           // "HDMI-A-1"; empty: the first connected one
   std::string display_mode = "preferred";  // "1920x1080@60", "1920x1080" or "preferred"
-  int display_rotation_deg = 0;   // 0, 90, 180, 270 (clockwise on the wall)
-  bool display_mirror = false;    // rear projection: flipped left-right after the rotation
-  std::string display_api = "auto";  // "auto", "atomic", "legacy" (forces the legacy API)
+  int display_rotation_deg = 0;            // 0, 90, 180, 270 (clockwise on the wall)
+  bool display_mirror = false;             // rear projection: flipped left-right after the rotation
+  std::string display_api = "auto";        // "auto", "atomic", "legacy" (forces the legacy API)
 
   double fps = 30;
   double budget_share = 0.8;
 
   std::string input_backend = "sim";  // or "gpio"
   std::vector<InputLineConfig> lines;
-  std::string input_chip;             // gpio: a path, a /dev name or the chip's label
-  double gpio_retry_s = 1.0;          // gpio: a lost chip is reopened this often
+  std::string input_chip;     // gpio: a path, a /dev name or the chip's label
+  double gpio_retry_s = 1.0;  // gpio: a lost chip is reopened this often
 
   std::string output_backend = "none";  // "sim" (recorded), "gpio" or "none"
   std::vector<OutputLineConfig> outputs;
-  std::string output_chip;              // gpio
-
+  std::string output_chip;  // gpio
 
   std::string depth_backend = "sim";  // or "v4l2", or "kinect2" (hal/kinect2: a Kinect v2 on USB 3)
   // "kinect2": the sensor's serial ("" = the only one), and the decoder's optional filters. The

@@ -50,7 +50,8 @@ Status open_gpio_inputs(Board& board, std::int64_t now_ns) {
 Status open_gpio_outputs(Board& board) {
   const BoardConfig& c = board.config;
   hal::gpio::GpioChipConfig g = chip_of(c, "output", c.output_chip);
-  for (const OutputLineConfig& o : c.outputs) g.lines.push_back(line_of(o.name, {o.gpio.offset, o.gpio.chip_line, o.gpio.active_low, "as-is"}));
+  for (const OutputLineConfig& o : c.outputs)
+    g.lines.push_back(line_of(o.name, {o.gpio.offset, o.gpio.chip_line, o.gpio.active_low, "as-is"}));
   auto outputs = hal::gpio::GpioOutputLines::open(std::move(g));
   if (!outputs) return named(c, outputs.error());
   board.outputs = std::move(*outputs);

@@ -28,8 +28,8 @@ class SimBoardChecks final : public BoardChecks {
   void tracked(double now_s, const VisitorSnapshot& visitor) override {
     if (!truth_ || !visitor.present) return;
     Eigen::Vector2f now_xz, before_xz;
-    if (!hal::sim::person_floor_at(*truth_, now_s, &now_xz) || !hal::sim::person_floor_at(*truth_, now_s - 0.5, &before_xz) ||
-        (now_xz - before_xz).norm() > 0.005f)
+    if (!hal::sim::person_floor_at(*truth_, now_s, &now_xz) ||
+        !hal::sim::person_floor_at(*truth_, now_s - 0.5, &before_xz) || (now_xz - before_xz).norm() > 0.005f)
       return;
     const double cm = 100.0 * (Eigen::Vector2f(visitor.x_m, visitor.z_m) - now_xz).norm();
     ++truth_stats_.samples;
@@ -67,7 +67,8 @@ bool board_uses_sim(const BoardConfig& b) {
 Status open_sim_devices(Board& board, const std::filesystem::path& scenario_file) {
   const BoardConfig& c = board.config;
   if (scenario_file.empty())
-    return make_error(c.source.string() + ": board \"" + c.name + "\" has sim backends: give the visit to simulate with --scenario FILE");
+    return make_error(c.source.string() + ": board \"" + c.name +
+                      "\" has sim backends: give the visit to simulate with --scenario FILE");
   auto loaded = hal::sim::load_scenario(scenario_file);
   if (!loaded) return loaded.error();
   auto scenario = std::make_shared<const hal::sim::Scenario>(std::move(*loaded));

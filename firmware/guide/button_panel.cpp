@@ -35,7 +35,8 @@ Result<LineRoles> line_roles(const BoardConfig& board, const map::MapView& map) 
   bool dest_buttons = false;
   for (int d : r.destination_of_line) dest_buttons = dest_buttons || d >= 0;
   if (!list_buttons && !dest_buttons)
-    return make_error(board.source.string() + ": input lines: a visitor could not choose anything (give up/down/select or dest:<id> lines)");
+    return make_error(board.source.string() +
+                      ": input lines: a visitor could not choose anything (give up/down/select or dest:<id> lines)");
   return r;
 }
 

@@ -20,9 +20,9 @@ struct Content {
   motion::MotionDatabase motion;
   map::MapFile map;
   std::vector<planner::RouteExplanation> routes;  // one per destination, by destination index
-  std::vector<std::string> names_en;      // display names, by destination index
+  std::vector<std::string> names_en;              // display names, by destination index
   std::vector<std::string> names_ja;
-  std::filesystem::path poster_png;       // empty when the content has none
+  std::filesystem::path poster_png;  // empty when the content has none
 };
 
 // Opens DIR/motion.blob and DIR/map.blob (and notes DIR/poster.png when present).

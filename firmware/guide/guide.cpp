@@ -1,6 +1,5 @@
 #include "firmware/guide/guide.hpp"
 
-
 namespace kiosk::firmware {
 namespace {
 
@@ -16,7 +15,8 @@ StateTimings timings_of(const BoardConfig& b) {
 
 }  // namespace
 
-Result<std::unique_ptr<Guide>> Guide::create(const Content& content, const BoardConfig& board, GuideObserver& observer) {
+Result<std::unique_ptr<Guide>> Guide::create(const Content& content, const BoardConfig& board,
+                                             GuideObserver& observer) {
   planner::PlayerSettings settings;
   settings.variant = variant_of(board.variant);
   auto player = planner::GuidePlayer::create(content.motion, settings);
@@ -58,7 +58,8 @@ void Guide::plan(std::uint64_t tick, const VisitorSnapshot& visitor) {
   if (actions_ && actions_->start_route_to >= 0) {
     const int dest = actions_->start_route_to;
     const planner::RouteExplanation& route = content_->routes[static_cast<std::size_t>(dest)];
-    if (!route.segments.segments.empty() && player_->start_route(route.segments.segments, visitor_or_default(visitor))) {
+    if (!route.segments.segments.empty() &&
+        player_->start_route(route.segments.segments, visitor_or_default(visitor))) {
       observer_->route_started(tick, dest, static_cast<int>(route.legs.size()));
       was_explaining_ = true;
       voice_.begin_route();
@@ -95,7 +96,13 @@ render::RenderFrame Guide::frame(std::int64_t now_ns, bool listening, bool show_
   render::RenderFrame frame;
   frame.character = &pose;
   frame.show_poster = show_poster;
-  SceneInputs in{&machine_, &out, &trace_, player_->explaining(), listening, voice_.ready(), voice_.subtitle_leg(),
+  SceneInputs in{&machine_,
+                 &out,
+                 &trace_,
+                 player_->explaining(),
+                 listening,
+                 voice_.ready(),
+                 voice_.subtitle_leg(),
                  voice_.subtitle(now_ns)};
   frame.overlays = scene_.scene(in);
   return frame;

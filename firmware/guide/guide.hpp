@@ -29,7 +29,8 @@ namespace kiosk::firmware {
 
 class Guide {
  public:
-  static Result<std::unique_ptr<Guide>> create(const Content& content, const BoardConfig& board, GuideObserver& observer);
+  static Result<std::unique_ptr<Guide>> create(const Content& content, const BoardConfig& board,
+                                               GuideObserver& observer);
 
   // State: the machine's step on this tick's inputs, and its actions carried out (the motion
   // state to play; a dropped route stops the player and the voice).
@@ -50,7 +51,8 @@ class Guide {
   const GuideScene& scene() const { return scene_; }
 
  private:
-  Guide(const Content& content, const BoardConfig& board, GuideObserver& observer, std::unique_ptr<planner::GuidePlayer> player);
+  Guide(const Content& content, const BoardConfig& board, GuideObserver& observer,
+        std::unique_ptr<planner::GuidePlayer> player);
   Eigen::Vector3f visitor_or_default(const VisitorSnapshot& visitor) const;
   void note_trace_progress();
 

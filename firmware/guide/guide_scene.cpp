@@ -29,7 +29,8 @@ void GuideScene::list_overlay(const SceneInputs& in, render::OverlayScene& s) {
   const int n = static_cast<int>(content_->names_en.size());
   const int rows = std::min(kListRows, n);
   const int first = std::clamp(m.highlighted() - rows / 2, 0, n - rows);
-  s.list.items = std::span<const std::string>(content_->names_en).subspan(static_cast<std::size_t>(first), static_cast<std::size_t>(rows));
+  s.list.items = std::span<const std::string>(content_->names_en)
+                     .subspan(static_cast<std::size_t>(first), static_cast<std::size_t>(rows));
   s.list.highlighted = m.highlighted() - first;
   s.list.title = in.listening ? listening_title_ : list_title_;
   if (m.state() == GuideState::kConfirm && m.confirming() >= 0) {
@@ -52,7 +53,8 @@ void GuideScene::route_overlay(const planner::RouteExplanation& route, const Sce
   s.current_leg = {in.trace->traced_polyline(route), in.trace->traced_share(route)};
   if (!in.voiced) s.subtitles = {route.legs[leg].text_en, route.legs[leg].text_ja};
   else if (in.spoken_leg >= 0 && in.spoken_leg < n) s.subtitles = {in.spoken_en, route.legs[in.spoken_leg].text_ja};
-  s.glow = {pose.phase == planner::Phase::kTrace, pose.target_world_m, std::clamp(pose.correction_weight * 1.5f, 0.3f, 1.0f)};
+  s.glow = {pose.phase == planner::Phase::kTrace, pose.target_world_m,
+            std::clamp(pose.correction_weight * 1.5f, 0.3f, 1.0f)};
 }
 
 render::OverlayScene GuideScene::everything() {

@@ -23,11 +23,11 @@ struct SceneInputs {
   const GuideStateMachine* machine = nullptr;
   const planner::TickOutput* pose = nullptr;
   const planner::TraceProgress* trace = nullptr;  // how far the route being explained is traced
-  bool explaining = false;          // the player is on the route
-  bool listening = false;           // push-to-talk is held: shown in the list's title
-  bool voiced = false;              // the guide speaks: subtitles follow its sentence, word by word
-  int spoken_leg = -1;              // the leg whose sentence is spoken (voiced)
-  std::string_view spoken_en;       // that sentence as far as it is spoken (voiced)
+  bool explaining = false;                        // the player is on the route
+  bool listening = false;                         // push-to-talk is held: shown in the list's title
+  bool voiced = false;                            // the guide speaks: subtitles follow its sentence, word by word
+  int spoken_leg = -1;                            // the leg whose sentence is spoken (voiced)
+  std::string_view spoken_en;                     // that sentence as far as it is spoken (voiced)
 };
 
 class GuideScene {
@@ -50,7 +50,7 @@ class GuideScene {
   void list_overlay(const SceneInputs& in, render::OverlayScene& s);
 
   const Content* content_;
-  std::vector<render::Marker> markers_;   // [0] you are here, [1] the destination (label set per route)
+  std::vector<render::Marker> markers_;      // [0] you are here, [1] the destination (label set per route)
   std::vector<std::string> confirm_titles_;  // by destination
   std::string list_title_ = "Where would you like to go?";
   std::string listening_title_ = "Listening...  say where you would like to go";

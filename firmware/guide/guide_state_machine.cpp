@@ -4,12 +4,18 @@ namespace kiosk::firmware {
 
 std::string_view state_name(GuideState s) {
   switch (s) {
-    case GuideState::kAttract: return "attract";
-    case GuideState::kGreet: return "greet";
-    case GuideState::kSelect: return "select";
-    case GuideState::kConfirm: return "confirm";
-    case GuideState::kExplain: return "explain";
-    case GuideState::kFarewell: return "farewell";
+    case GuideState::kAttract:
+      return "attract";
+    case GuideState::kGreet:
+      return "greet";
+    case GuideState::kSelect:
+      return "select";
+    case GuideState::kConfirm:
+      return "confirm";
+    case GuideState::kExplain:
+      return "explain";
+    case GuideState::kFarewell:
+      return "farewell";
   }
   return "?";
 }
@@ -32,12 +38,22 @@ void GuideStateMachine::enter(GuideState s, double now_s) {
   last_input_s_ = now_s;
   actions_.state_changed = true;
   switch (s) {
-    case GuideState::kAttract: actions_.motion_state = "idle"; break;
-    case GuideState::kGreet: actions_.motion_state = "greet"; break;
+    case GuideState::kAttract:
+      actions_.motion_state = "idle";
+      break;
+    case GuideState::kGreet:
+      actions_.motion_state = "greet";
+      break;
     case GuideState::kSelect:
-    case GuideState::kConfirm: actions_.motion_state = "listen"; break;
-    case GuideState::kExplain: actions_.motion_state = {}; break;  // the route plays
-    case GuideState::kFarewell: actions_.motion_state = "farewell"; break;
+    case GuideState::kConfirm:
+      actions_.motion_state = "listen";
+      break;
+    case GuideState::kExplain:
+      actions_.motion_state = {};
+      break;  // the route plays
+    case GuideState::kFarewell:
+      actions_.motion_state = "farewell";
+      break;
   }
 }
 
@@ -54,12 +70,24 @@ const StateActions& GuideStateMachine::step(const StateInputs& in) {
   actions_ = {};
   if (!in.present) awaiting_absence_ = false;
   switch (state_) {
-    case GuideState::kAttract: step_attract(in); break;
-    case GuideState::kGreet: step_greet(in); break;
-    case GuideState::kSelect: step_select(in); break;
-    case GuideState::kConfirm: step_confirm(in); break;
-    case GuideState::kExplain: step_explain(in); break;
-    case GuideState::kFarewell: step_farewell(in); break;
+    case GuideState::kAttract:
+      step_attract(in);
+      break;
+    case GuideState::kGreet:
+      step_greet(in);
+      break;
+    case GuideState::kSelect:
+      step_select(in);
+      break;
+    case GuideState::kConfirm:
+      step_confirm(in);
+      break;
+    case GuideState::kExplain:
+      step_explain(in);
+      break;
+    case GuideState::kFarewell:
+      step_farewell(in);
+      break;
   }
   return actions_;
 }
@@ -151,4 +179,3 @@ void GuideStateMachine::step_farewell(const StateInputs& in) {
 }
 
 }  // namespace kiosk::firmware
-

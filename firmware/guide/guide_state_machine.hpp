@@ -32,12 +32,12 @@ struct StateTimings {
 
 struct StateInputs {
   double now_s = 0;
-  bool present = false;          // someone stands at the board (debounced, with hysteresis)
-  bool passer_by = false;        // someone is seen in the room but not at the board
+  bool present = false;    // someone stands at the board (debounced, with hysteresis)
+  bool passer_by = false;  // someone is seen in the room but not at the board
   bool up = false, down = false, select = false, back = false;  // pressed this tick
-  int destination_button = -1;   // a one-per-destination board: the destination pressed
-  int heard_destination = -1;    // speech recognised a destination this tick
-  bool explanation_done = false; // the planner has finished the route
+  int destination_button = -1;                                  // a one-per-destination board: the destination pressed
+  int heard_destination = -1;                                   // speech recognised a destination this tick
+  bool explanation_done = false;                                // the planner has finished the route
 };
 
 struct StateActions {
@@ -54,10 +54,10 @@ class GuideStateMachine {
   const StateActions& step(const StateInputs& in);
 
   GuideState state() const { return state_; }
-  int highlighted() const { return highlighted_; }     // the destination list's cursor
-  int confirming() const { return confirming_; }       // the heard destination awaiting "select", or -1
-  int destination() const { return destination_; }     // the destination being explained, or -1
-  bool wants_speech() const;                           // the states in which a request makes sense
+  int highlighted() const { return highlighted_; }  // the destination list's cursor
+  int confirming() const { return confirming_; }    // the heard destination awaiting "select", or -1
+  int destination() const { return destination_; }  // the destination being explained, or -1
+  bool wants_speech() const;                        // the states in which a request makes sense
   double entered_s() const { return entered_s_; }
 
  private:

@@ -49,8 +49,8 @@ class GuideVoice {
   std::atomic<bool> ready_{false};
   std::thread worker_;
   const voice::Utterance* sentence_ = nullptr;  // being (or last) spoken, of the current route
-  int queued_leg_ = -1;       // the last leg whose sentence was queued
-  int sentence_leg_ = -1;     // the sentence being (or last) spoken
+  int queued_leg_ = -1;                         // the last leg whose sentence was queued
+  int sentence_leg_ = -1;                       // the sentence being (or last) spoken
   std::int64_t sentence_start_ns_ = 0;
   std::int64_t voice_free_ns_ = 0;  // when the speaker is done with what is queued
   std::size_t sentences_spoken_ = 0;

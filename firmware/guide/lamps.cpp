@@ -4,8 +4,8 @@ namespace kiosk::firmware {
 
 bool button_acts(GuideState state, bool speech_wanted, int line, const LineRoles& r) {
   if (line < 0) return false;
-  const bool destination =
-      line < static_cast<int>(r.destination_of_line.size()) && r.destination_of_line[static_cast<std::size_t>(line)] >= 0;
+  const bool destination = line < static_cast<int>(r.destination_of_line.size()) &&
+                           r.destination_of_line[static_cast<std::size_t>(line)] >= 0;
   switch (state) {
     case GuideState::kSelect:
     case GuideState::kConfirm:

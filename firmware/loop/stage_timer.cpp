@@ -5,8 +5,8 @@
 namespace kiosk::firmware {
 
 std::string_view stage_name(Stage s) {
-  static constexpr std::array<std::string_view, kStageCount> kNames{"input", "tracking", "speech", "state", "planner",
-                                                                     "pose",  "voice",    "render", "present"};
+  static constexpr std::array<std::string_view, kStageCount> kNames{"input", "tracking", "speech", "state",  "planner",
+                                                                    "pose",  "voice",    "render", "present"};
   return kNames[static_cast<std::size_t>(s)];
 }
 
@@ -38,7 +38,9 @@ StageSummary StageTimer::summary(Stage stage) const {
   if (s.count == 0) return out;
   std::vector<float> sorted(s.us.begin(), s.us.begin() + static_cast<std::ptrdiff_t>(s.count));
   std::sort(sorted.begin(), sorted.end());
-  auto at = [&](double q) { return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * (sorted.size() - 1) + 0.5))]; };
+  auto at = [&](double q) {
+    return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * (sorted.size() - 1) + 0.5))];
+  };
   out.p50_us = at(0.50);
   out.p99_us = at(0.99);
   return out;

@@ -12,7 +12,18 @@
 
 namespace kiosk::firmware {
 
-enum class Stage : std::uint8_t { kInput, kTracking, kSpeech, kState, kPlanner, kPose, kVoice, kRender, kPresent, kCount };
+enum class Stage : std::uint8_t {
+  kInput,
+  kTracking,
+  kSpeech,
+  kState,
+  kPlanner,
+  kPose,
+  kVoice,
+  kRender,
+  kPresent,
+  kCount
+};
 inline constexpr std::size_t kStageCount = static_cast<std::size_t>(Stage::kCount);
 std::string_view stage_name(Stage s);  // "input", "tracking", ...
 

@@ -15,7 +15,10 @@ class TickLoop {
   TickLoop(hal::Clock& clock, std::int64_t period_ns) : clock_(&clock), period_ns_(period_ns) {}
 
   // The first tick starts now.
-  void start() { next_ns_ = clock_->now_ns(); started_ = true; }
+  void start() {
+    next_ns_ = clock_->now_ns();
+    started_ = true;
+  }
   // Sleeps until the start of the next tick that is still ahead; returns its start time.
   std::int64_t wait_next();
 

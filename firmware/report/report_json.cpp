@@ -14,7 +14,7 @@ nlohmann::json stages_json(const RunReport& r) {
   for (std::size_t i = 0; i < kStageCount; ++i) {
     const StageSummary& s = r.stages[i];
     stages[std::string(stage_name(static_cast<Stage>(i)))] = {
-        {"p50_us", s.p50_us}, {"p99_us", s.p99_us},  {"max_us", s.max_us},
+        {"p50_us", s.p50_us},       {"p99_us", s.p99_us},           {"max_us", s.max_us},
         {"budget_us", s.budget_us}, {"over_budget", s.over_budget}, {"samples", s.samples}};
   }
   return stages;
@@ -35,25 +35,30 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
   j["skipped_periods"] = r.skipped_periods;
   j["heap_allocations_in_ticks"] = r.heap_allocations_in_ticks;
   j["states"] = nlohmann::json::array();
-  for (const StateEntry& e : r.states) j["states"].push_back({{"tick", e.tick}, {"state", std::string(state_name(e.state))}});
+  for (const StateEntry& e : r.states)
+    j["states"].push_back({{"tick", e.tick}, {"state", std::string(state_name(e.state))}});
   j["stages"] = stages_json(r);
   j["visits"] = nlohmann::json::array();
   for (const Visit& v : r.visits) {
     nlohmann::json legs = nlohmann::json::array();
     for (int i = 0; i < std::min(v.legs_total, kMaxLegsReported); ++i) {
       const LegTrace& t = v.legs[static_cast<std::size_t>(i)];
-      legs.push_back({{"trace_ticks", t.trace_ticks}, {"fingertip_mean_mm", t.mean_mm()}, {"fingertip_max_mm", t.distance_max_mm}});
+      legs.push_back({{"trace_ticks", t.trace_ticks},
+                      {"fingertip_mean_mm", t.mean_mm()},
+                      {"fingertip_max_mm", t.distance_max_mm}});
     }
-    j["visits"].push_back({{"destination", std::string(map.text(map.destinations()[static_cast<std::size_t>(v.destination)].id))},
-                           {"legs_total", v.legs_total},
-                           {"legs_explained", v.legs_explained},
-                           {"completed", v.completed},
-                           {"start_tick", v.start_tick},
-                           {"legs", legs}});
+    j["visits"].push_back(
+        {{"destination", std::string(map.text(map.destinations()[static_cast<std::size_t>(v.destination)].id))},
+         {"legs_total", v.legs_total},
+         {"legs_explained", v.legs_explained},
+         {"completed", v.completed},
+         {"start_tick", v.start_tick},
+         {"legs", legs}});
   }
   j["tracking"] = {{"frames", r.tracking_frames}, {"max_us", r.tracking_max_us}};
   nlohmann::json lamps = nlohmann::json::array();
-  for (const LampEntry& l : r.lamps) lamps.push_back({{"name", l.name}, {"switched_on", l.switched_on}, {"on_s", l.on_s}});
+  for (const LampEntry& l : r.lamps)
+    lamps.push_back({{"name", l.name}, {"switched_on", l.switched_on}, {"on_s", l.on_s}});
   j["lamps"] = lamps;
   if (r.tracking_truth.samples > 0)
     j["tracking"]["truth"] = {{"samples", r.tracking_truth.samples},
@@ -63,10 +68,12 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
   j["voice"] = {{"ready", r.voice_ready}, {"sentences_spoken", r.sentences_spoken}};
   nlohmann::json heard = nlohmann::json::array();
   for (const auto& e : r.speech_events)
-    heard.push_back({{"tick", e.tick},
-                     {"destination", e.destination >= 0 ? nlohmann::json(std::string(map.text(map.destinations()[static_cast<std::size_t>(e.destination)].id)))
-                                                        : nlohmann::json(nullptr)},
-                     {"confidence", e.confidence}});
+    heard.push_back(
+        {{"tick", e.tick},
+         {"destination", e.destination >= 0 ? nlohmann::json(std::string(map.text(
+                                                  map.destinations()[static_cast<std::size_t>(e.destination)].id)))
+                                            : nlohmann::json(nullptr)},
+         {"confidence", e.confidence}});
   j["speech"] = {{"ready", r.speech_ready}, {"error", r.speech_error}, {"heard", heard}};
   j["wall_s"] = r.wall_s;
   return write_file_atomic(file.string(), j.dump(2) + "\n");

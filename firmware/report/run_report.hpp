@@ -33,8 +33,8 @@ inline constexpr int kMaxLegsReported = 32;
 struct Visit {
   int destination = -1;
   int legs_total = 0;
-  int legs_explained = 0;    // legs whose tracing was started
-  bool completed = false;    // the explanation ran to its end
+  int legs_explained = 0;  // legs whose tracing was started
+  bool completed = false;  // the explanation ran to its end
   std::uint64_t start_tick = 0;
   std::array<LegTrace, kMaxLegsReported> legs{};
 };

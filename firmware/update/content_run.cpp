@@ -11,10 +11,11 @@ ContentChoice choice_of(const UpdateConfig& config, const SlotState& s, std::str
 }
 
 // Back to the previous content; the slot we leave is not kept as a fallback.
-Result<SlotState> fall_back(const UpdateConfig& config, SlotState s, const std::string& source, const std::string& why) {
+Result<SlotState> fall_back(const UpdateConfig& config, SlotState s, const std::string& source,
+                            const std::string& why) {
   if (!s.has_previous || (s.previous == Slot::factory && config.factory_content.empty()))
-    return make_error("content v" + std::to_string(s.active_version) + " in slot " + slot_name(s.active) +
-                      " failed (" + why + ") and there is nothing to fall back to");
+    return make_error("content v" + std::to_string(s.active_version) + " in slot " + slot_name(s.active) + " failed (" +
+                      why + ") and there is nothing to fall back to");
   const std::uint64_t failed_version = s.active_version;
   const Slot failed_slot = s.active;
   s.active = s.previous;

@@ -22,8 +22,8 @@ struct ContentChoice {
   Slot slot = Slot::factory;
   std::filesystem::path dir;  // what --content would be
   std::uint64_t version = 0;
-  bool trial = false;         // health not confirmed yet: call mark_good() or roll_back()
-  std::string note;           // e.g. "fell back to slot a: 3 runs of v7 without a health check"
+  bool trial = false;  // health not confirmed yet: call mark_good() or roll_back()
+  std::string note;    // e.g. "fell back to slot a: 3 runs of v7 without a health check"
 };
 
 Result<ContentChoice> start_content_run(const UpdateConfig& config);

@@ -36,7 +36,10 @@ class ContentSwap {
   using Reporter = std::function<void(const std::string&)>;
 
   ContentSwap(UpdateConfig config, Loader loader, Reporter report)
-      : config_(std::move(config)), loader_(std::move(loader)), report_(std::move(report)), worker_([this] { run(); }) {}
+      : config_(std::move(config)),
+        loader_(std::move(loader)),
+        report_(std::move(report)),
+        worker_([this] { run(); }) {}
   ~ContentSwap() {
     {
       std::lock_guard lock(mutex_);
@@ -51,7 +54,9 @@ class ContentSwap {
   ContentSwap& operator=(const ContentSwap&) = delete;
 
   // New content is in a slot (install_bundle() succeeded): load it off the tick thread.
-  void offer() { signal([this] { offered_ = true; }); }
+  void offer() {
+    signal([this] { offered_ = true; });
+  }
 
   // Tick thread, at attract: the loaded content, or nullptr. Lock-free, allocation-free.
   std::unique_ptr<Content> take_ready() {
@@ -68,8 +73,12 @@ class ContentSwap {
 
   // Health check results for the content taken last (any thread but the tick thread's hot path:
   // both only set a flag and wake the loader).
-  void confirm_healthy() { signal([this] { healthy_ = true; }); }
-  void report_unhealthy(std::string why) { signal([this, w = std::move(why)]() mutable { unhealthy_ = std::move(w); }); }
+  void confirm_healthy() {
+    signal([this] { healthy_ = true; });
+  }
+  void report_unhealthy(std::string why) {
+    signal([this, w = std::move(why)]() mutable { unhealthy_ = std::move(w); });
+  }
 
   bool busy() const { return busy_.load(); }
 

@@ -35,7 +35,7 @@ bool header_is(const std::string& line, const char* name) {
 // What one transfer learns from its headers and where its body goes.
 struct Transfer {
   std::filesystem::path part, part_etag;
-  std::uint64_t have = 0;       // bytes of the part file before this request
+  std::uint64_t have = 0;  // bytes of the part file before this request
   long status = 0;
   std::string etag;
   std::int64_t range_start = -1;
@@ -126,10 +126,12 @@ PullResult HttpPuller::fetch() {
 
 std::uint32_t HttpPuller::next_delay_ms() {
   if (failures_ == 0) return 0;
-  const std::uint64_t base = std::min<std::uint64_t>(
-      options_.backoff_max_ms, std::uint64_t{options_.backoff_initial_ms} << std::min<std::uint32_t>(failures_ - 1, 20));
+  const std::uint64_t base =
+      std::min<std::uint64_t>(options_.backoff_max_ms,
+                              std::uint64_t{options_.backoff_initial_ms} << std::min<std::uint32_t>(failures_ - 1, 20));
   std::uniform_real_distribution<double> spread(0.75, 1.25);
-  return static_cast<std::uint32_t>(std::min<double>(options_.backoff_max_ms, static_cast<double>(base) * spread(jitter_)));
+  return static_cast<std::uint32_t>(
+      std::min<double>(options_.backoff_max_ms, static_cast<double>(base) * spread(jitter_)));
 }
 
 void HttpPuller::forget_download() {
@@ -216,7 +218,8 @@ PullResult HttpPuller::request() {
   }
   const std::uint64_t total = t.have + t.received;
   if (content_length >= 0 && static_cast<std::uint64_t>(content_length) != t.received) {
-    r.message = options_.url + ": body ended after " + std::to_string(t.received) + " of " + std::to_string(content_length) + " bytes";
+    r.message = options_.url + ": body ended after " + std::to_string(t.received) + " of " +
+                std::to_string(content_length) + " bytes";
     return r;
   }
   if (Status s = rename_durably(t.part, bundle_path()); !s) {

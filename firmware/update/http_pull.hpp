@@ -18,11 +18,11 @@
 namespace kiosk::update {
 
 struct PullOptions {
-  std::string url;                   // the channel: http(s)://host/path/content.bundle
-  std::filesystem::path work_dir;    // on the data partition
-  std::string pinned_ca_file;        // PEM; empty: the system's CAs
+  std::string url;                 // the channel: http(s)://host/path/content.bundle
+  std::filesystem::path work_dir;  // on the data partition
+  std::string pinned_ca_file;      // PEM; empty: the system's CAs
   long connect_timeout_ms = 10000;
-  long stall_timeout_s = 30;         // abort when less than 1 byte/s arrives for this long
+  long stall_timeout_s = 30;  // abort when less than 1 byte/s arrives for this long
   std::uint32_t backoff_initial_ms = 1000;
   std::uint32_t backoff_max_ms = 5 * 60 * 1000;
 };
@@ -31,9 +31,9 @@ enum class PullOutcome { not_modified, downloaded, failed };
 
 struct PullResult {
   PullOutcome outcome = PullOutcome::failed;
-  std::filesystem::path bundle;     // when downloaded
-  std::uint64_t resumed_from = 0;   // bytes already on disk that this request continued from
-  std::uint64_t bytes_received = 0; // body bytes of this request
+  std::filesystem::path bundle;      // when downloaded
+  std::uint64_t resumed_from = 0;    // bytes already on disk that this request continued from
+  std::uint64_t bytes_received = 0;  // body bytes of this request
   long http_status = 0;
   std::string message;
 };

@@ -11,7 +11,8 @@ namespace {
 Slot other_slot(Slot active) { return active == Slot::a ? Slot::b : Slot::a; }
 
 // Whether this bundle may replace what runs; an error says why not.
-Status check_acceptable(const UpdateConfig& config, const SlotState& state, const Manifest& m, const std::string& name) {
+Status check_acceptable(const UpdateConfig& config, const SlotState& state, const Manifest& m,
+                        const std::string& name) {
   if (m.min_firmware > config.firmware_version)
     return make_error(name + ": needs firmware " + m.min_firmware.text() + " or newer, this is " +
                       config.firmware_version.text());
@@ -19,7 +20,8 @@ Status check_acceptable(const UpdateConfig& config, const SlotState& state, cons
     return make_error(name + ": content v" + std::to_string(state.active_version) + " in slot " +
                       slot_name(state.active) + " is still on trial; install after its health check");
   if (m.content_version == state.active_version)
-    return make_error(name + ": content v" + std::to_string(m.content_version) + " is already installed (replayed bundle)");
+    return make_error(name + ": content v" + std::to_string(m.content_version) +
+                      " is already installed (replayed bundle)");
   if (m.content_version < state.active_version) {
     if (!m.rollback)
       return make_error(name + ": content v" + std::to_string(m.content_version) + " is older than the installed v" +
@@ -69,7 +71,8 @@ void record_refusal(const UpdateConfig& config, SlotState state, const std::stri
 
 }  // namespace
 
-Result<Installed> install_bundle(const UpdateConfig& config, const std::filesystem::path& bundle, const std::string& source) {
+Result<Installed> install_bundle(const UpdateConfig& config, const std::filesystem::path& bundle,
+                                 const std::string& source) {
   auto lock = StateLock::acquire(config.content_root());
   if (!lock) return lock.error();
   auto state = read_state(config.state_path());
@@ -108,8 +111,8 @@ Result<Installed> install_bundle(const UpdateConfig& config, const std::filesyst
   switched.boot_attempts = 0;
   switched.highest_version = std::max(state->highest_version, m.content_version);
   switched.last = {utc_now_iso8601(), source, Outcome::installed, m.content_version,
-                   "installed into slot " + std::string(slot_name(target)) + " (" + std::to_string(facts->destinations) +
-                       " routes planned)"};
+                   "installed into slot " + std::string(slot_name(target)) + " (" +
+                       std::to_string(facts->destinations) + " routes planned)"};
   if (Status s = write_state(config.state_path(), switched); !s) return s.error();  // the commit point
   return Installed{target, m.content_version, *facts};
 }

@@ -37,17 +37,30 @@ struct Args {
   bool flag(const std::string& k) const { return flags.count(k) > 0; }
 };
 
-const char* kValueOptions[] = {"--data", "--key", "--firmware-version", "--factory", "--inbox", "--mountinfo", "--url",
-                               "--ca", "--http-interval-ms", "--backoff-initial-ms", "--backoff-max-ms", "--timeout-s",
+const char* kValueOptions[] = {"--data",
+                               "--key",
+                               "--firmware-version",
+                               "--factory",
+                               "--inbox",
+                               "--mountinfo",
+                               "--url",
+                               "--ca",
+                               "--http-interval-ms",
+                               "--backoff-initial-ms",
+                               "--backoff-max-ms",
+                               "--timeout-s",
                                "--reason"};
 const char* kFlagOptions[] = {"--allow-rollback", "--usb", "--exit-after-install", "--json", "--verify"};
 
 int usage(const std::string& why) {
   if (!why.empty()) std::fprintf(stderr, "kiosk-update: %s\n", why.c_str());
   std::fprintf(stderr,
-               "usage: kiosk-update install BUNDLE --data DIR --key PUB... --firmware-version V [--factory DIR] [--allow-rollback]\n"
-               "       kiosk-update watch --data DIR --key PUB... --firmware-version V [--inbox DIR] [--usb] [--url URL [--ca PEM]]\n"
-               "       kiosk-update start-run|mark-good|status|roll-back --data DIR [--factory DIR] [--json] [--verify] [--reason T]\n");
+               "usage: kiosk-update install BUNDLE --data DIR --key PUB... --firmware-version V [--factory DIR] "
+               "[--allow-rollback]\n"
+               "       kiosk-update watch --data DIR --key PUB... --firmware-version V [--inbox DIR] [--usb] [--url "
+               "URL [--ca PEM]]\n"
+               "       kiosk-update start-run|mark-good|status|roll-back --data DIR [--factory DIR] [--json] "
+               "[--verify] [--reason T]\n");
   return 2;
 }
 
@@ -125,7 +138,8 @@ int watch(const UpdateConfig& c, const Args& a) {
       std::fflush(stdout);
       if (e.installed && a.flag("--exit-after-install")) return 0;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(std::min<std::uint64_t>(agent.next_poll_ms(elapsed_ms()), 100)));
+    std::this_thread::sleep_for(
+        std::chrono::milliseconds(std::min<std::uint64_t>(agent.next_poll_ms(elapsed_ms()), 100)));
   }
   return a.flag("--exit-after-install") ? fail("nothing installed within " + a.one("--timeout-s") + " s") : 0;
 }
@@ -145,7 +159,8 @@ int main(int argc, char** argv) {
     if (a.positional.empty()) return usage("install needs a BUNDLE");
     auto done = install_bundle(c, a.positional, "file:" + a.positional);
     if (!done) return fail(done.error().message);
-    std::printf("installed v%llu into slot %s\n", static_cast<unsigned long long>(done->version), slot_name(done->slot));
+    std::printf("installed v%llu into slot %s\n", static_cast<unsigned long long>(done->version),
+                slot_name(done->slot));
     return 0;
   }
   if (a.command == "watch") return watch(c, a);

@@ -45,7 +45,8 @@ Result<Hash> hash_file(const std::filesystem::path& path) {
 std::string format_slot_manifest(const SlotManifest& m) {
   std::ostringstream o;
   o << "kiosk-slot 1\ncontent-version " << m.content_version << "\n";
-  for (const SlotFile& f : m.files) o << "file " << f.name << " " << f.size << " " << hex(f.hash.data(), f.hash.size()) << "\n";
+  for (const SlotFile& f : m.files)
+    o << "file " << f.name << " " << f.size << " " << hex(f.hash.data(), f.hash.size()) << "\n";
   return o.str();
 }
 
@@ -78,7 +79,9 @@ Result<SlotManifest> verify_slot(const std::filesystem::path& slot_dir) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
     if (ec) return make_error(path.string() + ": " + ec.message());
-    if (size != f.size) return make_error(path.string() + ": " + std::to_string(size) + " bytes, the slot manifest says " + std::to_string(f.size));
+    if (size != f.size)
+      return make_error(path.string() + ": " + std::to_string(size) + " bytes, the slot manifest says " +
+                        std::to_string(f.size));
     auto h = hash_file(path);
     if (!h) return h.error();
     if (*h != f.hash) return make_error(path.string() + ": hash differs from the slot manifest");

@@ -17,9 +17,9 @@ namespace kiosk::update {
 namespace {
 
 constexpr const char* kHeader = "kiosk-content-state 1";
-const char* const kKeys[] = {"active",         "active-version",   "previous",         "previous-version",
-                             "trial",          "boot-attempts",    "highest-version",  "last-time",
-                             "last-source",    "last-outcome",     "last-version",     "last-message"};
+const char* const kKeys[] = {"active",      "active-version", "previous",        "previous-version",
+                             "trial",       "boot-attempts",  "highest-version", "last-time",
+                             "last-source", "last-outcome",   "last-version",    "last-message"};
 
 std::string one_line(std::string s) {
   for (char& c : s)
@@ -54,20 +54,28 @@ bool to_outcome(const std::string& s, Outcome& out) {
 
 const char* slot_name(Slot slot) {
   switch (slot) {
-    case Slot::factory: return "factory";
-    case Slot::a: return "a";
-    case Slot::b: return "b";
+    case Slot::factory:
+      return "factory";
+    case Slot::a:
+      return "a";
+    case Slot::b:
+      return "b";
   }
   return "?";
 }
 
 const char* outcome_name(Outcome outcome) {
   switch (outcome) {
-    case Outcome::none: return "none";
-    case Outcome::installed: return "installed";
-    case Outcome::refused: return "refused";
-    case Outcome::rolled_back: return "rolled-back";
-    case Outcome::marked_good: return "marked-good";
+    case Outcome::none:
+      return "none";
+    case Outcome::installed:
+      return "installed";
+    case Outcome::refused:
+      return "refused";
+    case Outcome::rolled_back:
+      return "rolled-back";
+    case Outcome::marked_good:
+      return "marked-good";
   }
   return "?";
 }
@@ -111,8 +119,9 @@ Result<SlotState> parse_state(const std::string& text, const std::string& name) 
   const auto text_of = [&](const char* k) { return values[k] == "-" ? std::string{} : values[k]; };
   bool ok = to_slot(values["active"], s.active) && to_u64(values["active-version"], s.active_version) &&
             to_u64(values["previous-version"], s.previous_version) && to_u64(values["boot-attempts"], attempts) &&
-            to_u64(values["highest-version"], s.highest_version) && to_outcome(values["last-outcome"], s.last.outcome) &&
-            to_u64(values["last-version"], s.last.version) && (values["trial"] == "yes" || values["trial"] == "no");
+            to_u64(values["highest-version"], s.highest_version) &&
+            to_outcome(values["last-outcome"], s.last.outcome) && to_u64(values["last-version"], s.last.version) &&
+            (values["trial"] == "yes" || values["trial"] == "no");
   s.has_previous = values["previous"] != "none";
   if (s.has_previous) ok = ok && to_slot(values["previous"], s.previous);
   if (!ok || attempts > 1000) return make_error(name + ": a value is out of range");

@@ -20,11 +20,11 @@ enum class Outcome { none, installed, refused, rolled_back, marked_good };
 const char* outcome_name(Outcome outcome);
 
 struct Attempt {
-  std::string time;       // UTC, ISO 8601
-  std::string source;     // "inbox:FILE", "usb:FILE", "http:URL", "file:FILE", "boot", "health"
+  std::string time;    // UTC, ISO 8601
+  std::string source;  // "inbox:FILE", "usb:FILE", "http:URL", "file:FILE", "boot", "health"
   Outcome outcome = Outcome::none;
   std::uint64_t version = 0;  // the bundle's content version (0 when unknown)
-  std::string message;    // one line: what was wrong, or what was done
+  std::string message;        // one line: what was wrong, or what was done
 };
 
 struct SlotState {
@@ -33,8 +33,8 @@ struct SlotState {
   bool has_previous = false;  // a fallback to roll back to
   Slot previous = Slot::factory;
   std::uint64_t previous_version = 0;
-  bool trial = false;           // switched to, health not yet confirmed
-  std::uint32_t boot_attempts = 0;  // runs started on trial content
+  bool trial = false;                 // switched to, health not yet confirmed
+  std::uint32_t boot_attempts = 0;    // runs started on trial content
   std::uint64_t highest_version = 0;  // highest content version ever installed
   Attempt last;
 };

@@ -69,7 +69,9 @@ std::uint64_t UpdateAgent::next_poll_ms(std::uint64_t now_ms) const {
 void UpdateAgent::run(const std::atomic<bool>& stop, const std::function<void(const AgentEvent&)>& on_event) {
   using namespace std::chrono;
   const auto t0 = steady_clock::now();
-  const auto now_ms = [&] { return static_cast<std::uint64_t>(duration_cast<milliseconds>(steady_clock::now() - t0).count()); };
+  const auto now_ms = [&] {
+    return static_cast<std::uint64_t>(duration_cast<milliseconds>(steady_clock::now() - t0).count());
+  };
   while (!stop.load()) {
     for (const AgentEvent& e : poll(now_ms())) on_event(e);
     const std::uint64_t wait = std::min<std::uint64_t>(next_poll_ms(now_ms()), 100);

@@ -19,17 +19,17 @@
 namespace kiosk::update {
 
 struct AgentOptions {
-  std::filesystem::path inbox;                 // empty: no inbox
+  std::filesystem::path inbox;  // empty: no inbox
   bool usb = false;
   std::filesystem::path mountinfo = "/proc/self/mountinfo";
-  std::optional<PullOptions> http;             // nullopt: no channel
+  std::optional<PullOptions> http;  // nullopt: no channel
   std::uint32_t http_interval_ms = 15 * 60 * 1000;
-  std::uint32_t local_interval_ms = 1000;      // inbox and USB
+  std::uint32_t local_interval_ms = 1000;  // inbox and USB
 };
 
 struct AgentEvent {
-  std::string source;        // "inbox:FILE", "usb:FILE", "http:URL"
-  bool installed = false;    // false: refused or failed (message says why)
+  std::string source;      // "inbox:FILE", "usb:FILE", "http:URL"
+  bool installed = false;  // false: refused or failed (message says why)
   std::uint64_t version = 0;
   std::string message;
 };

@@ -36,8 +36,10 @@ std::string status_json(const SlotState& s) {
   j["fallback"] = s.has_previous ? nlohmann::json{{"slot", slot_name(s.previous)}, {"version", s.previous_version}}
                                  : nlohmann::json(nullptr);
   j["highest_version"] = s.highest_version;
-  j["last_attempt"] = {{"outcome", outcome_name(s.last.outcome)}, {"version", s.last.version},
-                       {"source", s.last.source},                {"time", s.last.time},
+  j["last_attempt"] = {{"outcome", outcome_name(s.last.outcome)},
+                       {"version", s.last.version},
+                       {"source", s.last.source},
+                       {"time", s.last.time},
                        {"message", s.last.message}};
   return j.dump(2) + "\n";
 }

@@ -30,7 +30,10 @@ SpeechEvent to_event(const RecognitionResult& r) {
 
 SpeechWorker::SpeechWorker(std::unique_ptr<Recognizer> recognizer, hal::AudioSource& source, const hal::Clock& clock,
                            SpeechWorkerConfig config)
-    : recognizer_(std::move(recognizer)), source_(source), clock_(clock), config_(config),
+    : recognizer_(std::move(recognizer)),
+      source_(source),
+      clock_(clock),
+      config_(config),
       buffer_(config.read_samples) {}
 
 SpeechWorker::~SpeechWorker() { stop(); }

@@ -38,11 +38,11 @@ struct SpeechEvent {
     audio_error,     // the source failed; text says why (the worker retries every 0.5 s)
   };
   Kind kind = Kind::rejected;
-  std::int32_t destination = -1;    // index into map.destinations() for `heard`
-  float confidence = 0.0f;          // 0..1
-  std::int64_t speech_start_ns = 0; // stream time
-  std::int64_t decided_ns = 0;      // stream time of the sample that ended the utterance
-  char text[96] = {};               // what was heard (truncated, NUL-terminated)
+  std::int32_t destination = -1;     // index into map.destinations() for `heard`
+  float confidence = 0.0f;           // 0..1
+  std::int64_t speech_start_ns = 0;  // stream time
+  std::int64_t decided_ns = 0;       // stream time of the sample that ended the utterance
+  char text[96] = {};                // what was heard (truncated, NUL-terminated)
 };
 
 struct SpeechWorkerConfig {

@@ -28,7 +28,8 @@ Status VisitorFeed::track(std::int64_t now_ns, std::int64_t deadline_ns) {
   last_track_us_.store(us, std::memory_order_relaxed);
   if (us > max_track_us_.load(std::memory_order_relaxed)) max_track_us_.store(us, std::memory_order_relaxed);
   frames_.fetch_add(1, std::memory_order_relaxed);
-  VisitorSnapshot s{true, e.present, e.people_seen, e.position_world_m.x(), e.position_world_m.z(), image_.timestamp_ns};
+  VisitorSnapshot s{
+      true, e.present, e.people_seen, e.position_world_m.x(), e.position_world_m.z(), image_.timestamp_ns};
   (void)queue_.push(s);  // a full queue drops this frame: the tick only wants the newest anyway
   return {};
 }

@@ -19,7 +19,8 @@ namespace kiosk::firmware {
 
 class VisitorFeed {
  public:
-  static Result<std::unique_ptr<VisitorFeed>> create(hal::DepthSource& source, const tracking::TrackerSettings& settings);
+  static Result<std::unique_ptr<VisitorFeed>> create(hal::DepthSource& source,
+                                                     const tracking::TrackerSettings& settings);
   ~VisitorFeed();
 
   // A worker thread reading frames on `clock` until stop().

@@ -20,7 +20,10 @@ constexpr std::size_t kQueueSeconds = 60;
 class AlsaPlayback : public AudioSink {
  public:
   AlsaPlayback(snd_pcm_t* pcm, int rate_hz)
-      : pcm_(pcm), rate_hz_(rate_hz), ring_(kQueueSeconds * std::size_t(rate_hz)), chunk_(kWriteFrames),
+      : pcm_(pcm),
+        rate_hz_(rate_hz),
+        ring_(kQueueSeconds * std::size_t(rate_hz)),
+        chunk_(kWriteFrames),
         writer_([this] { run(); }) {}
   ~AlsaPlayback() override {
     {
@@ -44,7 +47,8 @@ class AlsaPlayback : public AudioSink {
       queued_ += kept;
     }
     wake_.notify_one();
-    if (kept < samples.size()) return make_error("ALSA playback: queue full, " + std::to_string(samples.size() - kept) + " samples dropped");
+    if (kept < samples.size())
+      return make_error("ALSA playback: queue full, " + std::to_string(samples.size() - kept) + " samples dropped");
     return {};
   }
 
@@ -91,7 +95,7 @@ class AlsaPlayback : public AudioSink {
   int rate_hz_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::vector<std::int16_t> ring_;   // queued_ samples from head_ on, wrapping
+  std::vector<std::int16_t> ring_;  // queued_ samples from head_ on, wrapping
   std::size_t head_ = 0, queued_ = 0;
   std::vector<std::int16_t> chunk_;  // the writer's copy, written outside the lock
   bool quit_ = false, drop_ = false;
@@ -105,11 +109,12 @@ Result<std::unique_ptr<AudioSink>> open_alsa_playback(const AlsaPlaybackOptions&
   int err = snd_pcm_open(&pcm, o.device.c_str(), SND_PCM_STREAM_PLAYBACK, 0);
   if (err < 0) return make_error(o.device + ": snd_pcm_open (playback): " + snd_strerror(err));
   // 16-bit mono, ALSA may resample (soft_resample 1), 100 ms of latency.
-  err = snd_pcm_set_params(pcm, SND_PCM_FORMAT_S16_LE, SND_PCM_ACCESS_RW_INTERLEAVED, 1, unsigned(o.rate_hz), 1, 100000);
+  err =
+      snd_pcm_set_params(pcm, SND_PCM_FORMAT_S16_LE, SND_PCM_ACCESS_RW_INTERLEAVED, 1, unsigned(o.rate_hz), 1, 100000);
   if (err < 0) {
     snd_pcm_close(pcm);
-    return make_error(o.device + ": snd_pcm_set_params (S16_LE mono " + std::to_string(o.rate_hz) + " Hz): " +
-                      snd_strerror(err));
+    return make_error(o.device + ": snd_pcm_set_params (S16_LE mono " + std::to_string(o.rate_hz) +
+                      " Hz): " + snd_strerror(err));
   }
   return std::unique_ptr<AudioSink>(new AlsaPlayback(pcm, o.rate_hz));
 }

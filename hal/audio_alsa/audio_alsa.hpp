@@ -25,8 +25,8 @@ namespace kiosk::hal {
 
 struct AlsaCaptureOptions {
   std::string device = "default";
-  int channels = 0;                // 0: as many as the device offers (up to 8)
-  int period_frames = 512;         // 32 ms at 16 kHz
+  int channels = 0;         // 0: as many as the device offers (up to 8)
+  int period_frames = 512;  // 32 ms at 16 kHz
 };
 
 struct AlsaCaptureInfo {

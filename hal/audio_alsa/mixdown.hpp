@@ -25,7 +25,7 @@ void mix_mean(std::span<const std::int32_t> interleaved, int channels, std::span
 
 // Delay-and-sum: out[i] = mean over c of in[i - delay_samples[c]][c], samples before the start
 // of the block read as 0 (a streaming caller keeps max(delay) frames of history in front).
-void mix_delay_and_sum(std::span<const std::int16_t> interleaved, int channels,
-                       std::span<const int> delay_samples, std::span<std::int16_t> out);
+void mix_delay_and_sum(std::span<const std::int16_t> interleaved, int channels, std::span<const int> delay_samples,
+                       std::span<std::int16_t> out);
 
 }  // namespace kiosk::hal

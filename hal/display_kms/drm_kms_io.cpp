@@ -92,8 +92,7 @@ Status DrmKmsIo::open_card(const KmsDisplayOptions& options) {
   auto device = probe_card(fd_, path_, &mode_infos_);
   if (!device) return device.error();
   device_ = std::move(*device);
-  auto choice = pick_output(device_, options.connector,
-                            {options.width_px, options.height_px, options.refresh_hz});
+  auto choice = pick_output(device_, options.connector, {options.width_px, options.height_px, options.refresh_hz});
   if (!choice) return choice.error();
   output_ = *choice;
   return {};
@@ -110,18 +109,14 @@ Status DrmKmsIo::setup_atomic(KmsApi api) {
     drmModePlane* plane = drmModeGetPlane(fd_, planes->planes[i]);
     if (plane == nullptr) continue;
     const bool fits = (plane->possible_crtcs & (1u << output_.crtc_index)) != 0;
-    if (fits && property_value(fd_, plane->plane_id, DRM_MODE_OBJECT_PLANE, "type") ==
-                    DRM_PLANE_TYPE_PRIMARY)
+    if (fits && property_value(fd_, plane->plane_id, DRM_MODE_OBJECT_PLANE, "type") == DRM_PLANE_TYPE_PRIMARY)
       ids_.plane_id = plane->plane_id;
     drmModeFreePlane(plane);
   }
   drmModeFreePlaneResources(planes);
   if (ids_.plane_id == 0) return make_error(path_ + ": no primary plane for the CRTC");
-  const auto plane = [&](const char* n) {
-    return find_property(fd_, ids_.plane_id, DRM_MODE_OBJECT_PLANE, n);
-  };
-  ids_.conn_crtc_id =
-      find_property(fd_, output_.connector_id, DRM_MODE_OBJECT_CONNECTOR, "CRTC_ID");
+  const auto plane = [&](const char* n) { return find_property(fd_, ids_.plane_id, DRM_MODE_OBJECT_PLANE, n); };
+  ids_.conn_crtc_id = find_property(fd_, output_.connector_id, DRM_MODE_OBJECT_CONNECTOR, "CRTC_ID");
   ids_.crtc_mode_id = find_property(fd_, output_.crtc_id, DRM_MODE_OBJECT_CRTC, "MODE_ID");
   ids_.crtc_active = find_property(fd_, output_.crtc_id, DRM_MODE_OBJECT_CRTC, "ACTIVE");
   ids_.plane_fb_id = plane("FB_ID");
@@ -139,11 +134,11 @@ Status DrmKmsIo::create_surface() {
   gbm_ = gbm_create_device(fd_);
   if (gbm_ == nullptr) return make_error(path_ + ": gbm_create_device failed");
   surface_ = gbm_surface_create(gbm_, static_cast<std::uint32_t>(output_.mode.width_px),
-                                static_cast<std::uint32_t>(output_.mode.height_px),
-                                GBM_FORMAT_XRGB8888, GBM_BO_USE_SCANOUT | GBM_BO_USE_RENDERING);
+                                static_cast<std::uint32_t>(output_.mode.height_px), GBM_FORMAT_XRGB8888,
+                                GBM_BO_USE_SCANOUT | GBM_BO_USE_RENDERING);
   if (surface_ == nullptr)
-    return make_error(path_ + ": gbm_surface_create(" + std::to_string(output_.mode.width_px) +
-                      "x" + std::to_string(output_.mode.height_px) + ", XRGB8888) failed");
+    return make_error(path_ + ": gbm_surface_create(" + std::to_string(output_.mode.width_px) + "x" +
+                      std::to_string(output_.mode.height_px) + ", XRGB8888) failed");
   return {};
 }
 
@@ -163,10 +158,8 @@ void DrmKmsIo::attach_egl(void* egl_display, void* egl_surface) {
 }
 
 Status DrmKmsIo::swap_buffers() {
-  if (eglSwapBuffers(static_cast<EGLDisplay>(egl_display_), static_cast<EGLSurface>(egl_surface_)))
-    return {};
-  return make_error("display kms: eglSwapBuffers failed (EGL error " +
-                    std::to_string(eglGetError()) + ")");
+  if (eglSwapBuffers(static_cast<EGLDisplay>(egl_display_), static_cast<EGLSurface>(egl_surface_))) return {};
+  return make_error("display kms: eglSwapBuffers failed (EGL error " + std::to_string(eglGetError()) + ")");
 }
 
 void DrmKmsIo::destroy_fb_slot(gbm_bo*, void* data) {
@@ -191,8 +184,8 @@ Result<std::uint32_t> DrmKmsIo::add_framebuffer(gbm_bo* bo) {
     offsets[p] = gbm_bo_get_offset(bo, p);
   }
   std::uint32_t fb_id = 0;
-  if (drmModeAddFB2(fd_, gbm_bo_get_width(bo), gbm_bo_get_height(bo), gbm_bo_get_format(bo),
-                    handles, pitches, offsets, &fb_id, 0) != 0)
+  if (drmModeAddFB2(fd_, gbm_bo_get_width(bo), gbm_bo_get_height(bo), gbm_bo_get_format(bo), handles, pitches, offsets,
+                    &fb_id, 0) != 0)
     return make_error(path_ + ": drmModeAddFB2 failed (" + errno_text(errno) + ")");
   *free_slot = {bo, fb_id, this};
   gbm_bo_set_user_data(bo, free_slot, &DrmKmsIo::destroy_fb_slot);
@@ -213,8 +206,7 @@ Result<ScanoutBuffer> DrmKmsIo::lock_front_buffer() {
 }
 
 void DrmKmsIo::release_buffer(ScanoutBuffer buffer) {
-  if (buffer.handle != nullptr)
-    gbm_surface_release_buffer(surface_, static_cast<gbm_bo*>(buffer.handle));
+  if (buffer.handle != nullptr) gbm_surface_release_buffer(surface_, static_cast<gbm_bo*>(buffer.handle));
 }
 
 int DrmKmsIo::request_flip(std::uint32_t fb_id) {
@@ -286,15 +278,13 @@ int DrmKmsIo::modeset(const OutputChoice& choice, std::uint32_t fb_id) {
   return atomic_ ? modeset_atomic(choice, *mode, fb_id) : modeset_legacy(choice, *mode, fb_id);
 }
 
-int DrmKmsIo::modeset_legacy(const OutputChoice& choice, const drmModeModeInfo& mode,
-                             std::uint32_t fb_id) {
+int DrmKmsIo::modeset_legacy(const OutputChoice& choice, const drmModeModeInfo& mode, std::uint32_t fb_id) {
   std::uint32_t connector = choice.connector_id;
   drmModeModeInfo m = mode;
   return drmModeSetCrtc(fd_, choice.crtc_id, fb_id, 0, 0, &connector, 1, &m) == 0 ? 0 : -errno;
 }
 
-int DrmKmsIo::modeset_atomic(const OutputChoice& choice, const drmModeModeInfo& mode,
-                             std::uint32_t fb_id) {
+int DrmKmsIo::modeset_atomic(const OutputChoice& choice, const drmModeModeInfo& mode, std::uint32_t fb_id) {
   if (mode_blob_ != 0) drmModeDestroyPropertyBlob(fd_, mode_blob_);
   mode_blob_ = 0;
   if (drmModeCreatePropertyBlob(fd_, &mode, sizeof mode, &mode_blob_) != 0) return -errno;
@@ -315,8 +305,7 @@ int DrmKmsIo::modeset_atomic(const OutputChoice& choice, const drmModeModeInfo& 
   drmModeAtomicAddProperty(req, plane, ids_.crtc_y, 0);
   drmModeAtomicAddProperty(req, plane, ids_.crtc_w, w);
   drmModeAtomicAddProperty(req, plane, ids_.crtc_h, h);
-  int r = drmModeAtomicCommit(fd_, req, DRM_MODE_ATOMIC_TEST_ONLY | DRM_MODE_ATOMIC_ALLOW_MODESET,
-                              nullptr);
+  int r = drmModeAtomicCommit(fd_, req, DRM_MODE_ATOMIC_TEST_ONLY | DRM_MODE_ATOMIC_ALLOW_MODESET, nullptr);
   if (r == 0) r = drmModeAtomicCommit(fd_, req, DRM_MODE_ATOMIC_ALLOW_MODESET, nullptr);
   if (r > 0) r = -r;  // libdrm returns -errno; be safe with drivers that return errno
   drmModeAtomicFree(req);
@@ -334,8 +323,7 @@ Status DrmKmsIo::read_buffer(ScanoutBuffer buffer, std::span<std::uint8_t> out) 
                       " bytes, the scanout needs " + std::to_string(std::size_t{w} * h * 4));
   std::uint32_t stride = 0;
   void* map_data = nullptr;
-  auto* base = static_cast<const std::uint8_t*>(
-      gbm_bo_map(bo, 0, 0, w, h, GBM_BO_TRANSFER_READ, &stride, &map_data));
+  auto* base = static_cast<const std::uint8_t*>(gbm_bo_map(bo, 0, 0, w, h, GBM_BO_TRANSFER_READ, &stride, &map_data));
   if (base == nullptr) return make_error(path_ + ": gbm_bo_map of the front buffer failed");
   for (std::uint32_t y = 0; y < h; ++y) {
     const std::uint8_t* row = base + static_cast<std::size_t>(y) * stride;

@@ -98,8 +98,7 @@ class DrmKmsIo final : public KmsIo {
 
 // Probes one card into a kms::Device (and the kernel's mode structs per connector).
 Result<Device> probe_card(int fd, const std::string& path,
-                          std::vector<std::pair<std::uint32_t, std::vector<drmModeModeInfo>>>*
-                              mode_infos);
+                          std::vector<std::pair<std::uint32_t, std::vector<drmModeModeInfo>>>* mode_infos);
 
 // /dev/dri/card* primary nodes in order.
 std::vector<std::string> list_card_paths();

@@ -20,8 +20,8 @@ std::string connector_name(const drmModeConnector& c) {
 }
 
 Mode to_mode(const drmModeModeInfo& info, int index) {
-  return {info.hdisplay, info.vdisplay, static_cast<int>(info.vrefresh),
-          (info.type & DRM_MODE_TYPE_PREFERRED) != 0, index};
+  return {info.hdisplay, info.vdisplay, static_cast<int>(info.vrefresh), (info.type & DRM_MODE_TYPE_PREFERRED) != 0,
+          index};
 }
 
 Connector to_connector(int fd, const drmModeRes& res, const drmModeConnector& c) {
@@ -51,9 +51,8 @@ std::string driver_name(int fd) {
 
 }  // namespace
 
-Result<Device> probe_card(
-    int fd, const std::string& path,
-    std::vector<std::pair<std::uint32_t, std::vector<drmModeModeInfo>>>* mode_infos) {
+Result<Device> probe_card(int fd, const std::string& path,
+                          std::vector<std::pair<std::uint32_t, std::vector<drmModeModeInfo>>>* mode_infos) {
   drmModeRes* res = drmModeGetResources(fd);
   if (res == nullptr)
     return make_error(path + ": drmModeGetResources failed (" + std::strerror(errno) +
@@ -68,8 +67,7 @@ Result<Device> probe_card(
     if (c == nullptr) continue;
     device.connectors.push_back(to_connector(fd, *res, *c));
     if (mode_infos != nullptr)
-      mode_infos->emplace_back(c->connector_id,
-                               std::vector<drmModeModeInfo>(c->modes, c->modes + c->count_modes));
+      mode_infos->emplace_back(c->connector_id, std::vector<drmModeModeInfo>(c->modes, c->modes + c->count_modes));
     drmModeFreeConnector(c);
   }
   drmModeFreeResources(res);
@@ -110,8 +108,8 @@ Result<std::string> list_kms_outputs() {
       text += device.error().message + "\n";
       continue;
     }
-    text += path + ": driver " + device->driver + ", " + std::to_string(device->crtc_ids.size()) +
-            " CRTC(s), " + (atomic ? "atomic" : "legacy only") + "\n";
+    text += path + ": driver " + device->driver + ", " + std::to_string(device->crtc_ids.size()) + " CRTC(s), " +
+            (atomic ? "atomic" : "legacy only") + "\n";
     for (const kms::Connector& c : device->connectors) {
       text += "  " + c.name + ": " + (c.connected ? "connected" : "disconnected");
       if (!c.modes.empty()) text += ", modes " + kms::describe_modes(c);

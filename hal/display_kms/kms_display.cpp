@@ -78,9 +78,21 @@ KmsDisplayImpl::~KmsDisplayImpl() {
 }
 
 EGLConfig KmsDisplayImpl::choose_config() {
-  const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                            EGL_BLUE_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8,
-                            EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_NONE};
+  const EGLint attribs[] = {EGL_SURFACE_TYPE,
+                            EGL_WINDOW_BIT,
+                            EGL_RED_SIZE,
+                            8,
+                            EGL_GREEN_SIZE,
+                            8,
+                            EGL_BLUE_SIZE,
+                            8,
+                            EGL_DEPTH_SIZE,
+                            24,
+                            EGL_STENCIL_SIZE,
+                            8,
+                            EGL_RENDERABLE_TYPE,
+                            EGL_OPENGL_ES3_BIT,
+                            EGL_NONE};
   EGLint count = 0;
   if (!eglChooseConfig(display_, attribs, nullptr, 0, &count) || count <= 0) return nullptr;
   std::vector<EGLConfig> configs(static_cast<std::size_t>(count));
@@ -95,24 +107,20 @@ EGLConfig KmsDisplayImpl::choose_config() {
 }
 
 Status KmsDisplayImpl::open_egl() {
-  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-      eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  if (get_platform_display == nullptr)
-    return make_error("display kms: eglGetPlatformDisplayEXT is missing");
+  auto get_platform_display =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (get_platform_display == nullptr) return make_error("display kms: eglGetPlatformDisplayEXT is missing");
   display_ = get_platform_display(EGL_PLATFORM_GBM_KHR, io_->gbm(), nullptr);
   if (display_ == EGL_NO_DISPLAY) return egl_error("eglGetPlatformDisplayEXT(GBM)");
   EGLint major = 0, minor = 0;
   if (!eglInitialize(display_, &major, &minor)) return egl_error("eglInitialize(GBM)");
   if (!eglBindAPI(EGL_OPENGL_ES_API)) return egl_error("eglBindAPI(EGL_OPENGL_ES_API)");
   EGLConfig config = choose_config();
-  if (config == nullptr)
-    return make_error("display kms: no EGL config for an XRGB8888 window with ES 3");
-  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0,
-                                    EGL_NONE};
+  if (config == nullptr) return make_error("display kms: no EGL config for an XRGB8888 window with ES 3");
+  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
   context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attribs);
   if (context_ == EGL_NO_CONTEXT) return egl_error("eglCreateContext(ES 3.0)");
-  surface_ = eglCreateWindowSurface(display_, config,
-                                    reinterpret_cast<EGLNativeWindowType>(io_->surface()), nullptr);
+  surface_ = eglCreateWindowSurface(display_, config, reinterpret_cast<EGLNativeWindowType>(io_->surface()), nullptr);
   if (surface_ == EGL_NO_SURFACE) return egl_error("eglCreateWindowSurface(GBM surface)");
   if (!eglMakeCurrent(display_, surface_, surface_, context_)) return egl_error("eglMakeCurrent");
   io_->attach_egl(display_, surface_);
@@ -142,8 +150,7 @@ Status KmsDisplayImpl::open() {
 }
 
 Status KmsDisplayImpl::begin_frame() {
-  if (eglGetCurrentContext() != context_ &&
-      !eglMakeCurrent(display_, surface_, surface_, context_))
+  if (eglGetCurrentContext() != context_ && !eglMakeCurrent(display_, surface_, surface_, context_))
     return egl_error("eglMakeCurrent");
   glBindFramebuffer(GL_FRAMEBUFFER, blit_.framebuffer());
   glViewport(0, 0, logical_.width_px, logical_.height_px);
@@ -156,8 +163,7 @@ Status KmsDisplayImpl::present() {
   if (Status s = presenter_->present(); !s) return s;
   // READY=1 follows the first present: it must leave a frame on screen, or say why not.
   if (first && !presenter_->stats().on_screen)
-    return make_error("display kms: the first frame could not be shown: " +
-                      presenter_->last_problem());
+    return make_error("display kms: the first frame could not be shown: " + presenter_->last_problem());
   return {};
 }
 
@@ -187,13 +193,11 @@ KmsStats KmsDisplayImpl::stats() const {
 
 std::string KmsDisplayImpl::output_name() const {
   const kms::OutputChoice& o = presenter_ ? presenter_->output() : io_->initial_output();
-  std::string name = io_->device().path + " (" + io_->device().driver + ") " + o.connector_name +
-                     " " + std::to_string(o.mode.width_px) + "x" +
-                     std::to_string(o.mode.height_px) + "@" + std::to_string(o.mode.refresh_hz) +
-                     (io_->atomic() ? " atomic" : " legacy") + ", rotation " +
-                     kms::rotation_name(options_.mounting.rotation) +
-                     (options_.mounting.mirror ? " mirrored" : "") + ", hotplug from " +
-                     io_->hotplug_source();
+  std::string name = io_->device().path + " (" + io_->device().driver + ") " + o.connector_name + " " +
+                     std::to_string(o.mode.width_px) + "x" + std::to_string(o.mode.height_px) + "@" +
+                     std::to_string(o.mode.refresh_hz) + (io_->atomic() ? " atomic" : " legacy") + ", rotation " +
+                     kms::rotation_name(options_.mounting.rotation) + (options_.mounting.mirror ? " mirrored" : "") +
+                     ", hotplug from " + io_->hotplug_source();
   return name;
 }
 

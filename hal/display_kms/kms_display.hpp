@@ -38,25 +38,25 @@ struct KmsDisplayOptions {
   std::string connector;  // "HDMI-A-1", "Virtual-1"; empty: the first connected one
   int width_px = 0;       // 0 (all three): the connector's preferred mode
   int height_px = 0;
-  int refresh_hz = 0;     // 0 with a size: the highest refresh of that size
+  int refresh_hz = 0;  // 0 with a size: the highest refresh of that size
   Mounting mounting;
   KmsApi api = KmsApi::kAuto;
 };
 
 // What the presentation has done so far; all counters since open.
 struct KmsStats {
-  std::uint64_t frames_presented = 0;  // present() calls
-  std::uint64_t flips_requested = 0;   // page flips (or the first modeset) asked of the kernel
-  std::uint64_t flips_completed = 0;   // flip events received (+ blocking modesets)
-  std::uint64_t flips_missed = 0;      // frames dropped: the previous flip was still pending
+  std::uint64_t frames_presented = 0;       // present() calls
+  std::uint64_t flips_requested = 0;        // page flips (or the first modeset) asked of the kernel
+  std::uint64_t flips_completed = 0;        // flip events received (+ blocking modesets)
+  std::uint64_t flips_missed = 0;           // frames dropped: the previous flip was still pending
   std::uint64_t frames_dropped_outage = 0;  // frames rendered while no output was usable
-  std::uint64_t outages = 0;           // connector gone or master lost (each counted once)
-  std::uint64_t modesets = 0;          // successful modesets (first one + after outages)
-  std::uint64_t hotplug_events = 0;    // DRM change uevents seen for this card
-  std::int64_t first_flip_ns = -1;     // CLOCK_MONOTONIC when the first frame was on screen
-  std::int64_t outage_ns = 0;          // total time without an output
-  bool on_screen = false;              // a frame of ours is being scanned out now
-  bool atomic = false;                 // the path in use
+  std::uint64_t outages = 0;                // connector gone or master lost (each counted once)
+  std::uint64_t modesets = 0;               // successful modesets (first one + after outages)
+  std::uint64_t hotplug_events = 0;         // DRM change uevents seen for this card
+  std::int64_t first_flip_ns = -1;          // CLOCK_MONOTONIC when the first frame was on screen
+  std::int64_t outage_ns = 0;               // total time without an output
+  bool on_screen = false;                   // a frame of ours is being scanned out now
+  bool atomic = false;                      // the path in use
 };
 
 class KmsDisplay : public Display {
@@ -68,8 +68,8 @@ class KmsDisplay : public Display {
 
 // Board values to options (for board.toml's [display]); the error says what is accepted, and
 // the caller prefixes the file, line and key.
-Result<Rotation> kms_rotation_from_degrees(int degrees);      // 0, 90, 180, 270
-Result<KmsApi> kms_api_from_name(const std::string& name);    // "auto", "atomic", "legacy"
+Result<Rotation> kms_rotation_from_degrees(int degrees);    // 0, 90, 180, 270
+Result<KmsApi> kms_api_from_name(const std::string& name);  // "auto", "atomic", "legacy"
 // "1920x1080@60", "1920x1080" (highest refresh) or "preferred" into width/height/refresh.
 Status kms_mode_from_text(const std::string& text, KmsDisplayOptions& options);
 

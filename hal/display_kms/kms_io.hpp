@@ -24,7 +24,7 @@ class KmsIo {
   virtual ~KmsIo() = default;
 
   // --- per frame ---
-  virtual Status swap_buffers() = 0;                     // eglSwapBuffers on the GBM surface
+  virtual Status swap_buffers() = 0;                      // eglSwapBuffers on the GBM surface
   virtual Result<ScanoutBuffer> lock_front_buffer() = 0;  // + drmModeAddFB2 the first time
   virtual void release_buffer(ScanoutBuffer buffer) = 0;
   // Asks for `fb_id` at the next vblank with a completion event; 0 or -errno.

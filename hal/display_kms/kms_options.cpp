@@ -7,10 +7,14 @@ namespace kiosk::hal {
 
 Result<Rotation> kms_rotation_from_degrees(int degrees) {
   switch (degrees) {
-    case 0: return Rotation::k0;
-    case 90: return Rotation::k90;
-    case 180: return Rotation::k180;
-    case 270: return Rotation::k270;
+    case 0:
+      return Rotation::k0;
+    case 90:
+      return Rotation::k90;
+    case 180:
+      return Rotation::k180;
+    case 270:
+      return Rotation::k270;
   }
   return make_error(std::to_string(degrees) + " is not a rotation (0, 90, 180 or 270 degrees)");
 }

@@ -12,11 +12,16 @@ bool is_master_error(int error) { return error == -EACCES || error == -EPERM; }
 
 const char* outage_cause_name(OutageCause cause) {
   switch (cause) {
-    case OutageCause::kNone: return "none";
-    case OutageCause::kDisconnected: return "connector disconnected";
-    case OutageCause::kMasterLost: return "DRM master lost";
-    case OutageCause::kFlipFailed: return "flip or modeset failed";
-    case OutageCause::kNoMode: return "no mode of the surface's size";
+    case OutageCause::kNone:
+      return "none";
+    case OutageCause::kDisconnected:
+      return "connector disconnected";
+    case OutageCause::kMasterLost:
+      return "DRM master lost";
+    case OutageCause::kFlipFailed:
+      return "flip or modeset failed";
+    case OutageCause::kNoMode:
+      return "no mode of the surface's size";
   }
   return "?";
 }
@@ -45,7 +50,9 @@ Status KmsPresenter::present() {
       ++outage_frames_;
       retry_output();
       break;
-    case OutputState::kNeedModeset: modeset_with(buffer); break;
+    case OutputState::kNeedModeset:
+      modeset_with(buffer);
+      break;
     case OutputState::kActive:
       if (previous_still_pending) {
         ++stats_.flips_missed;  // the previous frame is still queued: drop this one
@@ -63,8 +70,7 @@ bool KmsPresenter::wait_previous_flip() {
   std::int64_t completed_ns = 0;
   const int r = io_.wait_flip(refresh_timeout_ms(), &completed_ns);
   if (r == 1) complete_flip(completed_ns);
-  if (r < 0)
-    enter_outage(is_master_error(r) ? OutageCause::kMasterLost : OutageCause::kFlipFailed, r);
+  if (r < 0) enter_outage(is_master_error(r) ? OutageCause::kMasterLost : OutageCause::kFlipFailed, r);
   return r != 0;
 }
 
@@ -141,8 +147,7 @@ void KmsPresenter::retry_output() {
   if (outage_frames_ > 1 && now - last_retry_ns_ < kRetryNs) return;
   last_retry_ns_ = now;
   // Another master may have changed the CRTC meanwhile: modeset, not flip.
-  if (cause_ == OutageCause::kFlipFailed || io_.set_master() == 0)
-    state_ = OutputState::kNeedModeset;
+  if (cause_ == OutageCause::kFlipFailed || io_.set_master() == 0) state_ = OutputState::kNeedModeset;
 }
 
 void KmsPresenter::handle_hotplug(int events) {

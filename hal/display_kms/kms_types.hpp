@@ -20,8 +20,8 @@ struct Connector {
   std::uint32_t id = 0;
   std::string name;  // "HDMI-A-1": type name + "-" + type id, as the kernel names it
   bool connected = false;
-  std::uint32_t current_crtc_id = 0;       // CRTC of the current encoder (0: none)
-  std::uint32_t possible_crtcs_mask = 0;   // union of its encoders' possible_crtcs (res indices)
+  std::uint32_t current_crtc_id = 0;      // CRTC of the current encoder (0: none)
+  std::uint32_t possible_crtcs_mask = 0;  // union of its encoders' possible_crtcs (res indices)
   std::vector<Mode> modes;
 };
 

@@ -4,9 +4,7 @@
 
 namespace kiosk::hal::kms {
 
-bool needs_blit(const Mounting& mounting) {
-  return mounting.rotation != Rotation::k0 || mounting.mirror;
-}
+bool needs_blit(const Mounting& mounting) { return mounting.rotation != Rotation::k0 || mounting.mirror; }
 
 DisplaySize logical_size(const Mounting& mounting, DisplaySize scanout) {
   const bool quarter = mounting.rotation == Rotation::k90 || mounting.rotation == Rotation::k270;
@@ -17,10 +15,14 @@ Point logical_from_scanout(const Mounting& mounting, Point scanout) {
   // Undo the mirror first (it was applied last), then the clockwise rotation.
   const Point p{mounting.mirror ? 1.0f - scanout.x : scanout.x, scanout.y};
   switch (mounting.rotation) {
-    case Rotation::k0: return p;
-    case Rotation::k90: return {p.y, 1.0f - p.x};   // logical top-left shows at top-right
-    case Rotation::k180: return {1.0f - p.x, 1.0f - p.y};
-    case Rotation::k270: return {1.0f - p.y, p.x};  // logical top-left shows at bottom-left
+    case Rotation::k0:
+      return p;
+    case Rotation::k90:
+      return {p.y, 1.0f - p.x};  // logical top-left shows at top-right
+    case Rotation::k180:
+      return {1.0f - p.x, 1.0f - p.y};
+    case Rotation::k270:
+      return {1.0f - p.y, p.x};  // logical top-left shows at bottom-left
   }
   return p;
 }
@@ -48,10 +50,14 @@ std::array<BlitVertex, 4> blit_quad(const Mounting& mounting) {
 
 const char* rotation_name(Rotation rotation) {
   switch (rotation) {
-    case Rotation::k0: return "0";
-    case Rotation::k90: return "90";
-    case Rotation::k180: return "180";
-    case Rotation::k270: return "270";
+    case Rotation::k0:
+      return "0";
+    case Rotation::k90:
+      return "90";
+    case Rotation::k180:
+      return "180";
+    case Rotation::k270:
+      return "270";
   }
   return "?";
 }

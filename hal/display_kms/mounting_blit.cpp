@@ -73,14 +73,12 @@ Status MountingBlit::create(const Mounting& mounting, DisplaySize logical) {
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad.data(), GL_STATIC_DRAW);
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(BlitVertex), nullptr);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(BlitVertex),
-                        reinterpret_cast<const void*>(2 * sizeof(float)));
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(BlitVertex), reinterpret_cast<const void*>(2 * sizeof(float)));
   glEnableVertexAttribArray(0);
   glEnableVertexAttribArray(1);
   glBindVertexArray(0);
   if (GLenum e = glGetError(); e != GL_NO_ERROR)
-    return make_error("display kms: mounting blit setup failed (GL error " + std::to_string(e) +
-                      ")");
+    return make_error("display kms: mounting blit setup failed (GL error " + std::to_string(e) + ")");
   return {};
 }
 

@@ -6,8 +6,7 @@ namespace kiosk::hal::kms {
 namespace {
 
 std::string mode_text(const Mode& m) {
-  return std::to_string(m.width_px) + "x" + std::to_string(m.height_px) + "@" +
-         std::to_string(m.refresh_hz);
+  return std::to_string(m.width_px) + "x" + std::to_string(m.height_px) + "@" + std::to_string(m.refresh_hz);
 }
 
 std::string request_text(const ModeRequest& r) {
@@ -49,17 +48,15 @@ Result<const Connector*> pick_connector(const Device& device, const std::string&
     for (const Connector& c : device.connectors) {
       if (c.name != name) continue;
       if (!c.connected || c.modes.empty())
-        return make_error(device.path + ": connector " + name + " is not connected (connectors: " +
-                          describe_connectors(device) + ")");
+        return make_error(device.path + ": connector " + name +
+                          " is not connected (connectors: " + describe_connectors(device) + ")");
       return &c;
     }
-    return make_error(device.path + ": no connector " + name + " (connectors: " +
-                      describe_connectors(device) + ")");
+    return make_error(device.path + ": no connector " + name + " (connectors: " + describe_connectors(device) + ")");
   }
   for (const Connector& c : device.connectors)
     if (c.connected && !c.modes.empty()) return &c;
-  return make_error(device.path + ": no connected connector (connectors: " +
-                    describe_connectors(device) + ")");
+  return make_error(device.path + ": no connected connector (connectors: " + describe_connectors(device) + ")");
 }
 
 Result<Mode> pick_mode(const Connector& connector, const ModeRequest& request) {
@@ -81,8 +78,7 @@ Result<Mode> pick_mode(const Connector& connector, const ModeRequest& request) {
   return *best;
 }
 
-Result<OutputChoice> pick_output(const Device& device, const std::string& connector_name,
-                                 const ModeRequest& request) {
+Result<OutputChoice> pick_output(const Device& device, const std::string& connector_name, const ModeRequest& request) {
   auto connector = pick_connector(device, connector_name);
   if (!connector) return connector.error();
   const Connector& c = **connector;
@@ -105,8 +101,8 @@ Result<OutputChoice> pick_output(const Device& device, const std::string& connec
     }
   }
   return make_error(device.path + ": connector " + c.name + " can be driven by none of the " +
-                    std::to_string(device.crtc_ids.size()) + " CRTCs (possible mask " +
-                    hex(c.possible_crtcs_mask) + ")");
+                    std::to_string(device.crtc_ids.size()) + " CRTCs (possible mask " + hex(c.possible_crtcs_mask) +
+                    ")");
 }
 
 }  // namespace kiosk::hal::kms

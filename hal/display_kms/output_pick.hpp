@@ -22,8 +22,7 @@ Result<const Connector*> pick_connector(const Device& device, const std::string&
 Result<Mode> pick_mode(const Connector& connector, const ModeRequest& request);
 
 // The connector's current CRTC when it has one, else the first in its possible mask.
-Result<OutputChoice> pick_output(const Device& device, const std::string& connector_name,
-                                 const ModeRequest& request);
+Result<OutputChoice> pick_output(const Device& device, const std::string& connector_name, const ModeRequest& request);
 
 // "Virtual-1 (connected), HDMI-A-1 (disconnected)": for error messages.
 std::string describe_connectors(const Device& device);

@@ -20,8 +20,7 @@ Status UdevHotplug::open(dev_t card) {
   // udevd's control socket says whether it runs (and rebroadcasts processed events).
   source_ = access("/run/udev/control", F_OK) == 0 ? "udev" : "kernel";
   monitor_ = udev_monitor_new_from_netlink(udev_, source_);
-  if (monitor_ == nullptr)
-    return make_error(std::string("display kms: udev monitor on \"") + source_ + "\" failed");
+  if (monitor_ == nullptr) return make_error(std::string("display kms: udev monitor on \"") + source_ + "\" failed");
   if (udev_monitor_filter_add_match_subsystem_devtype(monitor_, "drm", nullptr) < 0 ||
       udev_monitor_enable_receiving(monitor_) < 0)
     return make_error("display kms: udev monitor: cannot listen to drm events");

@@ -30,8 +30,7 @@ Error egl_error(const char* call) {
 }
 
 Error gl_error(const char* call, GLenum code) {
-  return make_error(std::string("offscreen display: ") + call + " failed (GL error " + hex(code) +
-                    ")");
+  return make_error(std::string("offscreen display: ") + call + " failed (GL error " + hex(code) + ")");
 }
 
 bool has_extension(const char* list, const char* name) {
@@ -89,21 +88,19 @@ OffscreenDisplay::~OffscreenDisplay() {
 Result<EGLDisplay> OffscreenDisplay::get_display() {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (client == nullptr) return egl_error("eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS)");
-  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto get_platform_display =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (get_platform_display == nullptr || !has_extension(client, "EGL_EXT_platform_base"))
-    return make_error("offscreen display: EGL_EXT_platform_base is missing (client extensions: " +
-                      std::string(client) + ")");
+    return make_error("offscreen display: EGL_EXT_platform_base is missing (client extensions: " + std::string(client) +
+                      ")");
   if (options_.platform == EglPlatform::kSurfaceless) {
     if (!has_extension(client, "EGL_MESA_platform_surfaceless"))
       return make_error("offscreen display: EGL_MESA_platform_surfaceless is missing");
-    EGLDisplay dpy = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                          nullptr);
+    EGLDisplay dpy = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (dpy == EGL_NO_DISPLAY) return egl_error("eglGetPlatformDisplayEXT(SURFACELESS_MESA)");
     return dpy;
   }
-  auto query_devices =
-      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
   if (query_devices == nullptr || !has_extension(client, "EGL_EXT_platform_device"))
     return make_error("offscreen display: EGL_EXT_platform_device is missing");
   EGLDeviceEXT device = nullptr;
@@ -123,15 +120,13 @@ Status OffscreenDisplay::create_context() {
     return make_error("offscreen display: EGL_KHR_surfaceless_context is missing");
   if (!eglBindAPI(EGL_OPENGL_ES_API)) return egl_error("eglBindAPI(EGL_OPENGL_ES_API)");
   // EGL_SURFACE_TYPE defaults to EGL_WINDOW_BIT, which no surfaceless config has.
-  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                                   EGL_OPENGL_ES3_BIT, EGL_NONE};
+  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT,
+                                   EGL_NONE};
   EGLConfig config = nullptr;
   EGLint config_count = 0;
-  if (!eglChooseConfig(display_, config_attribs, &config, 1, &config_count))
-    return egl_error("eglChooseConfig");
+  if (!eglChooseConfig(display_, config_attribs, &config, 1, &config_count)) return egl_error("eglChooseConfig");
   if (config_count < 1) return make_error("offscreen display: no EGL config with ES3 support");
-  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0,
-                                    EGL_NONE};
+  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
   context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attribs);
   if (context_ == EGL_NO_CONTEXT) return egl_error("eglCreateContext(ES 3.0)");
   if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
@@ -148,24 +143,20 @@ Status OffscreenDisplay::create_framebuffer() {
   glGenRenderbuffers(1, &depth_rb_);
   glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
-  if (GLenum e = glGetError(); e != GL_NO_ERROR)
-    return gl_error("glRenderbufferStorage(DEPTH24_STENCIL8)", e);
+  if (GLenum e = glGetError(); e != GL_NO_ERROR) return gl_error("glRenderbufferStorage(DEPTH24_STENCIL8)", e);
   glGenFramebuffers(1, &fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                            depth_rb_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE)
-    return make_error("offscreen display: glCheckFramebufferStatus: incomplete (" + hex(status) +
-                      ")");
+    return make_error("offscreen display: glCheckFramebufferStatus: incomplete (" + hex(status) + ")");
   if (GLenum e = glGetError(); e != GL_NO_ERROR) return gl_error("glFramebufferRenderbuffer", e);
   return {};
 }
 
 Status OffscreenDisplay::open() {
-  if (options_.width_px <= 0 || options_.height_px <= 0 || options_.width_px > 8192 ||
-      options_.height_px > 8192)
+  if (options_.width_px <= 0 || options_.height_px <= 0 || options_.width_px > 8192 || options_.height_px > 8192)
     return make_error("offscreen display: size " + std::to_string(options_.width_px) + "x" +
                       std::to_string(options_.height_px) + " is outside 1..8192");
   auto dpy = get_display();
@@ -185,8 +176,7 @@ Status OffscreenDisplay::open() {
 
 Status OffscreenDisplay::begin_frame() {
   // Re-binding an already current context is not free on Mesa; only do it when needed.
-  if (eglGetCurrentContext() != context_ &&
-      !eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+  if (eglGetCurrentContext() != context_ && !eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
     return egl_error("eglMakeCurrent");
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, options_.width_px, options_.height_px);
@@ -203,13 +193,11 @@ Status OffscreenDisplay::present() {
 Status OffscreenDisplay::read_pixels(std::span<std::uint8_t> out_rgba) {
   const std::size_t w = options_.width_px, h = options_.height_px, row = w * 4;
   if (out_rgba.size() != row * h)
-    return make_error("offscreen display: read_pixels: buffer has " +
-                      std::to_string(out_rgba.size()) + " bytes, frame needs " +
-                      std::to_string(row * h));
+    return make_error("offscreen display: read_pixels: buffer has " + std::to_string(out_rgba.size()) +
+                      " bytes, frame needs " + std::to_string(row * h));
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, options_.width_px, options_.height_px, GL_RGBA, GL_UNSIGNED_BYTE,
-               out_rgba.data());
+  glReadPixels(0, 0, options_.width_px, options_.height_px, GL_RGBA, GL_UNSIGNED_BYTE, out_rgba.data());
   if (GLenum e = glGetError(); e != GL_NO_ERROR) return gl_error("glReadPixels", e);
   for (std::size_t y = 0; y < h / 2; ++y) {  // GL rows are bottom-up; ours are top-down
     std::uint8_t* a = out_rgba.data() + y * row;

@@ -50,21 +50,29 @@ std::string present_chips() {
 int request_flags(const GpioLineConfig& line) {
   int flags = line.active_low ? GPIOD_LINE_REQUEST_FLAG_ACTIVE_LOW : 0;
   switch (line.bias) {
-    case Bias::as_is: break;
-    case Bias::disable: flags |= GPIOD_LINE_REQUEST_FLAG_BIAS_DISABLE; break;
-    case Bias::pull_up: flags |= GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_UP; break;
-    case Bias::pull_down: flags |= GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_DOWN; break;
+    case Bias::as_is:
+      break;
+    case Bias::disable:
+      flags |= GPIOD_LINE_REQUEST_FLAG_BIAS_DISABLE;
+      break;
+    case Bias::pull_up:
+      flags |= GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_UP;
+      break;
+    case Bias::pull_down:
+      flags |= GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_DOWN;
+      break;
   }
   return flags;
 }
 
 Result<gpiod_line*> find_line(gpiod_chip* chip, const GpioChipConfig& config, const GpioLineConfig& line) {
-  gpiod_line* found = line.offset ? gpiod_chip_get_line(chip, *line.offset) : gpiod_chip_find_line(chip, line.name.c_str());
+  gpiod_line* found =
+      line.offset ? gpiod_chip_get_line(chip, *line.offset) : gpiod_chip_find_line(chip, line.name.c_str());
   if (found) return found;
-  const std::string why = line.offset ? "the chip has " + std::to_string(gpiod_chip_num_lines(chip)) + " lines"
-                                      : "no line of that name";
-  return make_error(line_key(config, line) + ": no " + describe_line(line) + " on " + describe_chip(chip) + " (" +
-                    why + ")");
+  const std::string why =
+      line.offset ? "the chip has " + std::to_string(gpiod_chip_num_lines(chip)) + " lines" : "no line of that name";
+  return make_error(line_key(config, line) + ": no " + describe_line(line) + " on " + describe_chip(chip) + " (" + why +
+                    ")");
 }
 
 Error request_error(gpiod_chip* chip, const GpioChipConfig& config, const GpioLineConfig& line, gpiod_line* l,
@@ -73,7 +81,8 @@ Error request_error(gpiod_chip* chip, const GpioChipConfig& config, const GpioLi
   if (err == EBUSY) {
     gpiod_line_update(l);
     const char* holder = gpiod_line_consumer(l);
-    return make_error(where + " is in use by " + (holder && *holder ? quoted(holder) : "the kernel (no consumer name)"));
+    return make_error(where + " is in use by " +
+                      (holder && *holder ? quoted(holder) : "the kernel (no consumer name)"));
   }
   if (err == EINVAL && line.bias != Bias::as_is)
     return make_error(where + ": the kernel refused the request (bias needs Linux >= 5.5; try bias = \"as-is\")");
@@ -102,8 +111,7 @@ Result<ChipHandle> open_chip(const GpioChipConfig& config) {
   const std::string key = config.config_key + ".chip: ";
   if (err == EACCES || err == EPERM)
     return make_error(key + quoted(c) + ": permission denied (the service user needs the gpio group)");
-  if (err != 0 && err != ENOENT && err != ENODEV)
-    return make_error(key + quoted(c) + ": " + std::strerror(err));
+  if (err != 0 && err != ENOENT && err != ENODEV) return make_error(key + quoted(c) + ": " + std::strerror(err));
   return make_error(key + "no GPIO chip " + quoted(c) + " (by path, /dev name or label; present: " + present_chips() +
                     ")");
 }
@@ -128,7 +136,8 @@ Result<std::vector<gpiod_line*>> request_lines(gpiod_chip* chip, const GpioChipC
 }
 
 Status validate(const GpioChipConfig& config) {
-  if (config.chip.empty()) return make_error(config.config_key + ".chip: empty (a path, a /dev name or the chip's label)");
+  if (config.chip.empty())
+    return make_error(config.config_key + ".chip: empty (a path, a /dev name or the chip's label)");
   std::set<std::string> keys;
   for (const GpioLineConfig& line : config.lines) {
     if (line.key.empty()) return make_error(config.config_key + ".line: a line without a name");

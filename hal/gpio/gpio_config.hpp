@@ -14,7 +14,7 @@ namespace kiosk::hal::gpio {
 enum class Bias { as_is, disable, pull_up, pull_down };
 
 struct GpioLineConfig {
-  std::string key;                     // the board's name for the line: "select", "presence", "led:listening"
+  std::string key;                      // the board's name for the line: "select", "presence", "led:listening"
   std::optional<std::uint32_t> offset;  // the line's offset on the chip, or
   std::string name;                     // its name on the chip ("BTN_SELECT"); exactly one of the two
   bool active_low = false;              // pressed / lit / present = electrically low

@@ -10,7 +10,7 @@ namespace {
 std::int64_t to_ns(const timespec& ts) { return std::int64_t(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec; }
 
 constexpr short kHangUp = POLLERR | POLLHUP | POLLNVAL;
-constexpr std::size_t kReadBatch = 16;  // events per read(); libgpiod's own limit
+constexpr std::size_t kReadBatch = 16;   // events per read(); libgpiod's own limit
 constexpr std::size_t kHeldEdges = 256;  // read and not yet handed out
 
 // Lines are read one after another: merge them into time order, keeping each line's own order.
@@ -88,7 +88,8 @@ void GpioInputLines::read_ready(std::int64_t now_ns) {
     const std::size_t room = kHeldEdges - std::min(kHeldEdges, held_.size());
     if (room == 0) return;  // the rest waits in the kernel's queue
     gpiod_line_event events[kReadBatch];
-    const int got = gpiod_line_event_read_fd_multiple(fds_[i].fd, events, static_cast<unsigned>(std::min(room, kReadBatch)));
+    const int got =
+        gpiod_line_event_read_fd_multiple(fds_[i].fd, events, static_cast<unsigned>(std::min(room, kReadBatch)));
     if (got < 0) return lose(now_ns, "reading line " + names_[i] + ": " + std::strerror(errno));
     for (int k = 0; k < got; ++k)
       hold({to_ns(events[k].ts), static_cast<std::uint16_t>(i), events[k].event_type == GPIOD_LINE_EVENT_RISING_EDGE});

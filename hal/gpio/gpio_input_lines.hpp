@@ -49,9 +49,9 @@ class GpioInputLines final : public InputLines {
   GpioChipConfig config_;
   std::vector<std::string> names_;
   ChipHandle chip_;
-  std::vector<pollfd> fds_;           // one per line, allocated at open
-  std::vector<char> active_;          // the level after the last edge read per line
-  std::vector<LineEvent> held_;       // edges read and not handed out yet, in time order
+  std::vector<pollfd> fds_;      // one per line, allocated at open
+  std::vector<char> active_;     // the level after the last edge read per line
+  std::vector<LineEvent> held_;  // edges read and not handed out yet, in time order
   GpioLink link_;
 };
 

@@ -20,8 +20,8 @@ Result<std::span<const std::uint8_t>> CommandChannel::run(Command command, std::
     ++retries_;
     Attempt second = attempt(command, max_response_bytes, min_response_bytes, params, what);
     if (!second.status.ok())
-      return make_error(second.status.error().message + " (after one retry; first try: " +
-                        a.status.error().message.substr(what.size() + 2) + ")");
+      return make_error(second.status.error().message +
+                        " (after one retry; first try: " + a.status.error().message.substr(what.size() + 2) + ")");
     a = second;
   }
   if (!a.status.ok()) return a.status.error();
@@ -55,15 +55,16 @@ CommandChannel::Attempt CommandChannel::transfer_failure(const TransferResult& r
 }
 
 CommandChannel::Attempt CommandChannel::attempt(Command command, std::uint32_t max_response_bytes,
-                                                std::uint32_t min_response_bytes,
-                                                std::span<const std::uint32_t> params, const std::string& what) {
+                                                std::uint32_t min_response_bytes, std::span<const std::uint32_t> params,
+                                                const std::string& what) {
   const std::uint32_t sequence = sequence_++;
   const RequestPacket request = encode_request(sequence, command, max_response_bytes, params);
   const TransferResult w = pipe_->write(request.view(), kCommandTimeoutMs);
   if (w.status != TransferStatus::kOk) return transfer_failure(w, what, "request");
   if (w.bytes != request.size) {
     Attempt a;
-    a.status = make_error(what + ": request sent " + std::to_string(w.bytes) + " of " + std::to_string(request.size) + " bytes");
+    a.status = make_error(what + ": request sent " + std::to_string(w.bytes) + " of " + std::to_string(request.size) +
+                          " bytes");
     a.retryable = true;
     return a;
   }

@@ -12,20 +12,31 @@ namespace {
 
 const char* base_name(Command command) {
   switch (command) {
-    case Command::kReadFirmwareVersions: return "READ_FIRMWARE_VERSIONS";
-    case Command::kInitStreams: return "INIT_STREAMS";
-    case Command::kStop: return "STOP";
-    case Command::kReadHardwareInfo: return "READ_HARDWARE_INFO";
-    case Command::kReadStatus: return "READ_STATUS";
-    case Command::kReadDataPage: return "READ_DATA_PAGE";
-    case Command::kReadData0x26: return "READ_DATA_0x26";
-    case Command::kSetStreaming: return "SET_STREAMING";
-    case Command::kSetMode: return "SET_MODE";
+    case Command::kReadFirmwareVersions:
+      return "READ_FIRMWARE_VERSIONS";
+    case Command::kInitStreams:
+      return "INIT_STREAMS";
+    case Command::kStop:
+      return "STOP";
+    case Command::kReadHardwareInfo:
+      return "READ_HARDWARE_INFO";
+    case Command::kReadStatus:
+      return "READ_STATUS";
+    case Command::kReadDataPage:
+      return "READ_DATA_PAGE";
+    case Command::kReadData0x26:
+      return "READ_DATA_0x26";
+    case Command::kSetStreaming:
+      return "SET_STREAMING";
+    case Command::kSetMode:
+      return "SET_MODE";
   }
   return "COMMAND";
 }
 
-Error parse_error(const char* what, const std::string& problem) { return make_error(std::string(what) + ": " + problem); }
+Error parse_error(const char* what, const std::string& problem) {
+  return make_error(std::string(what) + ": " + problem);
+}
 
 bool plausible(float v, float lo, float hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
@@ -135,13 +146,15 @@ Result<std::string> parse_serial_page(std::span<const std::uint8_t> bytes) {
     if (bytes[i] < 0x21 || bytes[i] > 0x7E) return parse_error(what, "serial has a non-printable character");
     serial.push_back(static_cast<char>(bytes[i]));
   }
-  if (serial.empty() || serial.size() > 32) return parse_error(what, "serial of " + std::to_string(serial.size()) + " characters");
+  if (serial.empty() || serial.size() > 32)
+    return parse_error(what, "serial of " + std::to_string(serial.size()) + " characters");
   return serial;
 }
 
 std::vector<std::uint8_t> encode_serial_page(const std::string& serial) {
   std::vector<std::uint8_t> out(kSerialPageBytes, 0);
-  for (std::size_t i = 0; i < serial.size() && 2 * i + 1 < out.size(); ++i) out[2 * i] = static_cast<std::uint8_t>(serial[i]);
+  for (std::size_t i = 0; i < serial.size() && 2 * i + 1 < out.size(); ++i)
+    out[2 * i] = static_cast<std::uint8_t>(serial[i]);
   return out;
 }
 
@@ -161,7 +174,8 @@ Result<DepthCameraParams> parse_depth_params(std::span<const std::uint8_t> bytes
   p.k3 = load_f32(bytes, 36);
   if (!plausible(p.fx, 100, 2000) || !plausible(p.fy, 100, 2000))
     return parse_error(what, "focal length outside 100..2000 px");
-  if (!plausible(p.cx, 0, kWidth) || !plausible(p.cy, 0, kHeight)) return parse_error(what, "principal point outside the image");
+  if (!plausible(p.cx, 0, kWidth) || !plausible(p.cy, 0, kHeight))
+    return parse_error(what, "principal point outside the image");
   for (float k : {p.k1, p.k2, p.k3, p.p1, p.p2})
     if (!plausible(k, -10, 10)) return parse_error(what, "distortion coefficient outside -10..10");
   return p;

@@ -50,7 +50,9 @@ struct FirmwareVersion {
 };
 struct FirmwareVersions {
   std::vector<FirmwareVersion> records;  // at most 7
-  FirmwareVersion main() const { return records.size() > kMainFirmwareRecord ? records[kMainFirmwareRecord] : FirmwareVersion{}; }
+  FirmwareVersion main() const {
+    return records.size() > kMainFirmwareRecord ? records[kMainFirmwareRecord] : FirmwareVersion{};
+  }
 };
 Result<FirmwareVersions> parse_firmware_versions(std::span<const std::uint8_t> bytes);
 std::vector<std::uint8_t> encode_firmware_versions(const FirmwareVersions& versions);

@@ -15,7 +15,7 @@ static_assert(std::endian::native == std::endian::little, "the unpacker reads LE
 namespace {
 
 constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
-constexpr float kP0Scale = 0.000031f * std::numbers::pi_v<float>;  // p0' = -P0 * kP0Scale rad
+constexpr float kP0Scale = 0.000031f * std::numbers::pi_v<float>;            // p0' = -P0 * kP0Scale rad
 constexpr std::array<float, 3> kWavelengthMm = {1875.0f, 9375.0f, 1250.0f};  // c / (2 f)
 constexpr float kInvWavelength1 = 1.0f / 9375.0f;
 constexpr float kInvWavelength2 = 1.0f / 1250.0f;
@@ -31,7 +31,8 @@ inline float fast_atan2(float y, float x) {
   const float mx = std::max(ax, ay), mn = std::min(ax, ay);
   const float z = mn / std::max(mx, 1e-30f);
   const float s = z * z;
-  float r = z * (0.99997726f + s * (-0.33262347f + s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f + s * -0.01172120f)))));
+  float r = z * (0.99997726f +
+                 s * (-0.33262347f + s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f + s * -0.01172120f)))));
   r = ay > ax ? 1.5707963f - r : r;  // selects, not branches: the row loop vectorises
   r = x < 0.0f ? 3.1415927f - r : r;
   return y < 0.0f ? -r : r;
@@ -51,7 +52,12 @@ inline float wrap_half(float v) { return v - round_near(v); }
 // already < 0.002, exact at 0; a filter weight needs no more, and it vectorises.
 inline float fast_exp_neg(float x) {
   float v = std::max(0.0f, 1.0f - x * (1.0f / 64.0f));
-  v *= v; v *= v; v *= v; v *= v; v *= v; v *= v;
+  v *= v;
+  v *= v;
+  v *= v;
+  v *= v;
+  v *= v;
+  v *= v;
   return v;
 }
 
@@ -235,7 +241,8 @@ void DepthDecoder::depth_row(const float* a, const float* b, const float* amp, s
   const float thr_lo = settings_.min_disagreement_rad, thr_hi = settings_.max_disagreement_rad;
   for (std::size_t x = 0; x < static_cast<std::size_t>(kWidth); ++x) {
     const float m0 = amp[x], m1 = amp[stride + x], m2 = amp[2 * stride + x];
-    const float t0 = cycles(b[x], a[x]), t1 = cycles(b[stride + x], a[stride + x]), t2 = cycles(b[2 * stride + x], a[2 * stride + x]);
+    const float t0 = cycles(b[x], a[x]), t1 = cycles(b[stride + x], a[stride + x]),
+                t2 = cycles(b[2 * stride + x], a[2 * stride + x]);
     const float r0a = kWavelengthMm[0] * t0;
     const float r2a = kWavelengthMm[2] * (round_near(r0a * kInvWavelength2 - t2) + t2);
     const float r0b = r0a + kWavelengthMm[0];
@@ -255,12 +262,13 @@ void DepthDecoder::depth_row(const float* a, const float* b, const float* amp, s
     const float d1 = wrap_half(r_best * kInvWavelength1 - t1);
     const float amax = std::max(m0, std::max(m1, m2));
     // The disagreement threshold, linear between its clamps (A ~305 -> 0.611, A ~871 -> 0.349).
-    const float allowed = std::min(thr_hi, std::max(thr_lo, thr_hi + (amax - 305.0f) * ((thr_lo - thr_hi) / (871.0f - 305.0f))));
+    const float allowed =
+        std::min(thr_hi, std::max(thr_lo, thr_hi + (amax - 305.0f) * ((thr_lo - thr_hi) / (871.0f - 305.0f))));
     const float r = r_best - d1 * kWavelengthMm[1] * w1 / (w0 + w1 + w2 + 1e-30f);
     const float denominator = r * s[x] - e[x];
     const bool valid = (m0 >= amp_min) & (m1 >= amp_min) & (m2 >= amp_min) & (m0 + m1 + m2 >= total_min) &
-                       (kTwoPi * std::fabs(r0 - r2) * (1.0f / 1875.0f) <= allowed) & (kTwoPi * std::fabs(d1) <= allowed) &
-                       (r > 0.0f) & (denominator > 0.0f);
+                       (kTwoPi * std::fabs(r0 - r2) * (1.0f / 1875.0f) <= allowed) &
+                       (kTwoPi * std::fabs(d1) <= allowed) & (r > 0.0f) & (denominator > 0.0f);
     const float z = r * r / (valid ? denominator : 1.0f);
     z_out[x] = valid ? z : 0.0f;
     amp_mean_out[x] = (m0 + m1 + m2) * (1.0f / 3.0f);
@@ -290,8 +298,8 @@ DecodeStats DepthDecoder::decode(const RawFrame& frame, std::span<std::uint16_t>
     for (int y = 0; y < kHeight; ++y) {
       phasors_row(frame, y, row_a_.data(), row_b_.data(), row_amp_.data());
       const std::size_t o = static_cast<std::size_t>(y) * kWidth;
-      depth_row(row_a_.data(), row_b_.data(), row_amp_.data(), kWidth, ray_scale_.data() + o, emitter_term_mm_.data() + o,
-                depth_f_.data() + o, amp_mean_.data() + o);
+      depth_row(row_a_.data(), row_b_.data(), row_amp_.data(), kWidth, ray_scale_.data() + o,
+                emitter_term_mm_.data() + o, depth_f_.data() + o, amp_mean_.data() + o);
     }
   }
   if (settings_.edge_filter) edge_filter();
@@ -319,9 +327,8 @@ DecodeStats DepthDecoder::finish(std::span<std::uint16_t> depth_mm) const {
 // amplitude minimum take no part. A pixel whose summed d reaches 2.5 at any frequency is an
 // edge (dropped). Border pixels are copied.
 void DepthDecoder::bilateral() {
-  constexpr float kGauss[3][3] = {{0.1069973f, 0.1131098f, 0.1069973f},
-                                  {0.1131098f, 0.1195716f, 0.1131098f},
-                                  {0.1069973f, 0.1131098f, 0.1069973f}};
+  constexpr float kGauss[3][3] = {
+      {0.1069973f, 0.1131098f, 0.1069973f}, {0.1131098f, 0.1195716f, 0.1131098f}, {0.1069973f, 0.1131098f, 0.1069973f}};
   constexpr float kExpScale = 1.442695f * 5.0f;
   constexpr float kMaxEdge = 2.5f;
   std::memcpy(fa_.data(), a_.data(), fa_.size() * sizeof(float));

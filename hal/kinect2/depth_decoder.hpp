@@ -37,12 +37,12 @@ struct DecoderSettings {
   float min_disagreement_rad = 0.3490659f;
   float max_disagreement_rad = 0.6108653f;
   // Edge-aware filter.
-  float edge_amplitude_floor = 50.0f;       // amplitude mean floored here for the variation test
-  float edge_amplitude_variation = 0.05f;   // sigma / mean at least this: a candidate edge
-  float edge_near_jump_mm = 50.0f;          // a neighbour this much nearer ...
-  float edge_far_jump_mm = 30.0f;           // ... and one this much farther: a flying pixel
-  float edge_span_mm = 100.0f;              // or neighbours spanning this much: an edge
-  int edge_max_invalid_neighbours = 5;      // more invalid neighbours: an isolated pixel
+  float edge_amplitude_floor = 50.0f;      // amplitude mean floored here for the variation test
+  float edge_amplitude_variation = 0.05f;  // sigma / mean at least this: a candidate edge
+  float edge_near_jump_mm = 50.0f;         // a neighbour this much nearer ...
+  float edge_far_jump_mm = 30.0f;          // ... and one this much farther: a flying pixel
+  float edge_span_mm = 100.0f;             // or neighbours spanning this much: an edge
+  int edge_max_invalid_neighbours = 5;     // more invalid neighbours: an isolated pixel
 };
 
 // Pixel rays from the IR intrinsics with the Brown distortion inverted (Newton, double).
@@ -91,12 +91,12 @@ class DepthDecoder {
   std::array<float, 2048> code_value_{};
   std::array<std::uint16_t, kWidth> column_word_{};
   std::array<std::uint8_t, kWidth> column_shift_{};
-  std::vector<float> p0_cos_, p0_sin_;    // [k * kPixels + i]
-  std::vector<float> ray_scale_;          // sqrt(xu^2 + yu^2 + 1)
-  std::vector<float> emitter_term_mm_;    // 22.5 * xu: the 45 mm emitter-lens baseline
+  std::vector<float> p0_cos_, p0_sin_;  // [k * kPixels + i]
+  std::vector<float> ray_scale_;        // sqrt(xu^2 + yu^2 + 1)
+  std::vector<float> emitter_term_mm_;  // 22.5 * xu: the 45 mm emitter-lens baseline
   // Phasor planes (a, b, amplitude) for 3 frequencies, and their filtered copy.
   std::vector<float> a_, b_, amp_, fa_, fb_;
-  std::vector<std::uint8_t> edge_flag_;   // bilateral's max-edge test failed
+  std::vector<std::uint8_t> edge_flag_;  // bilateral's max-edge test failed
   std::vector<float> depth_f_, amp_mean_, depth_in_, unit_a_, unit_b_;
   std::vector<float> row_a_, row_b_, row_amp_;  // one row's phasors: [k * kWidth + x]
   DisagreementThreshold threshold_;

@@ -66,7 +66,8 @@ void FrameAssembler::start_sub_image() {
 }
 
 std::uint8_t* FrameAssembler::target_data() {
-  return target_slot_ < 0 ? scratch_.data() : frame_.bytes.data() + static_cast<std::size_t>(target_slot_) * kSubImageBytes;
+  return target_slot_ < 0 ? scratch_.data()
+                          : frame_.bytes.data() + static_cast<std::size_t>(target_slot_) * kSubImageBytes;
 }
 
 void FrameAssembler::append(std::span<const std::uint8_t> data) {
@@ -126,7 +127,8 @@ bool FrameAssembler::accept_footer() {
 
 void FrameAssembler::exchange(RawFrame& spare) {
   std::swap(frame_, spare);
-  if (frame_.bytes.size() != kRawFrameBytes + RawFrame::kPaddingBytes) frame_.bytes.assign(kRawFrameBytes + RawFrame::kPaddingBytes, 0);
+  if (frame_.bytes.size() != kRawFrameBytes + RawFrame::kPaddingBytes)
+    frame_.bytes.assign(kRawFrameBytes + RawFrame::kPaddingBytes, 0);
 }
 
 }  // namespace kiosk::hal::kinect2

@@ -32,16 +32,16 @@ struct RawFrame {
 struct AssemblerCounters {
   std::uint64_t packets = 0;
   std::uint64_t packets_empty = 0;
-  std::uint64_t packets_bad_status = 0;    // iso status not COMPLETED
-  std::uint64_t sub_images = 0;            // accepted into a frame
-  std::uint64_t sub_images_bad_size = 0;   // data + footer not 298 648 bytes (lost/short/long packets)
-  std::uint64_t sub_images_spoilt = 0;     // skipped after a bad packet status
+  std::uint64_t packets_bad_status = 0;   // iso status not COMPLETED
+  std::uint64_t sub_images = 0;           // accepted into a frame
+  std::uint64_t sub_images_bad_size = 0;  // data + footer not 298 648 bytes (lost/short/long packets)
+  std::uint64_t sub_images_spoilt = 0;    // skipped after a bad packet status
   std::uint64_t footers_bad_magic = 0;
   std::uint64_t footers_bad_length = 0;
   std::uint64_t footers_bad_subsequence = 0;
   std::uint64_t sub_images_duplicate = 0;  // a subsequence seen twice in one frame
   std::uint64_t frames_complete = 0;
-  std::uint64_t frames_incomplete = 0;     // dropped: not all ten sub-images arrived
+  std::uint64_t frames_incomplete = 0;  // dropped: not all ten sub-images arrived
 };
 
 class FrameAssembler {
@@ -67,10 +67,10 @@ class FrameAssembler {
 
   std::size_t packet_capacity_;
   RawFrame frame_;
-  std::vector<std::uint8_t> scratch_;                 // a sub-image whose expected slot is taken
+  std::vector<std::uint8_t> scratch_;  // a sub-image whose expected slot is taken
   std::array<std::uint8_t, kFooterBytes> footer_{};
-  std::size_t accumulated_ = 0;                       // bytes of the current sub-image + footer
-  int target_slot_ = 0;                               // 0..9, or -1 for scratch_
+  std::size_t accumulated_ = 0;  // bytes of the current sub-image + footer
+  int target_slot_ = 0;          // 0..9, or -1 for scratch_
   int last_subsequence_ = -1;
   bool spoilt_ = false;
   bool have_sequence_ = false;

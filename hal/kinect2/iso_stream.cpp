@@ -23,7 +23,8 @@ std::string submit_failure(const std::string& name, int rc) {
 }  // namespace
 
 Result<std::unique_ptr<IsoStream>> IsoStream::create(libusb_context* context, libusb_device_handle* handle,
-                                                     const IsoPoolSettings& settings, PacketSink sink, std::string name) {
+                                                     const IsoPoolSettings& settings, PacketSink sink,
+                                                     std::string name) {
   if (settings.transfers < 1 || settings.packets_per_transfer < 1 || settings.packets_per_transfer > 128 ||
       settings.packet_bytes < 1 || settings.packet_bytes > 49152)
     return make_error(name + ": iso pool settings out of range");
@@ -33,7 +34,8 @@ Result<std::unique_ptr<IsoStream>> IsoStream::create(libusb_context* context, li
   s->settings_ = settings;
   s->sink_ = std::move(sink);
   s->name_ = std::move(name);
-  const std::size_t per_transfer = static_cast<std::size_t>(settings.packets_per_transfer) * static_cast<std::size_t>(settings.packet_bytes);
+  const std::size_t per_transfer =
+      static_cast<std::size_t>(settings.packets_per_transfer) * static_cast<std::size_t>(settings.packet_bytes);
   s->buffer_.resize(per_transfer * static_cast<std::size_t>(settings.transfers));
   for (int i = 0; i < settings.transfers; ++i) {
     libusb_transfer* t = libusb_alloc_transfer(settings.packets_per_transfer);
@@ -71,7 +73,8 @@ Status IsoStream::start() {
 
 void IsoStream::event_loop() {
   while (run_events_.load(std::memory_order_acquire)) {
-    if (const int stall = stall_ms_.exchange(0); stall > 0) std::this_thread::sleep_for(std::chrono::milliseconds(stall));
+    if (const int stall = stall_ms_.exchange(0); stall > 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(stall));
     timeval tv{0, 100'000};
     libusb_handle_events_timeout_completed(context_, &tv, nullptr);
   }

@@ -28,7 +28,7 @@ struct IsoPoolSettings {
 
 struct IsoCounters {
   std::uint64_t transfers_completed = 0;
-  std::uint64_t transfers_failed = 0;     // whole-transfer ERROR / STALL / OVERFLOW (resubmitted)
+  std::uint64_t transfers_failed = 0;  // whole-transfer ERROR / STALL / OVERFLOW (resubmitted)
   std::uint64_t resubmit_failures = 0;
   std::uint64_t packets_bad_status = 0;
 };

@@ -33,8 +33,9 @@ Status Kinect2DepthSource::connect() {
   if (!tables) return tables.error();
   auto decoder = DepthDecoder::create(*tables, settings_.decoder);
   if (!decoder) return decoder.error();
-  auto iso = IsoStream::create((*context)->get(), (*sensor)->handle(), settings_.pool,
-                               [this](std::span<const std::uint8_t> d, bool ok) { on_packet(d, ok); }, (*sensor)->name());
+  auto iso =
+      IsoStream::create((*context)->get(), (*sensor)->handle(), settings_.pool,
+                        [this](std::span<const std::uint8_t> d, bool ok) { on_packet(d, ok); }, (*sensor)->name());
   if (!iso) return iso.error();
   context_ = std::move(*context);
   sensor_ = std::move(*sensor);
@@ -146,7 +147,8 @@ Result<bool> Kinect2DepthSource::read_frame(std::int64_t now_ns, std::int64_t de
     std::swap(ready_, decoding_);
     fresh_ = false;
   }
-  if (out.depth_mm.size() != kPixels) return make_error("kinect2: read_frame into an image not allocated with intrinsics()");
+  if (out.depth_mm.size() != kPixels)
+    return make_error("kinect2: read_frame into an image not allocated with intrinsics()");
   const std::int64_t cpu0 = thread_cpu_ns();
   decoder_->decode(decoding_, out.depth_mm);
   decode_cpu_ns_ += thread_cpu_ns() - cpu0;

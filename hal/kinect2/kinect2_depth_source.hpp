@@ -41,8 +41,8 @@ struct Kinect2Stats {
   std::uint64_t disconnects = 0;
   std::uint64_t reconnects = 0;
   std::uint64_t command_retries = 0;
-  std::int64_t decode_cpu_ns = 0;         // read_frame's thread, decoding
-  std::int64_t event_callback_cpu_ns = 0; // libusb's event thread, in the driver's callbacks
+  std::int64_t decode_cpu_ns = 0;          // read_frame's thread, decoding
+  std::int64_t event_callback_cpu_ns = 0;  // libusb's event thread, in the driver's callbacks
   bool connected = false;
   std::string last_error;
 };

@@ -54,7 +54,8 @@ RawFrameEncoder::RawFrameEncoder(const DeviceTables& tables, const SceneReturn& 
   code_of_magnitude_.resize(kMaxMagnitude + 1);
   int code = 0;
   for (int m = 0; m <= kMaxMagnitude; ++m) {
-    while (code < 1023 && std::abs(companded_magnitude(code + 1) - m) <= std::abs(companded_magnitude(code) - m)) ++code;
+    while (code < 1023 && std::abs(companded_magnitude(code + 1) - m) <= std::abs(companded_magnitude(code) - m))
+      ++code;
     code_of_magnitude_[static_cast<std::size_t>(m)] = static_cast<std::uint16_t>(code);
   }
 }
@@ -74,9 +75,11 @@ void RawFrameEncoder::encode(std::span<const std::uint16_t> depth_mm, RawFrame& 
       const double r = depth_mm[i] > 0 ? range_of_depth(i, depth_mm[i]) : 0.0;
       const double r_m = r / 1000.0;
       const bool saturated = scene_.saturate_nearer_than_min && depth_mm[i] > 0 && depth_mm[i] < 300;
-      const double amplitude = depth_mm[i] == 0 ? 0.0
-          : std::clamp(static_cast<double>(scene_.amplitude_at_1m) / std::max(r_m * r_m, 1e-6),
-                       static_cast<double>(scene_.amplitude_min), static_cast<double>(scene_.amplitude_max));
+      const double amplitude =
+          depth_mm[i] == 0
+              ? 0.0
+              : std::clamp(static_cast<double>(scene_.amplitude_at_1m) / std::max(r_m * r_m, 1e-6),
+                           static_cast<double>(scene_.amplitude_min), static_cast<double>(scene_.amplitude_max));
       for (std::size_t k = 0; k < 3; ++k) {
         // m_j = B + A cos(psi + theta_j), psi = phase + p0': one sincos per frequency.
         const double psi = 2.0 * std::numbers::pi * r / (kSpeedOfLightMmPerS / (2.0 * kFrequencyHz[k])) + p0_rad_[k][i];
@@ -89,7 +92,10 @@ void RawFrameEncoder::encode(std::span<const std::uint16_t> depth_mm, RawFrame& 
             const std::uint16_t cm = code_of_magnitude_[static_cast<std::size_t>(mag)];
             code = (m < 0 && cm != 0) ? static_cast<std::uint16_t>(cm | 1024) : cm;
           }
-          std::uint8_t* row = frame.bytes.data() + static_cast<std::size_t>(sub_image_of(static_cast<int>(k), static_cast<int>(j))) * kSubImageBytes + row_offset;
+          std::uint8_t* row =
+              frame.bytes.data() +
+              static_cast<std::size_t>(sub_image_of(static_cast<int>(k), static_cast<int>(j))) * kSubImageBytes +
+              row_offset;
           put_code(row, x, code);
         }
       }
@@ -178,7 +184,8 @@ std::size_t IsoStreamWriter::next_packet(std::span<std::uint8_t> out) {
   std::size_t written = 0;
   if (offset_in_sub_image_ < kSubImageBytes) {
     const std::size_t data = std::min(n, kSubImageBytes - offset_in_sub_image_);
-    std::memcpy(out.data(), frame_.bytes.data() + static_cast<std::size_t>(sub) * kSubImageBytes + offset_in_sub_image_, data);
+    std::memcpy(out.data(), frame_.bytes.data() + static_cast<std::size_t>(sub) * kSubImageBytes + offset_in_sub_image_,
+                data);
     written = data;
   }
   if (written < n) {

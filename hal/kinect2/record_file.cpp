@@ -98,8 +98,13 @@ Result<RecordWriter> RecordWriter::create(const std::string& path, const std::ma
 }
 
 RecordWriter::RecordWriter(RecordWriter&& o) noexcept
-    : path_(std::move(o.path_)), tmp_path_(std::move(o.tmp_path_)), file_(o.file_), sections_(std::move(o.sections_)),
-      pkts_state_(o.pkts_state_), offset_(o.offset_), packets_(o.packets_) {
+    : path_(std::move(o.path_)),
+      tmp_path_(std::move(o.tmp_path_)),
+      file_(o.file_),
+      sections_(std::move(o.sections_)),
+      pkts_state_(o.pkts_state_),
+      offset_(o.offset_),
+      packets_(o.packets_) {
   o.file_ = nullptr;
   o.pkts_state_ = nullptr;
 }
@@ -171,8 +176,8 @@ Status parse_packets(std::span<const std::uint8_t> bytes, const std::string& nam
       return make_error(name + ": section PKTS: truncated packet header at byte " + std::to_string(at));
     const std::uint32_t length = load_u32(bytes, at);
     if (length > kMaxPacketBytes || length > rec.packet_capacity)
-      return make_error(name + ": section PKTS: packet at byte " + std::to_string(at) + " of " + std::to_string(length) +
-                        " bytes (more than the packet capacity)");
+      return make_error(name + ": section PKTS: packet at byte " + std::to_string(at) + " of " +
+                        std::to_string(length) + " bytes (more than the packet capacity)");
     if (bytes.size() - at - kPacketHeaderBytes < length)
       return make_error(name + ": section PKTS: packet at byte " + std::to_string(at) + " runs past the end");
     rec.packet_offsets.push_back(at);
@@ -191,7 +196,8 @@ Status parse_tables(const std::map<std::string, std::span<const std::uint8_t>>& 
     char* end = nullptr;
     const unsigned long cap = std::strtoul(it->second.c_str(), &end, 10);
     if (end == it->second.c_str() || *end != 0 || cap == 0 || cap > kMaxPacketBytes)
-      return make_error(name + ": section INFO: packet_capacity '" + it->second + "' is not 1.." + std::to_string(kMaxPacketBytes));
+      return make_error(name + ": section INFO: packet_capacity '" + it->second + "' is not 1.." +
+                        std::to_string(kMaxPacketBytes));
     rec.packet_capacity = cap;
   }
   auto fw = parse_firmware_versions(sections.at("FWVR"));
@@ -209,7 +215,8 @@ Status parse_tables(const std::map<std::string, std::span<const std::uint8_t>>& 
 }  // namespace
 
 Result<Recording> parse_recording(std::span<const std::uint8_t> bytes, const std::string& name) {
-  if (bytes.size() < kHeaderBytes) return make_error(name + ": " + std::to_string(bytes.size()) + " bytes, too short for a header");
+  if (bytes.size() < kHeaderBytes)
+    return make_error(name + ": " + std::to_string(bytes.size()) + " bytes, too short for a header");
   if (std::memcmp(bytes.data(), kMagic, 8) != 0) return make_error(name + ": not a kinect2 record file (bad magic)");
   const std::uint16_t major = load_u16(bytes, 8);
   if (major != kRecordFormatMajor)
@@ -218,7 +225,8 @@ Result<Recording> parse_recording(std::span<const std::uint8_t> bytes, const std
   const std::uint32_t count = load_u32(bytes, 12);
   if (count > kMaxSections) return make_error(name + ": " + std::to_string(count) + " sections (at most 16)");
   if (load_u64(bytes, 16) != bytes.size())
-    return make_error(name + ": file is " + std::to_string(bytes.size()) + " bytes, header says " + std::to_string(load_u64(bytes, 16)));
+    return make_error(name + ": file is " + std::to_string(bytes.size()) + " bytes, header says " +
+                      std::to_string(load_u64(bytes, 16)));
   const std::size_t head_bytes = kHeaderBytes + count * kTableEntryBytes;
   if (bytes.size() < head_bytes) return make_error(name + ": section table runs past the end");
   std::vector<std::uint8_t> head(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(head_bytes));

@@ -38,7 +38,7 @@ struct Recording {
   std::map<std::string, std::string> info;
   DeviceTables tables;
   std::size_t packet_capacity = kIsoPacketBytes;
-  std::vector<std::uint8_t> packets;   // the PKTS section, validated
+  std::vector<std::uint8_t> packets;  // the PKTS section, validated
   std::vector<std::size_t> packet_offsets;
   std::size_t packet_count() const { return packet_offsets.size(); }
   PacketView packet(std::size_t index) const;

@@ -15,23 +15,35 @@ namespace {
 
 std::string speed_name(int speed) {
   switch (speed) {
-    case LIBUSB_SPEED_LOW: return "low speed (1.5 Mb/s)";
-    case LIBUSB_SPEED_FULL: return "full speed (12 Mb/s)";
-    case LIBUSB_SPEED_HIGH: return "high speed (480 Mb/s)";
-    case LIBUSB_SPEED_SUPER: return "SuperSpeed (5000 Mb/s)";
-    case LIBUSB_SPEED_SUPER_PLUS: return "SuperSpeed+ (10000 Mb/s)";
-    default: return "unknown speed";
+    case LIBUSB_SPEED_LOW:
+      return "low speed (1.5 Mb/s)";
+    case LIBUSB_SPEED_FULL:
+      return "full speed (12 Mb/s)";
+    case LIBUSB_SPEED_HIGH:
+      return "high speed (480 Mb/s)";
+    case LIBUSB_SPEED_SUPER:
+      return "SuperSpeed (5000 Mb/s)";
+    case LIBUSB_SPEED_SUPER_PLUS:
+      return "SuperSpeed+ (10000 Mb/s)";
+    default:
+      return "unknown speed";
   }
 }
 
 int speed_mbps(int speed) {
   switch (speed) {
-    case LIBUSB_SPEED_LOW: return 1;
-    case LIBUSB_SPEED_FULL: return 12;
-    case LIBUSB_SPEED_HIGH: return 480;
-    case LIBUSB_SPEED_SUPER: return 5000;
-    case LIBUSB_SPEED_SUPER_PLUS: return 10000;
-    default: return 0;
+    case LIBUSB_SPEED_LOW:
+      return 1;
+    case LIBUSB_SPEED_FULL:
+      return 12;
+    case LIBUSB_SPEED_HIGH:
+      return 480;
+    case LIBUSB_SPEED_SUPER:
+      return 5000;
+    case LIBUSB_SPEED_SUPER_PLUS:
+      return 10000;
+    default:
+      return 0;
   }
 }
 
@@ -107,8 +119,9 @@ class LibusbBulkPipe final : public BulkPipe {
     r.bytes = static_cast<std::size_t>(done);
     if (rc == 0) return r;
     r.detail = libusb_error_name(rc);
-    r.status = rc == LIBUSB_ERROR_TIMEOUT ? TransferStatus::kTimeout
-             : rc == LIBUSB_ERROR_NO_DEVICE ? TransferStatus::kNoDevice : TransferStatus::kError;
+    r.status = rc == LIBUSB_ERROR_TIMEOUT     ? TransferStatus::kTimeout
+               : rc == LIBUSB_ERROR_NO_DEVICE ? TransferStatus::kNoDevice
+                                              : TransferStatus::kError;
     return r;
   }
   libusb_device_handle* handle_;
@@ -116,7 +129,8 @@ class LibusbBulkPipe final : public BulkPipe {
 
 std::string usb_failure(const std::string& name, const char* step, int rc) {
   std::string msg = name + ": " + step + " failed (" + libusb_error_name(rc) + ")";
-  if (rc == LIBUSB_ERROR_ACCESS) msg += "; no permission: install the udev rule of board/ (MODE/GROUP for 045e:02c4/02d8)";
+  if (rc == LIBUSB_ERROR_ACCESS)
+    msg += "; no permission: install the udev rule of board/ (MODE/GROUP for 045e:02c4/02d8)";
   if (rc == LIBUSB_ERROR_BUSY) msg += "; another process or kernel driver holds the interface";
   return msg;
 }
@@ -160,7 +174,9 @@ std::vector<std::pair<SensorInfo, libusb_device*>> find_sensors(const DeviceList
 Result<std::vector<SensorInfo>> list_sensors(UsbContext& context) {
   DeviceList list;
   list.count = libusb_get_device_list(context.get(), &list.devices);
-  if (list.count < 0) return make_error(std::string("kinect2: cannot list USB devices (") + libusb_error_name(static_cast<int>(list.count)) + ")");
+  if (list.count < 0)
+    return make_error(std::string("kinect2: cannot list USB devices (") +
+                      libusb_error_name(static_cast<int>(list.count)) + ")");
   std::vector<SensorInfo> out;
   for (auto& [info, dev] : find_sensors(list)) out.push_back(info);
   return out;
@@ -169,7 +185,9 @@ Result<std::vector<SensorInfo>> list_sensors(UsbContext& context) {
 Result<std::unique_ptr<UsbSensor>> UsbSensor::open(UsbContext& context, const std::string& serial) {
   DeviceList list;
   list.count = libusb_get_device_list(context.get(), &list.devices);
-  if (list.count < 0) return make_error(std::string("kinect2: cannot list USB devices (") + libusb_error_name(static_cast<int>(list.count)) + ")");
+  if (list.count < 0)
+    return make_error(std::string("kinect2: cannot list USB devices (") +
+                      libusb_error_name(static_cast<int>(list.count)) + ")");
   const auto sensors = find_sensors(list);
   const std::pair<SensorInfo, libusb_device*>* chosen = nullptr;
   std::string seen;
@@ -178,7 +196,8 @@ Result<std::unique_ptr<UsbSensor>> UsbSensor::open(UsbContext& context, const st
     if (!chosen && (serial.empty() || s.first.serial == serial)) chosen = &s;
   }
   if (!chosen) {
-    if (sensors.empty()) return make_error("kinect2: no Kinect v2 sensor found (USB 045e:02d8 / 02c4 / 02d9 with a depth interface)");
+    if (sensors.empty())
+      return make_error("kinect2: no Kinect v2 sensor found (USB 045e:02d8 / 02c4 / 02d9 with a depth interface)");
     return make_error("kinect2: no sensor with serial " + serial + " (found: " + seen + ")");
   }
   auto s = std::unique_ptr<UsbSensor>(new UsbSensor());
@@ -227,8 +246,10 @@ Status UsbSensor::open_sequence() {
   if (auto s = control(LIBUSB_RECIPIENT_DEVICE, kSetIsochDelay, kIsochDelayNs, 0, "SET_ISOCH_DELAY(40)"); !s) return s;
   if ((rc = libusb_set_interface_alt_setting(handle_, kDepthInterface, kDepthAltOff)) != 0)
     return make_error(usb_failure(name_, "interface 1 alt 0", rc));
-  if (auto s = control(LIBUSB_RECIPIENT_DEVICE, kSetFeature, kFeatureU1Enable, 0, "SET_FEATURE(U1_ENABLE)"); !s) return s;
-  if (auto s = control(LIBUSB_RECIPIENT_DEVICE, kSetFeature, kFeatureU2Enable, 0, "SET_FEATURE(U2_ENABLE)"); !s) return s;
+  if (auto s = control(LIBUSB_RECIPIENT_DEVICE, kSetFeature, kFeatureU1Enable, 0, "SET_FEATURE(U1_ENABLE)"); !s)
+    return s;
+  if (auto s = control(LIBUSB_RECIPIENT_DEVICE, kSetFeature, kFeatureU2Enable, 0, "SET_FEATURE(U2_ENABLE)"); !s)
+    return s;
   if (auto s = function_suspend(true); !s) return s;
   const int per_interval = libusb_get_max_iso_packet_size(libusb_get_device(handle_), kDepthEndpoint);
   if (per_interval < kMinBytesPerInterval)
@@ -244,7 +265,8 @@ Status UsbSensor::set_mode(std::uint32_t on, std::uint32_t param) {
 
 Result<std::span<const std::uint8_t>> UsbSensor::read_page(std::uint32_t page, std::uint32_t min_bytes) {
   const std::uint32_t params[1] = {page};
-  return channel_->run(Command::kReadDataPage, page == kPageSerial ? kSerialPageBytes : kLargePageBytes, min_bytes, params);
+  return channel_->run(Command::kReadDataPage, page == kPageSerial ? kSerialPageBytes : kLargePageBytes, min_bytes,
+                       params);
 }
 
 Status UsbSensor::wait_until_ready() {

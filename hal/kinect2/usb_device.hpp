@@ -30,11 +30,11 @@ class UsbContext {
 };
 
 struct SensorInfo {
-  std::string serial;          // iSerialNumber ("" when it could not be read)
+  std::string serial;  // iSerialNumber ("" when it could not be read)
   std::uint16_t product_id = 0;
-  int speed_mbps = 0;          // 5000 SuperSpeed, 480 high speed, ...
-  std::string speed_name;      // "SuperSpeed (5000 Mb/s)"
-  std::string bus_path;        // "1-2.1": bus, then the port chain
+  int speed_mbps = 0;      // 5000 SuperSpeed, 480 high speed, ...
+  std::string speed_name;  // "SuperSpeed (5000 Mb/s)"
+  std::string bus_path;    // "1-2.1": bus, then the port chain
   bool usb3() const { return speed_mbps >= 5000; }
 };
 
@@ -67,7 +67,8 @@ class UsbSensor {
  private:
   UsbSensor() = default;
   Status open_sequence();
-  Status control(std::uint8_t request_type, std::uint8_t request, std::uint16_t value, std::uint16_t index, const char* what);
+  Status control(std::uint8_t request_type, std::uint8_t request, std::uint16_t value, std::uint16_t index,
+                 const char* what);
   Status function_suspend(bool suspend);
   Status set_mode(std::uint32_t on, std::uint32_t param = 0);
   Status wait_until_ready();

@@ -18,9 +18,9 @@ struct Frame {
 Body make_body(const Eigen::Vector2f& floor_xz_m, float height_m) {
   const Frame f{floor_xz_m, height_m, height_m / 1.75f};
   Body b;
-  b.ellipsoids[0] = {f.at(0, 0.935f), {0.075f * f.w, 0.065f * height_m, 0.09f * f.w}};   // head
-  b.ellipsoids[1] = {f.at(0, 0.67f), {0.17f * f.w, 0.155f * height_m, 0.11f * f.w}};     // torso
-  b.ellipsoids[2] = {f.at(0, 0.53f), {0.16f * f.w, 0.06f * height_m, 0.10f * f.w}};      // pelvis
+  b.ellipsoids[0] = {f.at(0, 0.935f), {0.075f * f.w, 0.065f * height_m, 0.09f * f.w}};  // head
+  b.ellipsoids[1] = {f.at(0, 0.67f), {0.17f * f.w, 0.155f * height_m, 0.11f * f.w}};    // torso
+  b.ellipsoids[2] = {f.at(0, 0.53f), {0.16f * f.w, 0.06f * height_m, 0.10f * f.w}};     // pelvis
   int i = 0;
   b.capsules[i++] = {f.at(0, 0.82f), f.at(0, 0.88f), 0.05f * f.w};  // neck
   for (float side : {-1.0f, 1.0f}) {

@@ -35,11 +35,13 @@ bool read_header(TomlReader& r, const toml::table& root, Scenario& s) {
   if (!r.only_keys(*t, "scenario.", {"name", "duration_s", "noise_floor_dbfs", "seed"}) ||
       !r.string_in(*t, "scenario.", "name", s.name, true) ||
       !r.number_in(*t, "scenario.", "duration_s", s.duration_s, false) ||
-      !r.number_in(*t, "scenario.", "noise_floor_dbfs", noise, false) || !r.integer_in(*t, "scenario.", "seed", seed, false))
+      !r.number_in(*t, "scenario.", "noise_floor_dbfs", noise, false) ||
+      !r.integer_in(*t, "scenario.", "seed", seed, false))
     return false;
   if (!check_time(r, *t, "scenario.", "duration_s", s.duration_s)) return false;
   if (s.duration_s <= 0) return r.refuse(*t->get("duration_s"), "scenario.duration_s", "must be > 0");
-  if (noise > 0 || noise < -140) return r.refuse(*t->get("noise_floor_dbfs"), "scenario.noise_floor_dbfs", "must be in [-140, 0]");
+  if (noise > 0 || noise < -140)
+    return r.refuse(*t->get("noise_floor_dbfs"), "scenario.noise_floor_dbfs", "must be in [-140, 0]");
   s.noise_floor_dbfs = static_cast<float>(noise);
   s.seed = static_cast<std::uint64_t>(seed);
   return true;
@@ -48,9 +50,11 @@ bool read_header(TomlReader& r, const toml::table& root, Scenario& s) {
 bool read_chatter(TomlReader& r, const toml::table& t, const char* what, int& chatter, double& chatter_ms) {
   const std::string prefix = std::string(what) + ".";
   std::int64_t n = chatter;
-  if (!r.integer_in(t, prefix, "chatter", n, false) || !r.number_in(t, prefix, "chatter_ms", chatter_ms, false)) return false;
+  if (!r.integer_in(t, prefix, "chatter", n, false) || !r.number_in(t, prefix, "chatter_ms", chatter_ms, false))
+    return false;
   if (n < 0 || n > kMaxChatter) return r.refuse(*t.get("chatter"), prefix + "chatter", "must be in [0, 100]");
-  if (chatter_ms <= 0 || chatter_ms > 1000) return r.refuse(*t.get("chatter_ms"), prefix + "chatter_ms", "must be in (0, 1000]");
+  if (chatter_ms <= 0 || chatter_ms > 1000)
+    return r.refuse(*t.get("chatter_ms"), prefix + "chatter_ms", "must be in (0, 1000]");
   chatter = static_cast<int>(n);
   return true;
 }
@@ -133,7 +137,8 @@ bool read_audio(TomlReader& r, const toml::table& t, const fs::path& base_dir, S
   if (!check_time(r, t, "audio.", "at_s", c.at_s)) return false;
   c.wav = fs::path(wav).is_absolute() ? fs::path(wav) : (base_dir / wav).lexically_normal();
   std::error_code ec;
-  if (wav.empty() || !fs::is_regular_file(c.wav, ec)) return r.refuse(*t.get("wav"), "audio.wav", "no such file: " + c.wav.string());
+  if (wav.empty() || !fs::is_regular_file(c.wav, ec))
+    return r.refuse(*t.get("wav"), "audio.wav", "no such file: " + c.wav.string());
   s.audio.push_back(std::move(c));
   return true;
 }
@@ -146,7 +151,8 @@ bool read_room(TomlReader& r, const toml::table& root, Room& room) {
   double x_min = room.side_wall_x_min_m, x_max = room.side_wall_x_max_m, back = room.back_wall_z_m;
   if (!r.only_keys(*t, "room.", {"side_wall_x_min_m", "side_wall_x_max_m", "back_wall_z_m"}) ||
       !r.number_in(*t, "room.", "side_wall_x_min_m", x_min, false) ||
-      !r.number_in(*t, "room.", "side_wall_x_max_m", x_max, false) || !r.number_in(*t, "room.", "back_wall_z_m", back, false))
+      !r.number_in(*t, "room.", "side_wall_x_max_m", x_max, false) ||
+      !r.number_in(*t, "room.", "back_wall_z_m", back, false))
     return false;
   room.side_walls = t->contains("side_wall_x_min_m") || t->contains("side_wall_x_max_m");
   if (x_min >= x_max) return r.refuse(*t, "room.side_wall_x_max_m", "must be greater than side_wall_x_min_m");
@@ -195,13 +201,12 @@ Result<Scenario> parse_scenario(std::string_view toml_text, const std::string& s
   TomlReader r(root, source_name);
   Scenario s;
   s.source_name = source_name;
-  const bool ok =
-      r.only_keys(root, "", {"scenario", "person", "level", "press", "audio", "room"}) && read_header(r, root, s) &&
-      read_room(r, root, s.room) &&
-      read_all(r, root, "person", [&](const toml::table& t) { return read_person(r, t, s); }) &&
-      read_all(r, root, "level", [&](const toml::table& t) { return read_level(r, t, s); }) &&
-      read_all(r, root, "press", [&](const toml::table& t) { return read_press(r, t, s); }) &&
-      read_all(r, root, "audio", [&](const toml::table& t) { return read_audio(r, t, base_dir, s); });
+  const bool ok = r.only_keys(root, "", {"scenario", "person", "level", "press", "audio", "room"}) &&
+                  read_header(r, root, s) && read_room(r, root, s.room) &&
+                  read_all(r, root, "person", [&](const toml::table& t) { return read_person(r, t, s); }) &&
+                  read_all(r, root, "level", [&](const toml::table& t) { return read_level(r, t, s); }) &&
+                  read_all(r, root, "press", [&](const toml::table& t) { return read_press(r, t, s); }) &&
+                  read_all(r, root, "audio", [&](const toml::table& t) { return read_audio(r, t, base_dir, s); });
   if (!ok) return r.error();
   return s;
 }

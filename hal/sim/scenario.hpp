@@ -23,7 +23,7 @@ struct LinePress {
   double hold_s = 0.12;  // presence events use a long hold, or set_active below
   int chatter = 0;
   double chatter_ms = 1.5;
-  int source_line = 0;   // where it stands in the scenario file (for errors found later)
+  int source_line = 0;  // where it stands in the scenario file (for errors found later)
 };
 
 // A level change of a line (e.g. presence on at 3 s, off at 40 s).
@@ -31,7 +31,7 @@ struct LineLevel {
   double at_s = 0;
   std::string line;
   bool active = true;
-  int chatter = 0;          // optional bounces at the change, as for a press
+  int chatter = 0;  // optional bounces at the change, as for a press
   double chatter_ms = 1.5;
   int source_line = 0;
 };
@@ -44,7 +44,7 @@ struct PathKey {
 };
 
 struct Person {
-  std::string name;           // "visitor", "passer-by"
+  std::string name;  // "visitor", "passer-by"
   float height_m = 1.70f;
   std::vector<PathKey> path;  // sorted by at_s
   int source_line = 0;
@@ -75,7 +75,7 @@ struct Scenario {
   std::vector<AudioClip> audio;
   float noise_floor_dbfs = -60;  // the sim microphone's noise floor between and under clips
   Room room;
-  std::uint64_t seed = 1;        // depth noise and microphone noise
+  std::uint64_t seed = 1;  // depth noise and microphone noise
 };
 
 // A person's floor position at t_s, or false when they are not in the room then.

@@ -54,10 +54,11 @@ std::int16_t SimAudioSource::sample_at(std::int64_t n) const {
   return saturate(v);
 }
 
-Result<std::size_t> SimAudioSource::read(std::int64_t now_ns, std::int64_t /*deadline_ns*/,
-                                         std::span<std::int16_t> out, std::int64_t* first_sample_ns) {
+Result<std::size_t> SimAudioSource::read(std::int64_t now_ns, std::int64_t /*deadline_ns*/, std::span<std::int16_t> out,
+                                         std::int64_t* first_sample_ns) {
   const std::int64_t end = nearest_sample(now_ns, kCaptureRateHz);  // samples before now_ns
-  const auto n = static_cast<std::size_t>(std::clamp<std::int64_t>(end - next_sample_, 0, static_cast<std::int64_t>(out.size())));
+  const auto n =
+      static_cast<std::size_t>(std::clamp<std::int64_t>(end - next_sample_, 0, static_cast<std::int64_t>(out.size())));
   if (first_sample_ns) *first_sample_ns = next_sample_ * (kNsPerSecond / kCaptureRateHz);
   for (std::size_t i = 0; i < n; ++i) out[i] = sample_at(next_sample_ + static_cast<std::int64_t>(i));
   next_sample_ += static_cast<std::int64_t>(n);
@@ -79,8 +80,6 @@ void SimAudioSink::stop(std::int64_t now_ns) {
   if (samples_.size() > cut) samples_.resize(cut);
 }
 
-Status SimAudioSink::save(const std::string& path) const {
-  return write_wav_atomic(path, rate_hz_, 1, samples_);
-}
+Status SimAudioSink::save(const std::string& path) const { return write_wav_atomic(path, rate_hz_, 1, samples_); }
 
 }  // namespace kiosk::hal::sim

@@ -31,7 +31,8 @@ PixelRect project_box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, cons
   const Eigen::Isometry3f world_to_camera = pose.camera_to_world.inverse();
   float u_min = INFINITY, u_max = -INFINITY, v_min = INFINITY, v_max = -INFINITY;
   for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector3f p((corner & 1) ? hi.x() : lo.x(), (corner & 2) ? hi.y() : lo.y(), (corner & 4) ? hi.z() : lo.z());
+    const Eigen::Vector3f p((corner & 1) ? hi.x() : lo.x(), (corner & 2) ? hi.y() : lo.y(),
+                            (corner & 4) ? hi.z() : lo.z());
     const Eigen::Vector3f c = world_to_camera * p;
     if (c.z() < kNearPlaneM) return {0, in.width_px, 0, in.height_px};
     const float u = in.fx_px * c.x() / c.z() + in.cx_px, v = in.fy_px * c.y() / c.z() + in.cy_px;
@@ -54,8 +55,8 @@ Result<std::unique_ptr<SimDepthSource>> SimDepthSource::create(const Scenario& s
                                                                const tracking::SensorPose& pose,
                                                                const SimDepthSettings& settings) {
   if (!valid_intrinsics(intrinsics))
-    return make_error("sim depth camera: intrinsics " + std::to_string(intrinsics.width_px) +
-                      " x " + std::to_string(intrinsics.height_px) + " px, fx " + std::to_string(intrinsics.fx_px) +
+    return make_error("sim depth camera: intrinsics " + std::to_string(intrinsics.width_px) + " x " +
+                      std::to_string(intrinsics.height_px) + " px, fx " + std::to_string(intrinsics.fx_px) +
                       ": not a camera");
   std::unique_ptr<SimDepthSource> source(new SimDepthSource());
   source->scenario_ = scenario;
@@ -76,7 +77,8 @@ void SimDepthSource::precompute_rays() {
   const Eigen::Matrix3f r = pose_.camera_to_world.linear();
   for (int v = 0; v < in.height_px; ++v)
     for (int u = 0; u < in.width_px; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(in.width_px) + static_cast<std::size_t>(u);
+      const std::size_t i =
+          static_cast<std::size_t>(v) * static_cast<std::size_t>(in.width_px) + static_cast<std::size_t>(u);
       ray_world_[i] = r * Eigen::Vector3f((static_cast<float>(u) - in.cx_px) / in.fx_px,
                                           (static_cast<float>(v) - in.cy_px) / in.fy_px, 1.0f);
       ray_length2_[i] = ray_world_[i].squaredNorm();
@@ -88,7 +90,8 @@ void SimDepthSource::precompute_room(const Room& room) {
   const Eigen::Vector3f& o = camera_world_m_;
   for (std::size_t i = 0; i < ray_world_.size(); ++i) {
     const Eigen::Vector3f& rd = ray_world_[i];
-    float t = std::min(plane_hit(o, rd, Eigen::Vector3f::UnitY(), 0.0f), plane_hit(o, rd, Eigen::Vector3f::UnitZ(), 0.0f));
+    float t =
+        std::min(plane_hit(o, rd, Eigen::Vector3f::UnitY(), 0.0f), plane_hit(o, rd, Eigen::Vector3f::UnitZ(), 0.0f));
     if (room.side_walls) {
       t = std::min(t, plane_hit(o, rd, Eigen::Vector3f::UnitX(), room.side_wall_x_min_m));
       t = std::min(t, plane_hit(o, rd, Eigen::Vector3f::UnitX(), room.side_wall_x_max_m));
@@ -173,8 +176,8 @@ void SimDepthSource::render(double t_s, std::uint64_t frame_index, std::span<std
 
 Result<bool> SimDepthSource::read_frame(std::int64_t now_ns, std::int64_t /*deadline_ns*/, tracking::DepthImage& out) {
   if (out.depth_mm.size() != depth_m_.size())
-    return make_error("sim depth camera: frame buffer has " +
-                      std::to_string(out.depth_mm.size()) + " pixels, the camera " + std::to_string(depth_m_.size()));
+    return make_error("sim depth camera: frame buffer has " + std::to_string(out.depth_mm.size()) +
+                      " pixels, the camera " + std::to_string(depth_m_.size()));
   out.intrinsics = intrinsics_;
   out.timestamp_ns = now_ns;
   out.sequence = sequence_++;

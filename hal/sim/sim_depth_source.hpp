@@ -17,14 +17,14 @@
 namespace kiosk::hal::sim {
 
 struct SimDepthSettings {
-  float min_range_m = 0.5f;          // nearer than this: no reading (Kinect v2: 0.5 m)
-  float max_range_m = 4.5f;          // farther than this: no reading
-  float noise_base_mm = 1.5f;        // sigma = noise_base_mm + noise_per_m2_mm * depth_m^2
+  float min_range_m = 0.5f;    // nearer than this: no reading (Kinect v2: 0.5 m)
+  float max_range_m = 4.5f;    // farther than this: no reading
+  float noise_base_mm = 1.5f;  // sigma = noise_base_mm + noise_per_m2_mm * depth_m^2
   float noise_per_m2_mm = 1.5f;
-  float edge_jump_m = 0.05f;         // a neighbour this much nearer or farther makes an edge pixel
-  float edge_invalid_share = 0.5f;   // share of edge pixels that read 0 (mixed returns)
-  float dropout_share = 0.002f;      // share of all pixels that read 0
-  bool noise = true;                 // false: exact depths (still rounded to mm), no dropouts
+  float edge_jump_m = 0.05f;        // a neighbour this much nearer or farther makes an edge pixel
+  float edge_invalid_share = 0.5f;  // share of edge pixels that read 0 (mixed returns)
+  float dropout_share = 0.002f;     // share of all pixels that read 0
+  bool noise = true;                // false: exact depths (still rounded to mm), no dropouts
 };
 
 class SimDepthSource final : public DepthSource {

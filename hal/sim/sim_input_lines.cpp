@@ -14,8 +14,8 @@ Result<std::uint16_t> line_index(const Scenario& s, std::span<const std::string>
     if (names[i] == line) return static_cast<std::uint16_t>(i);
   std::string known;
   for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-  return make_error(s.source_name + ":" + std::to_string(source_line) + ": " + what + ".line: unknown line \"" +
-                    line + "\" (the board has: " + known + ")");
+  return make_error(s.source_name + ":" + std::to_string(source_line) + ": " + what + ".line: unknown line \"" + line +
+                    "\" (the board has: " + known + ")");
 }
 
 // A real line reports changes only: drop edges that leave a line as it was (overlapping

@@ -11,10 +11,8 @@ Status SimOutputLines::set(std::size_t line, bool on, std::int64_t now_ns) {
   if (line >= levels_.size()) return make_error("sim output lines: no line " + std::to_string(line));
   if (static_cast<bool>(levels_[line]) == on) return {};
   levels_[line] = on;
-  if (changes_.size() < changes_.capacity())
-    changes_.push_back({now_ns, static_cast<std::uint16_t>(line), on});
-  else
-    ++dropped_;
+  if (changes_.size() < changes_.capacity()) changes_.push_back({now_ns, static_cast<std::uint16_t>(line), on});
+  else ++dropped_;
   return {};
 }
 

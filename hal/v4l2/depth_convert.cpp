@@ -30,10 +30,14 @@ bool layout_ok(const DepthLayout& l) {
 
 const char* describe(BufferProblem p) {
   switch (p) {
-    case BufferProblem::ok: return "ok";
-    case BufferProblem::bad_layout: return "bad layout (size, row pitch or depth units)";
-    case BufferProblem::short_buffer: return "short buffer (fewer bytes than the image needs)";
-    case BufferProblem::bad_output: return "output buffer of the wrong size";
+    case BufferProblem::ok:
+      return "ok";
+    case BufferProblem::bad_layout:
+      return "bad layout (size, row pitch or depth units)";
+    case BufferProblem::short_buffer:
+      return "short buffer (fewer bytes than the image needs)";
+    case BufferProblem::bad_output:
+      return "output buffer of the wrong size";
   }
   return "?";
 }

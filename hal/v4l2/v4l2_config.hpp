@@ -19,8 +19,8 @@ struct V4l2DepthConfig {
   std::string device;
   std::uint32_t pixel_format = V4L2_PIX_FMT_Z16;  // or Y16 (same layout: vivid, test devices)
   int fps = 30;
-  int buffer_count = 4;              // the ring of mmap buffers asked for (the driver may give more)
-  float depth_units_mm = 1.0f;       // millimetres per count
+  int buffer_count = 4;                  // the ring of mmap buffers asked for (the driver may give more)
+  float depth_units_mm = 1.0f;           // millimetres per count
   tracking::DepthIntrinsics intrinsics;  // its width_px x height_px is the size negotiated
   tracking::SensorPose pose;
   std::int64_t retry_interval_ns = 1'000'000'000;  // an unplugged camera is reopened this often

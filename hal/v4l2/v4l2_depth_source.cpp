@@ -20,7 +20,9 @@ std::string device_path(const std::string& device) {
   return device.front() == '/' ? device : "/dev/v4l/by-id/" + device;
 }
 
-std::int64_t to_ns(const timeval& tv) { return std::int64_t(tv.tv_sec) * 1'000'000'000 + std::int64_t(tv.tv_usec) * 1000; }
+std::int64_t to_ns(const timeval& tv) {
+  return std::int64_t(tv.tv_sec) * 1'000'000'000 + std::int64_t(tv.tv_usec) * 1000;
+}
 
 Status validate(const V4l2DepthConfig& c) {
   const std::string k = c.config_key + ".";
@@ -104,7 +106,8 @@ Status V4l2DepthSource::negotiate() {
   stream_.bus_info = c_string(cap.bus_info, sizeof cap.bus_info);
   const std::uint32_t caps = (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
   if (!(caps & V4L2_CAP_VIDEO_CAPTURE) || !(caps & V4L2_CAP_STREAMING))
-    return make_error(k + "device: " + where() + ": not a streaming capture node (a metadata node? try the next video index)");
+    return make_error(k + "device: " + where() +
+                      ": not a streaming capture node (a metadata node? try the next video index)");
 
   std::string offered;
   bool found = false;
@@ -171,7 +174,8 @@ Status V4l2DepthSource::map_buffers() {
     if (io_->ioctl(fd_, VIDIOC_QUERYBUF, &b) != 0)
       return make_error(k + where() + ": QUERYBUF " + std::to_string(i) + ": " + std::strerror(errno));
     void* data = io_->mmap(b.length, fd_, static_cast<off_t>(b.m.offset));
-    if (data == MAP_FAILED) return make_error(k + where() + ": mmap buffer " + std::to_string(i) + ": " + std::strerror(errno));
+    if (data == MAP_FAILED)
+      return make_error(k + where() + ": mmap buffer " + std::to_string(i) + ": " + std::strerror(errno));
     buffers_.push_back({data, b.length});
     if (io_->ioctl(fd_, VIDIOC_QBUF, &b) != 0)
       return make_error(k + where() + ": QBUF " + std::to_string(i) + ": " + std::strerror(errno));

@@ -25,12 +25,12 @@
 namespace kiosk::hal::v4l2 {
 
 struct V4l2Stats {
-  std::uint64_t frames = 0;          // converted and handed over
-  std::uint64_t sequence_gaps = 0;   // frames missing between two dequeued ones
-  std::uint64_t short_buffers = 0;   // fewer bytes than the image needs (skipped)
-  std::uint64_t error_buffers = 0;   // V4L2_BUF_FLAG_ERROR (skipped)
-  std::uint64_t timeouts = 0;        // deadline passed without a frame
-  std::uint32_t losses = 0;          // device went away
+  std::uint64_t frames = 0;         // converted and handed over
+  std::uint64_t sequence_gaps = 0;  // frames missing between two dequeued ones
+  std::uint64_t short_buffers = 0;  // fewer bytes than the image needs (skipped)
+  std::uint64_t error_buffers = 0;  // V4L2_BUF_FLAG_ERROR (skipped)
+  std::uint64_t timeouts = 0;       // deadline passed without a frame
+  std::uint32_t losses = 0;         // device went away
   std::uint32_t reconnects = 0;
   bool streaming = false;
   std::string last_error;

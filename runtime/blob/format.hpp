@@ -31,16 +31,16 @@ constexpr std::uint32_t fourcc(const char (&s)[5]) {
 std::string fourcc_text(std::uint32_t code);
 
 struct BlobHeader {
-  char magic[8];                  // kMagic
-  std::uint32_t kind;             // fourcc of the blob's kind: "MOTN", "MAP "
-  std::uint16_t format_major;     // container version (kFormatMajor when written)
+  char magic[8];               // kMagic
+  std::uint32_t kind;          // fourcc of the blob's kind: "MOTN", "MAP "
+  std::uint16_t format_major;  // container version (kFormatMajor when written)
   std::uint16_t format_minor;
   std::uint64_t content_version;  // monotonic per kind; the updater refuses downgrades
   std::uint8_t build_id[16];      // identifies the build that made it (e.g. a hash of inputs)
   std::uint64_t total_size;       // bytes in the whole blob; must equal the file size
   std::uint32_t section_count;
-  std::uint32_t reserved;         // zero
-  std::uint64_t header_hash;      // XXH3-64 of header (this field zero) + section table
+  std::uint32_t reserved;     // zero
+  std::uint64_t header_hash;  // XXH3-64 of header (this field zero) + section table
 };
 static_assert(sizeof(BlobHeader) == 64);
 

@@ -10,9 +10,7 @@
 
 namespace kiosk::blob {
 
-std::uint64_t hash_bytes(std::span<const std::byte> bytes) {
-  return XXH3_64bits(bytes.data(), bytes.size());
-}
+std::uint64_t hash_bytes(std::span<const std::byte> bytes) { return XXH3_64bits(bytes.data(), bytes.size()); }
 
 std::uint64_t hash_header_and_table(std::span<const std::byte> header_and_table) {
   XXH3_state_t state;

@@ -41,8 +41,8 @@ bool check_header(std::span<const std::byte> bytes, const std::string& name, Blo
   return true;
 }
 
-void check_section_bounds(std::uint64_t table_end, std::uint64_t blob_size, const std::string& name,
-                          SectionReport& s, std::vector<std::string>& problems) {
+void check_section_bounds(std::uint64_t table_end, std::uint64_t blob_size, const std::string& name, SectionReport& s,
+                          std::vector<std::string>& problems) {
   const SectionEntry& e = s.entry;
   std::string where = section_prefix(name, e.tag);
   if (e.offset % kAlignment != 0) {

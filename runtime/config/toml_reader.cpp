@@ -46,7 +46,8 @@ void TomlReader::refuse_unread_in(const toml::table& table, const std::string& p
     if (const toml::table* sub = value.as_table()) {
       refuse_unread_in(*sub, at);
     } else if (const toml::array* a = value.as_array(); a && !a->empty() && a->is_array_of_tables()) {
-      for (std::size_t i = 0; i < a->size(); ++i) refuse_unread_in(*a->get(i)->as_table(), at + "[" + std::to_string(i) + "]");
+      for (std::size_t i = 0; i < a->size(); ++i)
+        refuse_unread_in(*a->get(i)->as_table(), at + "[" + std::to_string(i) + "]");
     } else if (!asked_->count(&value)) {
       fail(&value, at, "unknown key (no such setting here: a typo?)");
     }
@@ -206,7 +207,8 @@ bool TomlReader::string_in(const toml::table& t, std::string_view prefix, const 
   return ok();
 }
 
-bool TomlReader::only_keys(const toml::table& t, std::string_view prefix, std::initializer_list<std::string_view> allowed) {
+bool TomlReader::only_keys(const toml::table& t, std::string_view prefix,
+                           std::initializer_list<std::string_view> allowed) {
   for (const auto& [k, v] : t) {
     bool known = false;
     for (std::string_view a : allowed) known = known || k.str() == a;

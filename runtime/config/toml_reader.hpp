@@ -87,7 +87,8 @@ class TomlReader {
 
   const toml::table* root_;
   // The values asked for, by this reader and its nested ones (shared with them).
-  std::shared_ptr<std::unordered_set<const toml::node*>> asked_ = std::make_shared<std::unordered_set<const toml::node*>>();
+  std::shared_ptr<std::unordered_set<const toml::node*>> asked_ =
+      std::make_shared<std::unordered_set<const toml::node*>>();
   std::string source_;
   std::string prefix_;
   std::optional<Error> error_;

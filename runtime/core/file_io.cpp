@@ -16,9 +16,7 @@ namespace {
 
 std::string errno_text() { return std::strerror(errno); }
 
-Error file_error(const std::string& path, const std::string& what) {
-  return make_error(path + ": " + what);
-}
+Error file_error(const std::string& path, const std::string& what) { return make_error(path + ": " + what); }
 
 bool write_all(int fd, const std::byte* data, std::size_t size) {
   while (size > 0) {

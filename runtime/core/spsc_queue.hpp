@@ -50,7 +50,7 @@ class SpscQueue {
   static constexpr std::size_t capacity() { return N; }
 
  private:
-  static constexpr std::size_t kLine = 64;  // keep the two indices on separate cache lines
+  static constexpr std::size_t kLine = 64;             // keep the two indices on separate cache lines
   alignas(kLine) std::atomic<std::uint64_t> head_{0};  // next slot the producer writes
   alignas(kLine) std::atomic<std::uint64_t> tail_{0};  // next slot the consumer reads
   alignas(kLine) std::array<T, N> slots_{};

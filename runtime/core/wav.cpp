@@ -34,8 +34,7 @@ Status read_fmt(std::span<const std::byte> chunk, const std::string& name, Forma
   f.rate = static_cast<int>(le32(chunk.data() + 4) & 0x7fffffffu);
   f.bits = le16(chunk.data() + 14);
   if (f.tag == kFormatExtensible && chunk.size() >= 26) f.tag = le16(chunk.data() + 24);
-  if (f.tag != kFormatPcm)
-    return make_error(name + ": fmt chunk: format " + std::to_string(f.tag) + " is not PCM");
+  if (f.tag != kFormatPcm) return make_error(name + ": fmt chunk: format " + std::to_string(f.tag) + " is not PCM");
   if (f.bits != 16)
     return make_error(name + ": fmt chunk: " + std::to_string(f.bits) + "-bit samples (only 16-bit PCM is read)");
   if (f.channels < 1 || f.rate < 1) return make_error(name + ": fmt chunk: no channels or zero rate");
@@ -66,7 +65,8 @@ Result<WavData> parse_wav(std::span<const std::byte> bytes, const std::string& n
     const std::size_t size = le32(head + 4);
     const std::size_t body = at + 8;
     if (size > bytes.size() - body) {
-      if (!tag_is(head, "data")) return make_error(name + ": chunk at byte " + std::to_string(at) + ": runs past the end");
+      if (!tag_is(head, "data"))
+        return make_error(name + ": chunk at byte " + std::to_string(at) + ": runs past the end");
     }
     const std::size_t avail = std::min(size, bytes.size() - body);  // a truncated data chunk: keep what is there
     if (tag_is(head, "fmt ")) {
@@ -113,8 +113,7 @@ std::vector<std::byte> encode_wav(int sample_rate, int channels, std::span<const
   return out;
 }
 
-Status write_wav_atomic(const std::string& path, int sample_rate, int channels,
-                        std::span<const std::int16_t> samples) {
+Status write_wav_atomic(const std::string& path, int sample_rate, int channels, std::span<const std::int16_t> samples) {
   if (sample_rate < 1 || channels < 1)
     return make_error(path + ": cannot write a WAV with rate " + std::to_string(sample_rate) + " and " +
                       std::to_string(channels) + " channels");

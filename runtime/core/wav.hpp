@@ -14,9 +14,9 @@
 namespace kiosk {
 
 struct WavData {
-  int sample_rate = 0;                 // Hz
+  int sample_rate = 0;  // Hz
   int channels = 0;
-  std::vector<std::int16_t> samples;   // interleaved, frames * channels values
+  std::vector<std::int16_t> samples;  // interleaved, frames * channels values
   std::size_t frames() const { return channels > 0 ? samples.size() / static_cast<std::size_t>(channels) : 0; }
 };
 
@@ -26,7 +26,6 @@ Result<WavData> parse_wav(std::span<const std::byte> bytes, const std::string& n
 
 // The whole file (44-byte header + samples, little-endian) as bytes.
 std::vector<std::byte> encode_wav(int sample_rate, int channels, std::span<const std::int16_t> samples);
-Status write_wav_atomic(const std::string& path, int sample_rate, int channels,
-                        std::span<const std::int16_t> samples);
+Status write_wav_atomic(const std::string& path, int sample_rate, int channels, std::span<const std::int16_t> samples);
 
 }  // namespace kiosk

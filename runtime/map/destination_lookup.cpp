@@ -47,9 +47,7 @@ std::optional<std::uint32_t> find_destination(const MapView& map, std::string_vi
   for (std::uint32_t i = 0; i < dests.size(); ++i)
     if (names_match(map.text(dests[i].id), query)) return i;
   for (std::uint32_t i = 0; i < dests.size(); ++i)
-    if (names_match(map.text(dests[i].name_en), query) ||
-        names_match(map.text(dests[i].name_ja), query))
-      return i;
+    if (names_match(map.text(dests[i].name_en), query) || names_match(map.text(dests[i].name_ja), query)) return i;
   for (std::uint32_t i = 0; i < dests.size(); ++i)
     for (std::uint32_t a = 0; a < dests[i].alias_count; ++a)
       if (names_match(map.alias(dests[i], a), query)) return i;

@@ -12,9 +12,7 @@ struct Vec2 {
   float u, v;
 };
 
-Vec2 position(const MapView& map, std::uint32_t node) {
-  return {map.nodes()[node].u_m, map.nodes()[node].v_m};
-}
+Vec2 position(const MapView& map, std::uint32_t node) { return {map.nodes()[node].u_m, map.nodes()[node].v_m}; }
 Vec2 sub(Vec2 a, Vec2 b) { return {a.u - b.u, a.v - b.v}; }
 
 // Signed angle from a to b in degrees, counterclockwise (a left turn) positive.
@@ -38,15 +36,24 @@ Turn classify(float deg, float straight_below_deg) {
 
 std::string_view turn_name(Turn turn) {
   switch (turn) {
-    case Turn::straight: return "straight";
-    case Turn::slight_left: return "slight_left";
-    case Turn::left: return "left";
-    case Turn::sharp_left: return "sharp_left";
-    case Turn::slight_right: return "slight_right";
-    case Turn::right: return "right";
-    case Turn::sharp_right: return "sharp_right";
-    case Turn::u_turn: return "u_turn";
-    case Turn::arrive: return "arrive";
+    case Turn::straight:
+      return "straight";
+    case Turn::slight_left:
+      return "slight_left";
+    case Turn::left:
+      return "left";
+    case Turn::sharp_left:
+      return "sharp_left";
+    case Turn::slight_right:
+      return "slight_right";
+    case Turn::right:
+      return "right";
+    case Turn::sharp_right:
+      return "sharp_right";
+    case Turn::u_turn:
+      return "u_turn";
+    case Turn::arrive:
+      return "arrive";
   }
   return "?";
 }
@@ -78,9 +85,7 @@ void LegBuilder::find_turns(const MapView& map, const Route& route) {
 void LegBuilder::merge_short_legs() {
   while (breaks_.size() > 2) {
     const std::size_t legs = breaks_.size() - 1;
-    auto leg_len = [&](std::size_t k) {
-      return cumulative_m_[breaks_[k + 1]] - cumulative_m_[breaks_[k]];
-    };
+    auto leg_len = [&](std::size_t k) { return cumulative_m_[breaks_[k + 1]] - cumulative_m_[breaks_[k]]; };
     std::size_t shortest = 0;
     for (std::size_t k = 1; k < legs; ++k)
       if (leg_len(k) < leg_len(shortest)) shortest = k;
@@ -104,15 +109,13 @@ float LegBuilder::turn_at(const MapView& map, const Route& route, std::size_t k)
 // After merging, two neighbouring legs may have become nearly collinear: join them.
 void LegBuilder::drop_straight_breaks(const MapView& map, const Route& route) {
   for (std::size_t k = 1; k + 1 < breaks_.size();) {
-    if (std::fabs(turn_at(map, route, k)) < options_.turn_angle_deg)
-      breaks_.erase(breaks_.begin() + std::ptrdiff_t(k));
-    else
-      ++k;
+    if (std::fabs(turn_at(map, route, k)) < options_.turn_angle_deg) breaks_.erase(breaks_.begin() + std::ptrdiff_t(k));
+    else ++k;
   }
 }
 
-Status LegBuilder::build(const MapView& map, const Route& route, std::uint32_t from_dest,
-                         std::uint32_t to_dest, std::vector<Leg>& out) {
+Status LegBuilder::build(const MapView& map, const Route& route, std::uint32_t from_dest, std::uint32_t to_dest,
+                         std::vector<Leg>& out) {
   const auto node_count = map.nodes().size();
   for (std::uint32_t n : route.nodes)
     if (n >= node_count) return make_error(map.name() + ": route node out of range");

@@ -33,7 +33,7 @@ enum class Turn : std::uint8_t {
 std::string_view turn_name(Turn turn);  // "left", "slight_right", "arrive", ...
 
 struct Leg {
-  WorldPoint start_m;            // world frame, metres (z = 0: on the board)
+  WorldPoint start_m;  // world frame, metres (z = 0: on the board)
   WorldPoint end_m;
   float length_m = 0.0f;         // along the path on the board, metres
   float ground_length_m = 0.0f;  // the same on the ground (length_m × map scale)
@@ -58,8 +58,8 @@ class LegBuilder {
   // from_dest / to_dest: destination indices, or kNone (from "you are here" / to a bare node);
   // they keep a landmark from repeating the start or the goal and name the goal at the end.
   // A route of a single node gives no legs.
-  Status build(const MapView& map, const Route& route, std::uint32_t from_dest,
-               std::uint32_t to_dest, std::vector<Leg>& out);
+  Status build(const MapView& map, const Route& route, std::uint32_t from_dest, std::uint32_t to_dest,
+               std::vector<Leg>& out);
 
  private:
   void find_turns(const MapView& map, const Route& route);
@@ -68,8 +68,8 @@ class LegBuilder {
   float turn_at(const MapView& map, const Route& route, std::size_t k) const;
 
   LegOptions options_;
-  std::vector<float> cumulative_m_;   // path length from the start to node i of the route
-  std::vector<std::size_t> breaks_;   // route positions where legs start/end
+  std::vector<float> cumulative_m_;  // path length from the start to node i of the route
+  std::vector<std::size_t> breaks_;  // route positions where legs start/end
 };
 
 }  // namespace kiosk::map

@@ -11,8 +11,7 @@ namespace {
 bool finite(float f) { return std::isfinite(f); }
 
 template <class T>
-Status take_array(const blob::BlobView& view, std::uint32_t tag, std::span<const T>& out,
-                  bool required) {
+Status take_array(const blob::BlobView& view, std::uint32_t tag, std::span<const T>& out, bool required) {
   auto arr = required ? view.required_array<T>(tag) : view.array<T>(tag);
   if (!arr) return arr.error();
   out = *arr;
@@ -71,14 +70,12 @@ Status MapView::validate_board() const {
     if (!finite(m)) return view_.section_error(kTagBoard, "non-finite map transform");
   if (nodes_.empty()) return view_.section_error(kTagNodes, "no nodes");
   if (b.here_node >= nodes_.size())
-    return view_.section_error(kTagBoard, "\"you are here\" node " + std::to_string(b.here_node) +
-                                              " out of range (" + std::to_string(nodes_.size()) +
-                                              " nodes)");
+    return view_.section_error(kTagBoard, "\"you are here\" node " + std::to_string(b.here_node) + " out of range (" +
+                                              std::to_string(nodes_.size()) + " nodes)");
   for (std::uint32_t str : {b.title_en, b.title_ja, b.attribution})
     if (!string_ok(str)) return view_.section_error(kTagBoard, "string offset outside STRS");
   for (const auto& m : marks_)
-    if (!finite(m.u_m) || !finite(m.v_m))
-      return view_.section_error(kTagRegistration, "non-finite mark");
+    if (!finite(m.u_m) || !finite(m.v_m)) return view_.section_error(kTagRegistration, "non-finite mark");
   return {};
 }
 
@@ -89,8 +86,8 @@ Status MapView::validate_graph() {
     if (!finite(n.u_m) || !finite(n.v_m))
       return view_.section_error(kTagNodes, "node " + std::to_string(i) + ": non-finite position");
     if (n.landmark != kNone && n.landmark >= destinations_.size())
-      return view_.section_error(kTagNodes, "node " + std::to_string(i) + ": landmark " +
-                                                std::to_string(n.landmark) + " out of range");
+      return view_.section_error(
+          kTagNodes, "node " + std::to_string(i) + ": landmark " + std::to_string(n.landmark) + " out of range");
   }
   if (edge_offsets_.size() != node_count + 1)
     return view_.section_error(kTagEdgeOffsets, "expected node count + 1 offsets");
@@ -104,13 +101,11 @@ Status MapView::validate_graph() {
   for (std::size_t i = 0; i < edges_.size(); ++i) {
     const auto& e = edges_[i];
     if (e.to >= node_count)
-      return view_.section_error(kTagEdges, "edge " + std::to_string(i) + " points to node " +
-                                                std::to_string(e.to) + " of " +
-                                                std::to_string(node_count));
+      return view_.section_error(kTagEdges, "edge " + std::to_string(i) + " points to node " + std::to_string(e.to) +
+                                                " of " + std::to_string(node_count));
     if (!finite(e.length_m) || e.length_m < 0 || !finite(e.cost) || e.cost < 0)
       return view_.section_error(kTagEdges, "edge " + std::to_string(i) + ": bad length or cost");
-    if (e.kind >= kPathKindCount)
-      return view_.section_error(kTagEdges, "edge " + std::to_string(i) + ": unknown kind");
+    if (e.kind >= kPathKindCount) return view_.section_error(kTagEdges, "edge " + std::to_string(i) + ": unknown kind");
     if (e.length_m > 0) {
       float ratio = e.cost / e.length_m;
       if (!any || ratio < min_ratio) min_ratio = ratio;
@@ -125,10 +120,8 @@ Status MapView::validate_destinations() const {
   for (std::size_t i = 0; i < destinations_.size(); ++i) {
     const auto& d = destinations_[i];
     const std::string which = "destination " + std::to_string(i);
-    if (d.node >= nodes_.size())
-      return view_.section_error(kTagDestinations, which + ": node out of range");
-    if (d.id == kNone || !string_ok(d.id) || !string_ok(d.name_en) || !string_ok(d.name_ja) ||
-        !string_ok(d.category))
+    if (d.node >= nodes_.size()) return view_.section_error(kTagDestinations, which + ": node out of range");
+    if (d.id == kNone || !string_ok(d.id) || !string_ok(d.name_en) || !string_ok(d.name_ja) || !string_ok(d.category))
       return view_.section_error(kTagDestinations, which + ": string offset outside STRS");
     if (!finite(d.marker_u_m) || !finite(d.marker_v_m))
       return view_.section_error(kTagDestinations, which + ": non-finite marker");
@@ -137,8 +130,7 @@ Status MapView::validate_destinations() const {
   }
   for (std::size_t i = 0; i < aliases_.size(); ++i)
     if (aliases_[i] == kNone || !string_ok(aliases_[i]))
-      return view_.section_error(kTagAliases, "alias " + std::to_string(i) +
-                                                  ": string offset outside STRS");
+      return view_.section_error(kTagAliases, "alias " + std::to_string(i) + ": string offset outside STRS");
   return {};
 }
 

@@ -53,12 +53,8 @@ class MapView {
   // it stays admissible when some path kinds weigh less than 1.
   float min_cost_per_m() const { return min_cost_per_m_; }
 
-  WorldPoint board_to_world(float u_m, float v_m) const {
-    return {u_m, board_->lower_edge_m + v_m, 0.0f};
-  }
-  WorldPoint node_world(std::uint32_t node) const {
-    return board_to_world(nodes_[node].u_m, nodes_[node].v_m);
-  }
+  WorldPoint board_to_world(float u_m, float v_m) const { return {u_m, board_->lower_edge_m + v_m, 0.0f}; }
+  WorldPoint node_world(std::uint32_t node) const { return board_to_world(nodes_[node].u_m, nodes_[node].v_m); }
 
  private:
   Status validate_board() const;

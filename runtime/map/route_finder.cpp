@@ -25,15 +25,11 @@ float RouteFinder::heuristic(std::uint32_t node, std::uint32_t goal) const {
 // which is simpler and faster here than a decrease-key heap.
 void RouteFinder::push(HeapItem item) {
   heap_.push_back(item);
-  std::push_heap(heap_.begin(), heap_.end(), [](const HeapItem& a, const HeapItem& b) {
-    return a.f > b.f;
-  });
+  std::push_heap(heap_.begin(), heap_.end(), [](const HeapItem& a, const HeapItem& b) { return a.f > b.f; });
 }
 
 RouteFinder::HeapItem RouteFinder::pop() {
-  std::pop_heap(heap_.begin(), heap_.end(), [](const HeapItem& a, const HeapItem& b) {
-    return a.f > b.f;
-  });
+  std::pop_heap(heap_.begin(), heap_.end(), [](const HeapItem& a, const HeapItem& b) { return a.f > b.f; });
   HeapItem top = heap_.back();
   heap_.pop_back();
   return top;
@@ -42,8 +38,8 @@ RouteFinder::HeapItem RouteFinder::pop() {
 Status RouteFinder::find(std::uint32_t from, std::uint32_t to, Route& out) {
   const auto n = map_->nodes().size();
   if (from >= n || to >= n)
-    return make_error(map_->name() + ": route from node " + std::to_string(from) + " to node " +
-                      std::to_string(to) + ": node out of range");
+    return make_error(map_->name() + ": route from node " + std::to_string(from) + " to node " + std::to_string(to) +
+                      ": node out of range");
   if (++stamp_ == 0) {  // wrapped: reset stamps once every 4 billion searches
     std::fill(visit_.begin(), visit_.end(), 0);
     stamp_ = 1;
@@ -76,8 +72,7 @@ Status RouteFinder::find(std::uint32_t from, std::uint32_t to, Route& out) {
       push({g + heuristic(e.to, to), e.to});
     }
   }
-  return make_error(map_->name() + ": no route from node " + std::to_string(from) + " to node " +
-                    std::to_string(to));
+  return make_error(map_->name() + ": no route from node " + std::to_string(from) + " to node " + std::to_string(to));
 }
 
 void RouteFinder::build_route(std::uint32_t from, std::uint32_t to, Route& out) const {

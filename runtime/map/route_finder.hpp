@@ -37,10 +37,10 @@ class RouteFinder {
   void build_route(std::uint32_t from, std::uint32_t to, Route& out) const;
 
   const MapView* map_;
-  std::vector<float> g_;                // best known cost per node (valid when visit_ matches)
+  std::vector<float> g_;  // best known cost per node (valid when visit_ matches)
   std::vector<std::uint32_t> parent_;
-  std::vector<std::uint32_t> visit_;    // search stamp: avoids clearing g_ per search
-  std::vector<std::uint8_t> closed_;    // 1 when expanded in the current search
+  std::vector<std::uint32_t> visit_;  // search stamp: avoids clearing g_ per search
+  std::vector<std::uint8_t> closed_;  // 1 when expanded in the current search
   std::vector<HeapItem> heap_;
   std::uint32_t stamp_ = 0;
 };

@@ -9,30 +9,46 @@ namespace {
 
 std::string_view turn_en(Turn t) {
   switch (t) {
-    case Turn::slight_left: return "bear left";
-    case Turn::left: return "turn left";
-    case Turn::sharp_left: return "turn sharp left";
-    case Turn::slight_right: return "bear right";
-    case Turn::right: return "turn right";
-    case Turn::sharp_right: return "turn sharp right";
-    case Turn::u_turn: return "turn back";
+    case Turn::slight_left:
+      return "bear left";
+    case Turn::left:
+      return "turn left";
+    case Turn::sharp_left:
+      return "turn sharp left";
+    case Turn::slight_right:
+      return "bear right";
+    case Turn::right:
+      return "turn right";
+    case Turn::sharp_right:
+      return "turn sharp right";
+    case Turn::u_turn:
+      return "turn back";
     case Turn::straight:
-    case Turn::arrive: return "keep going";
+    case Turn::arrive:
+      return "keep going";
   }
   return "keep going";
 }
 
 std::string_view turn_ja(Turn t) {
   switch (t) {
-    case Turn::slight_left: return "左斜め前に進みます";
-    case Turn::left: return "左に曲がります";
-    case Turn::sharp_left: return "左に大きく曲がります";
-    case Turn::slight_right: return "右斜め前に進みます";
-    case Turn::right: return "右に曲がります";
-    case Turn::sharp_right: return "右に大きく曲がります";
-    case Turn::u_turn: return "引き返します";
+    case Turn::slight_left:
+      return "左斜め前に進みます";
+    case Turn::left:
+      return "左に曲がります";
+    case Turn::sharp_left:
+      return "左に大きく曲がります";
+    case Turn::slight_right:
+      return "右斜め前に進みます";
+    case Turn::right:
+      return "右に曲がります";
+    case Turn::sharp_right:
+      return "右に大きく曲がります";
+    case Turn::u_turn:
+      return "引き返します";
     case Turn::straight:
-    case Turn::arrive: return "そのまま進みます";
+    case Turn::arrive:
+      return "そのまま進みます";
   }
   return "そのまま進みます";
 }
@@ -58,8 +74,7 @@ int spoken_distance_m(float ground_m) {
   return int(std::max(step, std::round(ground_m / step) * step));
 }
 
-void write_leg_text(const MapView& map, const Leg& leg, bool first, std::string& en,
-                    std::string& ja) {
+void write_leg_text(const MapView& map, const Leg& leg, bool first, std::string& en, std::string& ja) {
   const int metres = spoken_distance_m(leg.ground_length_m);
   const std::string dist = std::to_string(metres);
   en.clear();

@@ -13,8 +13,7 @@ namespace kiosk::map {
 
 // Overwrites en and ja (their capacity is reused). `first` marks the first leg of a
 // route from "you are here" ("From here, go straight ...").
-void write_leg_text(const MapView& map, const Leg& leg, bool first, std::string& en,
-                    std::string& ja);
+void write_leg_text(const MapView& map, const Leg& leg, bool first, std::string& en, std::string& ja);
 
 // The rounded distance a person would say, in ground metres; 0 when the map has no scale.
 int spoken_distance_m(float ground_m);

@@ -18,9 +18,8 @@ Result<MotionDatabase> MotionDatabase::open(std::span<const std::byte> bytes, co
   MotionDatabase db;
   db.view_ = std::move(*view);
   for (Status (MotionDatabase::*step)() :
-       {&MotionDatabase::read_sections, &MotionDatabase::validate_skeleton,
-        &MotionDatabase::validate_quantisation, &MotionDatabase::validate_features,
-        &MotionDatabase::validate_takes, &MotionDatabase::validate_states,
+       {&MotionDatabase::read_sections, &MotionDatabase::validate_skeleton, &MotionDatabase::validate_quantisation,
+        &MotionDatabase::validate_features, &MotionDatabase::validate_takes, &MotionDatabase::validate_states,
         &MotionDatabase::validate_graph}) {
     if (Status s = (db.*step)(); !s) return s.error();
   }

@@ -37,9 +37,9 @@ struct BoardSize {
 struct StateView {
   std::string_view name;
   std::uint32_t index = 0;
-  std::uint32_t frame_count = 0;              // frames labelled with this state
+  std::uint32_t frame_count = 0;                // frames labelled with this state
   std::span<const std::uint32_t> graph_frames;  // the graph's nodes (its SCC), ascending
-  float threshold_m = 0;                      // transition threshold the compiler used
+  float threshold_m = 0;                        // transition threshold the compiler used
   std::uint32_t transition_count = 0;
 };
 

@@ -69,22 +69,22 @@ struct Float3 {
 static_assert(sizeof(Float3) == 12);
 
 struct MotionHeader {
-  std::uint32_t format_version;      // kMotionFormatVersion
+  std::uint32_t format_version;  // kMotionFormatVersion
   std::uint32_t frame_count;
   std::uint32_t joint_count;
   std::uint32_t state_count;
   std::uint32_t take_count;
   std::uint32_t edge_count;
-  std::int32_t fingertip_joint;      // index into SKEL
-  std::int32_t explain_state;        // index into STAT, -1 when the data has none
-  float fps;                         // frames per second (30 for the product's data)
-  float board_width_m;               // the board the capture was made for (DESIGN.md §5)
+  std::int32_t fingertip_joint;  // index into SKEL
+  std::int32_t explain_state;    // index into STAT, -1 when the data has none
+  float fps;                     // frames per second (30 for the product's data)
+  float board_width_m;           // the board the capture was made for (DESIGN.md §5)
   float board_height_m;
   float board_lower_edge_m;
-  std::uint32_t frame_bits;          // packed bits per frame in QFRM
-  std::uint32_t frame_stride_bytes;  // ceil(frame_bits / 8)
+  std::uint32_t frame_bits;                  // packed bits per frame in QFRM
+  std::uint32_t frame_stride_bytes;          // ceil(frame_bits / 8)
   float max_fingertip_quantisation_error_m;  // measured by the compiler over every frame
-  std::uint32_t window_frames;       // k of the windowed distance; the blend length
+  std::uint32_t window_frames;               // k of the windowed distance; the blend length
   std::uint32_t reserved[8];
 };
 static_assert(sizeof(MotionHeader) == 96);
@@ -110,32 +110,32 @@ struct JointQuant {
   std::uint8_t fixed_index;        // used when index_bits == 0; < 4
   std::uint8_t component_bits[3];  // each <= kMaxComponentBits; 0 = constant lo
   std::uint8_t reserved[3];
-  std::uint32_t bit_offset;        // of this joint inside a frame's bits
+  std::uint32_t bit_offset;  // of this joint inside a frame's bits
   float lo[4][3];
   float step[4][3];
 };
 static_assert(sizeof(JointQuant) == 108);
 
 enum FrameFlag : std::uint8_t {
-  kFrameContact = 1u << 0,   // fingertip on the board (contact track of the annotation)
-  kFrameInGraph = 1u << 1,   // in its state's graph (the largest strongly connected component)
-  kFrameHasNext = 1u << 2,   // frame + 1 follows it in the same take and state, both in graph
+  kFrameContact = 1u << 0,  // fingertip on the board (contact track of the annotation)
+  kFrameInGraph = 1u << 1,  // in its state's graph (the largest strongly connected component)
+  kFrameHasNext = 1u << 2,  // frame + 1 follows it in the same take and state, both in graph
 };
 
 struct TakeRecord {
-  std::uint32_t name_offset;         // into STRS
-  std::uint32_t first_frame;         // runs are contiguous and cover all frames, in order
+  std::uint32_t name_offset;  // into STRS
+  std::uint32_t first_frame;  // runs are contiguous and cover all frames, in order
   std::uint32_t frame_count;
   std::uint32_t source_first_frame;  // index of first_frame in the source take at fps
 };
 static_assert(sizeof(TakeRecord) == 16);
 
 struct StateRecord {
-  std::uint32_t name_offset;   // into STRS
-  std::uint32_t frame_count;   // frames with this state (in graph or not)
-  std::uint32_t node_offset;   // first index into SNOD
-  std::uint32_t node_count;    // frames in the graph
-  float threshold_m;           // transition threshold used (RMS joint distance per joint)
+  std::uint32_t name_offset;  // into STRS
+  std::uint32_t frame_count;  // frames with this state (in graph or not)
+  std::uint32_t node_offset;  // first index into SNOD
+  std::uint32_t node_count;   // frames in the graph
+  float threshold_m;          // transition threshold used (RMS joint distance per joint)
   std::uint32_t transition_count;
 };
 static_assert(sizeof(StateRecord) == 24);
@@ -147,8 +147,8 @@ enum TransitionFlag : std::uint16_t { kTransitionAligned = 1u << 0 };
 struct TransitionRecord {
   std::uint32_t to_frame;
   std::uint16_t blend_frames;
-  std::uint16_t flags;         // TransitionFlag
-  float distance_m;            // RMS joint distance per joint over the window
+  std::uint16_t flags;  // TransitionFlag
+  float distance_m;     // RMS joint distance per joint over the window
 };
 static_assert(sizeof(TransitionRecord) == 12);
 

@@ -28,8 +28,8 @@ template <class T>
 Status expect_count(const blob::BlobView& view, std::uint32_t tag, std::span<const T> a, std::size_t n,
                     const char* what) {
   if (a.size() == n) return {};
-  return view.section_error(tag, std::to_string(a.size()) + " records, expected " + std::to_string(n) +
-                                     " (" + what + ")");
+  return view.section_error(tag,
+                            std::to_string(a.size()) + " records, expected " + std::to_string(n) + " (" + what + ")");
 }
 
 }  // namespace
@@ -42,29 +42,28 @@ Status MotionDatabase::read_sections() {
   const MotionHeader& h = *header_;
   if (h.format_version != kMotionFormatVersion)
     return view_.section_error(kTagHeader, "motion format version " + std::to_string(h.format_version) +
-                                               ", this reader understands " +
-                                               std::to_string(kMotionFormatVersion));
+                                               ", this reader understands " + std::to_string(kMotionFormatVersion));
   if (!(h.fps > 0 && h.fps < 1000)) return view_.section_error(kTagHeader, "fps out of range");
   if (h.joint_count == 0 || h.joint_count > kMaxJoints)
     return view_.section_error(kTagHeader, "joint_count " + std::to_string(h.joint_count) + " out of range");
   if (h.state_count > kMaxStates) return view_.section_error(kTagHeader, "too many states");
   if (!(std::isfinite(h.board_width_m) && std::isfinite(h.board_height_m) && std::isfinite(h.board_lower_edge_m)))
     return view_.section_error(kTagHeader, "board size is not finite");
-  if (!(h.board_width_m > 0 && h.board_height_m > 0)) return view_.section_error(kTagHeader, "board size is not positive");
+  if (!(h.board_width_m > 0 && h.board_height_m > 0))
+    return view_.section_error(kTagHeader, "board size is not positive");
   if (!(h.max_fingertip_quantisation_error_m >= 0 && std::isfinite(h.max_fingertip_quantisation_error_m)))
     return view_.section_error(kTagHeader, "fingertip quantisation error is negative or not finite");
   std::span<const char> meta;
-  const bool ok = read_array(view_, kTagStrings, strings_) && read_array(view_, kTagSkeleton, joints_) &&
-                  read_array(view_, kTagJointQuant, quant_) && read_array(view_, kTagFrames, frames_) &&
-                  read_array(view_, kTagGuideRoot, guide_root_world_m_) &&
-                  read_array(view_, kTagGuideFacing, guide_facing_rad_) &&
-                  read_array(view_, kTagFingertip, fingertip_board_m_) &&
-                  read_array(view_, kTagVisitorRoot, visitor_root_world_m_) &&
-                  read_array(view_, kTagFrameState, frame_states_) && read_array(view_, kTagFrameFlags, frame_flags_) &&
-                  read_array(view_, kTagTakes, takes_) && read_array(view_, kTagStates, states_) &&
-                  read_array(view_, kTagStateNodes, state_nodes_) &&
-                  read_array(view_, kTagGraphOffsets, graph_offsets_) && read_array(view_, kTagGraphEdges, edges_) &&
-                  read_array(view_, kTagMetadata, meta);
+  const bool ok =
+      read_array(view_, kTagStrings, strings_) && read_array(view_, kTagSkeleton, joints_) &&
+      read_array(view_, kTagJointQuant, quant_) && read_array(view_, kTagFrames, frames_) &&
+      read_array(view_, kTagGuideRoot, guide_root_world_m_) && read_array(view_, kTagGuideFacing, guide_facing_rad_) &&
+      read_array(view_, kTagFingertip, fingertip_board_m_) &&
+      read_array(view_, kTagVisitorRoot, visitor_root_world_m_) && read_array(view_, kTagFrameState, frame_states_) &&
+      read_array(view_, kTagFrameFlags, frame_flags_) && read_array(view_, kTagTakes, takes_) &&
+      read_array(view_, kTagStates, states_) && read_array(view_, kTagStateNodes, state_nodes_) &&
+      read_array(view_, kTagGraphOffsets, graph_offsets_) && read_array(view_, kTagGraphEdges, edges_) &&
+      read_array(view_, kTagMetadata, meta);
   if (!ok) {
     // Find the first failing section again to return its message.
     for (std::uint32_t tag : {kTagStrings, kTagSkeleton, kTagJointQuant, kTagFrames, kTagGuideRoot, kTagGuideFacing,
@@ -103,8 +102,8 @@ Status MotionDatabase::validate_skeleton() {
   }
   if (Status s = skeleton_.validate(); !s) return view_.section_error(kTagSkeleton, s.error().message);
   if (header_->fingertip_joint < 0 || static_cast<std::size_t>(header_->fingertip_joint) >= n)
-    return view_.section_error(kTagHeader, "fingertip joint " + std::to_string(header_->fingertip_joint) +
-                                               " is not in the skeleton");
+    return view_.section_error(
+        kTagHeader, "fingertip joint " + std::to_string(header_->fingertip_joint) + " is not in the skeleton");
   return {};
 }
 
@@ -113,9 +112,11 @@ Status MotionDatabase::validate_quantisation() {
   std::uint64_t bit = 0;
   for (std::size_t i = 0; i < quant_.size(); ++i) {
     const JointQuant& q = quant_[i];
-    if (q.index_bits != 0 && q.index_bits != 2) return view_.section_error(kTagJointQuant, at(i) + "index_bits not 0 or 2");
+    if (q.index_bits != 0 && q.index_bits != 2)
+      return view_.section_error(kTagJointQuant, at(i) + "index_bits not 0 or 2");
     if (q.fixed_index > 3) return view_.section_error(kTagJointQuant, at(i) + "fixed_index > 3");
-    if (q.bit_offset != bit) return view_.section_error(kTagJointQuant, at(i) + "bit_offset does not follow the previous joint");
+    if (q.bit_offset != bit)
+      return view_.section_error(kTagJointQuant, at(i) + "bit_offset does not follow the previous joint");
     bit += q.index_bits;
     for (int c = 0; c < 3; ++c) {
       if (q.component_bits[c] > kMaxComponentBits)
@@ -170,13 +171,15 @@ Status MotionDatabase::validate_takes() {
   std::uint64_t next = 0;
   for (std::size_t i = 0; i < takes_.size(); ++i) {
     const TakeRecord& t = takes_[i];
-    if (!blob::string_at(strings_, t.name_offset)) return view_.section_error(kTagTakes, at(i) + "name offset outside STRS");
+    if (!blob::string_at(strings_, t.name_offset))
+      return view_.section_error(kTagTakes, at(i) + "name offset outside STRS");
     if (t.first_frame != next || t.frame_count == 0)
       return view_.section_error(kTagTakes, at(i) + "runs must be non-empty, contiguous and in order");
     next += t.frame_count;
     if (next > header_->frame_count) return view_.section_error(kTagTakes, at(i) + "runs past the last frame");
     const std::uint32_t last = t.first_frame + t.frame_count - 1;
-    if (frame_flags_[last] & kFrameHasNext) return view_.section_error(kTagFrameFlags, at(last) + "has-next across a take boundary");
+    if (frame_flags_[last] & kFrameHasNext)
+      return view_.section_error(kTagFrameFlags, at(last) + "has-next across a take boundary");
   }
   if (next != header_->frame_count) return view_.section_error(kTagTakes, "runs do not cover every frame");
   return {};
@@ -237,7 +240,8 @@ Status MotionDatabase::validate_graph() {
       return view_.section_error(kTagGraphOffsets, at(f) + "transitions out of a frame outside the graph");
     for (std::uint32_t k = b; k < e; ++k) {
       const TransitionRecord& t = edges_[k];
-      if (t.to_frame >= n || frame_states_[t.to_frame] != frame_states_[f] || !(frame_flags_[t.to_frame] & kFrameInGraph))
+      if (t.to_frame >= n || frame_states_[t.to_frame] != frame_states_[f] ||
+          !(frame_flags_[t.to_frame] & kFrameInGraph))
         return view_.section_error(kTagGraphEdges, at(k) + "target frame " + std::to_string(t.to_frame) +
                                                        " is not an in-graph frame of the same state");
       if (!std::isfinite(t.distance_m) || t.distance_m < 0 || t.blend_frames == 0)

@@ -60,7 +60,8 @@ Result<ArmChain> find_arm_chain(const Skeleton& skeleton, int fingertip) {
   chain.count = count;
   for (int i = 0; i < count; ++i) chain.joints[i] = reversed[count - 1 - i];
   assign_roles(chain);
-  for (int i = chain.shoulder_index + 1; i < count; ++i) chain.full_reach_m += skeleton.rest_offsets[chain.joints[i]].norm();
+  for (int i = chain.shoulder_index + 1; i < count; ++i)
+    chain.full_reach_m += skeleton.rest_offsets[chain.joints[i]].norm();
   chain.full_reach_m += skeleton.rest_offsets[fingertip].norm();
   return chain;
 }

@@ -16,12 +16,12 @@ enum class ArmRole : std::uint8_t { kClavicle, kShoulder, kElbow, kWrist, kFinge
 inline constexpr int kMaxArmJoints = 12;
 
 struct ArmChain {
-  int fingertip = -1;                        // the end site that points
-  int count = 0;                             // joints from the chain root down to the fingertip's parent
-  std::array<int, kMaxArmJoints> joints{};   // root (clavicle or shoulder) first
+  int fingertip = -1;                       // the end site that points
+  int count = 0;                            // joints from the chain root down to the fingertip's parent
+  std::array<int, kMaxArmJoints> joints{};  // root (clavicle or shoulder) first
   std::array<ArmRole, kMaxArmJoints> roles{};
-  float full_reach_m = 0;                    // shoulder joint to fingertip, arm straight (sum of bone lengths)
-  int shoulder_index = 0;                    // index in `joints` of the kShoulder joint
+  float full_reach_m = 0;  // shoulder joint to fingertip, arm straight (sum of bone lengths)
+  int shoulder_index = 0;  // index in `joints` of the kShoulder joint
 };
 
 // Fails when the fingertip is not an end site, or the chain is shorter than shoulder, elbow,

@@ -18,10 +18,10 @@ using RowSquare = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRo
 using Vector = Eigen::Matrix<float, Eigen::Dynamic, 1, 0, kMaxDofs, 1>;
 
 struct Dof {
-  int link = 0;                              // index in the chain
+  int link = 0;                                     // index in the chain
   Eigen::Vector3f axis = Eigen::Vector3f::UnitX();  // model space, unit
   float stiffness = 1;
-  float max_abs_rad = 0;                     // limit on the accumulated deviation; 0 = elbow rule
+  float max_abs_rad = 0;  // limit on the accumulated deviation; 0 = elbow rule
   bool elbow = false;
 };
 
@@ -64,9 +64,12 @@ DofSet build_dofs(const ArmChain& chain, std::span<const Eigen::Vector3f> pos, s
     Eigen::Vector3f bone = pos[k + 1] - pos[k];
     Eigen::Vector3f bone_local = rot[k].conjugate() * bone;
     switch (chain.roles[k]) {
-      case ArmRole::kClavicle: add_swing(set, k, bone_local, rot[k], s.stiffness_clavicle, s.max_clavicle_rad); break;
+      case ArmRole::kClavicle:
+        add_swing(set, k, bone_local, rot[k], s.stiffness_clavicle, s.max_clavicle_rad);
+        break;
       case ArmRole::kShoulder:
-        for (int a = 0; a < 3; ++a) set.add({k, Eigen::Vector3f::Unit(a), s.stiffness_shoulder, s.max_shoulder_rad, false});
+        for (int a = 0; a < 3; ++a)
+          set.add({k, Eigen::Vector3f::Unit(a), s.stiffness_shoulder, s.max_shoulder_rad, false});
         break;
       case ArmRole::kElbow:
         set.add({k, elbow_hinge_axis(pos[k] - pos[k - 1], bone), s.stiffness_elbow, 0, true});
@@ -76,7 +79,8 @@ DofSet build_dofs(const ArmChain& chain, std::span<const Eigen::Vector3f> pos, s
         add_swing(set, k, rot[k].conjugate() * (pos[chain.count] - pos[k]), rot[k], s.stiffness_wrist, s.max_wrist_rad);
         break;
       }
-      case ArmRole::kFinger: break;
+      case ArmRole::kFinger:
+        break;
     }
   }
   return set;

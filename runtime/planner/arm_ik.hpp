@@ -23,8 +23,8 @@ namespace kiosk::planner {
 struct ArmIkSettings {
   int iterations = 24;
   float tolerance_m = 0.0005f;
-  float damping = 0.05f;          // λ: keeps steps small near singular (straight-arm) poses
-  float pull_to_capture = 0.3f;   // share of each DOF's deviation undone per iteration, in the null space
+  float damping = 0.05f;         // λ: keeps steps small near singular (straight-arm) poses
+  float pull_to_capture = 0.3f;  // share of each DOF's deviation undone per iteration, in the null space
   // Relative stiffness per role (a stiffer joint takes less of the correction).
   float stiffness_clavicle = 6.0f;
   float stiffness_shoulder = 1.0f;
@@ -46,8 +46,8 @@ struct ArmIkJob {
   Eigen::Vector3f chain_parent_position_m = Eigen::Vector3f::Zero();  // model space (= world: wall z = 0)
   Eigen::Quaternionf chain_parent_rotation = Eigen::Quaternionf::Identity();
   Eigen::Vector3f target_m = Eigen::Vector3f::Zero();  // model space
-  float weight = 1.0f;         // 0 keeps the captured fingertip, 1 goes all the way to the target
-  float wall_min_z_m = 0.0f;   // the fingertip stays at z >= this (in front of the wall)
+  float weight = 1.0f;        // 0 keeps the captured fingertip, 1 goes all the way to the target
+  float wall_min_z_m = 0.0f;  // the fingertip stays at z >= this (in front of the wall)
   ArmIkSettings settings;
   // In/out: the whole pose's local rotations; only the chain's joints change.
   std::span<Eigen::Quaternionf> local_rotations;

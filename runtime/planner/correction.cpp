@@ -49,7 +49,8 @@ CorrectionGoal FingertipCorrector::update(Variant variant, const TimelineEntry& 
     // (minimum jerk over the approach) rather than jumping there.
     goal.target_uvn << leg->start_uv, 0.0f;
     if (approach_from_valid_)
-      goal.target_uvn.head<2>() = approach_from_uv_ + minimum_jerk(entry.progress) * (leg->start_uv - approach_from_uv_);
+      goal.target_uvn.head<2>() =
+          approach_from_uv_ + minimum_jerk(entry.progress) * (leg->start_uv - approach_from_uv_);
     wanted = raw_weight(captured_uvn, goal.target_uvn.head<2>());
     // ik-only: from the hanging arm for the first leg; later the hand stays up.
     if (variant == Variant::kIkOnly) wanted = approach_from_valid_ ? 1.0f : minimum_jerk(entry.progress);
@@ -64,7 +65,8 @@ CorrectionGoal FingertipCorrector::update(Variant variant, const TimelineEntry& 
   // While explaining, also bounded by the fingertip speed it adds; with no leg the hand is
   // let go at the plain rate.
   float gap_m = (goal.target_uvn - captured_uvn).norm();
-  float tip_rate = leg != nullptr ? settings_.weight_max_tip_speed_m_s / std::max(gap_m, 1e-3f) : settings_.weight_rate_per_s;
+  float tip_rate =
+      leg != nullptr ? settings_.weight_max_tip_speed_m_s / std::max(gap_m, 1e-3f) : settings_.weight_rate_per_s;
   float rate = std::min(settings_.weight_rate_per_s, tip_rate) * dt_s;
   bool profile = variant == Variant::kIkOnly && leg != nullptr && entry.phase != Phase::kIdle;
   weight_ = profile ? wanted : weight_ + std::clamp(wanted - weight_, -rate, rate);

@@ -16,17 +16,17 @@
 namespace kiosk::planner {
 
 struct CorrectionSettings {
-  float contact_m = 0.03f;       // n at or below this: touching, full weight
-  float away_m = 0.15f;          // n at or above this: hand away from the board, no weight
-  float near_m = 0.45f;          // in-plane distance to the target with full weight
-  float far_m = 0.80f;           // ... and with none
-  float max_lag = 0.2f;          // how far (fraction of the leg) the target may lag the time
+  float contact_m = 0.03f;  // n at or below this: touching, full weight
+  float away_m = 0.15f;     // n at or above this: hand away from the board, no weight
+  float near_m = 0.45f;     // in-plane distance to the target with full weight
+  float far_m = 0.80f;      // ... and with none
+  float max_lag = 0.2f;     // how far (fraction of the leg) the target may lag the time
   float weight_rate_per_s = 8.0f;
   // ... and no faster than moves the corrected fingertip (weight × the captured fingertip's
   // distance to the target) at this speed while explaining: a weight change moves the arm like
   // a transition.
   float weight_max_tip_speed_m_s = 0.6f;
-  float wall_min_z_m = 0.003f;   // the fingertip's closest approach to the wall plane
+  float wall_min_z_m = 0.003f;  // the fingertip's closest approach to the wall plane
 };
 
 struct CorrectionGoal {
@@ -51,7 +51,7 @@ class FingertipCorrector {
   CorrectionSettings settings_;
   int leg_ = -1;
   Phase phase_ = Phase::kIdle;
-  float s_ = 0;       // where the trace target is along the leg
+  float s_ = 0;  // where the trace target is along the leg
   float weight_ = 0;
   Eigen::Vector2f last_target_uv_ = Eigen::Vector2f::Zero();
   Eigen::Vector3f last_target_uvn_ = Eigen::Vector3f::Zero();

@@ -69,7 +69,8 @@ bool Gaze::keep_head_in_range(std::span<Eigen::Quaternionf> local,
   Eigen::Quaternionf rel = model_rotations[chest_].conjugate() * model_rotations[head_];
   float angle = Eigen::AngleAxisf(rel).angle();
   if (angle <= settings_.max_angle_rad) return false;
-  Eigen::Quaternionf head_world = model_rotations[chest_] * Eigen::Quaternionf::Identity().slerp(settings_.max_angle_rad / angle, rel);
+  Eigen::Quaternionf head_world =
+      model_rotations[chest_] * Eigen::Quaternionf::Identity().slerp(settings_.max_angle_rad / angle, rel);
   Eigen::Quaternionf parent_world = model_rotations[head_] * local[head_].conjugate();
   local[head_] = (parent_world.conjugate() * head_world).normalized();
   return true;

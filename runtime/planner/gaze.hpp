@@ -18,12 +18,12 @@
 namespace kiosk::planner {
 
 struct GazeSettings {
-  float max_angle_rad = 1.05f;   // 60°
+  float max_angle_rad = 1.05f;  // 60°
   float neck_share = 0.4f;
-  float halflife_s = 0.12f;      // of the gaze point's spring
-  float blend_rate_per_s = 4.0f; // how fast the gaze weight follows its goal
-  float max_speed_rad_s = 4.0f;  // of the added turn (a fast head turn is 5–8 rad/s)
-  float weight = 0.85f;          // how much of the turn toward the gaze point is added
+  float halflife_s = 0.12f;       // of the gaze point's spring
+  float blend_rate_per_s = 4.0f;  // how fast the gaze weight follows its goal
+  float max_speed_rad_s = 4.0f;   // of the added turn (a fast head turn is 5–8 rad/s)
+  float weight = 0.85f;           // how much of the turn toward the gaze point is added
 };
 
 class Gaze {
@@ -45,7 +45,8 @@ class Gaze {
 
   // After a transition's blend (which may turn the head further than apply() would): turns the
   // head back into its range on the chest. True when it changed the pose (FK is then stale).
-  bool keep_head_in_range(std::span<Eigen::Quaternionf> local, std::span<const Eigen::Quaternionf> model_rotations) const;
+  bool keep_head_in_range(std::span<Eigen::Quaternionf> local,
+                          std::span<const Eigen::Quaternionf> model_rotations) const;
 
   // Where the face points for a head rotation (model space).
   Eigen::Vector3f face_forward(const Eigen::Quaternionf& head_rotation) const { return head_rotation * forward_local_; }
@@ -57,8 +58,8 @@ class Gaze {
 
   int neck_ = -1;
   int head_ = -1;
-  int chest_ = -1;                                               // the neck's parent
-  Eigen::Vector3f applied_ = Eigen::Vector3f::Zero();            // last added turn, rotation vector
+  int chest_ = -1;                                     // the neck's parent
+  Eigen::Vector3f applied_ = Eigen::Vector3f::Zero();  // last added turn, rotation vector
   Eigen::Vector3f forward_local_ = Eigen::Vector3f::UnitZ();
   Eigen::Vector3f point_ = Eigen::Vector3f::Zero();
   Eigen::Vector3f point_velocity_ = Eigen::Vector3f::Zero();

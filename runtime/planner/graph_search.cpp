@@ -8,7 +8,6 @@
 namespace kiosk::planner {
 namespace {
 
-
 // The local rotations and angular velocities (zero where no frame leads into it) of every frame
 // a transition leaves or lands on, decoded in one pass over the frames: each frame once, and its
 // predecessor's rotations are the ones just decoded.
@@ -72,10 +71,12 @@ std::vector<float> transition_costs(const motion::MotionDatabase& db, const Sear
       float speed = 0;
       for (std::size_t j = 0; j < motions.joints; ++j)
         if (!end_site[j])
-          speed = std::max(speed, (wa[j] - wb[j]).norm() +
-                                      costs.offset_speed_per_rad * quat_to_rotation_vector(qa[j] * qb[j].conjugate()).norm());
-      jump_cost[db.first_transition(f) + k] = costs.jump_cost_s + costs.jump_cost_per_m * out[k].distance_m +
-                                              costs.jump_cost_per_rad_s * std::max(0.0f, speed - costs.jump_free_speed_rad_s);
+          speed =
+              std::max(speed, (wa[j] - wb[j]).norm() + costs.offset_speed_per_rad *
+                                                           quat_to_rotation_vector(qa[j] * qb[j].conjugate()).norm());
+      jump_cost[db.first_transition(f) + k] =
+          costs.jump_cost_s + costs.jump_cost_per_m * out[k].distance_m +
+          costs.jump_cost_per_rad_s * std::max(0.0f, speed - costs.jump_free_speed_rad_s);
     }
   }
   return jump_cost;
@@ -137,8 +138,12 @@ void GraphSearch::set_segment(const BoardSegment* segment) {
   if (segment == nullptr) return;
   Eigen::Vector2f d = segment->end_uv - segment->start_uv;
   float len2 = d.squaredNorm();
-  stray_line_ = StrayLine{segment->start_uv.x(), segment->start_uv.y(), d.x(), d.y(),
-                          len2 < 1e-12f ? 0.0f : 1.0f / len2, costs_.stray_weight_per_m * dt_s_};
+  stray_line_ = StrayLine{segment->start_uv.x(),
+                          segment->start_uv.y(),
+                          d.x(),
+                          d.y(),
+                          len2 < 1e-12f ? 0.0f : 1.0f / len2,
+                          costs_.stray_weight_per_m * dt_s_};
 }
 
 // Runs are consecutive frames (at most min_frames_after_jump of them). A whole run's cost
@@ -241,10 +246,8 @@ bool GraphSearch::build_path(std::uint32_t from, std::uint32_t to, std::size_t m
 // see: a trace settles about the same frames without them, and each costs less (two cache
 // lines fewer; replayed legs, cold caches: trace p50 57-65 -> 40 us, p99 0.73-0.92 -> 0.59-0.62 ms).
 void GraphSearch::aim_landmarks(std::uint32_t from, std::uint32_t to) {
-  if (segment_ == nullptr)
-    landmarks_.set_goal(from, to);
-  else
-    landmarks_.clear_goal();
+  if (segment_ == nullptr) landmarks_.set_goal(from, to);
+  else landmarks_.clear_goal();
 }
 
 bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegment* segment, std::size_t max_frames,
@@ -254,7 +257,8 @@ bool GraphSearch::search(std::uint32_t from, std::uint32_t to, const BoardSegmen
   set_segment(segment);
   from_ = from;
   next_epoch();
-  bool found = costs_.both_ways ? search_both_ways(from, to, max_frames, path) : search_forward(from, to, max_frames, path);
+  bool found =
+      costs_.both_ways ? search_both_ways(from, to, max_frames, path) : search_forward(from, to, max_frames, path);
   if (!found) path.clear();
   return found;
 }

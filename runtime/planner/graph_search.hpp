@@ -72,17 +72,17 @@ class GraphSearch {
   // between two legs has pushed them out of the caches, so what a frame costs the search is
   // mostly how many cache lines it touches (one array per field took 5-8 lines a frame). The
   // fingertips stay apart: a run of frames reads only theirs.
-  struct FrameLinks {        // a quarter of a cache line
-    std::uint32_t next;      // the frame played next, kNone at a clip's end
-    std::uint32_t jumps;     // its jumps: jumps_[jumps .. next frame's jumps)
-    std::uint32_t run_end;   // the last frame of the run after a jump landing here
-    std::uint32_t ends;      // jumps whose run ends here: ends_[ends .. next frame's ends)
+  struct FrameLinks {       // a quarter of a cache line
+    std::uint32_t next;     // the frame played next, kNone at a clip's end
+    std::uint32_t jumps;    // its jumps: jumps_[jumps .. next frame's jumps)
+    std::uint32_t run_end;  // the last frame of the run after a jump landing here
+    std::uint32_t ends;     // jumps whose run ends here: ends_[ends .. next frame's ends)
   };
-  struct Jump {              // a transition, forward
+  struct Jump {  // a transition, forward
     std::uint32_t to;
-    float cost;              // its fixed cost
+    float cost;  // its fixed cost
   };
-  struct JumpIn {            // a transition, backward from the end of its run
+  struct JumpIn {  // a transition, backward from the end of its run
     std::uint32_t from;
     std::uint32_t to;
     float cost;
@@ -91,15 +91,15 @@ class GraphSearch {
   // What the search keeps per frame, in half a cache line: the forward half's label and the
   // backward half's (graph_search_both_ways.cpp). `mark` says which are this search's.
   struct alignas(32) Node {
-    float cost;                // cheapest cost found from `from`
-    float bound;               // forward only: the landmarks' lower bound on the cost to the goal;
-                               // both ways: their potential, for both halves
+    float cost;   // cheapest cost found from `from`
+    float bound;  // forward only: the landmarks' lower bound on the cost to the goal;
+                  // both ways: their potential, for both halves
     std::uint32_t parent;
-    std::uint32_t via;         // the jump's destination frame when reached by a jump run
-    float back_cost;           // cheapest cost found to the goal
-    std::uint32_t back_next;   // the frame this one leads to on the way there
-    std::uint32_t back_via;    // the jump's destination frame, or kNone when played on
-    std::uint32_t mark;        // epoch_ << 2 | kForward | kBackward, when `bound` is this search's
+    std::uint32_t via;        // the jump's destination frame when reached by a jump run
+    float back_cost;          // cheapest cost found to the goal
+    std::uint32_t back_next;  // the frame this one leads to on the way there
+    std::uint32_t back_via;   // the jump's destination frame, or kNone when played on
+    std::uint32_t mark;       // epoch_ << 2 | kForward | kBackward, when `bound` is this search's
   };
   static constexpr std::uint32_t kForward = 1, kBackward = 2;
   bool touched(const Node& n) const { return n.mark >> 2 == epoch_; }
@@ -121,7 +121,8 @@ class GraphSearch {
   void expand_backward(std::uint32_t frame, std::uint32_t goal);
   void relax_back(std::uint32_t frame, std::uint32_t pred, float edge_cost, std::uint32_t via);
   void meet(std::uint32_t frame, float cost);
-  bool append_back_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
+  bool append_back_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames,
+                        std::vector<std::uint32_t>& path) const;
   void build_links();
   void build_reverse_index();
   void aim_landmarks(std::uint32_t from, std::uint32_t to);
@@ -148,23 +149,23 @@ class GraphSearch {
   const motion::MotionDatabase* db_;
   SearchCosts costs_;
   float dt_s_;
-  std::vector<float> jump_cost_;           // per transition: the fixed part of its cost
-  std::vector<FrameLinks> frames_;         // per frame, and one past the last
-  std::vector<std::uint8_t> choice_;       // 1: the frame has jumps out, or a jump's run ends on it
-  std::span<const motion::Float3> tips_;   // the fingertips (board frame): a run's are 1-2 lines
-  std::vector<Jump> jumps_;                // by the frame they leave
-  std::vector<JumpIn> ends_;               // by the frame their run ends on
-  std::vector<std::uint32_t> lands_begin_; // transitions landing on frame f (for the goal):
-  std::vector<JumpIn> lands_;              //   lands_[lands_begin_[f] .. lands_begin_[f + 1])
+  std::vector<float> jump_cost_;            // per transition: the fixed part of its cost
+  std::vector<FrameLinks> frames_;          // per frame, and one past the last
+  std::vector<std::uint8_t> choice_;        // 1: the frame has jumps out, or a jump's run ends on it
+  std::span<const motion::Float3> tips_;    // the fingertips (board frame): a run's are 1-2 lines
+  std::vector<Jump> jumps_;                 // by the frame they leave
+  std::vector<JumpIn> ends_;                // by the frame their run ends on
+  std::vector<std::uint32_t> lands_begin_;  // transitions landing on frame f (for the goal):
+  std::vector<JumpIn> lands_;               //   lands_[lands_begin_[f] .. lands_begin_[f + 1])
   std::vector<Node> nodes_;
   std::vector<RunCost> runs_;  // per landing frame: its whole run
   FrameHeap heap_;
   FrameHeap back_heap_;
-  std::uint32_t from_ = 0;      // this search's start
-  float best_cost_ = 0.0f;      // both ways: the cheapest path through a frame both reached
-  std::uint32_t meet_ = 0;      // ... and that frame
+  std::uint32_t from_ = 0;  // this search's start
+  float best_cost_ = 0.0f;  // both ways: the cheapest path through a frame both reached
+  std::uint32_t meet_ = 0;  // ... and that frame
   const BoardSegment* segment_ = nullptr;
-  struct StrayLine {            // the current segment: start, start to end, 1 / length², weight · dt
+  struct StrayLine {  // the current segment: start, start to end, 1 / length², weight · dt
     float u, v, du, dv, inv_len2, weight;
   } stray_line_{};
   std::uint32_t epoch_ = 0;  // this search's number (30 bits, wraps)

@@ -23,7 +23,8 @@ void GraphSearch::build_reverse_index() {
   std::uint32_t n = static_cast<std::uint32_t>(frames_.size() - 1), edges = static_cast<std::uint32_t>(jumps_.size());
   std::vector<JumpIn> in(edges);
   for (std::uint32_t f = 0; f < n; ++f)
-    for (std::uint32_t e = frames_[f].jumps; e < frames_[f + 1].jumps; ++e) in[e] = JumpIn{f, jumps_[e].to, jumps_[e].cost};
+    for (std::uint32_t e = frames_[f].jumps; e < frames_[f + 1].jumps; ++e)
+      in[e] = JumpIn{f, jumps_[e].to, jumps_[e].cost};
   auto group = [&](auto key, std::vector<std::uint32_t>& begin, std::vector<JumpIn>& list) {
     begin.assign(n + 1, 0);
     for (std::uint32_t e = 0; e < edges; ++e) ++begin[key(e) + 1];
@@ -76,7 +77,8 @@ void GraphSearch::expand_backward(std::uint32_t frame, std::uint32_t goal) {
     return;
   }
   // The forward search stops a jump's run at the goal: every landing at most a run before it.
-  std::uint32_t earliest = goal >= static_cast<std::uint32_t>(costs_.min_frames_after_jump) ? goal - costs_.min_frames_after_jump + 1 : 0;
+  std::uint32_t earliest =
+      goal >= static_cast<std::uint32_t>(costs_.min_frames_after_jump) ? goal - costs_.min_frames_after_jump + 1 : 0;
   for (std::uint32_t first = goal + 1; first-- > earliest;) {
     if (frames_[first].run_end < goal) break;  // the run from `first` does not reach the goal
     for (std::uint32_t i = lands_begin_[first]; i < lands_begin_[first + 1]; ++i)

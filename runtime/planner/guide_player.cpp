@@ -186,7 +186,8 @@ std::uint32_t GuidePlayer::entry_frame(std::uint32_t frame, std::uint32_t state)
 std::uint32_t GuidePlayer::walk(std::uint32_t frame) {
   auto jumps = db_->transitions(frame);
   auto next = db_->next_frame(frame);
-  if (!jumps.empty() && (!next || splitmix64_next(rng_) % 60 == 0)) return jumps[splitmix64_next(rng_) % jumps.size()].to_frame;
+  if (!jumps.empty() && (!next || splitmix64_next(rng_) % 60 == 0))
+    return jumps[splitmix64_next(rng_) % jumps.size()].to_frame;
   return next ? *next : frame;
 }
 
@@ -225,8 +226,9 @@ void GuidePlayer::begin_blend(std::uint32_t frame, float halflife_s) {
     dest_root_velocity = now.root_position - before.root_position;
     dest_root_velocity /= dt_s_;
   }
-  inertializer_.begin({last_root_ + last_root_velocity_ * dt_s_, last_root_velocity_, last_local_, last_angular_velocity_},
-                      {root_, dest_root_velocity, local_, dest_angular_velocity_});
+  inertializer_.begin(
+      {last_root_ + last_root_velocity_ * dt_s_, last_root_velocity_, last_local_, last_angular_velocity_},
+      {root_, dest_root_velocity, local_, dest_angular_velocity_});
   inertializer_.set_halflife(halflife_s);
 }
 

@@ -44,7 +44,7 @@ struct PlayerSettings {
   float max_halflife_s = 0.3f;
   float visitor_eye_height_m = 1.55f;  // where the guide looks when it looks at the visitor
   std::size_t timeline_capacity = 64 * 2 * 30 * 30;
-  std::uint64_t seed = 1;              // the idle walk's choices
+  std::uint64_t seed = 1;  // the idle walk's choices
 };
 
 // The pose of this tick and what it was made for. Spans point into the player.
@@ -52,10 +52,10 @@ struct TickOutput {
   std::uint32_t frame = 0;
   Phase phase = Phase::kIdle;
   int leg = -1;
-  bool jumped = false;                         // this tick started a transition blend
+  bool jumped = false;  // this tick started a transition blend
   Eigen::Vector3f root_position_m = Eigen::Vector3f::Zero();
   std::span<const Eigen::Quaternionf> local_rotations;
-  std::span<const Eigen::Vector3f> model_positions_m;   // world frame
+  std::span<const Eigen::Vector3f> model_positions_m;  // world frame
   std::span<const Eigen::Quaternionf> model_rotations;
   Eigen::Vector3f fingertip_world_m = Eigen::Vector3f::Zero();
   Eigen::Vector3f captured_fingertip_world_m = Eigen::Vector3f::Zero();  // before correction
@@ -130,7 +130,7 @@ class GuidePlayer {
   std::uint32_t idle_state_ = 0;
   std::vector<NearestPose> nearest_;             // per state: its graph's frames
   std::vector<NearestPose> nearest_run_starts_;  // per state: the first frames of its captured runs
-  std::uint32_t set_state_ = 0;   // what plays when no route does
+  std::uint32_t set_state_ = 0;                  // what plays when no route does
   std::uint32_t neutral_frame_ = 0;
   std::uint64_t rng_;
 

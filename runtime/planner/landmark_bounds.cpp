@@ -120,7 +120,8 @@ void LandmarkBounds::quantise(const std::vector<float>& exact, float dt_s) {
   for (std::size_t f = 0; f < table_.size(); ++f)
     for (int i = 0; i < 2 * kLandmarks; ++i) {
       float d = exact[f * 2 * kLandmarks + i];
-      table_[f].d[i] = d < kFar ? static_cast<std::uint16_t>(std::min<float>(d / quantum_, kUnreachable - 1)) : kUnreachable;
+      table_[f].d[i] =
+          d < kFar ? static_cast<std::uint16_t>(std::min<float>(d / quantum_, kUnreachable - 1)) : kUnreachable;
     }
 }
 

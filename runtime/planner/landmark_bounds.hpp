@@ -88,12 +88,12 @@ class LandmarkBounds {
   float quantum_ = 1.0f;  // seconds-equivalent per unit of table_
   float scale_ = 1.0f;    // dt / (dt + 2 quantum_)
   std::vector<std::uint32_t> landmarks_;
-  bool in_use_ = false;            // set_goal() found landmarks, and clear_goal() has not been called
+  bool in_use_ = false;  // set_goal() found landmarks, and clear_goal() has not been called
   int active_[kActive] = {};
-  float goal_from_[kActive] = {};  // d(L, goal) of the active landmarks
-  float goal_to_[kActive] = {};    // d(goal, L)
-  float start_from_[kActive] = {}; // d(L, start)
-  float start_to_[kActive] = {};   // d(start, L)
+  float goal_from_[kActive] = {};   // d(L, goal) of the active landmarks
+  float goal_to_[kActive] = {};     // d(goal, L)
+  float start_from_[kActive] = {};  // d(L, start)
+  float start_to_[kActive] = {};    // d(start, L)
 };
 
 }  // namespace kiosk::planner

@@ -32,10 +32,8 @@ Status LegPlanner::begin(std::span<const BoardSegment> legs, const Eigen::Vector
 
 bool LegPlanner::plan_next(std::vector<TimelineEntry>& timeline) {
   if (done()) return false;
-  if (variant_ == Variant::kIkOnly)
-    plan_ik_leg(next_leg_, timeline);
-  else
-    plan_graph_leg(next_leg_, timeline);
+  if (variant_ == Variant::kIkOnly) plan_ik_leg(next_leg_, timeline);
+  else plan_graph_leg(next_leg_, timeline);
   ++next_leg_;
   return true;
 }
@@ -83,7 +81,8 @@ void LegPlanner::plan_ik_leg(std::size_t leg, std::vector<TimelineEntry>& timeli
   float reach_s = leg == 0 ? 0.9f : 0.15f + 0.12f * std::log2(std::max(2.0f, 2.0f * reach_m / 0.02f));
   float trace_s = std::max(0.4f, segment.length_m() / settings_.ik_trace_speed_m_s);
   int fps = static_cast<int>(std::lround(db_->fps()));
-  append_hold(neutral_frame_, Phase::kApproach, leg, std::max(1, static_cast<int>(std::lround(reach_s * fps))), timeline);
+  append_hold(neutral_frame_, Phase::kApproach, leg, std::max(1, static_cast<int>(std::lround(reach_s * fps))),
+              timeline);
   append_hold(neutral_frame_, Phase::kTrace, leg, std::max(2, static_cast<int>(std::lround(trace_s * fps))), timeline);
   ik_hand_uv_ = segment.end_uv;
 }

@@ -30,7 +30,7 @@ struct LegPlanSettings {
   SearchCosts search;
   std::size_t max_path_frames = 30 * 30;  // one search never plans more than 30 s
   std::size_t max_legs = 64;
-  float ik_trace_speed_m_s = 0.15f;       // human-motion.md: tracing at 0.1–0.3 m/s
+  float ik_trace_speed_m_s = 0.15f;  // human-motion.md: tracing at 0.1–0.3 m/s
 };
 
 class LegPlanner {
@@ -52,7 +52,8 @@ class LegPlanner {
   void plan_ik_leg(std::size_t leg, std::vector<TimelineEntry>& timeline);
   void append_path(std::uint32_t from, std::uint32_t to, const BoardSegment* segment, Phase phase, std::size_t leg,
                    bool include_first, std::vector<TimelineEntry>& timeline);
-  void append_hold(std::uint32_t frame, Phase phase, std::size_t leg, int ticks, std::vector<TimelineEntry>& timeline) const;
+  void append_hold(std::uint32_t frame, Phase phase, std::size_t leg, int ticks,
+                   std::vector<TimelineEntry>& timeline) const;
 
   const motion::MotionDatabase* db_;
   Variant variant_;

@@ -46,7 +46,9 @@ void PoseQuery::build_grid() {
   cell_m_ = std::max({kCellM, (u1 - u0_) / kMaxCells, (v1 - v0_) / kMaxCells});
   columns_ = std::min(kMaxCells, static_cast<int>((u1 - u0_) / cell_m_) + 1);
   rows_ = std::min(kMaxCells, static_cast<int>((v1 - v0_) / cell_m_) + 1);
-  auto cell_of = [&](std::uint32_t f) { return static_cast<std::size_t>(row(tips[f].y)) * columns_ + column(tips[f].x); };
+  auto cell_of = [&](std::uint32_t f) {
+    return static_cast<std::size_t>(row(tips[f].y)) * columns_ + column(tips[f].x);
+  };
   cell_begin_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
   for (std::uint32_t f : candidates_) ++cell_begin_[cell_of(f) + 1];
   for (std::size_t c = 1; c < cell_begin_.size(); ++c) cell_begin_[c] += cell_begin_[c - 1];
@@ -63,13 +65,15 @@ void PoseQuery::build_grid() {
   }
 }
 
-float PoseQuery::cost(std::uint32_t frame, const Eigen::Vector3f& point_uvn, const Eigen::Vector3f& visitor_world) const {
+float PoseQuery::cost(std::uint32_t frame, const Eigen::Vector3f& point_uvn,
+                      const Eigen::Vector3f& visitor_world) const {
   Eigen::Vector3f person = motion::to_eigen(db_->visitor_root_world_m()[frame]);
-  return eq1_cost(motion::to_eigen(db_->fingertip_board_m()[frame]), {person.x(), person.z()}, point_uvn, visitor_world);
+  return eq1_cost(motion::to_eigen(db_->fingertip_board_m()[frame]), {person.x(), person.z()}, point_uvn,
+                  visitor_world);
 }
 
-float PoseQuery::eq1_cost(const Eigen::Vector3f& tip_uvn, const Eigen::Vector2f& person_xz, const Eigen::Vector3f& point_uvn,
-                          const Eigen::Vector3f& visitor_world) const {
+float PoseQuery::eq1_cost(const Eigen::Vector3f& tip_uvn, const Eigen::Vector2f& person_xz,
+                          const Eigen::Vector3f& point_uvn, const Eigen::Vector3f& visitor_world) const {
   Eigen::Vector2f floor_gap(visitor_world.x() - person_xz.x(), visitor_world.z() - person_xz.y());
   return weights_.alpha * (point_uvn - tip_uvn).norm() + weights_.beta * floor_gap.norm();
 }

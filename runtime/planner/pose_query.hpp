@@ -52,7 +52,8 @@ class PoseQuery {
   void build_grid();
   int column(float u) const;
   int row(float v) const;
-  void scan_cell(int x, int y, const Eigen::Vector3f& point_uvn, const Eigen::Vector3f& visitor_world, Best& best) const;
+  void scan_cell(int x, int y, const Eigen::Vector3f& point_uvn, const Eigen::Vector3f& visitor_world,
+                 Best& best) const;
 
   const motion::MotionDatabase* db_;
   PoseQueryWeights weights_;

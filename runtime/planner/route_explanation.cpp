@@ -56,7 +56,8 @@ float fingertip_distance_m(const RouteExplanation& route, int leg, const Eigen::
   return route.segments.segments[static_cast<std::size_t>(leg)].distance(uvn);
 }
 
-void TraceProgress::update(const RouteExplanation& route, int leg, bool tracing, const Eigen::Vector3f& fingertip_world) {
+void TraceProgress::update(const RouteExplanation& route, int leg, bool tracing,
+                           const Eigen::Vector3f& fingertip_world) {
   if (leg >= 0 && leg != leg_) {
     legs_done_ = std::max(legs_done_, leg);
     leg_ = leg, progress_ = 0;

@@ -24,17 +24,17 @@
 namespace kiosk::planner {
 
 struct RouteExplanation {
-  std::uint32_t from = map::kNone;  // a destination index, or kNone: "you are here"
-  std::uint32_t to = map::kNone;    // a destination index
-  map::Route path;                  // the nodes walked
-  std::vector<map::Leg> legs;       // empty when both ends are the same place
-  RouteSegments segments;           // the legs on the board, as the planner traces them
+  std::uint32_t from = map::kNone;        // a destination index, or kNone: "you are here"
+  std::uint32_t to = map::kNone;          // a destination index
+  map::Route path;                        // the nodes walked
+  std::vector<map::Leg> legs;             // empty when both ends are the same place
+  RouteSegments segments;                 // the legs on the board, as the planner traces them
   std::vector<Eigen::Vector3f> polyline;  // leg starts, then the last end (world, on the wall)
   std::vector<float> leg_length_m;
-  Eigen::Vector3f here_world = Eigen::Vector3f::Zero();       // the "you are here" marker
+  Eigen::Vector3f here_world = Eigen::Vector3f::Zero();         // the "you are here" marker
   Eigen::Vector3f from_marker_world = Eigen::Vector3f::Zero();  // the start's marker (a destination's, or here)
-  Eigen::Vector3f to_marker_world = Eigen::Vector3f::Zero();  // the destination's marker
-  float board_lower_edge_m = 0;     // world y of the board's lower edge
+  Eigen::Vector3f to_marker_world = Eigen::Vector3f::Zero();    // the destination's marker
+  float board_lower_edge_m = 0;                                 // world y of the board's lower edge
 
   float length_m() const;
 };
@@ -55,9 +55,9 @@ class TraceProgress {
   // where its fingertip is.
   void update(const RouteExplanation& route, int leg, bool tracing, const Eigen::Vector3f& fingertip_world);
 
-  int leg() const { return leg_; }                    // -1: none yet
-  int legs_done() const { return legs_done_; }        // legs traced before leg()
-  float leg_progress() const { return progress_; }    // 0..1 along leg()
+  int leg() const { return leg_; }                  // -1: none yet
+  int legs_done() const { return legs_done_; }      // legs traced before leg()
+  float leg_progress() const { return progress_; }  // 0..1 along leg()
   // The route up to and including leg() and the share of it that is traced (for the overlay:
   // the legs before it whole, leg() as far as the finger has got). Empty before the first leg.
   float traced_share(const RouteExplanation& route) const;

@@ -30,16 +30,17 @@ Status check_same_board(const map::MapView& map, const motion::MotionDatabase& m
   bool same = std::abs(b.width_m - m.width_m) <= 0.01f && std::abs(b.height_m - m.height_m) <= 0.01f &&
               std::abs(b.lower_edge_m - m.lower_edge_m) <= 0.01f;
   if (same) return {};
-  return make_error(motion.name() + " was captured for a board of " + board_text(m.width_m, m.height_m, m.lower_edge_m) +
-                    ", but " + map.name() + " is for " + board_text(b.width_m, b.height_m, b.lower_edge_m) +
-                    ": the guide would point beside the map");
+  return make_error(motion.name() + " was captured for a board of " +
+                    board_text(m.width_m, m.height_m, m.lower_edge_m) + ", but " + map.name() + " is for " +
+                    board_text(b.width_m, b.height_m, b.lower_edge_m) + ": the guide would point beside the map");
 }
 
 void route_segments(std::span<const map::Leg> legs, const map::BoardRecord& board, RouteSegments& out) {
   out.segments.clear();
   out.clamped_points = 0;
   for (const map::Leg& leg : legs)
-    out.segments.push_back({to_board(leg.start_m, board, out.clamped_points), to_board(leg.end_m, board, out.clamped_points)});
+    out.segments.push_back(
+        {to_board(leg.start_m, board, out.clamped_points), to_board(leg.end_m, board, out.clamped_points)});
 }
 
 float progress_along(const map::Leg& leg, const Eigen::Vector3f& p) {

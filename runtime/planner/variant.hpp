@@ -12,9 +12,12 @@ enum class Variant { kFull, kNoCorrection, kIkOnly };
 
 inline std::string_view variant_name(Variant v) {
   switch (v) {
-    case Variant::kFull: return "full";
-    case Variant::kNoCorrection: return "no-correction";
-    case Variant::kIkOnly: return "ik-only";
+    case Variant::kFull:
+      return "full";
+    case Variant::kNoCorrection:
+      return "no-correction";
+    case Variant::kIkOnly:
+      return "ik-only";
   }
   return "full";
 }

@@ -34,8 +34,7 @@ BodyPart part_from_name(std::string_view name) {
   if (has(n, "head")) return BodyPart::kHead;
   if (has(n, "neck")) return BodyPart::kNeck;
   if (has(n, "hip") || has(n, "pelvis")) return BodyPart::kTorso;
-  if (has(n, "spine") || has(n, "chest") || has(n, "back") || has(n, "torso") ||
-      has(n, "abdomen"))
+  if (has(n, "spine") || has(n, "chest") || has(n, "back") || has(n, "torso") || has(n, "abdomen"))
     return BodyPart::kTorso;
   return BodyPart::kOther;
 }
@@ -44,7 +43,9 @@ float lerp(float a, float b, float t) { return a + (b - a) * t; }
 
 // Torso half-width and half-depth (metres at H = 1.70) against height / H.
 void torso_at(float height_frac, float& side, float& depth) {
-  struct Row { float h, side, depth; };
+  struct Row {
+    float h, side, depth;
+  };
   static constexpr std::array<Row, 6> kRows{{{0.48f, 0.150f, 0.100f},
                                              {0.55f, 0.155f, 0.105f},
                                              {0.62f, 0.130f, 0.095f},
@@ -79,14 +80,12 @@ BodyPart classify_bone(const Skeleton& skeleton, int parent, int child) {
   // the waist joint instead of cutting jaggedly through the pelvis.
   const int grandparent = skeleton.parents[static_cast<std::size_t>(parent)];
   const bool lowest_torso_joint =
-      grandparent < 0 ||
-      part_from_name(skeleton.names[static_cast<std::size_t>(grandparent)]) == BodyPart::kNone;
+      grandparent < 0 || part_from_name(skeleton.names[static_cast<std::size_t>(grandparent)]) == BodyPart::kNone;
   if (lowest_torso_joint && next == BodyPart::kTorso) return BodyPart::kLowerTorso;
   return BodyPart::kTorso;
 }
 
-BoneShape bone_shape(BodyPart part, float start_height_frac, float end_height_frac,
-                     float bone_length_m) {
+BoneShape bone_shape(BodyPart part, float start_height_frac, float end_height_frac, float bone_length_m) {
   auto round = [](float r0, float r1) { return BoneShape{r0, r0, r1, r1}; };
   switch (part) {
     case BodyPart::kTorso:
@@ -96,24 +95,38 @@ BoneShape bone_shape(BodyPart part, float start_height_frac, float end_height_fr
       torso_at(end_height_frac, s.side_end_m, s.depth_end_m);
       return s;
     }
-    case BodyPart::kPelvis: return BoneShape{0.085f, 0.090f, 0.080f, 0.080f};
-    case BodyPart::kNeck: return round(0.052f, 0.048f);
-    case BodyPart::kHead: return BoneShape{0.080f, 0.095f, 0.085f, 0.100f};
-    case BodyPart::kClavicle: return round(0.046f, 0.050f);
-    case BodyPart::kUpperArm: return round(0.050f, 0.040f);
-    case BodyPart::kForearm: return round(0.040f, 0.030f);
-    case BodyPart::kHand: return BoneShape{0.026f, 0.040f, 0.024f, 0.045f};  // fist-like
-    case BodyPart::kFinger: return round(0.0105f, 0.0095f);
-    case BodyPart::kThumb: return round(0.011f, 0.009f);
-    case BodyPart::kThigh: return round(0.078f, 0.056f);
-    case BodyPart::kShank: return round(0.054f, 0.040f);
-    case BodyPart::kFoot: return BoneShape{0.042f, 0.040f, 0.040f, 0.030f};
-    case BodyPart::kToe: return BoneShape{0.040f, 0.024f, 0.038f, 0.020f};
+    case BodyPart::kPelvis:
+      return BoneShape{0.085f, 0.090f, 0.080f, 0.080f};
+    case BodyPart::kNeck:
+      return round(0.052f, 0.048f);
+    case BodyPart::kHead:
+      return BoneShape{0.080f, 0.095f, 0.085f, 0.100f};
+    case BodyPart::kClavicle:
+      return round(0.046f, 0.050f);
+    case BodyPart::kUpperArm:
+      return round(0.050f, 0.040f);
+    case BodyPart::kForearm:
+      return round(0.040f, 0.030f);
+    case BodyPart::kHand:
+      return BoneShape{0.026f, 0.040f, 0.024f, 0.045f};  // fist-like
+    case BodyPart::kFinger:
+      return round(0.0105f, 0.0095f);
+    case BodyPart::kThumb:
+      return round(0.011f, 0.009f);
+    case BodyPart::kThigh:
+      return round(0.078f, 0.056f);
+    case BodyPart::kShank:
+      return round(0.054f, 0.040f);
+    case BodyPart::kFoot:
+      return BoneShape{0.042f, 0.040f, 0.040f, 0.030f};
+    case BodyPart::kToe:
+      return BoneShape{0.040f, 0.024f, 0.038f, 0.020f};
     case BodyPart::kOther: {
       const float r = std::clamp(0.2f * bone_length_m, 0.01f, 0.05f);
       return round(r, r);
     }
-    case BodyPart::kNone: break;
+    case BodyPart::kNone:
+      break;
   }
   return round(0, 0);
 }
@@ -125,15 +138,21 @@ void part_colour(BodyPart part, float out_rgb[3]) {
   static constexpr float kShoes[3] = {0.45f, 0.30f, 0.22f};
   const float* c = kShirt;
   switch (part) {
-    case BodyPart::kHead: case BodyPart::kNeck: case BodyPart::kHand: case BodyPart::kFinger:
+    case BodyPart::kHead:
+    case BodyPart::kNeck:
+    case BodyPart::kHand:
+    case BodyPart::kFinger:
     case BodyPart::kThumb:
       c = kSkin;
       break;
-    case BodyPart::kLowerTorso: case BodyPart::kPelvis: case BodyPart::kThigh:
+    case BodyPart::kLowerTorso:
+    case BodyPart::kPelvis:
+    case BodyPart::kThigh:
     case BodyPart::kShank:
       c = kTrousers;
       break;
-    case BodyPart::kFoot: case BodyPart::kToe:
+    case BodyPart::kFoot:
+    case BodyPart::kToe:
       c = kShoes;
       break;
     default:

@@ -12,8 +12,22 @@ namespace kiosk::render {
 
 enum class BodyPart : std::uint8_t {
   kNone,  // not drawn (placement roots such as "joint_Root", zero-length bones)
-  kTorso, kLowerTorso, kPelvis, kNeck, kHead, kClavicle, kUpperArm, kForearm, kHand, kFinger, kThumb,
-  kThigh, kShank, kFoot, kToe, kOther,
+  kTorso,
+  kLowerTorso,
+  kPelvis,
+  kNeck,
+  kHead,
+  kClavicle,
+  kUpperArm,
+  kForearm,
+  kHand,
+  kFinger,
+  kThumb,
+  kThigh,
+  kShank,
+  kFoot,
+  kToe,
+  kOther,
 };
 
 // Cross-section of a bone at its two ends, metres at H = 1.70 m: `side` across the body,
@@ -28,8 +42,7 @@ BodyPart classify_bone(const Skeleton& skeleton, int parent, int child);
 
 // Thickness of a part; torso parts vary with height, so pass the rest-pose heights of both
 // ends as fractions of standing height.
-BoneShape bone_shape(BodyPart part, float start_height_frac, float end_height_frac,
-                     float bone_length_m);
+BoneShape bone_shape(BodyPart part, float start_height_frac, float end_height_frac, float bone_length_m);
 
 // Flat colour of each part (linear RGB 0..1): skin, shirt, trousers, shoes.
 void part_colour(BodyPart part, float out_rgb[3]);

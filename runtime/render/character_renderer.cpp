@@ -35,8 +35,7 @@ Status CharacterRenderer::init(const MannequinMesh& mesh) {
 
   glBindVertexArray(vao_.create());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.create());
-  glBufferData(GL_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(MannequinVertex)),
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(MannequinVertex)),
                mesh.vertices.data(), GL_STATIC_DRAW);
   const GLsizei stride = sizeof(MannequinVertex);
   auto at = [](std::size_t offset) { return reinterpret_cast<const void*>(offset); };
@@ -51,8 +50,7 @@ Status CharacterRenderer::init(const MannequinMesh& mesh) {
   glEnableVertexAttribArray(4);
   glVertexAttribPointer(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, at(offsetof(MannequinVertex, colour)));
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.create());
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
                mesh.indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   index_count_ = static_cast<GLsizei>(mesh.indices.size());
@@ -73,8 +71,7 @@ Status CharacterRenderer::init(const MannequinMesh& mesh) {
 // bind pose is the mesh's pose (the rest pose unless the mesh was built in another).
 void CharacterRenderer::upload_skin(const CharacterPose& pose) {
   for (std::size_t j = 0; j < rest_positions_.size(); ++j) {
-    const Eigen::Matrix3f r =
-        (pose.joint_rotations_world[j] * rest_rotations_inverse_[j]).toRotationMatrix();
+    const Eigen::Matrix3f r = (pose.joint_rotations_world[j] * rest_rotations_inverse_[j]).toRotationMatrix();
     const Eigen::Vector3f t = pose.joint_positions_world[j] - r * rest_positions_[j];
     float* m = &skin_scratch_[j * 16];
     for (int c = 0; c < 3; ++c) {
@@ -87,8 +84,7 @@ void CharacterRenderer::upload_skin(const CharacterPose& pose) {
     m[15] = 1.0f;
   }
   glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.id());
-  glBufferSubData(GL_UNIFORM_BUFFER, 0,
-                  static_cast<GLsizeiptr>(skin_scratch_.size() * sizeof(float)),
+  glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(skin_scratch_.size() * sizeof(float)),
                   skin_scratch_.data());
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_.id());
 }
@@ -103,8 +99,7 @@ void CharacterRenderer::draw_fill(const CharacterPose& pose, const std::array<fl
   glUniform1f(u_rim_strength_, style.rim_strength);
   glUniform1f(u_shadow_level_, style.shadow_level);
   const Eigen::Vector3f light =
-      Eigen::Vector3f(style.light_dir_world[0], style.light_dir_world[1], style.light_dir_world[2])
-          .normalized();
+      Eigen::Vector3f(style.light_dir_world[0], style.light_dir_world[1], style.light_dir_world[2]).normalized();
   glUniform3fv(u_light_dir_, 1, light.data());
   glCullFace(GL_BACK);
   glUniformMatrix4fv(fill_.u_model_pre, 1, GL_FALSE, kIdentity);
@@ -116,8 +111,8 @@ void CharacterRenderer::draw_fill(const CharacterPose& pose, const std::array<fl
                  reinterpret_cast<const void*>(std::size_t{mouth_.first_index} * sizeof(std::uint32_t)));
 }
 
-Status CharacterRenderer::draw(const CharacterPose& pose, const std::array<float, 16>& wall_to_clip,
-                               bool mirrored, const CharacterStyle& style) {
+Status CharacterRenderer::draw(const CharacterPose& pose, const std::array<float, 16>& wall_to_clip, bool mirrored,
+                               const CharacterStyle& style) {
   if (pose.joint_positions_world.size() != rest_positions_.size() ||
       pose.joint_rotations_world.size() != rest_positions_.size())
     return make_error("character: pose has " + std::to_string(pose.joint_positions_world.size()) +

@@ -25,15 +25,13 @@ Result<GLuint> compile(const char* name, GLenum stage, const char* source) {
   std::vector<char> log(static_cast<std::size_t>(length > 1 ? length : 1));
   glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
   glDeleteShader(shader);
-  return make_error(std::string(name) + ": " +
-                    (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+  return make_error(std::string(name) + ": " + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
                     " shader does not compile: " + log.data());
 }
 
 }  // namespace
 
-Result<GLuint> build_program(const char* name, const char* vertex_source,
-                             const char* fragment_source) {
+Result<GLuint> build_program(const char* name, const char* vertex_source, const char* fragment_source) {
   auto vs = compile(name, GL_VERTEX_SHADER, vertex_source);
   if (!vs) return vs.error();
   auto fs = compile(name, GL_FRAGMENT_SHADER, fragment_source);

@@ -11,8 +11,7 @@
 namespace kiosk::render {
 
 // Compiles and links a vertex + fragment shader; `name` appears in errors ("character: ...").
-Result<GLuint> build_program(const char* name, const char* vertex_source,
-                             const char* fragment_source);
+Result<GLuint> build_program(const char* name, const char* vertex_source, const char* fragment_source);
 
 // Returns an error naming `what` if glGetError reports one (and drains the error queue).
 Status check_gl(const char* what);
@@ -21,11 +20,17 @@ Status check_gl(const char* what);
 class GlBuffer {
  public:
   GlBuffer() = default;
-  ~GlBuffer() { if (id_) glDeleteBuffers(1, &id_); }
+  ~GlBuffer() {
+    if (id_) glDeleteBuffers(1, &id_);
+  }
   GlBuffer(const GlBuffer&) = delete;
   GlBuffer& operator=(const GlBuffer&) = delete;
-  GLuint create() { glGenBuffers(1, &id_); return id_; }
+  GLuint create() {
+    glGenBuffers(1, &id_);
+    return id_;
+  }
   GLuint id() const { return id_; }
+
  private:
   GLuint id_ = 0;
 };
@@ -33,11 +38,17 @@ class GlBuffer {
 class GlVertexArray {
  public:
   GlVertexArray() = default;
-  ~GlVertexArray() { if (id_) glDeleteVertexArrays(1, &id_); }
+  ~GlVertexArray() {
+    if (id_) glDeleteVertexArrays(1, &id_);
+  }
   GlVertexArray(const GlVertexArray&) = delete;
   GlVertexArray& operator=(const GlVertexArray&) = delete;
-  GLuint create() { glGenVertexArrays(1, &id_); return id_; }
+  GLuint create() {
+    glGenVertexArrays(1, &id_);
+    return id_;
+  }
   GLuint id() const { return id_; }
+
  private:
   GLuint id_ = 0;
 };
@@ -45,11 +56,17 @@ class GlVertexArray {
 class GlTexture {
  public:
   GlTexture() = default;
-  ~GlTexture() { if (id_) glDeleteTextures(1, &id_); }
+  ~GlTexture() {
+    if (id_) glDeleteTextures(1, &id_);
+  }
   GlTexture(const GlTexture&) = delete;
   GlTexture& operator=(const GlTexture&) = delete;
-  GLuint create() { glGenTextures(1, &id_); return id_; }
+  GLuint create() {
+    glGenTextures(1, &id_);
+    return id_;
+  }
   GLuint id() const { return id_; }
+
  private:
   GLuint id_ = 0;
 };
@@ -57,11 +74,17 @@ class GlTexture {
 class GlProgram {
  public:
   GlProgram() = default;
-  ~GlProgram() { if (id_) glDeleteProgram(id_); }
+  ~GlProgram() {
+    if (id_) glDeleteProgram(id_);
+  }
   GlProgram(const GlProgram&) = delete;
   GlProgram& operator=(const GlProgram&) = delete;
-  void reset(GLuint id) { if (id_) glDeleteProgram(id_); id_ = id; }
+  void reset(GLuint id) {
+    if (id_) glDeleteProgram(id_);
+    id_ = id;
+  }
   GLuint id() const { return id_; }
+
  private:
   GLuint id_ = 0;
 };

@@ -40,8 +40,7 @@ void Emitter::capsule(const Capsule& c, int segments, int cap_rings) {
     const bool at_end = r > cap_rings;
     const int k = at_end ? r - (cap_rings + 1) : r;
     const float phi = static_cast<float>(std::numbers::pi / 2) *
-                      (at_end ? static_cast<float>(k) / cap_rings
-                              : static_cast<float>(k) / cap_rings - 1.0f);
+                      (at_end ? static_cast<float>(k) / cap_rings : static_cast<float>(k) / cap_rings - 1.0f);
     const Eigen::Vector3f& centre = at_end ? c.end : c.start;
     const float rs = at_end ? c.shape.side_end_m : c.shape.side_start_m;
     const float rd = at_end ? c.shape.depth_end_m : c.shape.depth_start_m;
@@ -51,10 +50,10 @@ void Emitter::capsule(const Capsule& c, int segments, int cap_rings) {
       const bool pole = at_end ? k == cap_rings : k == 0;  // exact, so the pole closes
       const float cp = pole ? 0.0f : std::cos(phi), sp = pole ? (at_end ? 1.0f : -1.0f) : std::sin(phi);
       const float ct = std::cos(theta), st = std::sin(theta);
-      const Eigen::Vector3f p = centre + axis * (sp * ra) + c.side_axis * (cp * ct * rs) +
-                                c.depth_axis * (cp * st * rd);
-      Eigen::Vector3f n = axis * (sp / std::max(ra, 1e-4f)) +
-                          c.side_axis * (cp * ct / rs) + c.depth_axis * (cp * st / rd);
+      const Eigen::Vector3f p =
+          centre + axis * (sp * ra) + c.side_axis * (cp * ct * rs) + c.depth_axis * (cp * st * rd);
+      Eigen::Vector3f n =
+          axis * (sp / std::max(ra, 1e-4f)) + c.side_axis * (cp * ct / rs) + c.depth_axis * (cp * st / rd);
       n.normalize();
       MannequinVertex v{};
       for (int i = 0; i < 3; ++i) {
@@ -123,9 +122,7 @@ struct Builder {
     e.colour[3] = small ? 90 : part == BodyPart::kHand ? 170 : 255;
     return e;
   }
-  float height_frac(const Eigen::Vector3f& p) const {
-    return (p.y() - floor_y) / mesh.standing_height_m;
-  }
+  float height_frac(const Eigen::Vector3f& p) const { return (p.y() - floor_y) / mesh.standing_height_m; }
   void bone(int parent, int child);
   void head(int joint, const Eigen::Vector3f& top);
   void mouth();
@@ -139,29 +136,30 @@ void Builder::bone(int parent, int child) {
   const BodyPart part = classify_bone(sk, parent, child);
   if (part == BodyPart::kNone || length < 1e-3f) return;
   if (part == BodyPart::kHead) return head(parent, b);
-  if (part == BodyPart::kHand && !has_fingers && sk.is_end_site[child])
-    return pointing_hand(parent, a, b);
+  if (part == BodyPart::kHand && !has_fingers && sk.is_end_site[child]) return pointing_hand(parent, a, b);
   const Eigen::Vector3f dir = (b - a) / length;
-  Capsule c{a, b, {}, {}, scaled(bone_shape(part, height_frac(a), height_frac(b), length), scale),
-            0, 0};
+  Capsule c{a, b, {}, {}, scaled(bone_shape(part, height_frac(a), height_frac(b), length), scale), 0, 0};
   cross_axes(dir, forward, c.side_axis, c.depth_axis);
   c.axial_start = std::min(c.shape.side_start_m, c.shape.depth_start_m);
   c.axial_end = std::min(c.shape.side_end_m, c.shape.depth_end_m);
   // A bone that ends in an end site (fingertip, toe tip) stops exactly there.
   if (sk.is_end_site[child]) c.end = b - dir * std::min(c.axial_end, 0.5f * length);
   const bool small = part == BodyPart::kFinger || part == BodyPart::kThumb;
-  const bool big =
-      part == BodyPart::kTorso || part == BodyPart::kLowerTorso || part == BodyPart::kPelvis;
-  emitter(parent, part).capsule(c, small ? opt.small_segments : big ? opt.torso_segments
-                                                                    : opt.limb_segments,
-                                small ? 1 : big ? 3 : 2);
+  const bool big = part == BodyPart::kTorso || part == BodyPart::kLowerTorso || part == BodyPart::kPelvis;
+  emitter(parent, part)
+      .capsule(c,
+               small ? opt.small_segments
+               : big ? opt.torso_segments
+                     : opt.limb_segments,
+               small ? 1
+               : big ? 3
+                     : 2);
 }
 
 void Builder::head(int joint, const Eigen::Vector3f& top) {
   const Eigen::Vector3f base = mesh.rest_positions_model[joint];
   const float half_height = std::max(0.5f * (top - base).norm(), 0.1f * scale);
-  const Eigen::Vector3f up = (top - base).norm() > 1e-3f ? (top - base).normalized()
-                                                         : Eigen::Vector3f::UnitY();
+  const Eigen::Vector3f up = (top - base).norm() > 1e-3f ? (top - base).normalized() : Eigen::Vector3f::UnitY();
   const Eigen::Vector3f centre = base + up * half_height + forward * (0.01f * scale);
   const BoneShape shape = scaled(bone_shape(BodyPart::kHead, 0, 0, 0), scale);
   Capsule c{centre - up * 0.01f * scale, centre + up * 0.01f * scale, {}, {}, shape,
@@ -199,8 +197,13 @@ void Builder::mouth() {
   Emitter lips = emitter(face.joint, BodyPart::kHead);
   const std::uint8_t dark[4] = {70, 22, 28, 0};  // no outline around the mouth
   std::copy(dark, dark + 4, lips.colour);
-  Capsule m{p - face.depth * 1e-4f, p, face.side, face.up,
-            {half_width, half_height, half_width, half_height}, half_depth, half_depth};
+  Capsule m{p - face.depth * 1e-4f,
+            p,
+            face.side,
+            face.up,
+            {half_width, half_height, half_width, half_height},
+            half_depth,
+            half_depth};
   lips.capsule(m, opt.limb_segments + 2, 2);
   mesh.mouth.index_count = static_cast<std::uint32_t>(mesh.indices.size()) - mesh.mouth.first_index;
 }
@@ -210,15 +213,19 @@ void Builder::mouth() {
 void Builder::pointing_hand(int joint, const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   const float length = (b - a).norm();
   const Eigen::Vector3f dir = (b - a) / length;
-  Capsule palm{a, a + dir * (0.5f * length), {}, {},
-               scaled(bone_shape(BodyPart::kHand, 0, 0, 0), scale), 0, 0};
+  Capsule palm{a, a + dir * (0.5f * length), {}, {}, scaled(bone_shape(BodyPart::kHand, 0, 0, 0), scale), 0, 0};
   cross_axes(dir, forward, palm.side_axis, palm.depth_axis);
   palm.axial_start = palm.shape.side_start_m;
   palm.axial_end = palm.shape.depth_end_m * 0.8f;
   emitter(joint, BodyPart::kHand).capsule(palm, opt.limb_segments, 2);
   const BoneShape f = scaled(bone_shape(BodyPart::kFinger, 0, 0, 0), scale);
-  Capsule finger{a + dir * (0.45f * length), b - dir * f.side_end_m, palm.side_axis,
-                 palm.depth_axis, f, f.side_start_m, f.side_end_m};
+  Capsule finger{a + dir * (0.45f * length),
+                 b - dir * f.side_end_m,
+                 palm.side_axis,
+                 palm.depth_axis,
+                 f,
+                 f.side_start_m,
+                 f.side_end_m};
   emitter(joint, BodyPart::kFinger).capsule(finger, opt.small_segments, 1);
 }
 
@@ -236,8 +243,7 @@ Eigen::Vector3f facing(const Skeleton& sk, const std::vector<Eigen::Vector3f>& p
 
 }  // namespace
 
-Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinOptions& options,
-                                      const BindPose* bind) {
+Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinOptions& options, const BindPose* bind) {
   if (Status s = skeleton.validate(); !s) return make_error("mannequin: " + s.error().message);
   const int n = skeleton.joint_count();
   if (n > kMaxJoints)
@@ -247,17 +253,16 @@ Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinO
   if (bind != nullptr) {
     if (bind->positions_model.size() != static_cast<std::size_t>(n) ||
         bind->rotations_model.size() != static_cast<std::size_t>(n))
-      return make_error("mannequin: the bind pose has " +
-                        std::to_string(bind->positions_model.size()) + " joints, the skeleton " +
-                        std::to_string(n));
+      return make_error("mannequin: the bind pose has " + std::to_string(bind->positions_model.size()) +
+                        " joints, the skeleton " + std::to_string(n));
     mesh.rest_positions_model.assign(bind->positions_model.begin(), bind->positions_model.end());
     mesh.rest_rotations_model.assign(bind->rotations_model.begin(), bind->rotations_model.end());
   } else {
     mesh.rest_positions_model.resize(n);
     mesh.rest_rotations_model.resize(n);
     std::vector<Eigen::Quaternionf> identity(n, Eigen::Quaternionf::Identity());
-    local_to_model(skeleton, PoseView{Eigen::Vector3f::Zero(), identity},
-                   mesh.rest_positions_model, mesh.rest_rotations_model);
+    local_to_model(skeleton, PoseView{Eigen::Vector3f::Zero(), identity}, mesh.rest_positions_model,
+                   mesh.rest_rotations_model);
   }
   float min_y = mesh.rest_positions_model[0].y(), max_y = min_y;
   for (const auto& p : mesh.rest_positions_model) {

@@ -31,7 +31,7 @@ struct MannequinVertex {
 // Its triangles are the last `index_count` indices; the renderer draws them with their height
 // scaled about the upper lip by the pose's mouth_open (mouth_matrix), so the lower lip drops.
 struct MannequinMouth {
-  int joint = -1;                                        // the head joint; -1: no head, no mouth
+  int joint = -1;                                             // the head joint; -1: no head, no mouth
   Eigen::Vector3f upper_lip_model = Eigen::Vector3f::Zero();  // the pivot, bind pose, model space
   Eigen::Vector3f up_model = Eigen::Vector3f::UnitY();        // the head's up, bind pose
   std::uint32_t first_index = 0, index_count = 0;
@@ -40,11 +40,11 @@ struct MannequinMouth {
 
 struct MannequinMesh {
   std::vector<MannequinVertex> vertices;
-  std::vector<std::uint32_t> indices;             // triangles, counter-clockwise seen from outside
+  std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from outside
   // The pose the mesh was built in (the bind pose), per joint, model space.
   std::vector<Eigen::Vector3f> rest_positions_model;
   std::vector<Eigen::Quaternionf> rest_rotations_model;
-  float standing_height_m = 0;                    // feet to crown in the rest pose
+  float standing_height_m = 0;  // feet to crown in the rest pose
   MannequinMouth mouth;
   int triangle_count() const { return static_cast<int>(indices.size() / 3); }
 };
@@ -54,7 +54,7 @@ struct MannequinOptions {
   // outline): about 3k triangles keeps a 1080p frame in budget and the silhouette smooth.
   int torso_segments = 12;  // torso, pelvis, head
   int limb_segments = 8;
-  int small_segments = 6;   // fingers, eyes
+  int small_segments = 6;  // fingers, eyes
 };
 
 // A standing pose to build the mesh in, model space (FK output), one entry per joint. Needed

@@ -71,17 +71,14 @@ out vec4 o_colour;
 void main() { o_colour = v_colour * texture(u_texture, v_uv); }
 )";
 
-std::uint8_t to_byte(float v) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-}
+std::uint8_t to_byte(float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
 
 }  // namespace
 
 Status OverlayBatch::init(int reserve_vertices) {
-  const char* names[kFamilies] = {"overlays (flat)", "overlays (shapes)", "overlays (text)",
-                                  "overlays (image)"};
-  const char* sources[kFamilies] = {kFlatFragmentShader, kShapesFragmentShader,
-                                    kGlyphsFragmentShader, kImageFragmentShader};
+  const char* names[kFamilies] = {"overlays (flat)", "overlays (shapes)", "overlays (text)", "overlays (image)"};
+  const char* sources[kFamilies] = {kFlatFragmentShader, kShapesFragmentShader, kGlyphsFragmentShader,
+                                    kImageFragmentShader};
   for (int f = 0; f < kFamilies; ++f) {
     auto program = build_program(names[f], kVertexShader, sources[f]);
     if (!program) return program.error();
@@ -94,8 +91,8 @@ Status OverlayBatch::init(int reserve_vertices) {
   glBindVertexArray(vao_.create());
   glBindBuffer(GL_ARRAY_BUFFER, buffer_.create());
   buffer_capacity_ = static_cast<std::size_t>(reserve_vertices);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(buffer_capacity_ * sizeof(OverlayVertex)),
-               nullptr, GL_DYNAMIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(buffer_capacity_ * sizeof(OverlayVertex)), nullptr,
+               GL_DYNAMIC_DRAW);
   const GLsizei stride = sizeof(OverlayVertex);
   auto at = [](std::size_t offset) { return reinterpret_cast<const void*>(offset); };
   glEnableVertexAttribArray(0);
@@ -110,14 +107,12 @@ Status OverlayBatch::init(int reserve_vertices) {
   return check_gl("overlays: init");
 }
 
-void OverlayBatch::push(const Eigen::Vector2f& p, Rgba c, const Eigen::Vector2f& uv,
-                        ShapeKind kind, float inner) {
+void OverlayBatch::push(const Eigen::Vector2f& p, Rgba c, const Eigen::Vector2f& uv, ShapeKind kind, float inner) {
   const Family family = kind == ShapeKind::kText     ? kGlyphs
                         : kind == ShapeKind::kPoster ? kImage
                         : kind == ShapeKind::kSolid  ? kFlat
                                                      : kShapes;
-  if (runs_.empty() || runs_.back().family != family)
-    runs_.push_back(Run{family, vertices_.size(), 0});
+  if (runs_.empty() || runs_.back().family != family) runs_.push_back(Run{family, vertices_.size(), 0});
   ++runs_.back().count;
   OverlayVertex v{{p.x(), p.y(), 0.0f},
                   {to_byte(c.r), to_byte(c.g), to_byte(c.b), to_byte(c.a)},
@@ -146,19 +141,19 @@ void OverlayBatch::line(const Eigen::Vector2f& a, const Eigen::Vector2f& b, floa
 
 void OverlayBatch::disc(const Eigen::Vector2f& centre, float radius_m, Rgba c, float inner) {
   const Eigen::Vector2f r(radius_m, radius_m);
-  const std::array<Eigen::Vector2f, 4> p{centre - r, centre + Eigen::Vector2f(radius_m, -radius_m),
-                                         centre + r, centre + Eigen::Vector2f(-radius_m, radius_m)};
-  const std::array<Eigen::Vector2f, 4> uv{Eigen::Vector2f(-1, -1), Eigen::Vector2f(1, -1),
-                                          Eigen::Vector2f(1, 1), Eigen::Vector2f(-1, 1)};
+  const std::array<Eigen::Vector2f, 4> p{centre - r, centre + Eigen::Vector2f(radius_m, -radius_m), centre + r,
+                                         centre + Eigen::Vector2f(-radius_m, radius_m)};
+  const std::array<Eigen::Vector2f, 4> uv{Eigen::Vector2f(-1, -1), Eigen::Vector2f(1, -1), Eigen::Vector2f(1, 1),
+                                          Eigen::Vector2f(-1, 1)};
   for (int i : {0, 1, 2, 0, 2, 3}) push(p[i], c, uv[i], ShapeKind::kDisc, inner);
 }
 
 void OverlayBatch::glow(const Eigen::Vector2f& centre, float radius_m, Rgba c) {
   const Eigen::Vector2f r(radius_m, radius_m);
-  const std::array<Eigen::Vector2f, 4> p{centre - r, centre + Eigen::Vector2f(radius_m, -radius_m),
-                                         centre + r, centre + Eigen::Vector2f(-radius_m, radius_m)};
-  const std::array<Eigen::Vector2f, 4> uv{Eigen::Vector2f(-1, -1), Eigen::Vector2f(1, -1),
-                                          Eigen::Vector2f(1, 1), Eigen::Vector2f(-1, 1)};
+  const std::array<Eigen::Vector2f, 4> p{centre - r, centre + Eigen::Vector2f(radius_m, -radius_m), centre + r,
+                                         centre + Eigen::Vector2f(-radius_m, radius_m)};
+  const std::array<Eigen::Vector2f, 4> uv{Eigen::Vector2f(-1, -1), Eigen::Vector2f(1, -1), Eigen::Vector2f(1, 1),
+                                          Eigen::Vector2f(-1, 1)};
   for (int i : {0, 1, 2, 0, 2, 3}) push(p[i], c, uv[i], ShapeKind::kGlow, 0);
 }
 
@@ -174,18 +169,17 @@ Status OverlayBatch::upload() {
   glBindBuffer(GL_ARRAY_BUFFER, buffer_.id());
   if (vertices_.size() > buffer_capacity_) {  // grows rarely; not on a steady frame
     buffer_capacity_ = vertices_.capacity();
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(buffer_capacity_ * sizeof(OverlayVertex)),
-                 nullptr, GL_DYNAMIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(buffer_capacity_ * sizeof(OverlayVertex)), nullptr,
+                 GL_DYNAMIC_DRAW);
   }
   if (!vertices_.empty())
-    glBufferSubData(GL_ARRAY_BUFFER, 0,
-                    static_cast<GLsizeiptr>(vertices_.size() * sizeof(OverlayVertex)),
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(vertices_.size() * sizeof(OverlayVertex)),
                     vertices_.data());
   return check_gl("overlays: upload");
 }
 
-Status OverlayBatch::draw(std::size_t first, std::size_t count,
-                          const std::array<float, 16>& wall_to_clip, GLuint atlas, GLuint poster) {
+Status OverlayBatch::draw(std::size_t first, std::size_t count, const std::array<float, 16>& wall_to_clip, GLuint atlas,
+                          GLuint poster) {
   if (count == 0) return {};
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);

@@ -2,8 +2,8 @@
 // the test pattern) as one stream of triangles in world metres, uploaded once per frame. Each
 // vertex carries its colour and a shape kind: solid fills (panels) have a shader that only
 // passes the colour through; anti-aliased lines, discs/rings and the soft glow share one
-// texture-free shader; text (glyph atlas coverage) and the poster have their own. The stream is cut into runs of one shader, drawn in the order
-// they were appended. (One shader with a branch per kind was 5x slower on llvmpipe, which
+// texture-free shader; text (glyph atlas coverage) and the poster have their own. The stream is cut into runs of one
+// shader, drawn in the order they were appended. (One shader with a branch per kind was 5x slower on llvmpipe, which
 // evaluates both sides of a branch: every panel pixel paid for two trilinear texture fetches.)
 // Capacity is reserved up front; a frame that stays inside it does not allocate.
 #pragma once
@@ -27,10 +27,10 @@ struct Rgba {
 enum class ShapeKind : std::uint8_t { kSolid = 0, kText = 1, kDisc = 2, kGlow = 3, kPoster = 4, kLine = 5 };
 
 struct OverlayVertex {
-  float position[3];   // world metres (z = 0 on the wall)
+  float position[3];  // world metres (z = 0 on the wall)
   std::uint8_t colour[4];
-  float uv[2];         // shape coordinates (disc/glow: -1..1; line: v across; text/poster: tex)
-  float param[2];      // kind, inner radius (rings) as a fraction of the outer
+  float uv[2];     // shape coordinates (disc/glow: -1..1; line: v across; text/poster: tex)
+  float param[2];  // kind, inner radius (rings) as a fraction of the outer
 };
 
 class OverlayBatch {
@@ -44,8 +44,7 @@ class OverlayBatch {
   std::size_t size() const { return vertices_.size(); }
 
   // Shapes, all in wall metres (z = 0) unless a z is given.
-  void quad(const std::array<Eigen::Vector2f, 4>& corners, Rgba colour,
-            ShapeKind kind = ShapeKind::kSolid,
+  void quad(const std::array<Eigen::Vector2f, 4>& corners, Rgba colour, ShapeKind kind = ShapeKind::kSolid,
             const std::array<Eigen::Vector2f, 4>& uv = {Eigen::Vector2f(0, 0), Eigen::Vector2f(1, 0),
                                                         Eigen::Vector2f(1, 1), Eigen::Vector2f(0, 1)});
   void rect(const Eigen::Vector2f& min, const Eigen::Vector2f& max, Rgba colour);
@@ -57,8 +56,8 @@ class OverlayBatch {
 
   // Uploads the stream once per frame, then draws [first, first + count) with blending.
   Status upload();
-  Status draw(std::size_t first, std::size_t count, const std::array<float, 16>& wall_to_clip,
-              GLuint atlas_texture, GLuint poster_texture);
+  Status draw(std::size_t first, std::size_t count, const std::array<float, 16>& wall_to_clip, GLuint atlas_texture,
+              GLuint poster_texture);
 
  private:
   enum Family : std::uint8_t { kFlat, kShapes, kGlyphs, kImage, kFamilies };

@@ -51,7 +51,7 @@ struct OverlayScene {
   RouteLeg current_leg;
   GlowSpot glow;
   std::span<const Marker> markers;
-  DestinationList list;                          // drawn when items is not empty
+  DestinationList list;  // drawn when items is not empty
   Subtitles subtitles;
 };
 
@@ -87,9 +87,9 @@ struct OverlayStyle {
 Eigen::Vector2f polyline_point_at(std::span<const Eigen::Vector3f> polyline, float fraction);
 
 // Under the character: route, leg, markers, glow. Over the character: list and subtitles.
-void draw_route_layer(OverlayBatch& batch, TextRenderer& text, const OverlayScene& scene,
-                      const OverlayLayout& layout, const OverlayStyle& style);
-void draw_ui_layer(OverlayBatch& batch, TextRenderer& text, const OverlayScene& scene,
-                   const OverlayLayout& layout, const OverlayStyle& style);
+void draw_route_layer(OverlayBatch& batch, TextRenderer& text, const OverlayScene& scene, const OverlayLayout& layout,
+                      const OverlayStyle& style);
+void draw_ui_layer(OverlayBatch& batch, TextRenderer& text, const OverlayScene& scene, const OverlayLayout& layout,
+                   const OverlayStyle& style);
 
 }  // namespace kiosk::render

@@ -9,20 +9,16 @@ namespace {
 
 const char* kCornerNames[4] = {"lower-left", "lower-right", "upper-right", "upper-left"};
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 std::string corner(int i) { return std::to_string(i) + " (" + kCornerNames[i] + ")"; }
 
 Status check_corner_quad(const std::array<Eigen::Vector2d, 4>& p) {
   for (int i = 0; i < 4; ++i) {
-    if (!p[i].allFinite())
-      return make_error("calibration: board corner " + corner(i) + " is not a finite number");
+    if (!p[i].allFinite()) return make_error("calibration: board corner " + corner(i) + " is not a finite number");
     for (int j = i + 1; j < 4; ++j)
       if ((p[i] - p[j]).norm() < 1.0)
-        return make_error("calibration: board corners " + corner(i) + " and " + corner(j) +
-                          " fall on the same pixel");
+        return make_error("calibration: board corners " + corner(i) + " and " + corner(j) + " fall on the same pixel");
   }
   // Every triple of corners must span a triangle (no three on a line) ...
   for (int skip = 0; skip < 4; ++skip) {
@@ -32,8 +28,8 @@ Status check_corner_quad(const std::array<Eigen::Vector2d, 4>& p) {
     const double area2 = std::abs(cross2(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]));
     const double scale = std::max({(p[t[1]] - p[t[0]]).norm(), (p[t[2]] - p[t[0]]).norm(), 1.0});
     if (area2 < 1e-3 * scale * scale)
-      return make_error("calibration: board corners " + corner(t[0]) + ", " + corner(t[1]) +
-                        " and " + corner(t[2]) + " lie on one line (degenerate)");
+      return make_error("calibration: board corners " + corner(t[0]) + ", " + corner(t[1]) + " and " + corner(t[2]) +
+                        " lie on one line (degenerate)");
   }
   // ... and the quad must be convex with the corners in order around it.
   double sign = 0;
@@ -41,9 +37,10 @@ Status check_corner_quad(const std::array<Eigen::Vector2d, 4>& p) {
     const double turn = cross2(p[(i + 1) % 4] - p[i], p[(i + 2) % 4] - p[(i + 1) % 4]);
     if (sign == 0) sign = turn;
     if (turn * sign <= 0)
-      return make_error("calibration: board corners do not form a convex quad in the order "
-                        "lower-left, lower-right, upper-right, upper-left (check corner " +
-                        corner((i + 1) % 4) + ")");
+      return make_error(
+          "calibration: board corners do not form a convex quad in the order "
+          "lower-left, lower-right, upper-right, upper-left (check corner " +
+          corner((i + 1) % 4) + ")");
   }
   return {};
 }
@@ -52,8 +49,7 @@ Status check_corner_quad(const std::array<Eigen::Vector2d, 4>& p) {
 
 std::array<Eigen::Vector2d, 4> BoardGeometry::corners_wall_m() const {
   const Eigen::Vector2d& o = lower_left_wall_m;
-  return {o, o + Eigen::Vector2d(width_m, 0), o + Eigen::Vector2d(width_m, height_m),
-          o + Eigen::Vector2d(0, height_m)};
+  return {o, o + Eigen::Vector2d(width_m, 0), o + Eigen::Vector2d(width_m, height_m), o + Eigen::Vector2d(0, height_m)};
 }
 
 Eigen::Vector2d Homography::to_px(const Eigen::Vector2d& wall_m) const {
@@ -64,8 +60,7 @@ Eigen::Vector2d Homography::to_wall(const Eigen::Vector2d& px) const {
   return (wall_to_px.inverse() * px.homogeneous()).hnormalized();
 }
 
-std::array<float, 16> Homography::wall_to_clip(int width_px, int height_px,
-                                               float depth_scale) const {
+std::array<float, 16> Homography::wall_to_clip(int width_px, int height_px, float depth_scale) const {
   Eigen::Matrix3d to_ndc;
   to_ndc << 2.0 / width_px, 0, -1, 0, -2.0 / height_px, 1, 0, 0, 1;
   const Eigen::Matrix3d h = to_ndc * wall_to_px;
@@ -91,11 +86,10 @@ bool Homography::mirrored() const {
   return wall_to_px.determinant() > 0;
 }
 
-Result<Homography> solve_board_homography(const BoardGeometry& board,
-                                          const ProjectorCalibration& calibration) {
+Result<Homography> solve_board_homography(const BoardGeometry& board, const ProjectorCalibration& calibration) {
   if (calibration.width_px <= 0 || calibration.height_px <= 0)
-    return make_error("calibration: projector image size " + std::to_string(calibration.width_px) +
-                      "x" + std::to_string(calibration.height_px) + " is not positive");
+    return make_error("calibration: projector image size " + std::to_string(calibration.width_px) + "x" +
+                      std::to_string(calibration.height_px) + " is not positive");
   if (!(board.width_m > 0 && board.height_m > 0) || !board.lower_left_wall_m.allFinite())
     return make_error("calibration: board size must be positive and finite");
   if (Status s = check_corner_quad(calibration.board_corners_px); !s) return s.error();
@@ -129,10 +123,8 @@ Result<Homography> solve_board_homography(const BoardGeometry& board,
   return out;
 }
 
-ProjectorCalibration framing_calibration(const BoardGeometry& board,
-                                         const Eigen::Vector2d& stage_min_wall_m,
-                                         const Eigen::Vector2d& stage_max_wall_m, int width_px,
-                                         int height_px) {
+ProjectorCalibration framing_calibration(const BoardGeometry& board, const Eigen::Vector2d& stage_min_wall_m,
+                                         const Eigen::Vector2d& stage_max_wall_m, int width_px, int height_px) {
   const Eigen::Vector2d extent = stage_max_wall_m - stage_min_wall_m;
   const double px_per_m = std::min(width_px / extent.x(), height_px / extent.y());
   const Eigen::Vector2d centre = (stage_min_wall_m + stage_max_wall_m) / 2;
@@ -147,8 +139,7 @@ ProjectorCalibration framing_calibration(const BoardGeometry& board,
   return c;
 }
 
-ProjectorCalibration default_stage_calibration(const BoardGeometry& board, int width_px,
-                                               int height_px) {
+ProjectorCalibration default_stage_calibration(const BoardGeometry& board, int width_px, int height_px) {
   const Eigen::Vector2d min(board.lower_left_wall_m.x() - 1.18, 0.0);
   const Eigen::Vector2d max(board.lower_left_wall_m.x() + board.width_m + 1.18,
                             board.lower_left_wall_m.y() + board.height_m + 0.2);

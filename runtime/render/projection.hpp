@@ -45,20 +45,16 @@ struct Homography {
 // Solves the homography from 4 point pairs. Refuses, naming the problem: non-finite
 // coordinates, an image size <= 0, two corners closer than 1 px, three corners on a line, a
 // self-intersecting or non-convex corner quad (corners out of order), or a board of zero size.
-Result<Homography> solve_board_homography(const BoardGeometry& board,
-                                          const ProjectorCalibration& calibration);
+Result<Homography> solve_board_homography(const BoardGeometry& board, const ProjectorCalibration& calibration);
 
 // A calibration that frames the wall rectangle [min, max] (metres) into the whole image,
 // centred, keeping metres square: what a perfectly aligned projector would see. Used by tests,
 // the preview tool and as the starting point of a calibration session.
-ProjectorCalibration framing_calibration(const BoardGeometry& board,
-                                         const Eigen::Vector2d& stage_min_wall_m,
-                                         const Eigen::Vector2d& stage_max_wall_m, int width_px,
-                                         int height_px);
+ProjectorCalibration framing_calibration(const BoardGeometry& board, const Eigen::Vector2d& stage_min_wall_m,
+                                         const Eigen::Vector2d& stage_max_wall_m, int width_px, int height_px);
 
 // The default stage: the board, the guide standing life-size to its right, feet on the floor,
 // the destination list to its left (x -1.18..2.38 m, y 0..2 m for a 16:9 image).
-ProjectorCalibration default_stage_calibration(const BoardGeometry& board, int width_px,
-                                               int height_px);
+ProjectorCalibration default_stage_calibration(const BoardGeometry& board, int width_px, int height_px);
 
 }  // namespace kiosk::render

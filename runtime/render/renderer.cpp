@@ -4,16 +4,14 @@
 
 namespace kiosk::render {
 
-Result<std::unique_ptr<Renderer>> Renderer::create(const Skeleton& skeleton,
-                                                   const RendererConfig& config,
+Result<std::unique_ptr<Renderer>> Renderer::create(const Skeleton& skeleton, const RendererConfig& config,
                                                    const BindPose* bind) {
   std::unique_ptr<Renderer> r(new Renderer());
   if (Status s = r->init(skeleton, config, bind); !s) return s.error();
   return r;
 }
 
-Status Renderer::init(const Skeleton& skeleton, const RendererConfig& config,
-                      const BindPose* bind) {
+Status Renderer::init(const Skeleton& skeleton, const RendererConfig& config, const BindPose* bind) {
   config_ = config;
   auto h = solve_board_homography(config.board, config.calibration);
   if (!h) return h.error();
@@ -44,8 +42,7 @@ Status Renderer::set_poster(std::span<const std::uint8_t> rgba, int width_px, in
 void Renderer::prepare_text(std::string_view utf8) { text_->prepare(utf8, 1.0f); }
 
 Status Renderer::render(const RenderFrame& frame, const RenderTarget& target) {
-  if (target.width_px <= 0 || target.height_px <= 0)
-    return make_error("render: target size must be positive");
+  if (target.width_px <= 0 || target.height_px <= 0) return make_error("render: target size must be positive");
   const ProjectorCalibration& cal = config_.calibration;
   const auto wall_to_clip = homography_.wall_to_clip(cal.width_px, cal.height_px);
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
@@ -68,16 +65,12 @@ Status Renderer::render(const RenderFrame& frame, const RenderTarget& target) {
   draw_ui_layer(batch_, *text_, frame.overlays, config_.layout, config_.overlay_style);
   if (Status s = text_->upload(); !s) return s;
   if (Status s = batch_.upload(); !s) return s;
-  if (Status s = batch_.draw(0, under, wall_to_clip, text_->texture(), poster_.texture()); !s)
-    return s;
+  if (Status s = batch_.draw(0, under, wall_to_clip, text_->texture(), poster_.texture()); !s) return s;
   if (frame.character != nullptr) {
-    if (Status s = character_.draw(*frame.character, wall_to_clip, homography_.mirrored(),
-                                   config_.character);
-        !s)
+    if (Status s = character_.draw(*frame.character, wall_to_clip, homography_.mirrored(), config_.character); !s)
       return s;
   }
-  return batch_.draw(under, batch_.size() - under, wall_to_clip, text_->texture(),
-                     poster_.texture());
+  return batch_.draw(under, batch_.size() - under, wall_to_clip, text_->texture(), poster_.texture());
 }
 
 }  // namespace kiosk::render

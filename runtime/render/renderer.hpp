@@ -59,8 +59,7 @@ struct RenderTarget {
 class Renderer {
  public:
   // `bind`: a standing pose to build the mannequin in when the skeleton's rest pose is not one.
-  static Result<std::unique_ptr<Renderer>> create(const Skeleton& skeleton,
-                                                  const RendererConfig& config,
+  static Result<std::unique_ptr<Renderer>> create(const Skeleton& skeleton, const RendererConfig& config,
                                                   const BindPose* bind = nullptr);
 
   Status render(const RenderFrame& frame, const RenderTarget& target);

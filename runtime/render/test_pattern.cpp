@@ -17,8 +17,8 @@ void registration_mark(OverlayBatch& batch, const Eigen::Vector2f& c, Rgba colou
 
 }  // namespace
 
-void draw_test_pattern(OverlayBatch& batch, TextRenderer& text, const BoardGeometry& board,
-                       const Homography& h, int width_px, int height_px) {
+void draw_test_pattern(OverlayBatch& batch, TextRenderer& text, const BoardGeometry& board, const Homography& h,
+                       int width_px, int height_px) {
   const Rgba white{1, 1, 1, 1}, grid{0.35f, 0.75f, 1.0f, 0.55f}, cover{1.0f, 0.4f, 0.8f, 1.0f};
   const auto corners = board.corners_wall_m();
   const Eigen::Vector2f lo = corners[0].cast<float>(), hi = corners[2].cast<float>();
@@ -36,17 +36,14 @@ void draw_test_pattern(OverlayBatch& batch, TextRenderer& text, const BoardGeome
     const Eigen::Vector2f c = corners[i].cast<float>();
     registration_mark(batch, c, white);
     const Eigen::Vector2f inward = (centre - c).cwiseSign() * 0.075f;
-    text.draw(batch, kLabels[i], c + inward - Eigen::Vector2f(0, 0.015f), 0.04f,
-              TextAlign::kCentre, white);
+    text.draw(batch, kLabels[i], c + inward - Eigen::Vector2f(0, 0.015f), 0.04f, TextAlign::kCentre, white);
   }
   // The projector's own frame, inset by 4 px so that it stays visible.
-  const Eigen::Vector2d px[4] = {{4, height_px - 4.0}, {width_px - 4.0, height_px - 4.0},
-                                 {width_px - 4.0, 4}, {4, 4}};
+  const Eigen::Vector2d px[4] = {{4, height_px - 4.0}, {width_px - 4.0, height_px - 4.0}, {width_px - 4.0, 4}, {4, 4}};
   for (int i = 0; i < 4; ++i)
-    batch.line(h.to_wall(px[i]).cast<float>(), h.to_wall(px[(i + 1) % 4]).cast<float>(), 0.006f,
-               cover);
-  text.draw(batch, "test pattern / テストパターン", Eigen::Vector2f(centre.x(), lo.y() - 0.12f),
-            0.05f, TextAlign::kCentre, white);
+    batch.line(h.to_wall(px[i]).cast<float>(), h.to_wall(px[(i + 1) % 4]).cast<float>(), 0.006f, cover);
+  text.draw(batch, "test pattern / テストパターン", Eigen::Vector2f(centre.x(), lo.y() - 0.12f), 0.05f,
+            TextAlign::kCentre, white);
 }
 
 }  // namespace kiosk::render

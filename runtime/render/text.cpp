@@ -22,8 +22,8 @@ constexpr int kMipLevels = 6;  // 1024 .. 32: enough for text a few pixels high
 // Uploads the atlas and its mip levels as RGBA8 (white, coverage in alpha), box-filtered on
 // the CPU. Why not R8 and glGenerateMipmap: llvmpipe compiles a blit shader per context for
 // glGenerateMipmap (about 100 ms of setup), and samples RGBA8 much faster than R8.
-void upload_levels(const std::vector<std::uint8_t>& atlas, std::vector<std::uint8_t>& scratch,
-                   bool allocate, int levels) {
+void upload_levels(const std::vector<std::uint8_t>& atlas, std::vector<std::uint8_t>& scratch, bool allocate,
+                   int levels) {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   if (allocate) glTexStorage2D(GL_TEXTURE_2D, levels, GL_RGBA8, kAtlasSize, kAtlasSize);
   std::vector<std::uint8_t> level(atlas);  // coverage of the current level
@@ -34,8 +34,7 @@ void upload_levels(const std::vector<std::uint8_t>& atlas, std::vector<std::uint
       for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
           const std::uint8_t* p = level.data() + (2 * y) * from + 2 * x;
-          level[y * size + x] =
-              static_cast<std::uint8_t>((p[0] + p[1] + p[from] + p[from + 1] + 2) / 4);
+          level[y * size + x] = static_cast<std::uint8_t>((p[0] + p[1] + p[from] + p[from + 1] + 2) / 4);
         }
     }
     for (int i = 0; i < size * size; ++i) {
@@ -81,8 +80,7 @@ struct TextRenderer::Impl {
 const AtlasGlyph& TextRenderer::Impl::glyph(std::uint32_t id) {
   if (auto it = glyphs.find(id); it != glyphs.end()) return it->second;
   AtlasGlyph g;
-  if (FT_Load_Glyph(face, id, FT_LOAD_DEFAULT) == 0 &&
-      FT_Render_Glyph(face->glyph, FT_RENDER_MODE_NORMAL) == 0) {
+  if (FT_Load_Glyph(face, id, FT_LOAD_DEFAULT) == 0 && FT_Render_Glyph(face->glyph, FT_RENDER_MODE_NORMAL) == 0) {
     const FT_Bitmap& bm = face->glyph->bitmap;
     g.width = static_cast<int>(bm.width);
     g.height = static_cast<int>(bm.rows);
@@ -99,8 +97,7 @@ const AtlasGlyph& TextRenderer::Impl::glyph(std::uint32_t id) {
       g.x = shelf_x;
       g.y = shelf_y;
       for (int row = 0; row < g.height; ++row)
-        std::copy_n(bm.buffer + row * bm.pitch, g.width,
-                    atlas.data() + (g.y + row) * kAtlasSize + g.x);
+        std::copy_n(bm.buffer + row * bm.pitch, g.width, atlas.data() + (g.y + row) * kAtlasSize + g.x);
       shelf_x += g.width + kPadding;
       shelf_height = std::max(shelf_height, g.height);
       dirty = true;
@@ -111,8 +108,7 @@ const AtlasGlyph& TextRenderer::Impl::glyph(std::uint32_t id) {
 
 unsigned TextRenderer::Impl::shape(std::string_view utf8) {
   hb_buffer_clear_contents(buffer);
-  hb_buffer_add_utf8(buffer, utf8.data(), static_cast<int>(utf8.size()), 0,
-                     static_cast<int>(utf8.size()));
+  hb_buffer_add_utf8(buffer, utf8.data(), static_cast<int>(utf8.size()), 0, static_cast<int>(utf8.size()));
   hb_buffer_guess_segment_properties(buffer);
   hb_shape(font, buffer, nullptr, 0);
   return hb_buffer_get_length(buffer);
@@ -121,20 +117,18 @@ unsigned TextRenderer::Impl::shape(std::string_view utf8) {
 TextRenderer::TextRenderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 TextRenderer::~TextRenderer() = default;
 
-Result<std::unique_ptr<TextRenderer>> TextRenderer::open(const std::string& font_path,
-                                                         int face_index, int pixel_size) {
+Result<std::unique_ptr<TextRenderer>> TextRenderer::open(const std::string& font_path, int face_index, int pixel_size) {
   auto impl = std::make_unique<Impl>();
   impl->pixel_size = pixel_size;
   if (FT_Init_FreeType(&impl->library) != 0) return make_error("text: FT_Init_FreeType failed");
   if (FT_New_Face(impl->library, font_path.c_str(), face_index, &impl->face) != 0)
-    return make_error("text: " + font_path + ": FreeType cannot open face " +
-                      std::to_string(face_index) + " (is fonts-noto-cjk installed?)");
+    return make_error("text: " + font_path + ": FreeType cannot open face " + std::to_string(face_index) +
+                      " (is fonts-noto-cjk installed?)");
   if (FT_Set_Pixel_Sizes(impl->face, 0, static_cast<FT_UInt>(pixel_size)) != 0)
     return make_error("text: " + font_path + ": FT_Set_Pixel_Sizes failed");
   impl->font = hb_ft_font_create_referenced(impl->face);
   impl->buffer = hb_buffer_create();
-  if (!hb_buffer_allocation_successful(impl->buffer))
-    return make_error("text: hb_buffer_create failed");
+  if (!hb_buffer_allocation_successful(impl->buffer)) return make_error("text: hb_buffer_create failed");
   hb_buffer_pre_allocate(impl->buffer, 256);
   impl->glyphs.reserve(512);
   glBindTexture(GL_TEXTURE_2D, impl->texture.create());
@@ -164,16 +158,15 @@ TextMetrics TextRenderer::prepare(std::string_view utf8, float em_m) {
   return m;
 }
 
-TextMetrics TextRenderer::draw(OverlayBatch& batch, std::string_view utf8,
-                               const Eigen::Vector2f& baseline, float em_m, TextAlign align,
-                               Rgba colour) {
+TextMetrics TextRenderer::draw(OverlayBatch& batch, std::string_view utf8, const Eigen::Vector2f& baseline, float em_m,
+                               TextAlign align, Rgba colour) {
   const TextMetrics m = prepare(utf8, em_m);  // leaves the shaped glyphs in the buffer
   const unsigned n = hb_buffer_get_length(impl_->buffer);
   hb_glyph_info_t* info = hb_buffer_get_glyph_infos(impl_->buffer, nullptr);
   hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(impl_->buffer, nullptr);
   const float px = em_m / impl_->pixel_size;  // metres per atlas pixel
   const float unit = px / 64.0f;              // metres per 26.6 unit
-  float pen_x = baseline.x() - (align == TextAlign::kCentre ? 0.5f * m.width_m
+  float pen_x = baseline.x() - (align == TextAlign::kCentre  ? 0.5f * m.width_m
                                 : align == TextAlign::kRight ? m.width_m
                                                              : 0.0f);
   float pen_y = baseline.y();
@@ -186,11 +179,9 @@ TextMetrics TextRenderer::draw(OverlayBatch& batch, std::string_view utf8,
       const float x1 = x0 + g.width * px, y0 = y1 - g.height * px;
       const float u0 = g.x * inv, u1 = (g.x + g.width) * inv;
       const float v0 = g.y * inv, v1 = (g.y + g.height) * inv;
-      batch.quad({Eigen::Vector2f(x0, y0), Eigen::Vector2f(x1, y0), Eigen::Vector2f(x1, y1),
-                  Eigen::Vector2f(x0, y1)},
+      batch.quad({Eigen::Vector2f(x0, y0), Eigen::Vector2f(x1, y0), Eigen::Vector2f(x1, y1), Eigen::Vector2f(x0, y1)},
                  colour, ShapeKind::kText,
-                 {Eigen::Vector2f(u0, v1), Eigen::Vector2f(u1, v1), Eigen::Vector2f(u1, v0),
-                  Eigen::Vector2f(u0, v0)});
+                 {Eigen::Vector2f(u0, v1), Eigen::Vector2f(u1, v1), Eigen::Vector2f(u1, v0), Eigen::Vector2f(u0, v0)});
     }
     pen_x += pos[i].x_advance * unit;
     pen_y += pos[i].y_advance * unit;

@@ -24,7 +24,7 @@ inline constexpr const char* kDefaultFontPath = "/usr/share/fonts/opentype/noto/
 enum class TextAlign { kLeft, kCentre, kRight };
 
 struct TextMetrics {
-  float width_m = 0;       // advance width of the whole string
+  float width_m = 0;  // advance width of the whole string
   int glyph_count = 0;
   int missing_glyphs = 0;  // glyphs the font does not have (drawn as .notdef boxes)
 };
@@ -40,8 +40,8 @@ class TextRenderer {
 
   // Lays out one line with its baseline starting at (aligned to) `baseline_wall_m`, glyphs
   // em_m metres per em, and appends the quads to `batch`.
-  TextMetrics draw(OverlayBatch& batch, std::string_view utf8, const Eigen::Vector2f& baseline_wall_m,
-                   float em_m, TextAlign align, Rgba colour);
+  TextMetrics draw(OverlayBatch& batch, std::string_view utf8, const Eigen::Vector2f& baseline_wall_m, float em_m,
+                   TextAlign align, Rgba colour);
   // Shapes and measures without drawing; rasterises any new glyphs into the atlas.
   TextMetrics prepare(std::string_view utf8, float em_m);
 

@@ -11,8 +11,7 @@ PoseView Clip::pose(int frame) const {
   assert(frame >= 0 && frame < frame_count());
   const auto joints = static_cast<std::size_t>(skeleton.joint_count());
   const auto f = static_cast<std::size_t>(frame);
-  return PoseView{root_positions[f],
-                  std::span<const Eigen::Quaternionf>(local_rotations).subspan(f * joints, joints)};
+  return PoseView{root_positions[f], std::span<const Eigen::Quaternionf>(local_rotations).subspan(f * joints, joints)};
 }
 
 namespace {

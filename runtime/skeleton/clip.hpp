@@ -13,8 +13,8 @@ namespace kiosk {
 struct Clip {
   Skeleton skeleton;
   double fps = 30.0;
-  std::vector<Eigen::Vector3f> root_positions;        // metres, one per frame
-  std::vector<Eigen::Quaternionf> local_rotations;    // frame-major: frame * joint_count + joint
+  std::vector<Eigen::Vector3f> root_positions;      // metres, one per frame
+  std::vector<Eigen::Quaternionf> local_rotations;  // frame-major: frame * joint_count + joint
 
   int frame_count() const { return static_cast<int>(root_positions.size()); }
   double duration_s() const { return frame_count() > 1 ? (frame_count() - 1) / fps : 0.0; }

@@ -17,17 +17,16 @@ std::optional<int> Skeleton::find(std::string_view name) const {
 namespace {
 
 Error joint_error(const Skeleton& s, int joint, const std::string& what) {
-  return make_error("skeleton: joint " + std::to_string(joint) + " '" +
-                    s.names[static_cast<std::size_t>(joint)] + "': " + what);
+  return make_error("skeleton: joint " + std::to_string(joint) + " '" + s.names[static_cast<std::size_t>(joint)] +
+                    "': " + what);
 }
 
 Status check_sizes(const Skeleton& s) {
   const std::size_t n = s.names.size();
   if (n == 0) return make_error("skeleton: no joints");
   if (s.parents.size() != n || s.rest_offsets.size() != n || s.is_end_site.size() != n) {
-    return make_error("skeleton: sizes disagree: " + std::to_string(n) + " names, " +
-                      std::to_string(s.parents.size()) + " parents, " +
-                      std::to_string(s.rest_offsets.size()) + " rest offsets, " +
+    return make_error("skeleton: sizes disagree: " + std::to_string(n) + " names, " + std::to_string(s.parents.size()) +
+                      " parents, " + std::to_string(s.rest_offsets.size()) + " rest offsets, " +
                       std::to_string(s.is_end_site.size()) + " end-site flags");
   }
   return {};
@@ -59,8 +58,7 @@ Status Skeleton::validate() const {
 // Parents precede children, so one forward pass suffices. The root's model transform is the
 // pose's root position and rotation (its rest offset is already part of root_position); every
 // other joint sits at its rest offset in its parent's frame.
-void local_to_model(const Skeleton& skeleton, const PoseView& pose,
-                    std::span<Eigen::Vector3f> out_positions,
+void local_to_model(const Skeleton& skeleton, const PoseView& pose, std::span<Eigen::Vector3f> out_positions,
                     std::span<Eigen::Quaternionf> out_rotations) {
   const auto n = static_cast<std::size_t>(skeleton.joint_count());
   assert(pose.local_rotations.size() >= n);

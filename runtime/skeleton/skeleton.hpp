@@ -40,8 +40,7 @@ struct PoseView {
 
 // Forward kinematics, local -> model space, without allocating: out_positions and
 // out_rotations must have joint_count() elements each.
-void local_to_model(const Skeleton& skeleton, const PoseView& pose,
-                    std::span<Eigen::Vector3f> out_positions,
+void local_to_model(const Skeleton& skeleton, const PoseView& pose, std::span<Eigen::Vector3f> out_positions,
                     std::span<Eigen::Quaternionf> out_rotations);
 
 }  // namespace kiosk

@@ -43,8 +43,8 @@ bool speakable(Builder& b, const std::string& word, const std::string& id) {
   auto phones = pronunciation_from_pieces(word, b.lookup, &pieces);
   if (!phones) return false;
   b.grammar.added_words.push_back({word, *phones});
-  b.grammar.warnings.push_back("destination '" + id + "': '" + word +
-                               "' is not in the dictionary; pronounced as " + pieces);
+  b.grammar.warnings.push_back("destination '" + id + "': '" + word + "' is not in the dictionary; pronounced as " +
+                               pieces);
   b.known_words.insert(word);
   return true;
 }
@@ -56,7 +56,8 @@ void add_destination(Builder& b, const DestinationSpeech& d, std::int32_t index)
     bool ok = true;
     for (const std::string& w : words) {
       if (speakable(b, w, d.id)) continue;
-      b.grammar.warnings.push_back("destination '" + d.id + "': '" + text + "' skipped: no pronunciation for '" + w + "'");
+      b.grammar.warnings.push_back("destination '" + d.id + "': '" + text + "' skipped: no pronunciation for '" + w +
+                                   "'");
       ok = false;
       break;
     }
@@ -66,7 +67,8 @@ void add_destination(Builder& b, const DestinationSpeech& d, std::int32_t index)
     if (same == b.grammar.phrases.end()) {
       b.grammar.phrases.push_back({std::move(words), index});
     } else if (same->destination != index) {
-      b.grammar.warnings.push_back("destination '" + d.id + "': '" + text + "' skipped: it names another destination too");
+      b.grammar.warnings.push_back("destination '" + d.id + "': '" + text +
+                                   "' skipped: it names another destination too");
     }
   }
 }
@@ -139,9 +141,7 @@ std::string weight_text(double w) {
   return text;
 }
 
-std::vector<std::string> to_strings(std::span<const std::string_view> words) {
-  return {words.begin(), words.end()};
-}
+std::vector<std::string> to_strings(std::span<const std::string_view> words) { return {words.begin(), words.end()}; }
 
 std::string jsgf_text(Builder& b, const GrammarOptions& options) {
   std::vector<std::string> names;
@@ -161,8 +161,8 @@ std::string jsgf_text(Builder& b, const GrammarOptions& options) {
   // around something that is no destination ("where is my phone") then names nothing.
   const bool slot = !fillers.empty() && options.garbage_in_destination_slot;
   const std::string opener = options.openers ? "[<opener>] " : "";
-  text += "<request> = " + opener + "[please] [<prefix>] [the] " + (slot ? "(<destination> | <garbage>)" : "<destination>") +
-          " [<suffix>];\n";
+  text += "<request> = " + opener + "[please] [<prefix>] [the] " +
+          (slot ? "(<destination> | <garbage>)" : "<destination>") + " [<suffix>];\n";
   if (options.openers) text += "<opener> = " + alternatives(to_strings(request_openers())) + ";\n";
   text += "<prefix> = " + alternatives(to_strings(carrier_prefixes())) + ";\n";
   text += "<suffix> = " + alternatives(to_strings(carrier_suffixes())) + ";\n";
@@ -248,15 +248,17 @@ Result<Grammar> build_grammar(std::span<const DestinationSpeech> destinations, c
   Builder b{lookup, {}, {}};
   for (std::size_t i = 0; i < destinations.size(); ++i) add_destination(b, destinations[i], std::int32_t(i));
   if (b.grammar.phrases.empty()) return make_error("grammar: no destination has a phrase the dictionary can say");
-  std::stable_sort(b.grammar.phrases.begin(), b.grammar.phrases.end(),
-                   [](const DestinationPhrase& x, const DestinationPhrase& y) { return x.words.size() > y.words.size(); });
+  std::stable_sort(
+      b.grammar.phrases.begin(), b.grammar.phrases.end(),
+      [](const DestinationPhrase& x, const DestinationPhrase& y) { return x.words.size() > y.words.size(); });
   if (options.vowel_variants) add_vowel_variants(b);
   b.grammar.jsgf = jsgf_text(b, options);
   std::set<std::string> request_words;
   for (const DestinationPhrase& p : b.grammar.phrases) request_words.insert(p.words.begin(), p.words.end());
   for (auto list : {request_openers(), carrier_prefixes(), carrier_suffixes()})
     for (std::string_view carrier : list)
-      for (const std::string& w : split_at_spaces(std::string(carrier))) request_words.insert(w);  // as in the JSGF: "i'd"
+      for (const std::string& w : split_at_spaces(std::string(carrier)))
+        request_words.insert(w);  // as in the JSGF: "i'd"
   request_words.insert({"please", "the"});
   for (const std::string& w : b.garbage_alternatives)
     if (!request_words.count(w)) b.grammar.garbage_words.push_back(w);

@@ -49,7 +49,7 @@ struct GrammarOptions {
   // JSGF weight of every garbage word (a probability-like cost per word or phone of the loop):
   // higher rejects more, and takes more in-grammar requests with it.
   bool garbage_in_destination_slot = true;  // "(<destination> | <garbage>)" after the carrier
-  double garbage_weight = 1e-8;  // tuned on the "tune" split (README)
+  double garbage_weight = 1e-8;             // tuned on the "tune" split (README)
   // Alternate pronunciations of destination words, generated from the dictionary's own by
   // general vowel rules (vowel_variants()): a one-word phrase of one syllable ("gym", "field")
   // also gets its vowel's tense/lax partner; a word of several syllables gets its unstressed
@@ -72,12 +72,11 @@ struct Grammar {
 using PronunciationLookup = std::function<std::optional<std::string>(const std::string& word)>;
 
 // Fails only when no destination has a speakable phrase.
-Result<Grammar> build_grammar(std::span<const DestinationSpeech> destinations,
-                              const PronunciationLookup& lookup, const GrammarOptions& options);
+Result<Grammar> build_grammar(std::span<const DestinationSpeech> destinations, const PronunciationLookup& lookup,
+                              const GrammarOptions& options);
 
 // A pronunciation glued from the fewest dictionary pieces that spell `word`, or nothing.
-std::optional<std::string> pronunciation_from_pieces(const std::string& word,
-                                                     const PronunciationLookup& lookup,
+std::optional<std::string> pronunciation_from_pieces(const std::string& word, const PronunciationLookup& lookup,
                                                      std::string* pieces_out = nullptr);
 
 // Other ways to say a word's pronunciation (phones separated by spaces, no stress marks), at

@@ -32,7 +32,8 @@ Result<std::unique_ptr<Recognizer>> Recognizer::create(const RecognizerConfig& c
   auto words = SphinxDecoder::create(config);
   if (!words) return words.error();
   SphinxDecoder& w = **words;
-  auto grammar = build_grammar(destinations, [&w](const std::string& word) { return w.lookup(word); }, config.grammar);
+  auto grammar = build_grammar(
+      destinations, [&w](const std::string& word) { return w.lookup(word); }, config.grammar);
   if (!grammar) return grammar.error();
   if (Status s = w.load_grammar(*grammar); !s) return s.error();
   return std::unique_ptr<Recognizer>(new Recognizer(std::move(*words), std::move(*grammar), config));

@@ -28,7 +28,7 @@ struct RecognizerConfig {
   // Silence after speech that ends an utterance. 230, not 250: the worst end-of-speech ->
   // destination latency on tune fell from 313 to 291 ms for 0.4 % of accuracy (README).
   std::int32_t vad_hangover_ms = 230;
-  float vad_threshold = 2.0f;          // pocketsphinx -vad_threshold (log energy above the noise floor)
+  float vad_threshold = 2.0f;  // pocketsphinx -vad_threshold (log energy above the noise floor)
   // Further pocketsphinx options as "-name", "value" pairs (tuning runs: -beam, -lw, ...).
   std::vector<std::string> decoder_options;
 };
@@ -36,8 +36,8 @@ struct RecognizerConfig {
 struct RecognitionResult {
   std::int32_t destination = -1;  // index into map.destinations(), -1: rejected
   Verdict verdict = Verdict::garbage;
-  std::string text;               // the decoder's words ("take me to the library")
-  float confidence = 0.0f;        // 0..1, 0 when rejected (rejection.hpp: confidence())
+  std::string text;         // the decoder's words ("take me to the library")
+  float confidence = 0.0f;  // 0..1, 0 when rejected (rejection.hpp: confidence())
   std::int32_t speech_ms = 0;
   std::int32_t garbage_ms = 0;       // time in garbage-loop words
   std::int64_t speech_start_ns = 0;  // stream time: when the detector heard speech start

@@ -30,11 +30,16 @@ float confidence(const UtteranceEvidence& e, const RejectionThresholds& t, Verdi
 
 std::string_view verdict_name(Verdict v) {
   switch (v) {
-    case Verdict::accepted: return "accepted";
-    case Verdict::garbage: return "garbage";
-    case Verdict::mostly_garbage: return "mostly_garbage";
-    case Verdict::too_short: return "too_short";
-    case Verdict::destination_too_short: return "destination_too_short";
+    case Verdict::accepted:
+      return "accepted";
+    case Verdict::garbage:
+      return "garbage";
+    case Verdict::mostly_garbage:
+      return "mostly_garbage";
+    case Verdict::too_short:
+      return "too_short";
+    case Verdict::destination_too_short:
+      return "destination_too_short";
   }
   return "?";
 }

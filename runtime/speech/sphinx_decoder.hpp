@@ -18,8 +18,8 @@ namespace kiosk::speech {
 struct RecognizerConfig;
 
 struct ScoredSegment {
-  std::string word;      // as the grammar spells it ("the(2)" -> "the"); "" for silence/fillers
-  int first_frame = 0;   // 10 ms frames; the count runs on across utterances
+  std::string word;     // as the grammar spells it ("the(2)" -> "the"); "" for silence/fillers
+  int first_frame = 0;  // 10 ms frames; the count runs on across utterances
   int last_frame = 0;
 };
 

@@ -28,7 +28,8 @@ class BackgroundModel {
   // Pulls the background toward the reading wherever mask[i] != person (nobody there). One
   // row in kUpdateRowStride is updated per call, in turn, each by the stride's share.
   static constexpr int kUpdateRowStride = 4;
-  void update(int width_px, std::span<const std::uint16_t> depth_mm, std::span<const std::uint8_t> mask, std::uint8_t person);
+  void update(int width_px, std::span<const std::uint16_t> depth_mm, std::span<const std::uint8_t> mask,
+              std::uint8_t person);
 
  private:
   void set_background(std::size_t i, float mm);

@@ -62,11 +62,12 @@ void BlobFinder::collect_blobs(int min_pixels) {
     std::sort(blobs_.begin(), blobs_.begin() + static_cast<std::ptrdiff_t>(blob_count_),
               [](const Blob& x, const Blob& y) { return x.pixel_count > y.pixel_count; });
   }
-  for (std::size_t k = 0; k < blob_count_; ++k) slot_[static_cast<std::size_t>(blobs_[k].root)] = static_cast<std::int32_t>(k);
+  for (std::size_t k = 0; k < blob_count_; ++k)
+    slot_[static_cast<std::size_t>(blobs_[k].root)] = static_cast<std::int32_t>(k);
 }
 
-std::span<const Blob> BlobFinder::find(std::span<const std::uint8_t> foreground, std::span<const std::uint16_t> depth_mm,
-                                       int jump_mm, int min_pixels) {
+std::span<const Blob> BlobFinder::find(std::span<const std::uint8_t> foreground,
+                                       std::span<const std::uint16_t> depth_mm, int jump_mm, int min_pixels) {
   label_count_ = 0;
   pixel_count_ = 0;
   for (std::size_t i = 0; i < foreground.size(); ++i) {

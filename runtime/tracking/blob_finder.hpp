@@ -10,7 +10,7 @@
 namespace kiosk::tracking {
 
 struct Blob {
-  std::int32_t root = 0;   // union-find root (internal)
+  std::int32_t root = 0;  // union-find root (internal)
   int pixel_count = 0;
 };
 

@@ -13,7 +13,7 @@
 namespace kiosk::tracking {
 
 struct DepthIntrinsics {
-  int width_px = 512;   // Kinect v2 depth: 512 x 424, fx = fy ~ 365 px
+  int width_px = 512;  // Kinect v2 depth: 512 x 424, fx = fy ~ 365 px
   int height_px = 424;
   float fx_px = 365.0f;
   float fy_px = 365.0f;

@@ -35,7 +35,8 @@ std::vector<std::uint16_t> floor_caps_mm(const Eigen::Vector3f& camera_world_m, 
   for (std::size_t i = 0; i < rays.size(); ++i) {
     // camera_y + depth * ray_y > min_height  <=>  depth < (min_height - camera_y) / ray_y when ray_y < 0
     const float ray_y = rays[i].y();
-    const float cap_m = ray_y < 0 ? (min_height_m - camera_world_m.y()) / ray_y : (camera_world_m.y() > min_height_m ? 65.535f : 0.0f);
+    const float cap_m =
+        ray_y < 0 ? (min_height_m - camera_world_m.y()) / ray_y : (camera_world_m.y() > min_height_m ? 65.535f : 0.0f);
     caps[i] = static_cast<std::uint16_t>(std::clamp(cap_m * 1000.0f, 0.0f, 65535.0f));
   }
   return caps;
@@ -46,8 +47,8 @@ std::vector<std::uint16_t> floor_caps_mm(const Eigen::Vector3f& camera_world_m, 
 Result<Tracker> Tracker::create(const TrackerSettings& settings, const DepthIntrinsics& intrinsics,
                                 const SensorPose& pose) {
   if (Status s = validate(settings); !s) return s.error();
-  if (intrinsics.width_px < 2 || intrinsics.height_px < 2 || intrinsics.width_px > 4096 || intrinsics.height_px > 4096 ||
-      !(intrinsics.fx_px > 0) || !(intrinsics.fy_px > 0))
+  if (intrinsics.width_px < 2 || intrinsics.height_px < 2 || intrinsics.width_px > 4096 ||
+      intrinsics.height_px > 4096 || !(intrinsics.fx_px > 0) || !(intrinsics.fy_px > 0))
     return make_error("tracking: depth intrinsics " + std::to_string(intrinsics.width_px) + " x " +
                       std::to_string(intrinsics.height_px) + " px: not a camera");
   return Tracker(settings, intrinsics, pose);
@@ -66,7 +67,8 @@ Tracker::Tracker(const TrackerSettings& s, const DepthIntrinsics& in, const Sens
   for (int v = 0; v < in.height_px; ++v)
     for (int u = 0; u < in.width_px; ++u)
       ray_world_[static_cast<std::size_t>(v) * static_cast<std::size_t>(in.width_px) + static_cast<std::size_t>(u)] =
-          r * Eigen::Vector3f((static_cast<float>(u) - in.cx_px) / in.fx_px, (static_cast<float>(v) - in.cy_px) / in.fy_px, 1.0f);
+          r * Eigen::Vector3f((static_cast<float>(u) - in.cx_px) / in.fx_px,
+                              (static_cast<float>(v) - in.cy_px) / in.fy_px, 1.0f);
   background_.allocate(floor_caps_mm(camera_world_m_, ray_world_, s.min_foreground_height_m), s);
   blobs_.allocate(in.width_px, in.height_px, s.max_blobs);
   mask_.assign(n, 0);
@@ -200,14 +202,15 @@ void Tracker::follow_visitor(std::int64_t timestamp_ns) {
 
 const VisitorEstimate& Tracker::update(const DepthImageView& frame) {
   estimate_.timestamp_ns = frame.timestamp_ns;
-  const bool fits = frame.depth_mm.size() == pixel_count(intrinsics_) && frame.intrinsics.width_px == intrinsics_.width_px;
+  const bool fits =
+      frame.depth_mm.size() == pixel_count(intrinsics_) && frame.intrinsics.width_px == intrinsics_.width_px;
   if (!fits) ++rejected_frames_;
   if (fits && !background_.ready()) {
     background_.learn(frame.depth_mm);
   } else if (fits) {
     mark_foreground(frame.depth_mm);
-    const auto blobs = blobs_.find(mask_, frame.depth_mm, static_cast<int>(settings_.neighbour_jump_mm),
-                                   settings_.min_blob_pixels);
+    const auto blobs =
+        blobs_.find(mask_, frame.depth_mm, static_cast<int>(settings_.neighbour_jump_mm), settings_.min_blob_pixels);
     locate_people(frame.depth_mm, blobs);
     background_.update(intrinsics_.width_px, frame.depth_mm, mask_, kPerson);
   } else {

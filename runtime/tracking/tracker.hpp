@@ -38,8 +38,8 @@ struct VisitorEstimate {
   // Smoothed floor position (x, 0, z), world metres; the last known one while not seen.
   Eigen::Vector3f position_world_m = Eigen::Vector3f::Zero();
   Eigen::Vector3f raw_position_world_m = Eigen::Vector3f::Zero();  // this frame's, unsmoothed
-  int people_seen = 0;            // people anywhere in view
-  int blob_pixels = 0;            // pixels of the visitor's blob (0 when not seen)
+  int people_seen = 0;                                             // people anywhere in view
+  int blob_pixels = 0;                                             // pixels of the visitor's blob (0 when not seen)
   bool at_image_edge = false;     // the visitor is partly outside the image (PersonBlob)
   bool background_ready = false;  // false while the first frames are learnt
 };
@@ -72,9 +72,9 @@ class Tracker {
   std::vector<Eigen::Vector3f> ray_world_;  // per pixel, camera-frame z = 1 (depth_m * ray = offset)
   BackgroundModel background_;
   BlobFinder blobs_;
-  std::vector<std::uint8_t> mask_;          // 0 background, 1 foreground, 2 in a person's blob
-  std::vector<float> point_x_m_, point_z_m_;   // the frame's points above min_point_height_m
-  std::vector<std::uint8_t> point_blob_;       // ... and their blobs
+  std::vector<std::uint8_t> mask_;            // 0 background, 1 foreground, 2 in a person's blob
+  std::vector<float> point_x_m_, point_z_m_;  // the frame's points above min_point_height_m
+  std::vector<std::uint8_t> point_blob_;      // ... and their blobs
   std::size_t point_count_ = 0;
   std::vector<float> sorted_x_m_, sorted_z_m_;  // the same points, person after person
   std::vector<Eigen::Vector2f> blob_sum_xz_m_;  // per blob: sum, then mean of its points

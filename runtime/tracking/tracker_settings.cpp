@@ -13,9 +13,12 @@ Status validate(const TrackerSettings& s) {
   if (!(s.presence_off_s >= 0)) return bad("presence_off_s", "must be >= 0");
   if (!(s.zone.x_min_m < s.zone.x_max_m) || !(s.zone.z_min_m < s.zone.z_max_m))
     return bad("interaction_zone_m", "needs x_min < x_max and z_min < z_max");
-  if (s.background_learn_frames < 1 || s.background_learn_frames > 60000) return bad("background_learn_frames", "must be in [1, 60000]");
-  if (!(s.background_update_share >= 0 && s.background_update_share <= 1)) return bad("background_update_share", "must be in [0, 1]");
-  if (!(s.background_reveal_share >= 0 && s.background_reveal_share <= 1)) return bad("background_reveal_share", "must be in [0, 1]");
+  if (s.background_learn_frames < 1 || s.background_learn_frames > 60000)
+    return bad("background_learn_frames", "must be in [1, 60000]");
+  if (!(s.background_update_share >= 0 && s.background_update_share <= 1))
+    return bad("background_update_share", "must be in [0, 1]");
+  if (!(s.background_reveal_share >= 0 && s.background_reveal_share <= 1))
+    return bad("background_reveal_share", "must be in [0, 1]");
   if (!(s.foreground_min_mm > 0)) return bad("foreground_min_mm", "must be > 0");
   if (!(s.neighbour_jump_mm > 0)) return bad("neighbour_jump_mm", "must be > 0");
   if (!(s.merge_distance_m >= 0)) return bad("merge_distance_m", "must be >= 0");

@@ -27,12 +27,12 @@ inline constexpr std::uint32_t kHashBytes = 32;       // BLAKE2b-256 (crypto_gen
 inline constexpr std::uint32_t kBlobAlignment = 64;
 
 struct BundleHeader {
-  char magic[8];                // kBundleMagic
-  std::uint32_t format_version; // kBundleFormatVersion
-  std::uint32_t manifest_size;  // bytes of manifest text that follow the header
-  std::uint32_t signature_size; // kSignatureBytes; 0 means the bundle was never signed
-  std::uint32_t reserved;       // zero
-  std::uint64_t payload_offset; // where blob 0 starts: header + manifest + signature, aligned
+  char magic[8];                 // kBundleMagic
+  std::uint32_t format_version;  // kBundleFormatVersion
+  std::uint32_t manifest_size;   // bytes of manifest text that follow the header
+  std::uint32_t signature_size;  // kSignatureBytes; 0 means the bundle was never signed
+  std::uint32_t reserved;        // zero
+  std::uint64_t payload_offset;  // where blob 0 starts: header + manifest + signature, aligned
 };
 static_assert(sizeof(BundleHeader) == 32);
 

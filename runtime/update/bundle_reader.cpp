@@ -10,7 +10,8 @@ namespace kiosk::update {
 namespace {
 
 Status check_header(const BundleHeader& h, const std::string& name, bool require_signature) {
-  if (std::memcmp(h.magic, kBundleMagic, sizeof h.magic) != 0) return make_error(name + ": not a content bundle (bad magic)");
+  if (std::memcmp(h.magic, kBundleMagic, sizeof h.magic) != 0)
+    return make_error(name + ": not a content bundle (bad magic)");
   if (h.format_version != kBundleFormatVersion)
     return make_error(name + ": bundle format " + std::to_string(h.format_version) + ", this reader understands " +
                       std::to_string(kBundleFormatVersion));
@@ -47,7 +48,9 @@ Result<BundleReader> BundleReader::open_file(const std::string& path, std::span<
   return open(std::make_unique<FileSource>(std::move(*file)), trusted);
 }
 
-Result<BundleReader> BundleReader::inspect(std::unique_ptr<ByteSource> source) { return read(std::move(source), {}, false); }
+Result<BundleReader> BundleReader::inspect(std::unique_ptr<ByteSource> source) {
+  return read(std::move(source), {}, false);
+}
 
 Result<BundleReader> BundleReader::read(std::unique_ptr<ByteSource> source, std::span<const PublicKey> trusted,
                                         bool require_signature) {
@@ -55,7 +58,8 @@ Result<BundleReader> BundleReader::read(std::unique_ptr<ByteSource> source, std:
   const std::string& name = source->name();
   BundleReader r;
   BundleHeader& h = r.summary_.header;
-  if (source->size() < sizeof h) return make_error(name + ": truncated (" + std::to_string(source->size()) + " bytes, no header)");
+  if (source->size() < sizeof h)
+    return make_error(name + ": truncated (" + std::to_string(source->size()) + " bytes, no header)");
   if (Status s = source->read_at(0, std::as_writable_bytes(std::span(&h, 1))); !s) return s.error();
   if (Status s = check_header(h, name, require_signature); !s) return s.error();
   if (source->size() < h.payload_offset) return make_error(name + ": truncated inside the manifest or signature");
@@ -68,7 +72,8 @@ Result<BundleReader> BundleReader::read(std::unique_ptr<ByteSource> source, std:
     if (trusted.empty()) return make_error(name + ": no trusted key to check the signature with");
     const auto* sig = reinterpret_cast<const std::uint8_t*>(head.data() + signed_bytes.size());
     const PublicKey* signer = find_signer(signed_bytes, sig, trusted);
-    if (!signer) return make_error(name + ": signature does not match any trusted key (tampered or signed by another key)");
+    if (!signer)
+      return make_error(name + ": signature does not match any trusted key (tampered or signed by another key)");
     r.summary_.signed_by_trusted_key = true;
     r.summary_.signer = *signer;
   }
@@ -81,7 +86,8 @@ Result<BundleReader> BundleReader::read(std::unique_ptr<ByteSource> source, std:
   if (source->size() < end)
     return make_error(name + ": truncated: " + std::to_string(source->size()) + " bytes, the manifest says " +
                       std::to_string(end));
-  if (source->size() > end) return make_error(name + ": " + std::to_string(source->size() - end) + " bytes after the last blob");
+  if (source->size() > end)
+    return make_error(name + ": " + std::to_string(source->size() - end) + " bytes after the last blob");
   r.source_ = std::move(source);
   r.buffer_.resize(kStreamChunkBytes);
   return r;
@@ -105,12 +111,14 @@ Status BundleReader::stream_blob(std::size_t index, const BlobSink& sink) {
   const std::uint64_t end = b.offset + b.size;
   const std::uint64_t padding = index + 1 < manifest_.blobs.size() ? manifest_.blobs[index + 1].offset - end : 0;
   std::array<std::byte, kBlobAlignment> pad{};
-  if (Status s = source_->read_at(end, std::span(pad.data(), padding)); !s) return make_error(what + ": " + s.error().message);
+  if (Status s = source_->read_at(end, std::span(pad.data(), padding)); !s)
+    return make_error(what + ": " + s.error().message);
   for (std::uint64_t i = 0; i < padding; ++i)
     if (pad[i] != std::byte{0}) return make_error(what + ": padding after it is not zero");
   Hash got{};
   crypto_generichash_final(&state, got.data(), got.size());
-  if (sodium_memcmp(got.data(), b.hash.data(), got.size()) != 0) return make_error(what + ": hash mismatch (tampered or damaged)");
+  if (sodium_memcmp(got.data(), b.hash.data(), got.size()) != 0)
+    return make_error(what + ": hash mismatch (tampered or damaged)");
   return {};
 }
 

@@ -80,18 +80,24 @@ class LineReader {
 
 const char* blob_kind_name(BlobKind kind) {
   switch (kind) {
-    case BlobKind::motion: return "motion";
-    case BlobKind::map: return "map";
-    case BlobKind::poster: return "poster";
+    case BlobKind::motion:
+      return "motion";
+    case BlobKind::map:
+      return "map";
+    case BlobKind::poster:
+      return "poster";
   }
   return "?";
 }
 
 const char* blob_file_name(BlobKind kind) {
   switch (kind) {
-    case BlobKind::motion: return "motion.blob";
-    case BlobKind::map: return "map.blob";
-    case BlobKind::poster: return "poster.png";
+    case BlobKind::motion:
+      return "motion.blob";
+    case BlobKind::map:
+      return "map.blob";
+    case BlobKind::poster:
+      return "poster.png";
   }
   return "?";
 }
@@ -119,8 +125,8 @@ std::string format_manifest(const Manifest& m) {
   s += "created " + m.created + "\n";
   s += std::string("rollback ") + (m.rollback ? "yes" : "no") + "\n";
   for (const ManifestBlob& b : m.blobs)
-    s += std::string("blob ") + blob_kind_name(b.kind) + " " + std::to_string(b.offset) + " " +
-         std::to_string(b.size) + " blake2b-256 " + hex(b.hash.data(), b.hash.size()) + "\n";
+    s += std::string("blob ") + blob_kind_name(b.kind) + " " + std::to_string(b.offset) + " " + std::to_string(b.size) +
+         " blake2b-256 " + hex(b.hash.data(), b.hash.size()) + "\n";
   return s;
 }
 

@@ -13,8 +13,8 @@ namespace {
 // The engine's state: the library's globals are only touched with `mutex` held.
 struct Engine {
   std::mutex mutex;
-  int rate_hz = 0;                   // 0 until initialised; < 0 when that failed
-  EspeakParams applied;              // what espeak-ng is set to now
+  int rate_hz = 0;       // 0 until initialised; < 0 when that failed
+  EspeakParams applied;  // what espeak-ng is set to now
   bool any_applied = false;
   EspeakOutput* collecting = nullptr;  // the synthesis in progress
 };
@@ -62,14 +62,12 @@ Status initialise(Engine& e) {
 
 // With the mutex held.
 Status apply(Engine& e, const EspeakParams& p) {
-  if (e.any_applied && e.applied.voice == p.voice && e.applied.rate_wpm == p.rate_wpm &&
-      e.applied.pitch == p.pitch)
+  if (e.any_applied && e.applied.voice == p.voice && e.applied.rate_wpm == p.rate_wpm && e.applied.pitch == p.pitch)
     return {};
   e.any_applied = false;
   if (espeak_SetVoiceByName(p.voice.c_str()) != EE_OK)
     return make_error("espeak-ng: no voice '" + p.voice + "' (espeak-ng --voices lists them)");
-  if (espeak_SetParameter(espeakRATE, p.rate_wpm, 0) != EE_OK ||
-      espeak_SetParameter(espeakPITCH, p.pitch, 0) != EE_OK)
+  if (espeak_SetParameter(espeakRATE, p.rate_wpm, 0) != EE_OK || espeak_SetParameter(espeakPITCH, p.pitch, 0) != EE_OK)
     return make_error("espeak-ng: cannot set rate " + std::to_string(p.rate_wpm) + " wpm, pitch " +
                       std::to_string(p.pitch));
   e.applied = p;
@@ -83,8 +81,7 @@ Status check_params(const EspeakParams& p) {
   if (p.rate_wpm < espeakRATE_MINIMUM || p.rate_wpm > espeakRATE_MAXIMUM)
     return make_error("voice: rate " + std::to_string(p.rate_wpm) + " wpm is outside " +
                       std::to_string(espeakRATE_MINIMUM) + ".." + std::to_string(espeakRATE_MAXIMUM));
-  if (p.pitch < 0 || p.pitch > 100)
-    return make_error("voice: pitch " + std::to_string(p.pitch) + " is outside 0..100");
+  if (p.pitch < 0 || p.pitch > 100) return make_error("voice: pitch " + std::to_string(p.pitch) + " is outside 0..100");
   Engine& e = engine();
   std::lock_guard lock(e.mutex);
   if (Status s = initialise(e); !s) return s;
@@ -100,8 +97,8 @@ Status espeak_synthesise(const EspeakParams& params, std::string_view utf8, Espe
   if (Status s = apply(e, params); !s) return s;
   const std::string text(utf8);  // espeak-ng wants it NUL-terminated
   e.collecting = &out;
-  const espeak_ERROR r = espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0,
-                                      espeakCHARS_UTF8, nullptr, nullptr);
+  const espeak_ERROR r =
+      espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8, nullptr, nullptr);
   e.collecting = nullptr;
   if (r != EE_OK) return make_error("espeak-ng: synthesis failed (error " + std::to_string(r) + ")");
   out.rate_hz = e.rate_hz;

@@ -26,10 +26,10 @@ struct EspeakParams {
 struct EspeakEvent {
   enum class Kind : std::uint8_t { kWord, kPhoneme, kSentence };
   Kind kind = Kind::kWord;
-  int audio_ms = 0;           // from the first sample of this synthesis
-  int text_char = 0;          // 1-based character (not byte) position in the text
-  int length_chars = 0;       // words only
-  char phoneme[9] = {};       // phonemes only, e.g. "aI", "_:"
+  int audio_ms = 0;      // from the first sample of this synthesis
+  int text_char = 0;     // 1-based character (not byte) position in the text
+  int length_chars = 0;  // words only
+  char phoneme[9] = {};  // phonemes only, e.g. "aI", "_:"
 };
 
 struct EspeakOutput {

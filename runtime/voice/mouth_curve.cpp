@@ -9,27 +9,59 @@ namespace {
 // By the first letter of an espeak-ng English vowel name: a A (open) ... i I u U (close).
 float vowel_openness(char first) {
   switch (first) {
-    case 'a': case 'A': return 1.0f;
-    case 'O': case '0': case 'V': return 0.8f;
-    case 'E': case '3': return 0.7f;
-    case 'e': case 'o': return 0.65f;
-    case '@': return 0.5f;
-    default: return 0.45f;  // i I u U
+    case 'a':
+    case 'A':
+      return 1.0f;
+    case 'O':
+    case '0':
+    case 'V':
+      return 0.8f;
+    case 'E':
+    case '3':
+      return 0.7f;
+    case 'e':
+    case 'o':
+      return 0.65f;
+    case '@':
+      return 0.5f;
+    default:
+      return 0.45f;  // i I u U
   }
 }
 
-bool is_vowel(char first) {
-  return std::string_view("aAeEiIoOuUV03@").find(first) != std::string_view::npos;
-}
+bool is_vowel(char first) { return std::string_view("aAeEiIoOuUV03@").find(first) != std::string_view::npos; }
 
 float consonant_openness(std::string_view name) {
   switch (name[0]) {
-    case 'm': case 'b': case 'p': return 0.0f;  // lips closed
-    case 'f': case 'v': return 0.1f;            // lower lip on the teeth
-    case 'w': return 0.15f;                     // rounded
-    case 's': case 'z': case 'S': case 'Z': case 't': case 'd': case 'T': case 'D': return 0.2f;
-    case 'n': case 'l': case 'r': case 'k': case 'g': case 'N': case 'h': case 'j': return 0.3f;
-    default: return 0.25f;
+    case 'm':
+    case 'b':
+    case 'p':
+      return 0.0f;  // lips closed
+    case 'f':
+    case 'v':
+      return 0.1f;  // lower lip on the teeth
+    case 'w':
+      return 0.15f;  // rounded
+    case 's':
+    case 'z':
+    case 'S':
+    case 'Z':
+    case 't':
+    case 'd':
+    case 'T':
+    case 'D':
+      return 0.2f;
+    case 'n':
+    case 'l':
+    case 'r':
+    case 'k':
+    case 'g':
+    case 'N':
+    case 'h':
+    case 'j':
+      return 0.3f;
+    default:
+      return 0.25f;
   }
 }
 
@@ -55,14 +87,12 @@ float phoneme_openness(std::string_view name) {
   return is_vowel(name[0]) ? vowel_openness(name[0]) : consonant_openness(name);
 }
 
-void mouth_from_phonemes(std::span<const PhonemeStart> phonemes, double duration_s,
-                         std::vector<MouthKey>& out) {
+void mouth_from_phonemes(std::span<const PhonemeStart> phonemes, double duration_s, std::vector<MouthKey>& out) {
   resize_keys(duration_s, out);
   std::size_t p = 0;
   float target = 0.0f;
   for (MouthKey& key : out) {
-    while (p < phonemes.size() && phonemes[p].start_s <= key.t_s)
-      target = phoneme_openness(phonemes[p++].name);
+    while (p < phonemes.size() && phonemes[p].start_s <= key.t_s) target = phoneme_openness(phonemes[p++].name);
     key.openness = target;
   }
   if (!out.empty()) out.front().openness = out.back().openness = 0.0f;

@@ -28,8 +28,7 @@ struct PhonemeStart {
 float phoneme_openness(std::string_view espeak_name);
 
 // Overwrite `out` with the curve for an utterance of duration_s.
-void mouth_from_phonemes(std::span<const PhonemeStart> phonemes, double duration_s,
-                         std::vector<MouthKey>& out);
+void mouth_from_phonemes(std::span<const PhonemeStart> phonemes, double duration_s, std::vector<MouthKey>& out);
 void mouth_from_envelope(std::span<const std::int16_t> samples, int rate_hz, std::vector<MouthKey>& out);
 
 }  // namespace kiosk::voice

@@ -36,8 +36,7 @@ void make_spoken_text(std::string_view shown, SpokenText& out) {
   out.shown_offset_bytes.clear();
   auto append = [&](std::string_view piece, std::size_t from) {
     out.text += piece;
-    out.shown_offset_bytes.insert(out.shown_offset_bytes.end(), piece.size(),
-                                  static_cast<std::uint32_t>(from));
+    out.shown_offset_bytes.insert(out.shown_offset_bytes.end(), piece.size(), static_cast<std::uint32_t>(from));
   };
   for (std::size_t i = 0; i < shown.size();) {
     if (const Unit* u = unit_at(shown, i)) {

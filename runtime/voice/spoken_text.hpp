@@ -12,7 +12,7 @@
 namespace kiosk::voice {
 
 struct SpokenText {
-  std::string text;                              // what espeak-ng says
+  std::string text;                               // what espeak-ng says
   std::vector<std::uint32_t> shown_offset_bytes;  // per byte of text, plus one for its end
 };
 

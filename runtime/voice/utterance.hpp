@@ -13,8 +13,8 @@ namespace kiosk::voice {
 
 // One spoken word, located in the shown text (Utterance::text).
 struct WordTiming {
-  double start_s = 0;                  // from the first sample
-  double end_s = 0;                    // the next pause or the next word, whichever is first
+  double start_s = 0;                   // from the first sample
+  double end_s = 0;                     // the next pause or the next word, whichever is first
   std::uint32_t text_offset_bytes = 0;  // UTF-8 byte range of the word in Utterance::text
   std::uint32_t text_length_bytes = 0;
 };
@@ -32,12 +32,12 @@ enum class MouthSource : std::uint8_t {
 };
 
 struct Utterance {
-  std::string text;                    // the subtitle text, as shown (what was spoken may
-                                       // differ: "60 m" is said "60 metres")
-  std::vector<std::int16_t> samples;   // mono
-  int rate_hz = 0;                     // espeak-ng's rate, 22050 Hz
-  std::vector<WordTiming> words;       // in spoken order, start_s increasing
-  std::vector<MouthKey> mouth;         // evenly spaced, kMouthStep_s apart, from t = 0
+  std::string text;                   // the subtitle text, as shown (what was spoken may
+                                      // differ: "60 m" is said "60 metres")
+  std::vector<std::int16_t> samples;  // mono
+  int rate_hz = 0;                    // espeak-ng's rate, 22050 Hz
+  std::vector<WordTiming> words;      // in spoken order, start_s increasing
+  std::vector<MouthKey> mouth;        // evenly spaced, kMouthStep_s apart, from t = 0
   MouthSource mouth_source = MouthSource::kPhonemes;
 
   double duration_s() const { return rate_hz > 0 ? double(samples.size()) / rate_hz : 0.0; }

@@ -27,8 +27,7 @@ std::uint32_t shown_byte(const SpokenText& spoken, const std::vector<std::uint32
 
 // Word events -> words in the shown text; a word ends at the first pause after it starts, or
 // where the next one starts. espeak-ng may send a zero-length word at the end: dropped.
-void words_of(const EspeakOutput& raw, const SpokenText& spoken, double duration_s,
-              std::vector<WordTiming>& out) {
+void words_of(const EspeakOutput& raw, const SpokenText& spoken, double duration_s, std::vector<WordTiming>& out) {
   const auto starts = char_starts(spoken.text);
   std::vector<double> pauses;
   for (const EspeakEvent& e : raw.events) {
@@ -56,9 +55,8 @@ void mouth_of(const EspeakOutput& raw, Utterance& u) {
     std::memcpy(p.name, e.phoneme, sizeof p.name);
     phonemes.push_back(p);
   }
-  const bool voiced = std::any_of(phonemes.begin(), phonemes.end(), [](const PhonemeStart& p) {
-    return phoneme_openness(p.name) > 0.0f;
-  });
+  const bool voiced = std::any_of(phonemes.begin(), phonemes.end(),
+                                  [](const PhonemeStart& p) { return phoneme_openness(p.name) > 0.0f; });
   u.mouth_source = voiced ? MouthSource::kPhonemes : MouthSource::kEnvelope;
   if (voiced) mouth_from_phonemes(phonemes, u.duration_s(), u.mouth);
   else mouth_from_envelope(u.samples, u.rate_hz, u.mouth);

@@ -61,7 +61,9 @@ void print_text(const std::string& path, const BlobReport& r) {
       std::printf("  %-4s %10llu %12llu %10llu  %s\n", fourcc_text(s.entry.tag).c_str(),
                   static_cast<unsigned long long>(s.entry.offset), static_cast<unsigned long long>(s.entry.size),
                   static_cast<unsigned long long>(s.entry.element_count),
-                  !s.in_bounds ? "out of bounds" : s.hash_ok ? "ok" : "MISMATCH");
+                  !s.in_bounds ? "out of bounds"
+                  : s.hash_ok  ? "ok"
+                               : "MISMATCH");
   }
   for (const auto& p : r.problems) std::printf("  problem: %s\n", p.c_str());
 }
@@ -91,9 +93,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", report.problems.front().c_str());
     return 1;
   }
-  if (json)
-    std::cout << report_json(path, report).dump(2) << "\n";
-  else
-    print_text(path, report);
+  if (json) std::cout << report_json(path, report).dump(2) << "\n";
+  else print_text(path, report);
   return report.problems.empty() ? 0 : 1;
 }

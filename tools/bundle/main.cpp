@@ -51,7 +51,8 @@ int fail(const std::string& message) {
 }
 
 bool parse(int argc, char** argv, Args& a, std::string& why) {
-  static const char* value_options[] = {"--out", "--map", "--motion", "--poster", "--version", "--min-firmware", "--key", "-o"};
+  static const char* value_options[] = {"--out",     "--map",          "--motion", "--poster",
+                                        "--version", "--min-firmware", "--key",    "-o"};
   a.command = argv[1];
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -86,7 +87,8 @@ int create(const Args& a) {
     if (a.one(k).empty()) return usage(std::string("create needs ") + k);
   BundleSpec spec;
   const std::string version = a.one("--version");
-  if (version.find_first_not_of("0123456789") != std::string::npos || version.size() > 18 || version == "0" || version[0] == '0')
+  if (version.find_first_not_of("0123456789") != std::string::npos || version.size() > 18 || version == "0" ||
+      version[0] == '0')
     return usage("--version must be a whole number >= 1");
   spec.content_version = std::stoull(version);
   auto fw = parse_firmware_version(a.one("--min-firmware").empty() ? "0" : a.one("--min-firmware"));
@@ -111,8 +113,8 @@ int create(const Args& a) {
   }
   auto written = write_bundle(spec, a.one("-o"));
   if (!written) return fail(written.error().message);
-  std::printf("%s: content v%llu, %zu blobs\n", a.one("-o").c_str(), static_cast<unsigned long long>(spec.content_version),
-              written->blobs.size());
+  std::printf("%s: content v%llu, %zu blobs\n", a.one("-o").c_str(),
+              static_cast<unsigned long long>(spec.content_version), written->blobs.size());
   return 0;
 }
 
@@ -128,7 +130,9 @@ nlohmann::json manifest_json(const BundleReader& r) {
                    {"signature_checked", false},
                    {"blobs", nlohmann::json::array()}};
   for (const ManifestBlob& b : m.blobs)
-    j["blobs"].push_back({{"kind", blob_kind_name(b.kind)}, {"offset", b.offset}, {"size", b.size},
+    j["blobs"].push_back({{"kind", blob_kind_name(b.kind)},
+                          {"offset", b.offset},
+                          {"size", b.size},
                           {"blake2b_256", hex(b.hash.data(), b.hash.size())}});
   return j;
 }
@@ -178,7 +182,8 @@ int verify(const Args& a) {
     if (Status s = check_poster(blob_bytes(BlobKind::poster), a.file + ": poster"); !s) return fail(s.error().message);
   std::printf("%s: intact, signed by key %s; content v%llu: %u motion frames, %u destinations, every route planned\n",
               a.file.c_str(), key_id(r->summary().signer).c_str(),
-              static_cast<unsigned long long>(r->manifest().content_version), facts->motion_frames, facts->destinations);
+              static_cast<unsigned long long>(r->manifest().content_version), facts->motion_frames,
+              facts->destinations);
   return 0;
 }
 

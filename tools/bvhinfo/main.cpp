@@ -57,9 +57,9 @@ std::optional<Args> parse_args(int argc, char** argv) {
 
 // Joints (ROOT/JOINT) and end sites of the skeleton, each in file order.
 struct Split {
-  std::vector<int> joints;                 // skeleton indices
-  std::vector<int> end_sites;              // skeleton indices
-  std::vector<int> joint_index_of;         // skeleton index -> index in `joints` (-1: end site)
+  std::vector<int> joints;          // skeleton indices
+  std::vector<int> end_sites;       // skeleton indices
+  std::vector<int> joint_index_of;  // skeleton index -> index in `joints` (-1: end site)
 };
 
 Split split(const kiosk::Skeleton& s) {
@@ -110,9 +110,7 @@ std::string json_list(const std::vector<T>& items, F&& item) {
   return out + "]";
 }
 
-const char* mode_name(JointPositionMode m) {
-  return m == JointPositionMode::kAbsolute ? "absolute" : "add_to_offset";
-}
+const char* mode_name(JointPositionMode m) { return m == JointPositionMode::kAbsolute ? "absolute" : "add_to_offset"; }
 
 void print_json(const BvhClip& bvh, const Split& sp, const std::vector<Eigen::Vector3f>* positions) {
   const kiosk::Skeleton& s = bvh.clip.skeleton;
@@ -127,8 +125,8 @@ void print_json(const BvhClip& bvh, const Split& sp, const std::vector<Eigen::Ve
                     ",\"end_sites\":" + json_list(sp.end_sites, end_parent) +
                     ",\"channels\":" + json_list(sp.joints, channels) +
                     ",\"channel_count\":" + std::to_string(bvh.info.channel_count) +
-                    ",\"frames\":" + std::to_string(bvh.clip.frame_count()) +
-                    ",\"fps\":" + json_number(bvh.clip.fps) + ",\"frame_time_s\":" + json_number(bvh.info.frame_time_s) +
+                    ",\"frames\":" + std::to_string(bvh.clip.frame_count()) + ",\"fps\":" + json_number(bvh.clip.fps) +
+                    ",\"frame_time_s\":" + json_number(bvh.info.frame_time_s) +
                     ",\"duration_s\":" + json_number(bvh.clip.duration_s()) +
                     ",\"joint_positions\":" + json_string(mode_name(bvh.info.joint_positions_used)) +
                     ",\"folded_joint\":" + json_string(bvh.info.folded_joint) +
@@ -144,8 +142,8 @@ void print_json(const BvhClip& bvh, const Split& sp, const std::vector<Eigen::Ve
 void print_text(const BvhClip& bvh, const Split& sp, const std::vector<Eigen::Vector3f>* positions) {
   const kiosk::Skeleton& s = bvh.clip.skeleton;
   std::printf("joints %zu, end sites %zu, channels %d, frames %d, fps %g (frame time %g s), duration %.3f s\n",
-              sp.joints.size(), sp.end_sites.size(), bvh.info.channel_count, bvh.clip.frame_count(),
-              bvh.clip.fps, bvh.info.frame_time_s, bvh.clip.duration_s());
+              sp.joints.size(), sp.end_sites.size(), bvh.info.channel_count, bvh.clip.frame_count(), bvh.clip.fps,
+              bvh.info.frame_time_s, bvh.clip.duration_s());
   std::printf("joint positions: %s%s%s; largest dropped translation %.4f m; ignored frame lines %d\n",
               mode_name(bvh.info.joint_positions_used),
               bvh.info.folded_joint.empty() ? "" : ", folded into the root: ", bvh.info.folded_joint.c_str(),
@@ -153,7 +151,8 @@ void print_text(const BvhClip& bvh, const Split& sp, const std::vector<Eigen::Ve
   for (int i = 0; i < s.joint_count(); ++i) {
     const auto u = static_cast<std::size_t>(i);
     const int p = s.parents[u];
-    std::printf("%3d %-24s parent %-24s %s", i, s.names[u].c_str(), p < 0 ? "-" : s.names[static_cast<std::size_t>(p)].c_str(),
+    std::printf("%3d %-24s parent %-24s %s", i, s.names[u].c_str(),
+                p < 0 ? "-" : s.names[static_cast<std::size_t>(p)].c_str(),
                 s.is_end_site[u] ? "(end site)" : bvh.info.channels[u].c_str());
     if (positions) {
       const Eigen::Vector3f& q = (*positions)[u];

@@ -52,9 +52,8 @@ template <class Where>
 Status sort_and_check(AnnotationTrack& track, std::vector<Where>& where) {
   std::vector<std::size_t> order(track.elements.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return track.elements[a].start_s < track.elements[b].start_s;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return track.elements[a].start_s < track.elements[b].start_s; });
   std::vector<AnnotationElement> sorted;
   std::vector<Where> sorted_where;
   for (std::size_t i : order) {
@@ -137,7 +136,8 @@ class AnvilParser {
                                ? el.child("attribute")
                                : el.find_child_by_attribute("attribute", "name", label_attribute_.c_str());
     if (!label) {
-      return make_error(here + ": no attribute" + (label_attribute_.empty() ? "" : " named '" + label_attribute_ + "'"));
+      return make_error(here + ": no attribute" +
+                        (label_attribute_.empty() ? "" : " named '" + label_attribute_ + "'"));
     }
     e.label = trim(label.text().get());
     if (e.label.empty()) return make_error(here + ": empty label");
@@ -151,8 +151,10 @@ class AnvilParser {
 
 bool has_extension(const std::string& path, std::initializer_list<const char*> extensions) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return std::find_if(extensions.begin(), extensions.end(), [&](const char* e) { return ext == e; }) != extensions.end();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return std::find_if(extensions.begin(), extensions.end(), [&](const char* e) { return ext == e; }) !=
+         extensions.end();
 }
 
 std::string seconds_text(double v) {
@@ -193,7 +195,8 @@ Result<Annotation> parse_annotation_csv(std::string_view text, const std::string
     const bool header = first_content && fields.size() >= 1 && !parse_seconds(fields[0]);
     first_content = false;
     if (header) continue;  // e.g. "start_s,end_s,state"
-    if (fields.size() != 3) return make_error(here + ": expected 3 fields start_s,end_s,state, found " + std::to_string(fields.size()));
+    if (fields.size() != 3)
+      return make_error(here + ": expected 3 fields start_s,end_s,state, found " + std::to_string(fields.size()));
     const std::optional<double> start = parse_seconds(fields[0]);
     const std::optional<double> end = parse_seconds(fields[1]);
     if (!start) return make_error(here + ": bad start '" + fields[0] + "'");

@@ -30,8 +30,7 @@ struct Annotation {
 // <attribute name="..">label</attribute></el>...</track></body></annotation>. The label is the
 // text of the attribute named `label_attribute`, or of the first attribute when it is empty.
 Result<Annotation> read_anvil(const std::string& path, const std::string& label_attribute = "");
-Result<Annotation> parse_anvil(std::string_view xml, const std::string& name,
-                               const std::string& label_attribute = "");
+Result<Annotation> parse_anvil(std::string_view xml, const std::string& name, const std::string& label_attribute = "");
 // One track named "states" from lines "start_s,end_s,state" (a header line is allowed).
 Result<Annotation> read_annotation_csv(const std::string& path);
 Result<Annotation> parse_annotation_csv(std::string_view text, const std::string& name);

@@ -24,18 +24,18 @@ enum class JointPositionMode { kDetect, kAbsolute, kAddToOffset };
 struct BvhReadOptions {
   double scale = 1.0;  // file units -> metres (CMU files in inches*: 0.056444)
   JointPositionMode joint_positions = JointPositionMode::kDetect;
-  std::size_t max_bytes = std::size_t(1) << 30;  // refuse absurd files before allocating
+  std::size_t max_bytes = std::size_t(1) << 30;   // refuse absurd files before allocating
   std::size_t max_values = std::size_t(1) << 27;  // frames x channels, checked before allocating
 };
 
 struct BvhInfo {
-  int channel_count = 0;                 // values per frame line
+  int channel_count = 0;  // values per frame line
   JointPositionMode joint_positions_used = JointPositionMode::kAddToOffset;
   // Per skeleton joint (end sites included, with ""), e.g. "Xposition Yposition Zposition
   // Zrotation Xrotation Yrotation".
   std::vector<std::string> channels;
-  double frame_time_s = 0;               // as written; Clip::fps is its inverse, rounded to a
-                                         // whole number when within 0.01 % of one
+  double frame_time_s = 0;  // as written; Clip::fps is its inverse, rounded to a
+                            // whole number when within 0.01 % of one
   // Non-root translations: the clip keeps one rest offset per joint (the effective translation
   // at frame 0). When the root has a single child with position channels, that child's motion
   // is folded into the root position (exact for it and its subtree) and it is named here.
@@ -51,12 +51,11 @@ struct BvhClip {
 
 Result<BvhClip> read_bvh(const std::string& path, const BvhReadOptions& options = {});
 // Same, from text in memory; `name` stands for the file in errors (used by tests and fuzzing).
-Result<BvhClip> parse_bvh(std::string_view text, const std::string& name,
-                          const BvhReadOptions& options = {});
+Result<BvhClip> parse_bvh(std::string_view text, const std::string& name, const BvhReadOptions& options = {});
 
 struct BvhWriteOptions {
-  double units_per_metre = 1.0;          // 100 writes centimetres
-  std::string rotation_order = "ZXY";    // any permutation of XYZ
+  double units_per_metre = 1.0;        // 100 writes centimetres
+  std::string rotation_order = "ZXY";  // any permutation of XYZ
   int decimals = 6;
 };
 

@@ -56,8 +56,8 @@ class HierarchyParser {
   Status open_joint(bool end_site) {
     const Token name = lex_.next();
     if (end_site ? name.text != "Site" : (name.text.empty() || name.text == "{" || name.text == "}")) {
-      return lex_.error(name.line, end_site ? "expected 'Site' after 'End'"
-                                            : "expected a joint name, found " + quoted(name.text));
+      return lex_.error(name.line,
+                        end_site ? "expected 'Site' after 'End'" : "expected a joint name, found " + quoted(name.text));
     }
     if (out_.joints.size() >= static_cast<std::size_t>(kMaxJoints)) {
       return lex_.error(name.line, "absurd size: more than " + std::to_string(kMaxJoints) + " joints");
@@ -85,15 +85,13 @@ class HierarchyParser {
     if (t.text == "End") return open_joint(true);
     if (t.text == "}") return close(t.line);
     if (t.text.empty()) {
-      return lex_.error(t.line, "truncated: end of file inside '" + display_name(current()) +
-                                    "' (opened at line " + std::to_string(current().line) + ")");
+      return lex_.error(t.line, "truncated: end of file inside '" + display_name(current()) + "' (opened at line " +
+                                    std::to_string(current().line) + ")");
     }
     return lex_.error(t.line, "unexpected " + quoted(t.text) + " in '" + display_name(current()) + "'");
   }
 
-  static std::string display_name(const RawJoint& j) {
-    return j.end_site ? "End Site" : j.name;
-  }
+  static std::string display_name(const RawJoint& j) { return j.end_site ? "End Site" : j.name; }
 
   Status offset(int line) {
     if (seen_offset_.back()) return lex_.error(line, "second OFFSET in '" + display_name(current()) + "'");

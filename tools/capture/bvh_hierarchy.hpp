@@ -14,13 +14,13 @@ namespace kiosk::capture::detail {
 enum class Channel : std::uint8_t { kXpos, kYpos, kZpos, kXrot, kYrot, kZrot };
 
 struct RawJoint {
-  std::string name;              // for end sites "<parent>_end" (made unique)
-  int parent = -1;               // index into RawHierarchy::joints
+  std::string name;  // for end sites "<parent>_end" (made unique)
+  int parent = -1;   // index into RawHierarchy::joints
   bool end_site = false;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // file units
-  std::vector<Channel> channels;  // file order
-  int first_value = 0;            // index of its first channel on a frame line
-  int line = 0;                   // where it was declared
+  std::vector<Channel> channels;                     // file order
+  int first_value = 0;                               // index of its first channel on a frame line
+  int line = 0;                                      // where it was declared
 };
 
 struct RawHierarchy {

@@ -40,8 +40,7 @@ class Lexer {
     if (text_[pos_] == '{' || text_[pos_] == '}') {
       ++pos_;
     } else {
-      while (pos_ < text_.size() && !is_space(text_[pos_]) && text_[pos_] != '{' &&
-             text_[pos_] != '}') {
+      while (pos_ < text_.size() && !is_space(text_[pos_]) && text_[pos_] != '{' && text_[pos_] != '}') {
         ++pos_;
       }
     }

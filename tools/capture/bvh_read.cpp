@@ -46,7 +46,9 @@ Status expect_label(Lexer& lex, std::string_view first, std::string_view second)
   const Token t = lex.next();
   std::string label(t.text);
   if (!second.empty()) {
-    if (t.text != first) return lex.error(t.line, "expected '" + std::string(first) + " " + std::string(second) + ":', found " + quoted(t.text));
+    if (t.text != first)
+      return lex.error(t.line,
+                       "expected '" + std::string(first) + " " + std::string(second) + ":', found " + quoted(t.text));
     label = std::string(lex.next().text);
     first = second;
   }
@@ -63,7 +65,8 @@ Result<MotionHeader> parse_motion_header(Lexer& lex) {
   if (Status st = expect_label(lex, "Frames", ""); !st) return st.error();
   const Token frames = lex.next();
   const std::optional<double> n = detail::parse_double(frames.text);
-  if (!n || *n != std::floor(*n)) return lex.error(frames.line, "Frames: expected a whole number, found " + quoted(frames.text));
+  if (!n || *n != std::floor(*n))
+    return lex.error(frames.line, "Frames: expected a whole number, found " + quoted(frames.text));
   if (*n <= 0) return lex.error(frames.line, "Frames: must be positive, found " + quoted(frames.text));
   if (*n > 1e12) return lex.error(frames.line, "absurd size: Frames: " + std::string(frames.text));
   h.frames = static_cast<long long>(*n);
@@ -80,8 +83,7 @@ Result<MotionHeader> parse_motion_header(Lexer& lex) {
 
 // Refuses sizes that cannot be real before anything is allocated: every value takes at least
 // two bytes ("0 "), so the remaining text bounds the frame count.
-Status check_sizes(const Lexer& lex, const RawHierarchy& h, const MotionHeader& m,
-                   const BvhReadOptions& options) {
+Status check_sizes(const Lexer& lex, const RawHierarchy& h, const MotionHeader& m, const BvhReadOptions& options) {
   if (h.value_count == 0) return lex.error(lex.line(), "the hierarchy has no channels");
   const double values = static_cast<double>(m.frames) * h.value_count;
   if (values > static_cast<double>(options.max_values)) {
@@ -115,13 +117,14 @@ Status read_frame_line(Lexer& lex, long long frame, std::vector<double>& values)
     std::size_t end = pos;
     while (end < text.size() && !Lexer::is_space(text[end])) ++end;
     if (count >= values.size()) {
-      return lex.error(line.line, "frame " + std::to_string(frame) + " has more than " +
-                                      std::to_string(values.size()) + " values");
+      return lex.error(
+          line.line, "frame " + std::to_string(frame) + " has more than " + std::to_string(values.size()) + " values");
     }
     const std::string_view token = text.substr(pos, end - pos);
     const std::optional<double> v = detail::parse_double(token);
     if (!v) return lex.error(line.line, "frame " + std::to_string(frame) + ": not a number: " + quoted(token));
-    if (!std::isfinite(*v)) return lex.error(line.line, "frame " + std::to_string(frame) + ": value is NaN or infinite");
+    if (!std::isfinite(*v))
+      return lex.error(line.line, "frame " + std::to_string(frame) + ": value is NaN or infinite");
     values[count++] = *v;
     pos = end;
   }
@@ -179,8 +182,7 @@ JointPositionMode detect_mode(const RawHierarchy& h, const std::vector<double>& 
       distance_to_zero += std::abs(v);
     }
   }
-  return distance_to_offset < distance_to_zero ? JointPositionMode::kAbsolute
-                                               : JointPositionMode::kAddToOffset;
+  return distance_to_offset < distance_to_zero ? JointPositionMode::kAbsolute : JointPositionMode::kAddToOffset;
 }
 
 int folded_child(const RawHierarchy& h) {
@@ -211,13 +213,11 @@ double rate_from_frame_time(double frame_time_s) {
 
 class Converter {
  public:
-  Converter(const RawHierarchy& h, const BvhReadOptions& options, BvhClip& out)
-      : h_(h), options_(options), out_(out) {}
+  Converter(const RawHierarchy& h, const BvhReadOptions& options, BvhClip& out) : h_(h), options_(options), out_(out) {}
 
   void first_frame(const std::vector<double>& values) {
-    const JointPositionMode mode = options_.joint_positions == JointPositionMode::kDetect
-                                       ? detect_mode(h_, values)
-                                       : options_.joint_positions;
+    const JointPositionMode mode =
+        options_.joint_positions == JointPositionMode::kDetect ? detect_mode(h_, values) : options_.joint_positions;
     absolute_ = mode == JointPositionMode::kAbsolute;
     out_.info.joint_positions_used = mode;
     fold_ = folded_child(h_);

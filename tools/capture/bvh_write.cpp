@@ -87,8 +87,7 @@ class Writer {
     vector(s.rest_offsets[j].cast<double>() * options_.units_per_metre);
     out_ += "\n";
     if (s.is_end_site[j]) return;
-    out_ += pad + "  CHANNELS " + (joint == 0 ? "6 Xposition Yposition Zposition" : "3") +
-            rotation_channels() + "\n";
+    out_ += pad + "  CHANNELS " + (joint == 0 ? "6 Xposition Yposition Zposition" : "3") + rotation_channels() + "\n";
   }
 
   void motion() {
@@ -103,7 +102,8 @@ class Writer {
       const Eigen::Vector3d root = (clip_.root_positions[frame] - clip_.skeleton.rest_offsets[0]).cast<double>();
       vector(root * options_.units_per_metre);
       for (int joint : order_in_file_) {
-        const Eigen::Quaterniond q = clip_.local_rotations[frame * joints + static_cast<std::size_t>(joint)].cast<double>();
+        const Eigen::Quaterniond q =
+            clip_.local_rotations[frame * joints + static_cast<std::size_t>(joint)].cast<double>();
         vector(quaternion_to_euler(order_, q));
       }
       out_ += "\n";

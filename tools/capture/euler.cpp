@@ -21,9 +21,7 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 Eigen::Vector3d axis(int index) { return Eigen::Vector3d::Unit(index); }
 
-bool is_cyclic(const RotationOrder& order) {
-  return (order.axes[1] - order.axes[0] + 3) % 3 == 1;
-}
+bool is_cyclic(const RotationOrder& order) { return (order.axes[1] - order.axes[0] + 3) % 3 == 1; }
 
 }  // namespace
 

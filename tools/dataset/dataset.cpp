@@ -46,8 +46,7 @@ struct Reader {
     return toml.number_in(t, prefix, key, out, required);
   }
 
-  bool vec3(const toml::table& t, const std::string& prefix, const char* key, Eigen::Vector3d& out,
-            bool required) {
+  bool vec3(const toml::table& t, const std::string& prefix, const char* key, Eigen::Vector3d& out, bool required) {
     const toml::node* n = t.get(key);
     if (!n) return required ? toml.refuse(t, prefix + key, "missing") : true;
     const toml::array* a = n->as_array();
@@ -60,8 +59,8 @@ struct Reader {
     return true;
   }
 
-  bool strings(const toml::table& t, const std::string& prefix, const char* key,
-               std::vector<std::string>& out, bool required) {
+  bool strings(const toml::table& t, const std::string& prefix, const char* key, std::vector<std::string>& out,
+               bool required) {
     const toml::node* n = t.get(key);
     if (!n) return required ? toml.refuse(t, prefix + key, "missing") : true;
     const toml::array* a = n->as_array();
@@ -98,13 +97,13 @@ std::string resolve(const std::string& dir, const std::string& file) {
 bool read_header(Reader& r, const toml::table& root, Dataset& d) {
   const toml::table* t = r.table(root, "dataset", true);
   if (!t) return false;
-  if (!r.only_keys(*t, "dataset.", {"format_version", "name", "description", "fps", "up_axis", "units", "metres_per_unit"}))
+  if (!r.only_keys(*t, "dataset.",
+                   {"format_version", "name", "description", "fps", "up_axis", "units", "metres_per_unit"}))
     return false;
   double version = kFormatVersion;
   if (!r.number(*t, "dataset.", "format_version", version, true)) return false;
   if (version != kFormatVersion)
-    return r.fail("dataset.format_version", "unsupported version " + std::to_string(version) +
-                                                " (this reader knows " +
+    return r.fail("dataset.format_version", "unsupported version " + std::to_string(version) + " (this reader knows " +
                                                 std::to_string(kFormatVersion) + ")");
   d.format_version = static_cast<int>(version);
   if (!r.string(*t, "dataset.", "name", d.name, true)) return false;
@@ -146,17 +145,15 @@ bool read_board(Reader& r, const toml::table& root, Dataset& d) {
   if (b.v_axis.norm() < 1e-9) return r.fail("board.v_axis", "zero vector");
   b.u_axis.normalize();
   b.v_axis.normalize();
-  if (std::abs(b.u_axis.dot(b.v_axis)) > 0.01)
-    return r.fail("board.v_axis", "must be perpendicular to board.u_axis");
+  if (std::abs(b.u_axis.dot(b.v_axis)) > 0.01) return r.fail("board.v_axis", "must be perpendicular to board.u_axis");
   b.origin_m = origin_units * d.metres_per_unit;
-  const Eigen::Vector3d up = d.up_axis == UpAxis::kY ? Eigen::Vector3d(0, 1, 0)
-                                                     : Eigen::Vector3d(0, 0, 1);
+  const Eigen::Vector3d up = d.up_axis == UpAxis::kY ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(0, 0, 1);
   b.lower_edge_m = b.origin_m.dot(up);  // floor at 0 along the up axis unless told otherwise
   return r.number(*t, "board.", "lower_edge_m", b.lower_edge_m, false);
 }
 
-bool read_paths(Reader& r, const toml::table& root, const std::string& base_dir,
-                const LoadOptions& options, Dataset& d) {
+bool read_paths(Reader& r, const toml::table& root, const std::string& base_dir, const LoadOptions& options,
+                Dataset& d) {
   if (const toml::table* t = r.table(root, "paths", false)) {
     if (!r.only_keys(*t, "paths.", {"captures", "annotations"})) return false;
     if (!r.string(*t, "paths.", "captures", d.captures_dir, false)) return false;
@@ -164,8 +161,7 @@ bool read_paths(Reader& r, const toml::table& root, const std::string& base_dir,
   } else if (!r.toml.ok()) {
     return false;
   }
-  d.captures_dir_resolved =
-      options.captures_root.empty() ? resolve(base_dir, d.captures_dir) : options.captures_root;
+  d.captures_dir_resolved = options.captures_root.empty() ? resolve(base_dir, d.captures_dir) : options.captures_root;
   d.annotations_dir_resolved = resolve(base_dir, d.annotations_dir);
   return true;
 }
@@ -208,16 +204,14 @@ bool read_states(Reader& r, const toml::table& root, Dataset& d) {
   return r.string(*t, "states.", "label_attribute", d.label_attribute, false);
 }
 
-bool check_file(Reader& r, const std::string& key, const std::string& path,
-                const LoadOptions& options) {
+bool check_file(Reader& r, const std::string& key, const std::string& path, const LoadOptions& options) {
   if (path.empty() || !options.require_files) return true;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return r.fail(key, "file not found: " + path);
   return true;
 }
 
-bool read_take(Reader& r, const toml::table& t, std::size_t index, const LoadOptions& options,
-               Dataset& d) {
+bool read_take(Reader& r, const toml::table& t, std::size_t index, const LoadOptions& options, Dataset& d) {
   const std::string prefix = "takes[" + std::to_string(index) + "].";
   Take take;
   if (!r.only_keys(t, prefix, {"name", "guide", "visitor", "annotation", "state"})) return false;
@@ -230,8 +224,7 @@ bool read_take(Reader& r, const toml::table& t, std::size_t index, const LoadOpt
   if (!r.string(t, prefix, "state", take.state, false)) return false;
   if (take.annotation.empty() && take.state.empty())
     return r.fail(prefix + "annotation", "a take needs an annotation file or a whole-take state");
-  if (!take.state.empty() &&
-      std::find(d.states.begin(), d.states.end(), take.state) == d.states.end())
+  if (!take.state.empty() && std::find(d.states.begin(), d.states.end(), take.state) == d.states.end())
     return r.fail(prefix + "state", "\"" + take.state + "\" is not in states.names");
   take.guide_path = resolve(d.captures_dir_resolved, take.guide);
   take.visitor_path = resolve(d.captures_dir_resolved, take.visitor);
@@ -298,8 +291,8 @@ double metres_per_unit_for(std::string_view units) {
   return 0.0;
 }
 
-Result<Dataset> parse_dataset(std::string_view text, const std::string& name,
-                              const std::string& base_dir, const LoadOptions& options) {
+Result<Dataset> parse_dataset(std::string_view text, const std::string& name, const std::string& base_dir,
+                              const LoadOptions& options) {
   auto parsed = config::parse_toml(text, name);
   if (!parsed) return parsed.error();
   const toml::table& root = *parsed;
@@ -307,9 +300,8 @@ Result<Dataset> parse_dataset(std::string_view text, const std::string& name,
   Dataset d;
   d.source = name;
   const bool ok = r.only_keys(root, "", {"dataset", "board", "paths", "skeleton", "states", "takes"}) &&
-                  read_header(r, root, d) && read_board(r, root, d) &&
-                  read_paths(r, root, base_dir, options, d) && read_skeleton(r, root, d) &&
-                  read_states(r, root, d) && read_takes(r, root, options, d);
+                  read_header(r, root, d) && read_board(r, root, d) && read_paths(r, root, base_dir, options, d) &&
+                  read_skeleton(r, root, d) && read_states(r, root, d) && read_takes(r, root, options, d);
   if (!ok) return r.toml.error();
   return d;
 }

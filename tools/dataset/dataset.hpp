@@ -30,7 +30,7 @@ struct BoardPose {
   Eigen::Vector3d v_axis{0, 1, 0};    // unit: up the board
   double width_m = 1.2;
   double height_m = 0.9;
-  double lower_edge_m = 0.9;          // height of the board's lower edge above the floor
+  double lower_edge_m = 0.9;  // height of the board's lower edge above the floor
 
   Eigen::Vector3d normal() const { return u_axis.cross(v_axis); }  // into the room
   // Rotation taking capture-frame directions to world directions (rows u, v, n).
@@ -55,7 +55,7 @@ struct Take {
 };
 
 struct Dataset {
-  std::string source;            // the file (or name) it was read from, for messages
+  std::string source;  // the file (or name) it was read from, for messages
   std::string name;
   std::string description;
   int format_version = kFormatVersion;
@@ -71,15 +71,15 @@ struct Dataset {
   std::string captures_dir_resolved;
   std::string annotations_dir_resolved;
 
-  std::string fingertip;                       // joint / end-site name of the pointing tip
-  std::map<std::string, std::string> joints;   // role -> joint name (see README), optional
+  std::string fingertip;                      // joint / end-site name of the pointing tip
+  std::map<std::string, std::string> joints;  // role -> joint name (see README), optional
 
-  std::vector<std::string> states;             // annotated state labels
-  std::string explain_state = "explain";       // the map-explanation state
-  std::string state_track = "states";          // annotation track holding the states
-  std::string contact_track = "contact";       // track of fingertip-on-board phases (optional)
+  std::vector<std::string> states;        // annotated state labels
+  std::string explain_state = "explain";  // the map-explanation state
+  std::string state_track = "states";     // annotation track holding the states
+  std::string contact_track = "contact";  // track of fingertip-on-board phases (optional)
   std::string contact_label = "touch";
-  std::string label_attribute;                 // Anvil attribute holding labels ("" = first)
+  std::string label_attribute;  // Anvil attribute holding labels ("" = first)
 
   std::vector<Take> takes;
 
@@ -89,16 +89,16 @@ struct Dataset {
 };
 
 struct LoadOptions {
-  std::string captures_root;       // when set, replaces [paths] captures (e.g. a realdata folder)
-  bool require_files = true;       // every named file must exist
+  std::string captures_root;  // when set, replaces [paths] captures (e.g. a realdata folder)
+  bool require_files = true;  // every named file must exist
 };
 
 // Reads and validates dataset.toml. Errors name the file and the key, e.g.
 // "data/capture/dataset.toml: board.u_axis: expected 3 numbers".
 Result<Dataset> load_dataset(const std::string& path, const LoadOptions& options = {});
 // Same from text; `name` stands for the file in messages, `base_dir` resolves relative paths.
-Result<Dataset> parse_dataset(std::string_view text, const std::string& name,
-                              const std::string& base_dir, const LoadOptions& options = {});
+Result<Dataset> parse_dataset(std::string_view text, const std::string& name, const std::string& base_dir,
+                              const LoadOptions& options = {});
 
 // Writes a dataset back as TOML (the performer writes its dataset.toml with this).
 std::string format_dataset(const Dataset& dataset);

@@ -13,13 +13,20 @@ std::string quote(const std::string& s) {
   os << '"';
   for (unsigned char c : s) {
     switch (c) {
-      case '"': os << "\\\""; break;
-      case '\\': os << "\\\\"; break;
-      case '\n': os << "\\n"; break;
-      case '\t': os << "\\t"; break;
+      case '"':
+        os << "\\\"";
+        break;
+      case '\\':
+        os << "\\\\";
+        break;
+      case '\n':
+        os << "\\n";
+        break;
+      case '\t':
+        os << "\\t";
+        break;
       default:
-        if (c < 0x20) os << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c)
-                         << std::dec;
+        if (c < 0x20) os << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c) << std::dec;
         else os << c;
     }
   }
@@ -36,9 +43,7 @@ std::string num(double v) {
   return s;
 }
 
-std::string vec(const Eigen::Vector3d& v) {
-  return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
-}
+std::string vec(const Eigen::Vector3d& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
 
 void write_header(std::ostringstream& os, const Dataset& d) {
   os << "# Capture session description (schema: tools/dataset/README.md)\n"

@@ -67,8 +67,7 @@ Eigen::Vector3d VisitorTrack::position_at(double t_s) const {
   return positions_m[i - 1] * (1 - a) + positions_m[i] * a;
 }
 
-Result<VisitorTrack> parse_visitor_csv(std::string_view text, const std::string& name,
-                                       double metres_per_unit) {
+Result<VisitorTrack> parse_visitor_csv(std::string_view text, const std::string& name, double metres_per_unit) {
   VisitorTrack track;
   int line_no = 0;
   std::size_t start = 0;
@@ -86,8 +85,8 @@ Result<VisitorTrack> parse_visitor_csv(std::string_view text, const std::string&
                         "(time_s,x,y,z,facing_x,facing_y,facing_z)");
     for (int i = 0; i < 7; ++i)
       if (!parse_double(cells[static_cast<std::size_t>(i)], v[i]))
-        return make_error(name + ":" + std::to_string(line_no) + ": column " +
-                          std::to_string(i + 1) + ": not a number");
+        return make_error(name + ":" + std::to_string(line_no) + ": column " + std::to_string(i + 1) +
+                          ": not a number");
     if (!track.times_s.empty() && v[0] <= track.times_s.back())
       return make_error(name + ":" + std::to_string(line_no) + ": time_s must increase");
     Eigen::Vector3d facing(v[4], v[5], v[6]);
@@ -110,9 +109,8 @@ Result<VisitorTrack> read_visitor_track(const std::string& path, double metres_p
   return read_visitor_csv(path, metres_per_unit);
 }
 
-std::vector<std::string> labels_per_frame(const capture::Annotation& annotation,
-                                          const std::string& track_name, double fps,
-                                          int frame_count) {
+std::vector<std::string> labels_per_frame(const capture::Annotation& annotation, const std::string& track_name,
+                                          double fps, int frame_count) {
   std::vector<std::string> labels(static_cast<std::size_t>(std::max(frame_count, 0)));
   const capture::AnnotationTrack* track = annotation.find_track(track_name);
   if (!track) return labels;
@@ -137,9 +135,8 @@ Result<TakeData> load_take(const Dataset& d, int index) {
   out.guide = std::move(*guide);
   const double fps = out.guide.clip.fps;
   if (std::abs(fps - d.fps) > 0.01 * d.fps)
-    return make_error(t.guide_path + ": frame rate " + std::to_string(fps) +
-                      " fps does not match dataset.fps " + std::to_string(d.fps) + " of " +
-                      d.source);
+    return make_error(t.guide_path + ": frame rate " + std::to_string(fps) + " fps does not match dataset.fps " +
+                      std::to_string(d.fps) + " of " + d.source);
   if (!t.visitor_path.empty()) {
     auto visitor = read_visitor_track(t.visitor_path, d.metres_per_unit);
     if (!visitor) return visitor.error();
@@ -151,12 +148,11 @@ Result<TakeData> load_take(const Dataset& d, int index) {
     out.annotation = std::move(*ann);
     const capture::AnnotationTrack* states = out.annotation.find_track(d.state_track);
     if (!states)
-      return make_error(t.annotation_path + ": no track \"" + d.state_track +
-                        "\" (states.track of " + d.source + ")");
+      return make_error(t.annotation_path + ": no track \"" + d.state_track + "\" (states.track of " + d.source + ")");
     for (const auto& e : states->elements)
       if (std::find(d.states.begin(), d.states.end(), e.label) == d.states.end())
-        return make_error(t.annotation_path + ": state \"" + e.label + "\" at " +
-                          std::to_string(e.start_s) + " s is not in states.names of " + d.source);
+        return make_error(t.annotation_path + ": state \"" + e.label + "\" at " + std::to_string(e.start_s) +
+                          " s is not in states.names of " + d.source);
   } else {
     capture::AnnotationTrack whole{d.state_track, {{0.0, out.guide.clip.duration_s() + 1.0 / fps, t.state}}};
     out.annotation.tracks.push_back(std::move(whole));

@@ -28,8 +28,7 @@ struct VisitorTrack {
 };
 
 Result<VisitorTrack> read_visitor_csv(const std::string& path, double metres_per_unit);
-Result<VisitorTrack> parse_visitor_csv(std::string_view text, const std::string& name,
-                                       double metres_per_unit);
+Result<VisitorTrack> parse_visitor_csv(std::string_view text, const std::string& name, double metres_per_unit);
 Result<VisitorTrack> read_visitor_track(const std::string& path, double metres_per_unit);
 
 struct TakeData {
@@ -44,7 +43,7 @@ struct TakeData {
 Result<TakeData> load_take(const Dataset& dataset, int index);
 
 // Label of each frame (frame f at time f / fps) on `track`, "" where no element covers it.
-std::vector<std::string> labels_per_frame(const capture::Annotation& annotation,
-                                          const std::string& track, double fps, int frame_count);
+std::vector<std::string> labels_per_frame(const capture::Annotation& annotation, const std::string& track, double fps,
+                                          int frame_count);
 
 }  // namespace kiosk::dataset

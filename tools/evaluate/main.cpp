@@ -32,8 +32,10 @@ struct Args {
 };
 
 int usage(const char* why) {
-  std::fprintf(stderr, "evaluate: %s\nusage: evaluate --motion M --map P [--routes N] [--visitors K] [--seed S] "
-               "[--variant full|no-correction|ik-only|all] [--json out.json]\n", why);
+  std::fprintf(stderr,
+               "evaluate: %s\nusage: evaluate --motion M --map P [--routes N] [--visitors K] [--seed S] "
+               "[--variant full|no-correction|ik-only|all] [--json out.json]\n",
+               why);
   return 2;
 }
 
@@ -90,8 +92,8 @@ void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, c
 
 // The README's table: one line per variant.
 void print_table(const nlohmann::json& report) {
-  std::printf("%-14s %10s %8s %9s %10s %6s %7s %10s %9s\n", "variant", "tip med mm", "p95 mm", "over-ext",
-              "travel m", "wall", "limits", "speed x", "slide cm");
+  std::printf("%-14s %10s %8s %9s %10s %6s %7s %10s %9s\n", "variant", "tip med mm", "p95 mm", "over-ext", "travel m",
+              "wall", "limits", "speed x", "slide cm");
   for (const auto& [name, v] : report["variants"].items())
     std::printf("%-14s %10.1f %8.1f %9.3f %10.2f %6d %7d %10.2f %9.2f\n", name.c_str(),
                 v["fingertip_error_mm"]["median"].get<double>(), v["fingertip_error_mm"]["p95"].get<double>(),
@@ -115,8 +117,11 @@ int main(int argc, char** argv) {
   auto visitors = evaluate::make_visitors(map->view(), args.visitors, args.seed);
   double captured_p99 = evaluate::captured_speed_p99(*db);
 
-  nlohmann::json report = {{"routes", routes->size()}, {"visitors", visitors.size()}, {"seed", args.seed},
-                           {"captured_speed_p99_rad_s", captured_p99}, {"variants", nlohmann::json::object()}};
+  nlohmann::json report = {{"routes", routes->size()},
+                           {"visitors", visitors.size()},
+                           {"seed", args.seed},
+                           {"captured_speed_p99_rad_s", captured_p99},
+                           {"variants", nlohmann::json::object()}};
   for (auto variant : {planner::Variant::kFull, planner::Variant::kNoCorrection, planner::Variant::kIkOnly}) {
     std::string name(planner::variant_name(variant));
     if (args.variant != "all" && args.variant != name) continue;

@@ -10,12 +10,12 @@
 namespace kiosk::evaluate {
 namespace {
 
-constexpr float kPointingMaxN = 0.05f;     // fingertip within 5 cm of the board: touching it
-constexpr float kOverextended = 0.98f;     // shoulder-to-fingertip share of the arm's length
-constexpr float kWallTolerance = 0.001f;   // behind the wall plane by more than this
-constexpr int kTransitionWindow = 10;      // ticks after a jump that count as "at the transition"
-constexpr float kPlantedSpeed = 0.05f;     // m/s: a foot slower than this is planted
-constexpr float kPlantedMaxHeight = 0.19f; // m: a foot joint (ankle, toe) higher than this is in the air
+constexpr float kPointingMaxN = 0.05f;      // fingertip within 5 cm of the board: touching it
+constexpr float kOverextended = 0.98f;      // shoulder-to-fingertip share of the arm's length
+constexpr float kWallTolerance = 0.001f;    // behind the wall plane by more than this
+constexpr int kTransitionWindow = 10;       // ticks after a jump that count as "at the transition"
+constexpr float kPlantedSpeed = 0.05f;      // m/s: a foot slower than this is planted
+constexpr float kPlantedMaxHeight = 0.19f;  // m: a foot joint (ankle, toe) higher than this is in the air
 // Joint ranges (human-motion.md) with 5° tolerance: elbow flexion 145°, wrist 80°, and the
 // head's rotation on the chest away from the rest pose (upright, head straight) 70°.
 constexpr double kElbowMaxDeg = 150, kWristMaxDeg = 85, kNeckMaxDeg = 75;
@@ -79,7 +79,8 @@ double captured_speed_p99(const motion::MotionDatabase& db) {
 std::vector<int> foot_joints(const Skeleton& s) {
   std::vector<int> feet;
   for (int j = 0; j < s.joint_count(); ++j)
-    if (!s.is_end_site[j] && (name_has(s.names[j], "foot") || name_has(s.names[j], "ankle") || name_has(s.names[j], "toe")))
+    if (!s.is_end_site[j] &&
+        (name_has(s.names[j], "foot") || name_has(s.names[j], "ankle") || name_has(s.names[j], "toe")))
       feet.push_back(j);
   return feet;
 }
@@ -115,7 +116,8 @@ void VariantMetrics::add_pointing(const planner::GuidePlayer& player) {
   const auto& j = arm_.joints;
   int s = arm_.shoulder_index;
   const auto& p = out.model_positions_m;
-  float length = (p[j[s + 1]] - p[j[s]]).norm() + (p[j[s + 2]] - p[j[s + 1]]).norm() + (out.fingertip_world_m - p[j[s + 2]]).norm();
+  float length = (p[j[s + 1]] - p[j[s]]).norm() + (p[j[s + 2]] - p[j[s + 1]]).norm() +
+                 (out.fingertip_world_m - p[j[s + 2]]).norm();
   float ratio = (out.fingertip_world_m - p[j[s]]).norm() / length;
   reach_ratio_.push_back(ratio);
   if (ratio >= kOverextended) ++overextended_ticks_;
@@ -126,7 +128,9 @@ void VariantMetrics::add_speed(const planner::TickOutput& out) {
   if (have_last_)
     for (int j = 0; j < db_->joint_count(); ++j)
       if (!db_->skeleton().is_end_site[j])
-        peak = std::max(peak, double(planner::quat_to_rotation_vector(out.local_rotations[j] * last_local_[j].conjugate()).norm()) * db_->fps());
+        peak = std::max(
+            peak, double(planner::quat_to_rotation_vector(out.local_rotations[j] * last_local_[j].conjugate()).norm()) *
+                      db_->fps());
   std::copy(out.local_rotations.begin(), out.local_rotations.end(), last_local_.begin());
   if (have_last_) tick_peaks_.push_back(peak);
   have_last_ = true;
@@ -168,7 +172,8 @@ void VariantMetrics::add_root_travel(const planner::GuidePlayer& player) {
   if ((mid - route_start_shoulder_).norm() < 0.8f * arm_.full_reach_m) return;
   travel_leg_ = out.leg;
   Eigen::Vector2f toward(mid.x() - route_start_root_.x(), 0.0f);
-  Eigen::Vector2f moved(out.root_position_m.x() - route_start_root_.x(), out.root_position_m.z() - route_start_root_.z());
+  Eigen::Vector2f moved(out.root_position_m.x() - route_start_root_.x(),
+                        out.root_position_m.z() - route_start_root_.z());
   root_travel_far_m_.push_back(toward.norm() > 1e-4f ? std::max(0.0f, moved.dot(toward.normalized())) : 0.0f);
 }
 

@@ -14,7 +14,7 @@
 namespace kiosk::evaluate {
 
 struct RouteCase {
-  std::string from, to;          // destination ids ("here" for you-are-here)
+  std::string from, to;  // destination ids ("here" for you-are-here)
   planner::RouteExplanation route;
 };
 

@@ -44,7 +44,8 @@ nlohmann::json p0_summary(const P0Tables& p0) {
 }
 
 std::int64_t mono_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 }  // namespace
@@ -101,8 +102,8 @@ int info(const Options& o) {
                 hex4((*sensor)->info().product_id).c_str(), (*sensor)->info().speed_name.c_str(),
                 (*sensor)->info().bus_path.c_str());
     std::printf("firmware %s (records: %s)\n", tables->firmware.main().text().c_str(), records.dump().c_str());
-    std::printf("depth intrinsics fx %.2f fy %.2f cx %.2f cy %.2f; k1 %.4f k2 %.4f k3 %.4f p1 %.4f p2 %.4f\n", p.fx, p.fy,
-                p.cx, p.cy, p.k1, p.k2, p.k3, p.p1, p.p2);
+    std::printf("depth intrinsics fx %.2f fy %.2f cx %.2f cy %.2f; k1 %.4f k2 %.4f k3 %.4f p1 %.4f p2 %.4f\n", p.fx,
+                p.fy, p.cx, p.cy, p.k1, p.k2, p.k3, p.p1, p.p2);
     std::printf("P0 tables: %s\n", j["p0_tables"].dump().c_str());
   }
   return 0;
@@ -116,10 +117,12 @@ int record(const Options& o) {
   RecordedResponses responses;
   auto tables = (*sensor)->start(&responses);
   if (!tables) return fail(tables.error().message);
-  const std::map<std::string, std::string> info_lines = {
-      {"serial", tables->serial}, {"firmware", tables->firmware.main().text()},
-      {"usb_speed", (*sensor)->info().speed_name}, {"bus_path", (*sensor)->info().bus_path},
-      {"packet_capacity", std::to_string(kIsoPacketBytes)}, {"seconds", std::to_string(o.seconds)}};
+  const std::map<std::string, std::string> info_lines = {{"serial", tables->serial},
+                                                         {"firmware", tables->firmware.main().text()},
+                                                         {"usb_speed", (*sensor)->info().speed_name},
+                                                         {"bus_path", (*sensor)->info().bus_path},
+                                                         {"packet_capacity", std::to_string(kIsoPacketBytes)},
+                                                         {"seconds", std::to_string(o.seconds)}};
   auto writer = RecordWriter::create(o.file, info_lines, responses);
   if (!writer) return fail(writer.error().message);
   std::mutex mutex;
@@ -142,9 +145,10 @@ int record(const Options& o) {
   if (!write_status) return fail(write_status.error().message);
   if (auto s = writer->finish(); !s) return fail(s.error().message);
   const AssemblerCounters& c = assembler.counters();
-  std::printf("%s: %llu packets, %llu frames complete, %llu incomplete, %llu packets with a bad status\n", o.file.c_str(),
-              static_cast<unsigned long long>(writer->packets()), static_cast<unsigned long long>(c.frames_complete),
-              static_cast<unsigned long long>(c.frames_incomplete), static_cast<unsigned long long>(c.packets_bad_status));
+  std::printf("%s: %llu packets, %llu frames complete, %llu incomplete, %llu packets with a bad status\n",
+              o.file.c_str(), static_cast<unsigned long long>(writer->packets()),
+              static_cast<unsigned long long>(c.frames_complete), static_cast<unsigned long long>(c.frames_incomplete),
+              static_cast<unsigned long long>(c.packets_bad_status));
   return 0;
 }
 

@@ -56,15 +56,23 @@ int replay(const Options& o) {
     image.timestamp_ns = ticks * kDeviceTickNs;
     image.sequence = frame.sequence;
     const tracking::VisitorEstimate& e = tracker->update(image.view());
-    frames.push_back({{"t_s", static_cast<double>(image.timestamp_ns) / 1e9}, {"sequence", frame.sequence},
-                      {"valid_pixels", st.valid_pixels}, {"people", e.people_seen}, {"present", e.present},
-                      {"x_m", e.position_world_m.x()}, {"z_m", e.position_world_m.z()}});
+    frames.push_back({{"t_s", static_cast<double>(image.timestamp_ns) / 1e9},
+                      {"sequence", frame.sequence},
+                      {"valid_pixels", st.valid_pixels},
+                      {"people", e.people_seen},
+                      {"present", e.present},
+                      {"x_m", e.position_world_m.x()},
+                      {"z_m", e.position_world_m.z()}});
   }
   (void)first_ticks;
   const AssemblerCounters& c = assembler.counters();
-  nlohmann::json summary = {{"file", o.file}, {"serial", rec->tables.serial}, {"firmware", rec->tables.firmware.main().text()},
-                            {"packets", rec->packet_count()}, {"frames", c.frames_complete},
-                            {"frames_dropped_incomplete", c.frames_incomplete}, {"packets_bad_status", c.packets_bad_status},
+  nlohmann::json summary = {{"file", o.file},
+                            {"serial", rec->tables.serial},
+                            {"firmware", rec->tables.firmware.main().text()},
+                            {"packets", rec->packet_count()},
+                            {"frames", c.frames_complete},
+                            {"frames_dropped_incomplete", c.frames_incomplete},
+                            {"packets_bad_status", c.packets_bad_status},
                             {"sub_images_bad_size", c.sub_images_bad_size},
                             {"footers_bad", c.footers_bad_magic + c.footers_bad_length + c.footers_bad_subsequence}};
   if (o.json) {
@@ -73,15 +81,17 @@ int replay(const Options& o) {
     return 0;
   }
   std::printf("%s: serial %s, firmware %s, %zu packets: %llu frames, %llu dropped incomplete, %llu bad packets\n",
-              o.file.c_str(), rec->tables.serial.c_str(), rec->tables.firmware.main().text().c_str(), rec->packet_count(),
-              static_cast<unsigned long long>(c.frames_complete), static_cast<unsigned long long>(c.frames_incomplete),
+              o.file.c_str(), rec->tables.serial.c_str(), rec->tables.firmware.main().text().c_str(),
+              rec->packet_count(), static_cast<unsigned long long>(c.frames_complete),
+              static_cast<unsigned long long>(c.frames_incomplete),
               static_cast<unsigned long long>(c.packets_bad_status));
   double next_line_s = 0;
   for (const auto& f : frames) {
     if (f["t_s"].get<double>() + 1e-9 < next_line_s) continue;
     next_line_s = f["t_s"].get<double>() + 1.0;
-    std::printf("t %6.2f s  frame %-6u people %d  %s  x %.2f m  z %.2f m\n", f["t_s"].get<double>(), f["sequence"].get<unsigned>(),
-                f["people"].get<int>(), f["present"].get<bool>() ? "present" : "absent ", f["x_m"].get<double>(), f["z_m"].get<double>());
+    std::printf("t %6.2f s  frame %-6u people %d  %s  x %.2f m  z %.2f m\n", f["t_s"].get<double>(),
+                f["sequence"].get<unsigned>(), f["people"].get<int>(), f["present"].get<bool>() ? "present" : "absent ",
+                f["x_m"].get<double>(), f["z_m"].get<double>());
   }
   return 0;
 }
@@ -98,13 +108,15 @@ int synth(const Options& o) {
   p.path = {{0.0, {0.6f, 3.4f}}, {o.seconds * 0.6, {0.6f, 1.0f}}, {o.seconds, {0.6f, 1.0f}}};
   s.people = {p};
   hal::sim::SimDepthSettings settings;
-  auto source = hal::sim::SimDepthSource::create(s, {kWidth, kHeight, tables.params.fx, tables.params.fy, tables.params.cx, tables.params.cy},
-                                                 pose_of(o.mount), settings);
+  auto source = hal::sim::SimDepthSource::create(
+      s, {kWidth, kHeight, tables.params.fx, tables.params.fy, tables.params.cx, tables.params.cy}, pose_of(o.mount),
+      settings);
   if (!source) return fail(source.error().message);
   const RecordedResponses responses = {encode_firmware_versions(tables.firmware), encode_serial_page(tables.serial),
                                        encode_depth_params(tables.params), encode_p0_tables(tables.p0)};
-  auto writer = RecordWriter::create(o.file, {{"serial", tables.serial}, {"synthetic", "yes"},
-                                              {"packet_capacity", std::to_string(kIsoPacketBytes)}}, responses);
+  auto writer = RecordWriter::create(
+      o.file, {{"serial", tables.serial}, {"synthetic", "yes"}, {"packet_capacity", std::to_string(kIsoPacketBytes)}},
+      responses);
   if (!writer) return fail(writer.error().message);
   const RawFrameEncoder encoder(tables);
   std::vector<std::uint16_t> depth(kPixels);

@@ -12,10 +12,10 @@
 namespace kiosk::listen {
 
 struct LiveOptions {
-  std::string device;       // "default", "hw:CARD=Sensor", "null"
-  int channels = 0;         // 0: as many as the device offers
-  double seconds = 0;       // 0: until interrupted (SIGINT / SIGTERM)
-  bool json = false;        // one JSON object a line instead of text
+  std::string device;  // "default", "hw:CARD=Sensor", "null"
+  int channels = 0;    // 0: as many as the device offers
+  double seconds = 0;  // 0: until interrupted (SIGINT / SIGTERM)
+  bool json = false;   // one JSON object a line instead of text
 };
 
 // Returns the exit code: 0, or 1 with the error on stderr (naming the device).

@@ -46,13 +46,13 @@ bool parse(int argc, char** argv, Args& a) {
     if (k == "--map" && i + 1 < argc) a.map = argv[++i];
     else if (k == "--json") a.json = a.live.json = true;
     else if (k == "--device" && i + 1 < argc) a.live.device = argv[++i];
-    else if (k == "--seconds" && i + 1 < argc) { if (!number(argv[++i], a.live.seconds)) return false; }
-    else if (k == "--channels" && i + 1 < argc) {
+    else if (k == "--seconds" && i + 1 < argc) {
+      if (!number(argv[++i], a.live.seconds)) return false;
+    } else if (k == "--channels" && i + 1 < argc) {
       double c = 0;
       if (!number(argv[++i], c) || c > 8) return false;
       a.live.channels = int(c);
-    }
-    else if (k == "--phrases") a.phrases = true;
+    } else if (k == "--phrases") a.phrases = true;
     else if (k == "--grammar") a.grammar = true;
     else if (!k.starts_with("--") && a.wav.empty()) a.wav = std::string(k);
     else return false;
@@ -83,14 +83,16 @@ void print_selection(const Selection& s, const std::vector<DestinationSpeech>& d
     j["verdict"] = r ? std::string(verdict_name(r->verdict)) : "silence";
     j["utterances"] = nlohmann::ordered_json::array();
     for (const RecognitionResult& u : s.utterances)
-      j["utterances"].push_back({{"text", u.text}, {"verdict", std::string(verdict_name(u.verdict))},
-                                 {"speech_ms", u.speech_ms}, {"garbage_ms", u.garbage_ms}});
+      j["utterances"].push_back({{"text", u.text},
+                                 {"verdict", std::string(verdict_name(u.verdict))},
+                                 {"speech_ms", u.speech_ms},
+                                 {"garbage_ms", u.garbage_ms}});
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
-  std::printf("%s  (heard \"%s\", confidence %.3f, %s; RTF %.4f)\n", d < 0 ? "rejected" : dests[std::size_t(d)].id.c_str(),
-              r ? r->text.c_str() : "", r ? double(r->confidence) : 0.0,
-              r ? std::string(verdict_name(r->verdict)).c_str() : "silence", s.rtf());
+  std::printf("%s  (heard \"%s\", confidence %.3f, %s; RTF %.4f)\n",
+              d < 0 ? "rejected" : dests[std::size_t(d)].id.c_str(), r ? r->text.c_str() : "",
+              r ? double(r->confidence) : 0.0, r ? std::string(verdict_name(r->verdict)).c_str() : "silence", s.rtf());
 }
 
 }  // namespace

@@ -58,16 +58,16 @@ Status check_extent(const MapSource& s, const Extent& e) {
   for (const auto& d : s.destinations) {
     for (const auto& p : d.outline)
       if (!e.contains(p))
-        return make_error(s.name + ": destination '" + d.id + "': outline point " + fmt_point(p) +
-                          " is outside " + ext);
+        return make_error(s.name + ": destination '" + d.id + "': outline point " + fmt_point(p) + " is outside " +
+                          ext);
     if (d.marker && !e.contains(*d.marker))
       return make_error(s.name + ": destination '" + d.id + "': marker is outside " + ext);
   }
   for (const auto& b : s.buildings)
     for (const auto& p : b.outline)
       if (!e.contains(p))
-        return make_error(s.name + ": building '" + b.label_en + "': outline point " + fmt_point(p) +
-                          " is outside " + ext);
+        return make_error(s.name + ": building '" + b.label_en + "': outline point " + fmt_point(p) + " is outside " +
+                          ext);
   return {};
 }
 
@@ -97,19 +97,17 @@ Result<std::vector<SourceEdge>> unique_edges(const MapSource& s) {
   std::vector<SourceEdge> out;
   for (const auto& e : s.edges) {
     if (e.a >= s.nodes.size() || e.b >= s.nodes.size())
-      return make_error(s.name + ": edge to a missing node (index " +
-                        std::to_string(std::max(e.a, e.b)) + ")");
+      return make_error(s.name + ": edge to a missing node (index " + std::to_string(std::max(e.a, e.b)) + ")");
     const Vec2d a = s.nodes[e.a].at, b = s.nodes[e.b].at;
     if (e.a == e.b || (a.x == b.x && a.y == b.y))
-      return make_error(s.name + ": the path between '" + s.nodes[e.a].id + "' and '" +
-                        s.nodes[e.b].id + "' has zero length");
+      return make_error(s.name + ": the path between '" + s.nodes[e.a].id + "' and '" + s.nodes[e.b].id +
+                        "' has zero length");
     if (seen.insert(std::minmax(e.a, e.b)).second) out.push_back(e);
   }
   return out;
 }
 
-std::vector<bool> reachable_from(std::uint32_t start, std::size_t n,
-                                 const std::vector<SourceEdge>& edges) {
+std::vector<bool> reachable_from(std::uint32_t start, std::size_t n, const std::vector<SourceEdge>& edges) {
   std::vector<std::vector<std::uint32_t>> adj(n);
   for (const auto& e : edges) {
     adj[e.a].push_back(e.b);
@@ -134,11 +132,9 @@ Status check_source(const MapSource& s) {
   std::set<std::string> ids;
   for (const auto& d : s.destinations) {
     if (!ids.insert(d.id).second) return make_error(s.name + ": duplicate destination id '" + d.id + "'");
-    if (d.node >= s.nodes.size())
-      return make_error(s.name + ": destination '" + d.id + "' refers to a missing node");
+    if (d.node >= s.nodes.size()) return make_error(s.name + ": destination '" + d.id + "' refers to a missing node");
   }
-  if (!(s.board.width_m > 0 && s.board.height_m > 0))
-    return make_error(s.name + ": board size must be positive");
+  if (!(s.board.width_m > 0 && s.board.height_m > 0)) return make_error(s.name + ": board size must be positive");
   if (2 * s.placement.margin_m >= std::min(s.board.width_m, s.board.height_m))
     return make_error(s.name + ": margin_m leaves no room on the board");
   return {};
@@ -155,12 +151,9 @@ struct Sections {
   blob::StringTableBuilder strings;
 };
 
-std::uint32_t opt_string(blob::StringTableBuilder& t, const std::string& s) {
-  return s.empty() ? kNone : t.add(s);
-}
+std::uint32_t opt_string(blob::StringTableBuilder& t, const std::string& s) { return s.empty() ? kNone : t.add(s); }
 
-void build_graph(const MapSource& s, const MapToBoard& place, const std::vector<SourceEdge>& edges,
-                 Sections& out) {
+void build_graph(const MapSource& s, const MapToBoard& place, const std::vector<SourceEdge>& edges, Sections& out) {
   for (const auto& n : s.nodes) {
     const Vec2d b = place.apply(n.at);
     out.nodes.push_back({float(b.x), float(b.y), kNone, 0});
@@ -181,8 +174,7 @@ void build_graph(const MapSource& s, const MapToBoard& place, const std::vector<
   }
 }
 
-void build_destinations(const MapSource& s, const MapToBoard& place,
-                        const std::vector<bool>& keep, Sections& out) {
+void build_destinations(const MapSource& s, const MapToBoard& place, const std::vector<bool>& keep, Sections& out) {
   for (std::size_t i = 0; i < s.destinations.size(); ++i) {
     if (!keep[i]) continue;
     const auto& d = s.destinations[i];
@@ -218,15 +210,13 @@ double distance_to(Vec2d p, const std::vector<Vec2d>& outline_board, Vec2d marke
   for (std::size_t i = 0, j = outline_board.size() - 1; i < outline_board.size(); j = i++) {
     const Vec2d a = outline_board[i], b = outline_board[j];
     best = std::min(best, segment_distance(p, a, b));
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
-      inside = !inside;
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
   }
   return inside ? 0.0 : best;
 }
 
 // Each node names the closest destination within the landmark radius (board metres).
-void assign_landmarks(const MapSource& s, const MapToBoard& place, const std::vector<bool>& keep,
-                      Sections& out) {
+void assign_landmarks(const MapSource& s, const MapToBoard& place, const std::vector<bool>& keep, Sections& out) {
   struct Shape {
     std::vector<Vec2d> outline;
     Vec2d marker;
@@ -257,8 +247,8 @@ Vec2d marker_of(const MapSource& source, const SourceDestination& d) {
 
 std::vector<map::RegistrationMark> registration_marks(const BoardGeometry& board) {
   const float inset = 0.02f, w = float(board.width_m), h = float(board.height_m);
-  return {{inset, inset}, {w - inset, inset}, {w - inset, h - inset}, {inset, h - inset},
-          {w * 0.5f + 0.1f * w, h - inset}};
+  return {
+      {inset, inset}, {w - inset, inset}, {w - inset, h - inset}, {inset, h - inset}, {w * 0.5f + 0.1f * w, h - inset}};
 }
 
 Result<MapToBoard> fit_to_board(const MapSource& s) {
@@ -303,8 +293,8 @@ Result<CompiledMap> compile_map(const MapSource& s, const CompileOptions& option
   if (!out.report.unreachable.empty() && !options.drop_unreachable) {
     std::string list;
     for (const auto& id : out.report.unreachable) list += (list.empty() ? "" : ", ") + id;
-    return make_error(s.name + ": destinations not reachable from \"you are here\" (node '" +
-                      s.nodes[s.here].id + "'): " + list + " (--drop-unreachable leaves them out)");
+    return make_error(s.name + ": destinations not reachable from \"you are here\" (node '" + s.nodes[s.here].id +
+                      "'): " + list + " (--drop-unreachable leaves them out)");
   }
 
   Sections sec;

@@ -56,14 +56,17 @@ Result<Args> parse_args(int argc, char** argv) {
     else if (arg == "--report") ok = (v = value()) && (a.report = v, true);
     else if (arg == "--dpi") ok = (v = value()) && parse_number(v, a.dpi);
     else if (arg == "--drop-unreachable") a.compile.drop_unreachable = true;
-    else if (arg == "--content-version") ok = (v = value()) && parse_number(v, x) && (a.compile.content_version = std::uint64_t(x), x >= 0);
+    else if (arg == "--content-version")
+      ok = (v = value()) && parse_number(v, x) && (a.compile.content_version = std::uint64_t(x), x >= 0);
     else if (arg == "--board") ok = (v = value()) && parse_pair(v, 'x', a.osm.board.width_m, a.osm.board.height_m);
     else if (arg == "--lower-edge") ok = (v = value()) && parse_number(v, a.osm.board.lower_edge_m);
     else if (arg == "--rotation") ok = (v = value()) && parse_number(v, a.osm.placement.rotation_deg);
     else if (arg == "--margin") ok = (v = value()) && parse_number(v, a.osm.placement.margin_m);
-    else if (arg == "--steps-weight") ok = (v = value()) && parse_number(v, a.osm.steps_weight) && a.osm.steps_weight > 0;
+    else if (arg == "--steps-weight")
+      ok = (v = value()) && parse_number(v, a.osm.steps_weight) && a.osm.steps_weight > 0;
     else if (arg == "--road-weight") ok = (v = value()) && parse_number(v, a.osm.road_weight) && a.osm.road_weight > 0;
-    else if (arg == "--here") ok = (v = value()) && parse_pair(v, ',', x, y) && (a.osm.here = OsmOptions::LatLon{x, y}, true);
+    else if (arg == "--here")
+      ok = (v = value()) && parse_pair(v, ',', x, y) && (a.osm.here = OsmOptions::LatLon{x, y}, true);
     else if (arg == "-h" || arg == "--help") return make_error("");
     else if (!arg.empty() && arg[0] == '-') return make_error("mapc: unknown option " + std::string(arg));
     else if (a.source.empty()) a.source = arg;
@@ -88,10 +91,11 @@ int run(const Args& a) {
     if (auto s = write_poster(*source, *compiled, {a.poster, a.dpi}); !s)
       return std::fprintf(stderr, "mapc: %s\n", s.error().message.c_str()), 1;
   const auto& r = compiled->report;
-  std::printf("mapc: %s: %zu nodes, %zu edges, %zu destinations (%zu unreachable dropped), "
-              "1 board m = %.1f m -> %s (%zu bytes)\n",
-              a.source.c_str(), r.nodes, r.edges, r.destinations.size() - r.unreachable.size(),
-              r.unreachable.size(), r.ground_m_per_board_m, a.out.c_str(), compiled->blob.size());
+  std::printf(
+      "mapc: %s: %zu nodes, %zu edges, %zu destinations (%zu unreachable dropped), "
+      "1 board m = %.1f m -> %s (%zu bytes)\n",
+      a.source.c_str(), r.nodes, r.edges, r.destinations.size() - r.unreachable.size(), r.unreachable.size(),
+      r.ground_m_per_board_m, a.out.c_str(), compiled->blob.size());
   return 0;
 }
 

@@ -49,7 +49,7 @@ struct SourceBuilding {
 };
 
 struct BoardGeometry {
-  double width_m = 1.2;       // DESIGN.md §5 default board
+  double width_m = 1.2;  // DESIGN.md §5 default board
   double height_m = 0.9;
   double lower_edge_m = 0.9;  // height of the lower edge above the floor
 };

@@ -35,12 +35,12 @@ std::optional<map::PathKind> walk_kind(const osmium::TagList& tags) {
   if (!hw) return std::nullopt;
   if (const char* foot = tags["foot"]; foot && std::string_view(foot) == "no") return std::nullopt;
   const std::string_view h(hw);
-  if (h == "footway" || h == "path" || h == "pedestrian" || h == "cycleway" || h == "track" ||
-      h == "corridor" || h == "bridleway")
+  if (h == "footway" || h == "path" || h == "pedestrian" || h == "cycleway" || h == "track" || h == "corridor" ||
+      h == "bridleway")
     return map::PathKind::footway;
   if (h == "steps") return map::PathKind::steps;
-  if (h == "service" || h == "residential" || h == "living_street" || h == "unclassified" ||
-      h == "tertiary" || h == "secondary" || h == "primary")
+  if (h == "service" || h == "residential" || h == "living_street" || h == "unclassified" || h == "tertiary" ||
+      h == "secondary" || h == "primary")
     return map::PathKind::road;  // walked on the sidewalk; motorways and trunks are left out
   return std::nullopt;
 }
@@ -148,8 +148,8 @@ std::uint32_t nearest_node(const MapSource& s, Vec2d p) {
   return best;
 }
 
-void build_network(const Collector& c, const osmium::Box& box, const Projection& proj,
-                   const OsmOptions& o, MapSource& s) {
+void build_network(const Collector& c, const osmium::Box& box, const Projection& proj, const OsmOptions& o,
+                   MapSource& s) {
   std::unordered_map<osmium::object_id_type, std::uint32_t> index;
   auto node_of = [&](osmium::object_id_type id, osmium::Location l) -> std::uint32_t {
     if (!l.valid() || (box.valid() && !box.contains(l))) return map::kNone;
@@ -226,8 +226,9 @@ Result<MapSource> read_osm(const std::string& path, const OsmOptions& o) {
     return make_error(path + ": " + e.what());
   }
   if (c.ways.empty())
-    return make_error(path + ": no walkable ways (footway, path, steps, pedestrian, service or "
-                             "residential highways)");
+    return make_error(path +
+                      ": no walkable ways (footway, path, steps, pedestrian, service or "
+                      "residential highways)");
   double lat0 = 0, lon0 = 0;
   if (box.valid()) {
     lat0 = (box.bottom_left().lat() + box.top_right().lat()) / 2;

@@ -120,9 +120,7 @@ class Painter {
     }
   }
 
-  bool kept(std::size_t i) const {
-    return i < c_.report.destinations.size() && c_.report.destinations[i].reachable;
-  }
+  bool kept(std::size_t i) const { return i < c_.report.destinations.size() && c_.report.destinations[i].reachable; }
 
   void destinations() {
     for (std::size_t i = 0; i < s_.destinations.size(); ++i) {
@@ -219,17 +217,16 @@ void paint(cairo_surface_t* surface, double units_per_m, const MapSource& s, con
 }  // namespace
 
 PixelSize poster_pixels(const BoardGeometry& board, double dpi) {
-  return {int(std::lround(board.width_m / kInch_m * dpi)),
-          int(std::lround(board.height_m / kInch_m * dpi))};
+  return {int(std::lround(board.width_m / kInch_m * dpi)), int(std::lround(board.height_m / kInch_m * dpi))};
 }
 
 Status write_poster(const MapSource& s, const CompiledMap& c, const PosterOptions& o) {
   const std::string where = o.path + ": poster: ";
   if (ends_with(o.path, ".pdf")) {
     const double pt_per_m = 72.0 / kInch_m;
-    SurfacePtr surface(cairo_pdf_surface_create(o.path.c_str(), s.board.width_m * pt_per_m,
-                                                s.board.height_m * pt_per_m),
-                       cairo_surface_destroy);
+    SurfacePtr surface(
+        cairo_pdf_surface_create(o.path.c_str(), s.board.width_m * pt_per_m, s.board.height_m * pt_per_m),
+        cairo_surface_destroy);
     paint(surface.get(), pt_per_m, s, c);
     cairo_surface_finish(surface.get());
     if (auto st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
@@ -239,8 +236,7 @@ Status write_poster(const MapSource& s, const CompiledMap& c, const PosterOption
   if (!ends_with(o.path, ".png")) return make_error(where + "the file name must end in .png or .pdf");
   if (!(o.dpi >= 10 && o.dpi <= 1200)) return make_error(where + "dpi must be within 10..1200");
   const PixelSize px = poster_pixels(s.board, o.dpi);
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, px.width, px.height),
-                     cairo_surface_destroy);
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, px.width, px.height), cairo_surface_destroy);
   if (auto st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
     return make_error(where + cairo_status_to_string(st));
   paint(surface.get(), px.width / s.board.width_m, s, c);

@@ -15,8 +15,8 @@
 namespace kiosk::mapsrc {
 
 struct PosterOptions {
-  std::string path;   // ends in .png or .pdf
-  double dpi = 150.0; // PNG only
+  std::string path;    // ends in .png or .pdf
+  double dpi = 150.0;  // PNG only
 };
 
 // Pixel size of a PNG poster of this board at this DPI.

@@ -108,8 +108,9 @@ Result<std::uint32_t> Parser::node_ref(const toml::node& n, const std::string& w
 Status Parser::read_map(const toml::table& root, MapSource& out) {
   const toml::table* m = root["map"].as_table();
   if (!m) return error_at(nullptr, "map", "missing [map] table");
-  Status s = known_keys(*m, "map.", {"title_en", "title_ja", "attribution", "rotation_deg", "margin_m",
-                                     "landmark_radius_m", "extent_min", "extent_max", "here"});
+  Status s = known_keys(*m, "map.",
+                        {"title_en", "title_ja", "attribution", "rotation_deg", "margin_m", "landmark_radius_m",
+                         "extent_min", "extent_max", "here"});
   if (!s) return s;
   if (s = opt_string(*m, "title_en", out.title_en); !s) return s;
   if (s = opt_string(*m, "title_ja", out.title_ja); !s) return s;
@@ -121,8 +122,7 @@ Status Parser::read_map(const toml::table& root, MapSource& out) {
     if (const toml::node* n = m->get(key)) {
       auto v = vec2(*n, std::string("map.") + key);
       if (!v) return v.error();
-      (std::string_view(key) == "extent_min" ? out.placement.extent_min
-                                             : out.placement.extent_max) = *v;
+      (std::string_view(key) == "extent_min" ? out.placement.extent_min : out.placement.extent_max) = *v;
     }
   }
   if (out.placement.extent_min.has_value() != out.placement.extent_max.has_value())
@@ -193,7 +193,9 @@ Status Parser::read_paths(const toml::table& root, MapSource& out) {
     if (auto s = opt_string(*t, "kind", kind_text); !s) return s;
     bool ok = false;
     const map::PathKind kind = kind_of(kind_text, ok);
-    if (!ok) return error_at(t->get("kind"), "path.kind", "unknown path kind '" + kind_text + "' (footway, steps, road, ramp)");
+    if (!ok)
+      return error_at(t->get("kind"), "path.kind",
+                      "unknown path kind '" + kind_text + "' (footway, steps, road, ramp)");
     const toml::array* ids = (*t)["nodes"].as_array();
     if (!ids || ids->size() < 2) return error_at(t, "path.nodes", "must list at least 2 node ids");
     std::uint32_t prev = map::kNone;
@@ -218,7 +220,8 @@ Status Parser::read_destinations(const toml::table& root, MapSource& out) {
     const toml::table* t = d.as_table();
     if (!t) return error_at(&d, "destination", "must be a table ([[destination]])");
     SourceDestination dest;
-    Status s = known_keys(*t, "destination.", {"id", "name_en", "name_ja", "category", "node", "marker", "outline", "aliases"});
+    Status s = known_keys(*t, "destination.",
+                          {"id", "name_en", "name_ja", "category", "node", "marker", "outline", "aliases"});
     if (!s) return s;
     if (s = opt_string(*t, "id", dest.id); !s) return s;
     if (dest.id.empty()) return error_at(t, "destination.id", "missing (every destination needs an id)");

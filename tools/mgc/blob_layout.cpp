@@ -90,8 +90,9 @@ std::array<std::uint8_t, 16> build_id(const std::string& text, std::size_t frame
     h1 = (h1 ^ c) * 1099511628211ull;
     h2 = (h2 ^ c) * 1099511628211ull;
   }
-  for (int i = 0; i < 8; ++i) id[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(h1 >> (8 * i)),
-                              id[static_cast<std::size_t>(8 + i)] = static_cast<std::uint8_t>(h2 >> (8 * i));
+  for (int i = 0; i < 8; ++i)
+    id[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(h1 >> (8 * i)),
+    id[static_cast<std::size_t>(8 + i)] = static_cast<std::uint8_t>(h2 >> (8 * i));
   return id;
 }
 
@@ -108,7 +109,9 @@ Result<std::vector<std::byte>> lay_out_blob(const LayoutInputs& in) {
   std::vector<JointRecord> skel;
   for (std::size_t j = 0; j < joints; ++j) {
     const Eigen::Vector3f& o = set.skeleton.rest_offsets[j];
-    skel.push_back({strings.add(set.skeleton.names[j]), set.skeleton.parents[j], {o.x(), o.y(), o.z()},
+    skel.push_back({strings.add(set.skeleton.names[j]),
+                    set.skeleton.parents[j],
+                    {o.x(), o.y(), o.z()},
                     set.skeleton.is_end_site[j] ? std::uint32_t{kJointEndSite} : 0u});
   }
   std::vector<Float3> root, tip, visitor;
@@ -120,13 +123,17 @@ Result<std::vector<std::byte>> lay_out_blob(const LayoutInputs& in) {
     visitor.push_back(f3(set.visitor_world_m[f]));
   }
   std::vector<TakeRecord> takes;
-  for (const Run& r : set.runs) takes.push_back({strings.add(r.take), r.first_frame, r.frame_count, r.source_first_frame});
+  for (const Run& r : set.runs)
+    takes.push_back({strings.add(r.take), r.first_frame, r.frame_count, r.source_first_frame});
   std::vector<StateRecord> states;
   std::vector<std::uint32_t> nodes;
   for (const StateResult& s : in.states) {
-    StateRecord rec{strings.add(s.name), static_cast<std::uint32_t>(s.frames.size()),
-                    static_cast<std::uint32_t>(nodes.size()), s.graph.kept_frames,
-                    static_cast<float>(s.graph.threshold_m), static_cast<std::uint32_t>(s.graph.kept.size())};
+    StateRecord rec{strings.add(s.name),
+                    static_cast<std::uint32_t>(s.frames.size()),
+                    static_cast<std::uint32_t>(nodes.size()),
+                    s.graph.kept_frames,
+                    static_cast<float>(s.graph.threshold_m),
+                    static_cast<std::uint32_t>(s.graph.kept.size())};
     for (std::size_t i = 0; i < s.frames.size(); ++i)
       if (s.graph.in_graph[i]) nodes.push_back(s.frames[i]);
     states.push_back(rec);

@@ -39,11 +39,13 @@ StatePoses state_poses(const MotionSet& set, const std::vector<Eigen::Vector3f>&
   const auto joints = static_cast<std::size_t>(set.joint_count());
   StatePoses p;
   p.sqrt_weights.resize(m);
-  for (int q = 0; q < m; ++q) p.sqrt_weights[q] = std::sqrt(weights[static_cast<std::size_t>(used[static_cast<std::size_t>(q)])]);
+  for (int q = 0; q < m; ++q)
+    p.sqrt_weights[q] = std::sqrt(weights[static_cast<std::size_t>(used[static_cast<std::size_t>(q)])]);
   p.positions.resize(n, 3 * m);
   for (Eigen::Index r = 0; r < n; ++r)
     for (int q = 0; q < m; ++q) {
-      const Eigen::Vector3f& x = positions[frames[static_cast<std::size_t>(r)] * joints + static_cast<std::size_t>(used[static_cast<std::size_t>(q)])];
+      const Eigen::Vector3f& x = positions[frames[static_cast<std::size_t>(r)] * joints +
+                                           static_cast<std::size_t>(used[static_cast<std::size_t>(q)])];
       for (int axis = 0; axis < 3; ++axis) p.positions(r, axis * m + q) = p.sqrt_weights[q] * double(x[axis]);
     }
   // Runs: consecutive global frames of the same run.
@@ -54,7 +56,8 @@ StatePoses state_poses(const MotionSet& set, const std::vector<Eigen::Vector3f>&
     for (std::uint32_t f = 0; f < set.runs[r].frame_count; ++f) run_of[set.runs[r].first_frame + f] = r;
   std::size_t begin = 0;
   for (std::size_t i = 0; i <= frames.size(); ++i) {
-    const bool boundary = i == frames.size() || (i > begin && (run_of[frames[i]] != run_of[frames[i - 1]] || frames[i] != frames[i - 1] + 1));
+    const bool boundary = i == frames.size() ||
+                          (i > begin && (run_of[frames[i]] != run_of[frames[i - 1]] || frames[i] != frames[i - 1] + 1));
     if (!boundary) continue;
     for (std::size_t k = begin; k < i; ++k) {
       p.segment_begin[k] = static_cast<std::uint32_t>(begin);
@@ -70,9 +73,10 @@ namespace {
 // Facing from the hips (or shoulders) when the skeleton names a left/right pair, else from the
 // root's forward axis. forward = (left - right) x up: a person facing +z has their left at +x.
 std::vector<float> facing_yaw(const MotionSet& set, const std::vector<Eigen::Vector3f>& positions) {
-  static const char* kPairs[][2] = {{"LeftUpLeg", "RightUpLeg"}, {"UpperLeg_L", "UpperLeg_R"}, {"LHipJoint", "RHipJoint"},
-                                    {"lhip", "rhip"},           {"thigh_l", "thigh_r"},       {"LeftHip", "RightHip"},
-                                    {"LeftArm", "RightArm"},   {"UpperArm_L", "UpperArm_R"}};
+  static const char* kPairs[][2] = {{"LeftUpLeg", "RightUpLeg"}, {"UpperLeg_L", "UpperLeg_R"},
+                                    {"LHipJoint", "RHipJoint"},  {"lhip", "rhip"},
+                                    {"thigh_l", "thigh_r"},      {"LeftHip", "RightHip"},
+                                    {"LeftArm", "RightArm"},     {"UpperArm_L", "UpperArm_R"}};
   int left = -1, right = -1;
   if (auto l = set.skeleton.find(set.left_hip_joint), r = set.skeleton.find(set.right_hip_joint); l && r)
     left = *l, right = *r;
@@ -89,7 +93,8 @@ std::vector<float> facing_yaw(const MotionSet& set, const std::vector<Eigen::Vec
   for (std::uint32_t f = 0; f < set.frame_count(); ++f) {
     Eigen::Vector3f forward;
     if (left >= 0) {
-      const Eigen::Vector3f side = positions[f * joints + static_cast<std::size_t>(left)] - positions[f * joints + static_cast<std::size_t>(right)];
+      const Eigen::Vector3f side = positions[f * joints + static_cast<std::size_t>(left)] -
+                                   positions[f * joints + static_cast<std::size_t>(right)];
       forward = side.cross(Eigen::Vector3f::UnitY());
     } else {
       forward = set.local_rotations[f * joints] * set.forward_axis_local;

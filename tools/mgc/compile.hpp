@@ -23,7 +23,7 @@ struct CompileOptions {
   QuantiseOptions quantise;
   std::map<std::string, double> joint_weights;  // joint name -> weight (others 1; 0 excludes)
   std::uint64_t content_version = 1;
-  std::string metadata_note;                    // e.g. the dataset file, kept in META
+  std::string metadata_note;  // e.g. the dataset file, kept in META
 };
 
 struct StateResult {
@@ -36,7 +36,7 @@ struct StateResult {
 
 struct Compiled {
   std::vector<std::byte> blob;
-  nlohmann::json report;            // the keys of issue 4 plus details; build_seconds by caller
+  nlohmann::json report;  // the keys of issue 4 plus details; build_seconds by caller
   std::vector<StateResult> states;
   PackedFrames packed;
 };

@@ -52,7 +52,8 @@ Result<MotionSet> import_dataset(const dataset::Dataset& d) {
     if (!tip)
       return make_error(d.source + ": fingertip \"" + d.fingertip + "\" is not a joint of " + take->take->guide_path +
                         " (joints: " + joint_list(source.skeleton) + ")");
-    const Clip world = transform_clip(source.fps == kMotionFps ? source : resample(source, kMotionFps), rotation, translation);
+    const Clip world =
+        transform_clip(source.fps == kMotionFps ? source : resample(source, kMotionFps), rotation, translation);
     TakeFrames frames;
     frames.name = take->take->name;
     frames.clip = &world;

@@ -18,11 +18,11 @@ struct Context {
   const StatePoses* poses = nullptr;
   int n = 0, k = 0, m = 0, min_gap = 0;
   bool align = false;
-  double weight_total = 0;        // k * sum w
-  double max_w = 0;               // W above this is not kept
-  Eigen::MatrixXd xz, zx, y;      // aligned mode: [x z], [z -x], [y]
-  std::vector<char> window_ok;    // window i .. i+k-1 inside one run
-  std::vector<double> sum_sq;     // windowed |p|^2
+  double weight_total = 0;           // k * sum w
+  double max_w = 0;                  // W above this is not kept
+  Eigen::MatrixXd xz, zx, y;         // aligned mode: [x z], [z -x], [y]
+  std::vector<char> window_ok;       // window i .. i+k-1 inside one run
+  std::vector<double> sum_sq;        // windowed |p|^2
   std::vector<double> sum_x, sum_z;  // windowed sum of w x, w z (aligned mode)
 };
 
@@ -30,7 +30,8 @@ struct Context {
 std::vector<double> window_sums(const Eigen::VectorXd& per_frame, int k) {
   const auto n = per_frame.size();
   std::vector<double> prefix(static_cast<std::size_t>(n) + 1, 0.0), out(static_cast<std::size_t>(n), 0.0);
-  for (Eigen::Index i = 0; i < n; ++i) prefix[static_cast<std::size_t>(i) + 1] = prefix[static_cast<std::size_t>(i)] + per_frame[i];
+  for (Eigen::Index i = 0; i < n; ++i)
+    prefix[static_cast<std::size_t>(i) + 1] = prefix[static_cast<std::size_t>(i)] + per_frame[i];
   for (Eigen::Index i = 0; i + k <= n; ++i)
     out[static_cast<std::size_t>(i)] = prefix[static_cast<std::size_t>(i + k)] - prefix[static_cast<std::size_t>(i)];
   return out;
@@ -48,7 +49,8 @@ Context make_context(const StatePoses& poses, const DistanceOptions& options) {
   c.max_w = options.max_candidate_rms_m * options.max_candidate_rms_m * c.weight_total;
   c.window_ok.resize(static_cast<std::size_t>(c.n));
   for (int i = 0; i < c.n; ++i)
-    c.window_ok[static_cast<std::size_t>(i)] = poses.segment_end[static_cast<std::size_t>(i)] >= static_cast<std::uint32_t>(i + c.k);
+    c.window_ok[static_cast<std::size_t>(i)] =
+        poses.segment_end[static_cast<std::size_t>(i)] >= static_cast<std::uint32_t>(i + c.k);
   c.sum_sq = window_sums(poses.positions.rowwise().squaredNorm(), c.k);
   if (c.align) {
     const Eigen::MatrixXd& p = poses.positions;
@@ -84,7 +86,7 @@ void diagonal_window(Eigen::MatrixXd& s, int k, int out_rows, int out_cols, Eige
 }
 
 struct TileBuffers {
-  Eigen::MatrixXd g, g2, g3;    // Gram products (then their diagonal prefix sums)
+  Eigen::MatrixXd g, g2, g3;      // Gram products (then their diagonal prefix sums)
   Eigen::MatrixXd w, wy, wh, wc;  // windowed values
 };
 
@@ -94,8 +96,8 @@ struct Tile {
 
 // The best alignment (Kovar): yaw about +y and x/z offset taking window j onto window i, from
 // the windowed sums; returns the aligned W.
-double aligned_distance(const Context& c, int i, int j, double gy, double gh, double gc, double* yaw,
-                        double* ox, double* oz) {
+double aligned_distance(const Context& c, int i, int j, double gy, double gh, double gc, double* yaw, double* ox,
+                        double* oz) {
   const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
   const double wt = c.weight_total;
   const double xi = c.sum_x[ui], zi = c.sum_z[ui], xj = c.sum_x[uj], zj = c.sum_z[uj];
@@ -125,7 +127,9 @@ void scan_tile(const Context& c, const Tile& t, TileBuffers& buf, std::vector<Ca
       for (int r = 0; r < orows; ++r) {
         const int i = wr0 + r, j = wc0 + cc;
         const bool ok = c.window_ok[static_cast<std::size_t>(i)] && c.window_ok[static_cast<std::size_t>(j)];
-        buf.w(r, cc) = ok ? std::max(0.0, c.sum_sq[static_cast<std::size_t>(i)] + c.sum_sq[static_cast<std::size_t>(j)] - 2.0 * buf.w(r, cc)) : kInf;
+        buf.w(r, cc) = ok ? std::max(0.0, c.sum_sq[static_cast<std::size_t>(i)] +
+                                              c.sum_sq[static_cast<std::size_t>(j)] - 2.0 * buf.w(r, cc))
+                          : kInf;
       }
   } else {
     buf.g.noalias() = c.y.middleRows(wr0, nr) * c.y.middleRows(wc0, nc).transpose();
@@ -163,8 +167,8 @@ void scan_tile(const Context& c, const Tile& t, TileBuffers& buf, std::vector<Ca
       cand.rms_m = static_cast<float>(std::sqrt(v / c.weight_total));
       if (c.align) {
         double yaw = 0, ox = 0, oz = 0;
-        (void)aligned_distance(c, i, j, buf.wy(i - wr0, j - wc0), buf.wh(i - wr0, j - wc0),
-                               buf.wc(i - wr0, j - wc0), &yaw, &ox, &oz);
+        (void)aligned_distance(c, i, j, buf.wy(i - wr0, j - wc0), buf.wh(i - wr0, j - wc0), buf.wc(i - wr0, j - wc0),
+                               &yaw, &ox, &oz);
         cand.yaw_rad = static_cast<float>(yaw);
         cand.offset_x_m = static_cast<float>(ox);
         cand.offset_z_m = static_cast<float>(oz);
@@ -196,7 +200,8 @@ std::vector<Candidate> find_local_minima(const StatePoses& poses, const Distance
   std::atomic<std::size_t> next{0};
   auto worker = [&](int id) {
     TileBuffers buf;
-    for (std::size_t t = next++; t < tiles.size(); t = next++) scan_tile(c, tiles[t], buf, found[static_cast<std::size_t>(id)]);
+    for (std::size_t t = next++; t < tiles.size(); t = next++)
+      scan_tile(c, tiles[t], buf, found[static_cast<std::size_t>(id)]);
   };
   std::vector<std::thread> pool;
   for (int id = 1; id < threads; ++id) pool.emplace_back(worker, id);
@@ -204,7 +209,8 @@ std::vector<Candidate> find_local_minima(const StatePoses& poses, const Distance
   for (auto& th : pool) th.join();
   std::vector<Candidate> all;
   for (auto& f : found) all.insert(all.end(), f.begin(), f.end());
-  std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  std::sort(all.begin(), all.end(),
+            [](const Candidate& a, const Candidate& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
   if (stats) {
     const auto n = static_cast<std::uint64_t>(c.n), gap = static_cast<std::uint64_t>(std::min(c.min_gap, c.n));
     stats->pairs_evaluated = (n - gap) * (n - gap + 1) / 2;
@@ -214,8 +220,8 @@ std::vector<Candidate> find_local_minima(const StatePoses& poses, const Distance
   return all;
 }
 
-double reference_window_distance(const StatePoses& poses, int i, int j, int window, bool align_2d,
-                                 double* yaw_rad, double* offset_x_m, double* offset_z_m) {
+double reference_window_distance(const StatePoses& poses, int i, int j, int window, bool align_2d, double* yaw_rad,
+                                 double* offset_x_m, double* offset_z_m) {
   const int m = poses.joints();
   const Eigen::MatrixXd& p = poses.positions;
   const Eigen::VectorXd& sw = poses.sqrt_weights;
@@ -285,7 +291,8 @@ std::vector<Candidate> reference_local_minima(const StatePoses& poses, const Dis
       if (options.align_2d) {
         double yaw, ox, oz;
         reference_window_distance(poses, i, j, k, true, &yaw, &ox, &oz);
-        c.yaw_rad = static_cast<float>(yaw), c.offset_x_m = static_cast<float>(ox), c.offset_z_m = static_cast<float>(oz);
+        c.yaw_rad = static_cast<float>(yaw), c.offset_x_m = static_cast<float>(ox),
+        c.offset_z_m = static_cast<float>(oz);
       }
       out.push_back(c);
     }

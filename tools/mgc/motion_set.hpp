@@ -15,8 +15,8 @@
 namespace kiosk::mgc {
 
 struct Run {
-  std::string take;                 // source take name
-  std::uint32_t first_frame = 0;    // into the MotionSet's frames
+  std::string take;               // source take name
+  std::uint32_t first_frame = 0;  // into the MotionSet's frames
   std::uint32_t frame_count = 0;
   std::uint32_t source_first_frame = 0;  // frame index in the take (at the set's fps)
   int state = 0;
@@ -30,7 +30,7 @@ struct MotionSet {
   int explain_state = -1;
   float board_width_m = 1.2f, board_height_m = 0.9f, board_lower_edge_m = 0.9f;
   Eigen::Vector3f forward_axis_local{0, 0, 1};  // the root's forward axis (facing fallback)
-  std::string left_hip_joint, right_hip_joint;   // facing from the hips when named (dataset roles)
+  std::string left_hip_joint, right_hip_joint;  // facing from the hips when named (dataset roles)
 
   // Per frame (world frame, metres).
   std::vector<Eigen::Vector3f> root_world_m;
@@ -50,9 +50,9 @@ struct MotionSet {
 // Per-frame inputs of one take already in the world frame at the set's fps.
 struct TakeFrames {
   std::string name;
-  const Clip* clip = nullptr;             // world frame
-  std::vector<int> state;                 // per frame: index into state_names, -1 = unlabelled
-  std::vector<std::uint8_t> contact;      // per frame, may be empty
+  const Clip* clip = nullptr;                    // world frame
+  std::vector<int> state;                        // per frame: index into state_names, -1 = unlabelled
+  std::vector<std::uint8_t> contact;             // per frame, may be empty
   std::vector<Eigen::Vector3f> visitor_world_m;  // per frame, may be empty
 };
 

@@ -68,7 +68,8 @@ Result<CommandLine> parse_command_line(const std::vector<std::string>& args) {
       return make_error("mgc: unexpected argument " + a);
     }
   }
-  if (c.dataset.empty() || c.output.empty()) return make_error(std::string("mgc: a dataset and -o are required\n") + kUsage);
+  if (c.dataset.empty() || c.output.empty())
+    return make_error(std::string("mgc: a dataset and -o are required\n") + kUsage);
   c.compile.metadata_note = c.dataset;
   return c;
 }

@@ -112,7 +112,9 @@ void encode(const MotionSet& set, PackedFrames& p) {
       if (q.index_bits) write_bits(p.bytes, pos, static_cast<std::uint32_t>(s.index), 2), pos += 2;
       for (int c = 0; c < 3; ++c) {
         const unsigned bits = q.component_bits[c];
-        write_bits(p.bytes, pos, quantise_value(s.rest[static_cast<std::size_t>(c)], q.lo[s.index][c], q.step[s.index][c], bits), bits);
+        write_bits(p.bytes, pos,
+                   quantise_value(s.rest[static_cast<std::size_t>(c)], q.lo[s.index][c], q.step[s.index][c], bits),
+                   bits);
         pos += bits;
       }
     }
@@ -143,7 +145,8 @@ std::vector<double> lever_arms_m(const Skeleton& s) {
   std::vector<double> lever(static_cast<std::size_t>(s.joint_count()), 0.0);
   for (int i = s.joint_count() - 1; i > 0; --i) {  // children after parents: one backward pass
     const auto p = static_cast<std::size_t>(s.parents[static_cast<std::size_t>(i)]);
-    lever[p] = std::max(lever[p], lever[static_cast<std::size_t>(i)] + s.rest_offsets[static_cast<std::size_t>(i)].norm());
+    lever[p] =
+        std::max(lever[p], lever[static_cast<std::size_t>(i)] + s.rest_offsets[static_cast<std::size_t>(i)].norm());
   }
   return lever;
 }

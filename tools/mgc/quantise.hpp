@@ -22,12 +22,12 @@ struct QuantiseOptions {
 
 struct PackedFrames {
   std::vector<motion::JointQuant> joints;
-  std::vector<std::uint8_t> bytes;       // frame_count * stride + kFramePaddingBytes
+  std::vector<std::uint8_t> bytes;  // frame_count * stride + kFramePaddingBytes
   std::uint32_t frame_bits = 0;
   std::uint32_t stride_bytes = 0;
-  double tolerance_m = 0;                // the lever tolerance that was chosen
-  double max_fingertip_error_m = 0;      // measured over every frame
-  double max_joint_error_m = 0;          // measured over every frame and joint
+  double tolerance_m = 0;            // the lever tolerance that was chosen
+  double max_fingertip_error_m = 0;  // measured over every frame
+  double max_joint_error_m = 0;      // measured over every frame and joint
 };
 
 // Longest rest-offset path from each joint to a descendant (metres).

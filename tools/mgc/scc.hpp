@@ -26,6 +26,7 @@ std::vector<char> largest_component_mask(const CsrGraph& graph);
 
 // Nodes reachable from `start` following edges forward (reverse = against them), restricted
 // to `mask` (empty mask = all nodes).
-std::vector<char> reachable(const CsrGraph& graph, std::uint32_t start, bool reverse, const std::vector<char>& mask = {});
+std::vector<char> reachable(const CsrGraph& graph, std::uint32_t start, bool reverse,
+                            const std::vector<char>& mask = {});
 
 }  // namespace kiosk::mgc

@@ -59,9 +59,8 @@ std::vector<Transition> transitions_under(const std::vector<Candidate>& candidat
       out.push_back({c.j - 1, c.i, c.rms_m, -c.yaw_rad, ix, iz});
     }
   }
-  std::sort(out.begin(), out.end(), [](const Transition& a, const Transition& b) {
-    return a.from != b.from ? a.from < b.from : a.to < b.to;
-  });
+  std::sort(out.begin(), out.end(),
+            [](const Transition& a, const Transition& b) { return a.from != b.from ? a.from < b.from : a.to < b.to; });
   return out;
 }
 

@@ -80,19 +80,30 @@ Skeleton make_skeleton(const Body& b) {
 }
 
 std::vector<std::pair<std::string, std::string>> joint_roles() {
-  return {{"pelvis", "Hips"},          {"spine", "Spine"},
-          {"chest", "Chest"},          {"neck", "Neck"},
-          {"head", "Head"},            {"left_shoulder", "LeftShoulder"},
-          {"left_elbow", "LeftElbow"}, {"left_wrist", "LeftWrist"},
+  return {{"pelvis", "Hips"},
+          {"spine", "Spine"},
+          {"chest", "Chest"},
+          {"neck", "Neck"},
+          {"head", "Head"},
+          {"left_shoulder", "LeftShoulder"},
+          {"left_elbow", "LeftElbow"},
+          {"left_wrist", "LeftWrist"},
           {"left_hand_tip", "LeftWrist_end"},
-          {"right_shoulder", "RightShoulder"}, {"right_elbow", "RightElbow"},
-          {"right_wrist", "RightWrist"},       {"right_index1", "RightIndex1"},
-          {"right_index2", "RightIndex2"},     {"right_index3", "RightIndex3"},
+          {"right_shoulder", "RightShoulder"},
+          {"right_elbow", "RightElbow"},
+          {"right_wrist", "RightWrist"},
+          {"right_index1", "RightIndex1"},
+          {"right_index2", "RightIndex2"},
+          {"right_index3", "RightIndex3"},
           {"right_index_tip", "RightIndex3_end"},
-          {"left_hip", "LeftHip"},     {"left_knee", "LeftKnee"},
-          {"left_ankle", "LeftAnkle"}, {"left_toe", "LeftToe"},
-          {"right_hip", "RightHip"},   {"right_knee", "RightKnee"},
-          {"right_ankle", "RightAnkle"}, {"right_toe", "RightToe"}};
+          {"left_hip", "LeftHip"},
+          {"left_knee", "LeftKnee"},
+          {"left_ankle", "LeftAnkle"},
+          {"left_toe", "LeftToe"},
+          {"right_hip", "RightHip"},
+          {"right_knee", "RightKnee"},
+          {"right_ankle", "RightAnkle"},
+          {"right_toe", "RightToe"}};
 }
 
 }  // namespace kiosk::performer

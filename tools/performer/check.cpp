@@ -40,8 +40,8 @@ Result<WorldTake> to_world(const dataset::Dataset& d, int index, const dataset::
   const int n = clip.skeleton.joint_count();
   if (auto tip = clip.skeleton.find(d.fingertip)) w.fingertip = *tip;
   else
-    return make_error(d.takes[static_cast<std::size_t>(index)].guide_path + ": fingertip \"" +
-                      d.fingertip + "\" (skeleton.fingertip of " + d.source + ") is not a joint");
+    return make_error(d.takes[static_cast<std::size_t>(index)].guide_path + ": fingertip \"" + d.fingertip +
+                      "\" (skeleton.fingertip of " + d.source + ") is not a joint");
   std::vector<Eigen::Vector3f> pos(static_cast<std::size_t>(n));
   std::vector<Eigen::Quaternionf> rot(static_cast<std::size_t>(n));
   w.positions.reserve(static_cast<std::size_t>(w.frames) * n);
@@ -135,8 +135,8 @@ void contacts_and_reaches(const dataset::Dataset& d, const WorldTake& w, Metrics
     const double dist = (w.at(f, w.fingertip) - w.at(from, *sh)).norm();
     if (dist <= comfortable) continue;
     ++m.far_targets;
-    const bool stepped = (w.at(f, *la) - w.at(from, *la)).norm() > kStepMovedM ||
-                         (w.at(f, *ra) - w.at(from, *ra)).norm() > kStepMovedM;
+    const bool stepped =
+        (w.at(f, *la) - w.at(from, *la)).norm() > kStepMovedM || (w.at(f, *ra) - w.at(from, *ra)).norm() > kStepMovedM;
     (stepped ? m.far_target_steps : m.far_without_step)++;
   }
 }
@@ -160,8 +160,10 @@ nlohmann::json report_of(const dataset::Dataset& d, const Metrics& m, const Join
   nlohmann::json lim = nlohmann::json::object();
   if (limits) {
     for (const auto& [name, s] : limits->stats())
-      lim[name] = {{"max_deg", round_to(s.max_deg, 0.01)}, {"limit_deg", s.limit_deg},
-                   {"violations", s.violations}, {"worst_at", s.worst_at}};
+      lim[name] = {{"max_deg", round_to(s.max_deg, 0.01)},
+                   {"limit_deg", s.limit_deg},
+                   {"violations", s.violations},
+                   {"worst_at", s.worst_at}};
     j["joint_limits_skipped"] = limits->skipped();
   }
   j["joint_limits"] = lim;
@@ -196,7 +198,8 @@ Result<CheckResult> check_dataset(const std::string& path, const CheckOptions& o
     if (owner && loaded->guide.clip.skeleton.names != owner->skeleton().names)
       return make_error(d->takes[static_cast<std::size_t>(i)].guide_path +
                         ": skeleton differs from the first take's (" + d->source + ")");
-    if (Status s = joint_limits(*d, d->takes[static_cast<std::size_t>(i)].name, limits, owner, loaded->guide.clip); !s) return s.error();
+    if (Status s = joint_limits(*d, d->takes[static_cast<std::size_t>(i)].name, limits, owner, loaded->guide.clip); !s)
+      return s.error();
     speeds.set_take(d->takes[static_cast<std::size_t>(i)].name);
     speeds.add_clip(loaded->guide.clip);
     auto w = to_world(*d, i, *loaded);

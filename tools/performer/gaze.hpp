@@ -89,8 +89,7 @@ class GazePlan {
     GazeTarget to;
   };
   int current(double t) const {  // the last shift started at or before t, −1 when none
-    auto it = std::upper_bound(shifts_.begin(), shifts_.end(), t,
-                               [](double x, const Shift& s) { return x < s.start; });
+    auto it = std::upper_bound(shifts_.begin(), shifts_.end(), t, [](double x, const Shift& s) { return x < s.start; });
     return static_cast<int>(it - shifts_.begin()) - 1;
   }
   double progress(int k, double t) const {

@@ -10,9 +10,7 @@ using V = Eigen::Vector3d;
 
 double deg(double rad) { return rad * 180.0 / M_PI; }
 
-double angle_between(const V& a, const V& b) {
-  return deg(std::atan2(a.cross(b).norm(), a.dot(b)));
-}
+double angle_between(const V& a, const V& b) { return deg(std::atan2(a.cross(b).norm(), a.dot(b))); }
 
 // Swing-twist split of q about unit axis a: twist angle (signed) and swing angle, degrees.
 void swing_twist(const Eigen::Quaterniond& q, const V& a, double& twist_deg, V& swing_vec_deg) {
@@ -85,8 +83,7 @@ void JointLimitCheck::add_frame(std::span<const Eigen::Vector3f> positions,
 void JointLimitCheck::arm(bool left) {
   const std::string side = left ? "left_" : "right_";
   const int s = joint(side + "shoulder"), e = joint(side + "elbow"), w = joint(side + "wrist");
-  const int ls = joint("left_shoulder"), rs = joint("right_shoulder"), ch = joint("chest"),
-            nk = joint("neck");
+  const int ls = joint("left_shoulder"), rs = joint("right_shoulder"), ch = joint("chest"), nk = joint("neck");
   if (s < 0 || e < 0 || w < 0) {
     if (first_) skipped_.push_back(side + "elbow/shoulder (needs " + side + "shoulder, elbow, wrist)");
     return;
@@ -110,10 +107,8 @@ void JointLimitCheck::arm(bool left) {
 
 void JointLimitCheck::leg(bool left) {
   const std::string side = left ? "left_" : "right_";
-  const int h = joint(side + "hip"), k = joint(side + "knee"), a = joint(side + "ankle"),
-            t = joint(side + "toe");
-  const int lh = joint("left_hip"), rh = joint("right_hip"), pel = joint("pelvis"),
-            ch = joint("chest");
+  const int h = joint(side + "hip"), k = joint(side + "knee"), a = joint(side + "ankle"), t = joint(side + "toe");
+  const int lh = joint("left_hip"), rh = joint("right_hip"), pel = joint("pelvis"), ch = joint("chest");
   if (h < 0 || k < 0 || a < 0) {
     if (first_) skipped_.push_back(side + "knee/hip (needs " + side + "hip, knee, ankle)");
     return;
@@ -148,8 +143,8 @@ void JointLimitCheck::leg(bool left) {
 }
 
 void JointLimitCheck::trunk_and_neck() {
-  const int pel = joint("pelvis"), ch = joint("chest"), nk = joint("neck"), hd = joint("head"),
-            lh = joint("left_hip"), rh = joint("right_hip");
+  const int pel = joint("pelvis"), ch = joint("chest"), nk = joint("neck"), hd = joint("head"), lh = joint("left_hip"),
+            rh = joint("right_hip");
   auto R = [&](int j) { return V(rest_[j].cast<double>()); };
   auto Q = [&](int j) { return q_[j].cast<double>(); };
   const int ls = joint("left_shoulder"), rs = joint("right_shoulder");
@@ -188,8 +183,8 @@ void JointLimitCheck::trunk_and_neck() {
 }
 
 void JointLimitCheck::hand() {
-  const int e = joint("right_elbow"), w = joint("right_wrist"), i1 = joint("right_index1"),
-            i2 = joint("right_index2"), i3 = joint("right_index3"), tip = joint("right_index_tip");
+  const int e = joint("right_elbow"), w = joint("right_wrist"), i1 = joint("right_index1"), i2 = joint("right_index2"),
+            i3 = joint("right_index3"), tip = joint("right_index_tip");
   auto P = [&](int j) { return V(p_[j].cast<double>()); };
   if (e < 0 || w < 0 || i1 < 0) {
     if (first_) skipped_.push_back("wrist/index (needs right_elbow, right_wrist, right_index1..tip)");

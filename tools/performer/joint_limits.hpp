@@ -29,8 +29,7 @@ class JointLimitCheck {
  public:
   JointLimitCheck(const dataset::Dataset& dataset, const Skeleton& skeleton);
   void set_frame(const std::string& take, int frame) { where_ = take + ":" + std::to_string(frame); }
-  void add_frame(std::span<const Eigen::Vector3f> positions,
-                 std::span<const Eigen::Quaternionf> rotations);
+  void add_frame(std::span<const Eigen::Vector3f> positions, std::span<const Eigen::Quaternionf> rotations);
   long violations() const;
   const std::map<std::string, LimitStat>& stats() const { return stats_; }
   const std::vector<std::string>& skipped() const { return skipped_; }

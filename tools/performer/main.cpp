@@ -18,10 +18,11 @@
 namespace {
 
 int usage() {
-  std::fprintf(stderr,
-               "usage: performer --out DIR [--seed N] [--takes 15] [--fps 30] [--threads 2]\n"
-               "       performer --check DIR|DATASET.toml [--json] [--sheet out.png [--sheet-columns 8] [--sheet-rows 15]]\n"
-               "                 [--captures-root DIR]\n");
+  std::fprintf(
+      stderr,
+      "usage: performer --out DIR [--seed N] [--takes 15] [--fps 30] [--threads 2]\n"
+      "       performer --check DIR|DATASET.toml [--json] [--sheet out.png [--sheet-columns 8] [--sheet-rows 15]]\n"
+      "                 [--captures-root DIR]\n");
   return 2;
 }
 
@@ -31,8 +32,8 @@ bool parse_number(const char* s, double& out) {
   return end && *end == '\0' && end != s;
 }
 
-int run_check(const std::string& target, bool json, const std::string& sheet,
-              const std::string& captures_root, const kiosk::performer::SheetOptions& sheet_options) {
+int run_check(const std::string& target, bool json, const std::string& sheet, const std::string& captures_root,
+              const kiosk::performer::SheetOptions& sheet_options) {
   namespace fs = std::filesystem;
   std::string toml = target;
   if (fs::is_directory(target)) toml = (fs::path(target) / "dataset.toml").string();
@@ -54,12 +55,12 @@ int run_check(const std::string& target, bool json, const std::string& sheet,
     std::cout << result->report.dump(2) << "\n";
   } else {
     const auto& r = result->report;
-    std::printf("%s: %d takes, %ld explain frames, foot slide %.3f cm, %ld joint-limit violations, "
-                "contact max %.3f cm, %d far targets with a step (%d without)\n",
-                toml.c_str(), r["takes"].get<int>(), r["explain_frames"].get<long>(),
-                r["foot_slide_max_cm"].get<double>(), r["joint_limit_violations"].get<long>(),
-                r["fingertip_board_contact_max_cm"].get<double>(), r["far_target_steps"].get<int>(),
-                r["far_targets_without_step"].get<int>());
+    std::printf(
+        "%s: %d takes, %ld explain frames, foot slide %.3f cm, %ld joint-limit violations, "
+        "contact max %.3f cm, %d far targets with a step (%d without)\n",
+        toml.c_str(), r["takes"].get<int>(), r["explain_frames"].get<long>(), r["foot_slide_max_cm"].get<double>(),
+        r["joint_limit_violations"].get<long>(), r["fingertip_board_contact_max_cm"].get<double>(),
+        r["far_target_steps"].get<int>(), r["far_targets_without_step"].get<int>());
   }
   return 0;
 }
@@ -73,9 +74,7 @@ int main(int argc, char** argv) {
   kiosk::performer::SheetOptions sheet_options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](double& out) {
-      return i + 1 < argc && parse_number(argv[++i], out);
-    };
+    auto value = [&](double& out) { return i + 1 < argc && parse_number(argv[++i], out); };
     double v = 0;
     if (a == "--out" && i + 1 < argc) session.out_dir = argv[++i];
     else if (a == "--check" && i + 1 < argc) check = argv[++i];
@@ -99,9 +98,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("performer: wrote %d takes, %ld frames (%ld explain, %d far targets reached after a step, %d stretched) to %s in %.1f s\n",
-              summary->takes, summary->frames, summary->explain_frames_planned,
-              summary->far_reaches_with_step, summary->far_reaches,
-              session.out_dir.c_str(), s);
+  std::printf(
+      "performer: wrote %d takes, %ld frames (%ld explain, %d far targets reached after a step, %d stretched) to %s in "
+      "%.1f s\n",
+      summary->takes, summary->frames, summary->explain_frames_planned, summary->far_reaches_with_step,
+      summary->far_reaches, session.out_dir.c_str(), s);
   return 0;
 }

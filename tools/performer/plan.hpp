@@ -43,21 +43,21 @@ struct Stance {
 struct TakePlan {
   std::string name;
   double duration_s = 0;
-  std::vector<Span> states;    // the explanation states, covering [0, duration)
-  std::vector<Span> contacts;  // fingertip on the board, labelled "touch"
+  std::vector<Span> states;                        // the explanation states, covering [0, duration)
+  std::vector<Span> contacts;                      // fingertip on the board, labelled "touch"
   int far_reaches = 0, far_reaches_with_step = 0;  // the planner's own count (the check recounts)
 
   // Right arm: the fingertip target is lerp(rest tip, arm_target, arm_blend) + lift along +z.
   Channel<Vec3> arm_target{Vec3(0.5, 1.3, 0.3)};
   Channel<double> arm_blend{0.0};
   Channel<double> lift_m{0.0};
-  Channel<double> pointing{0.0};   // hand shape: 0 relaxed, 1 index extended
-  Channel<double> on_board{0.0};   // 1 while the target is on the board (finger angled into it)
+  Channel<double> pointing{0.0};  // hand shape: 0 relaxed, 1 index extended
+  Channel<double> on_board{0.0};  // 1 while the target is on the board (finger angled into it)
 
-  GazePlan gaze;                                  // head gaze shifts (points or the visitor)
-  Channel<double> bow_rad{0.0};                   // trunk flexion
-  Channel<double> nod_rad{0.0};                   // extra head flexion
-  Channel<double> left_gesture{0.0};              // 0 relaxed, 1 open hand toward the visitor
+  GazePlan gaze;                      // head gaze shifts (points or the visitor)
+  Channel<double> bow_rad{0.0};       // trunk flexion
+  Channel<double> nod_rad{0.0};       // extra head flexion
+  Channel<double> left_gesture{0.0};  // 0 relaxed, 1 open hand toward the visitor
 
   FootPlan left_foot, right_foot;
   Channel<Vec3> pelvis_xz{Vec3(0, 0, 0)};  // pelvis centre over the floor (y ignored)

@@ -36,8 +36,7 @@ Quat align(const Vec3& rest_dir, const Vec3& rest_ref, const Vec3& dir, const Ve
 struct TwoBone {
   Vec3 mid, end;
 };
-TwoBone two_bone(const Vec3& s, const Vec3& w, double a, double b, const Vec3& pole,
-                 double max_fraction) {
+TwoBone two_bone(const Vec3& s, const Vec3& w, double a, double b, const Vec3& pole, double max_fraction) {
   Vec3 v = w - s;
   double d = v.norm();
   const Vec3 dir = d > 1e-9 ? Vec3(v / d) : Vec3(0, -1, 0);
@@ -216,8 +215,7 @@ void PoseSolver::solve_right_arm(const TakePlan& plan, double t) {
   const Vec3 bend = (chest_fwd - chest_fwd.dot(rest_upper) * rest_upper).normalized();
   const Vec3 rest_fore = std::cos(0.26) * rest_upper + std::sin(0.26) * bend;
   const double point = plan.pointing.at(t), board = plan.on_board.at(t);
-  const double c1 = 0.35 + (0.06 - 0.35) * point, c2 = 0.45 + (0.08 - 0.45) * point,
-               c3 = 0.30 + (0.05 - 0.30) * point;
+  const double c1 = 0.35 + (0.06 - 0.35) * point, c2 = 0.45 + (0.08 - 0.45) * point, c3 = 0.30 + (0.05 - 0.30) * point;
   const double l1 = 0.44 * body_.index_m, l2 = 0.30 * body_.index_m, l3 = 0.26 * body_.index_m;
   const Vec3 tip_local = Vec3(0, -body_.hand_to_knuckle_m, 0) +
                          rot_z(c1) * (Vec3(0, -l1, 0) + rot_z(c2) * (Vec3(0, -l2, 0) + rot_z(c3) * Vec3(0, -l3, 0)));

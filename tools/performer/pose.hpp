@@ -15,9 +15,9 @@ namespace kiosk::performer {
 using Quat = Eigen::Quaterniond;
 
 struct WorldPose {
-  Vec3 root_position{0, 0, 0};     // world, metres
-  std::vector<Quat> local;         // one per joint; local[0] is the root's world rotation
-  std::vector<Vec3> positions;     // world joint positions (for tests and the planner's checks)
+  Vec3 root_position{0, 0, 0};  // world, metres
+  std::vector<Quat> local;      // one per joint; local[0] is the root's world rotation
+  std::vector<Vec3> positions;  // world joint positions (for tests and the planner's checks)
 };
 
 class PoseSolver {
@@ -38,8 +38,8 @@ class PoseSolver {
   Body body_;
   std::vector<Vec3> offsets_;
   std::vector<int> parents_;
-  std::vector<Quat> rot_;    // world rotations
-  std::vector<Vec3> pos_;    // world positions
+  std::vector<Quat> rot_;  // world rotations
+  std::vector<Vec3> pos_;  // world positions
   std::vector<Quat> local_;
   Vec3 left_ankle_{0, 0, 0}, right_ankle_{0, 0, 0};
   double left_yaw_ = 0, right_yaw_ = 0, left_pitch_ = 0, right_pitch_ = 0;

@@ -34,9 +34,7 @@ class Planner {
     return std::clamp(0.30 + 0.25 * (v.x() - 0.6), 0.2, 0.55) + style_open_;
   }
 
-  Vec3 on_board(double u, double v) const {
-    return board_.to_world(u, v, rng_contact_offset_);
-  }
+  Vec3 on_board(double u, double v) const { return board_.to_world(u, v, rng_contact_offset_); }
 
   // Gaze: every shift goes through shift_gaze (human head timing, one shift at a time).
   double shift_gaze(double t0, const GazeTarget& to, double min_duration_s = 0);
@@ -93,8 +91,8 @@ class Planner {
   Rng rng_;
   double t_ = 0;
   Stance stance_;
-  int arm_out_ = 0;           // 0 at rest, 1 on the board or pointing
-  Vec3 arm_at_{0, 0, 0};      // where the fingertip target is when out
+  int arm_out_ = 0;       // 0 at rest, 1 on the board or pointing
+  Vec3 arm_at_{0, 0, 0};  // where the fingertip target is when out
   bool in_contact_ = false;
   double contact_start_ = 0;
   double rng_contact_offset_ = 0.004;
@@ -132,10 +130,9 @@ void Planner::reach(const Vec3& q, bool board_point) {
   // From rest the hand swings on an arc about the shoulder (pose.cpp): Fitts' distance is the
   // arc's length, not the chord's.
   const Vec3 a = from - shoulder, b = q - shoulder;
-  const double dist = arm_out_ ? (q - from).norm()
-                               : std::atan2(a.cross(b).norm(), a.dot(b)) * 0.5 * (a.norm() + b.norm());
-  const double dur = fitts_duration_s(dist, kTargetWidthM, rng_.uniform(0.12, 0.18),
-                                      rng_.uniform(0.10, 0.14));
+  const double dist =
+      arm_out_ ? (q - from).norm() : std::atan2(a.cross(b).norm(), a.dot(b)) * 0.5 * (a.norm() + b.norm());
+  const double dur = fitts_duration_s(dist, kTargetWidthM, rng_.uniform(0.12, 0.18), rng_.uniform(0.10, 0.14));
   if (board_point && (q - shoulder).norm() > body_.comfortable_reach_m()) ++plan_.far_reaches;  // stretched
   look_at(q);
   if (arm_out_) {
@@ -180,8 +177,7 @@ void Planner::go_to_point(const Vec3& q, const std::vector<Vec3>& also) {
   const bool stepped_before = !stance_reaches(body_, stance_, pts, kStepReachFraction);
   const Vec3 shoulder_before = right_shoulder_at(body_, stance_);
   step_if_needed(pts);
-  if (stepped_before && (q - shoulder_before).norm() > body_.comfortable_reach_m())
-    ++plan_.far_reaches_with_step;
+  if (stepped_before && (q - shoulder_before).norm() > body_.comfortable_reach_m()) ++plan_.far_reaches_with_step;
   reach(q, true);
 }
 
@@ -201,8 +197,7 @@ std::vector<Vec3> Planner::make_route() {
     if (rng_.chance(0.2)) dv += rng_.uniform(-0.1, 0.1);  // diagonal
     u = std::clamp(u + du, 0.06, 1.14);
     v = std::clamp(v + dv, 0.16, 0.74);
-    if (std::abs(u - pts.back().x()) + std::abs(board_.to_world(u, v).y() - pts.back().y()) < 0.08)
-      continue;
+    if (std::abs(u - pts.back().x()) + std::abs(board_.to_world(u, v).y() - pts.back().y()) < 0.08) continue;
     pts.push_back(on_board(u, v));
   }
   return pts;

@@ -17,8 +17,8 @@ struct BoardGeometry {
 
 struct TakeRequest {
   std::string name;
-  int index = 0;              // take number in the session (0-based), picks the visitor's side
-  double explain_s = 27.7;    // length of the explain state
+  int index = 0;            // take number in the session (0-based), picks the visitor's side
+  double explain_s = 27.7;  // length of the explain state
   std::uint64_t seed = 1;
 };
 

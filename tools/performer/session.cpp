@@ -111,8 +111,7 @@ Result<SessionSummary> write_session(const SessionOptions& o) {
     for (int i = next++; i < o.takes; i = next++) {
       const TakePlan plan = plan_take(body, board, requests[static_cast<std::size_t>(i)]);
       const Clip clip = render_clip(body, skeleton, plan, o.fps, pose);
-      Status s = write_take(o.out_dir, files[static_cast<std::size_t>(i)], clip, plan, o.fps, pose,
-                            kUnitsPerMetre);
+      Status s = write_take(o.out_dir, files[static_cast<std::size_t>(i)], clip, plan, o.fps, pose, kUnitsPerMetre);
       std::lock_guard<std::mutex> lock(mu);
       if (!s && first_error.empty()) first_error = s.error().message;
       summary.frames += clip.frame_count();

@@ -89,9 +89,10 @@ void draw_board(cairo_t* cr, const dataset::Dataset& d, const Layout& L, bool fr
   }
 }
 
-void draw_figure(cairo_t* cr, const WorldTake& t, int f, const std::set<int>& chain,
-                 const Layout& L, bool front) {
-  auto X = [&](const Eigen::Vector3f& p) { return ((front ? p.x() : p.z()) - (front ? L.win.x0 : L.win.z0)) * L.scale; };
+void draw_figure(cairo_t* cr, const WorldTake& t, int f, const std::set<int>& chain, const Layout& L, bool front) {
+  auto X = [&](const Eigen::Vector3f& p) {
+    return ((front ? p.x() : p.z()) - (front ? L.win.x0 : L.win.z0)) * L.scale;
+  };
   auto Y = [&](const Eigen::Vector3f& p) { return L.cell_h - (p.y() - L.win.y0) * L.scale; };
   // Visitor: a grey pole figure.
   if (!t.visitor.empty()) {
@@ -113,8 +114,7 @@ void draw_figure(cairo_t* cr, const WorldTake& t, int f, const std::set<int>& ch
     if (p < 0) continue;
     const bool red = chain.count(j) > 0;
     const bool leftish = t.skeleton.names[j].find("Left") != std::string::npos ||
-                         t.skeleton.names[j].find("_L") != std::string::npos ||
-                         t.skeleton.names[j].rfind("L", 0) == 0;
+                         t.skeleton.names[j].find("_L") != std::string::npos || t.skeleton.names[j].rfind("L", 0) == 0;
     if (red) cairo_set_source_rgb(cr, 0.85, 0.15, 0.1);
     else if (leftish) cairo_set_source_rgb(cr, 0.2, 0.35, 0.75);
     else cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
@@ -143,8 +143,7 @@ void draw_figure(cairo_t* cr, const WorldTake& t, int f, const std::set<int>& ch
   }
 }
 
-void draw_cell(cairo_t* cr, const dataset::Dataset& d, const WorldTake& t, int f,
-               const Layout& L) {
+void draw_cell(cairo_t* cr, const dataset::Dataset& d, const WorldTake& t, int f, const Layout& L) {
   const auto chain = pointing_chain(t, d);
   for (bool front : {true, false}) {
     cairo_save(cr);
@@ -170,8 +169,8 @@ void draw_cell(cairo_t* cr, const dataset::Dataset& d, const WorldTake& t, int f
 
 }  // namespace
 
-Status write_contact_sheet(const std::string& png, const dataset::Dataset& d,
-                           const std::vector<WorldTake>& takes, const SheetOptions& o) {
+Status write_contact_sheet(const std::string& png, const dataset::Dataset& d, const std::vector<WorldTake>& takes,
+                           const SheetOptions& o) {
   if (takes.empty()) return make_error(png + ": no takes to draw");
   Layout L;
   L.win = bounds(d, takes);
@@ -189,7 +188,8 @@ Status write_contact_sheet(const std::string& png, const dataset::Dataset& d,
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_font_size(cr, 13);
   cairo_move_to(cr, 6, 16);
-  const std::string title = d.name + " — front view (left) and side view with the wall at left (right); "
+  const std::string title = d.name +
+                            " — front view (left) and side view with the wall at left (right); "
                             "fingertip red, filled while touching the board; visitor grey";
   cairo_show_text(cr, title.c_str());
   for (int r = 0; r < rows; ++r) {

@@ -7,10 +7,10 @@
 namespace kiosk::performer {
 namespace {
 
-constexpr double kFootHalfSpacing = 0.13;   // ankle centres about 0.26 m apart
-constexpr double kToeOut = 0.10;            // rad, each foot
-constexpr double kMaxFootStep = 0.32;       // m
-constexpr double kShoulderWallGap = 0.40;   // m from the wall to the pointing shoulder
+constexpr double kFootHalfSpacing = 0.13;  // ankle centres about 0.26 m apart
+constexpr double kToeOut = 0.10;           // rad, each foot
+constexpr double kMaxFootStep = 0.32;      // m
+constexpr double kShoulderWallGap = 0.40;  // m from the wall to the pointing shoulder
 
 }  // namespace
 
@@ -39,8 +39,7 @@ Stance stance_for(const Body& body, const Vec3& q, double open_rad) {
   return s;
 }
 
-bool stance_reaches(const Body& body, const Stance& s, const std::vector<Vec3>& points,
-                    double reach_fraction) {
+bool stance_reaches(const Body& body, const Stance& s, const std::vector<Vec3>& points, double reach_fraction) {
   const Vec3 shoulder = right_shoulder_at(body, s);
   for (const Vec3& q : points) {
     if ((q - shoulder).norm() > reach_fraction * body.comfortable_reach_m()) return false;
@@ -73,8 +72,7 @@ Vec3 weight_over(const Vec3& centre, const Vec3& foot, double share) {
 
 }  // namespace
 
-double plan_steps(const Body& body, const Stance& from, const Stance& to, double t0, Rng& rng,
-                  TakePlan& plan) {
+double plan_steps(const Body& body, const Stance& from, const Stance& to, double t0, Rng& rng, TakePlan& plan) {
   const Vec3 dl = foot_position(body, to, true) - foot_position(body, from, true);
   const Vec3 dr = foot_position(body, to, false) - foot_position(body, from, false);
   const int pairs = std::max(1, static_cast<int>(std::ceil(std::max(dl.norm(), dr.norm()) / kMaxFootStep)));
@@ -101,8 +99,7 @@ double plan_steps(const Body& body, const Stance& from, const Stance& to, double
     plan.pelvis_xz.move(t, t + shift, weight_over(cur.centre, trail_now, 0.45));
     const double lead_up = t + shift, lead_down = lead_up + swing1;
     step_foot(lead, lead_up, lead_down, lead_next, foot_yaw(next, left_leads), rng);
-    plan.pelvis_xz.move(lead_down - 0.15, lead_down + 0.2,
-                        weight_over(next.centre, lead_next, 0.45));
+    plan.pelvis_xz.move(lead_down - 0.15, lead_down + 0.2, weight_over(next.centre, lead_next, 0.45));
     const double trail_up = lead_down + 0.2, trail_down = trail_up + swing2;
     step_foot(trail, trail_up, trail_down, trail_next, foot_yaw(next, !left_leads), rng);
     plan.pelvis_xz.move(trail_down - 0.1, trail_down + 0.25, next.centre);

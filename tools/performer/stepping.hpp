@@ -24,20 +24,18 @@ Stance stance_for(const Body& body, const Vec3& board_point, double open_rad);
 
 // True when every point is within the comfortable part of the reach (`reach_fraction` of the
 // comfortable reach) and in front of the right shoulder.
-bool stance_reaches(const Body& body, const Stance& stance, const std::vector<Vec3>& points,
-                    double reach_fraction);
+bool stance_reaches(const Body& body, const Stance& stance, const std::vector<Vec3>& points, double reach_fraction);
 
 // Plans side-steps from `from` to `to` starting at `t0` (each foot step at most 0.32 m,
 // 0.45–0.6 s, the weight shifted to the stance foot first); returns the time the last foot
 // lands and the weight is centred again.
-double plan_steps(const Body& body, const Stance& from, const Stance& to, double t0, Rng& rng,
-                  TakePlan& plan);
+double plan_steps(const Body& body, const Stance& from, const Stance& to, double t0, Rng& rng, TakePlan& plan);
 
 // Ankle position and yaw of a foot at time t (planted unless inside a step).
 struct FootState {
   Vec3 ankle{0, 0, 0};
   double yaw = 0;
-  double pitch = 0;     // toe-down pitch while swinging
+  double pitch = 0;  // toe-down pitch while swinging
   bool planted = true;
 };
 FootState foot_at(const FootPlan& foot, double t);

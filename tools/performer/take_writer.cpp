@@ -36,8 +36,8 @@ Clip render_clip(const Body& body, const Skeleton& skeleton, const TakePlan& pla
 
 namespace {
 
-std::string visitor_csv(const TakePlan& plan, int frames, double fps,
-                        const dataset::BoardPose& board, double units_per_metre) {
+std::string visitor_csv(const TakePlan& plan, int frames, double fps, const dataset::BoardPose& board,
+                        double units_per_metre) {
   std::ostringstream os;
   os << "time_s,x,y,z,facing_x,facing_y,facing_z\n";
   const Eigen::Matrix3d w2c = board.capture_to_world_rotation().transpose();
@@ -50,8 +50,8 @@ std::string visitor_csv(const TakePlan& plan, int frames, double fps,
     to_guide.y() = 0;
     const Vec3 facing = w2c * (to_guide.norm() > 1e-6 ? to_guide.normalized() : Vec3(0, 0, -1));
     const Vec3 p = board.world_to_capture(v) * units_per_metre;
-    std::snprintf(line, sizeof line, "%.4f,%.3f,%.3f,%.3f,%.5f,%.5f,%.5f\n", t, p.x(), p.y(), p.z(),
-                  facing.x(), facing.y(), facing.z());
+    std::snprintf(line, sizeof line, "%.4f,%.3f,%.3f,%.3f,%.5f,%.5f,%.5f\n", t, p.x(), p.y(), p.z(), facing.x(),
+                  facing.y(), facing.z());
     os << line;
   }
   return os.str();
@@ -69,16 +69,14 @@ capture::Annotation annotation_of(const TakePlan& plan) {
 
 }  // namespace
 
-Status write_take(const std::string& dir, const TakeFiles& files, const Clip& clip,
-                  const TakePlan& plan, double fps, const dataset::BoardPose& board,
-                  double units_per_metre) {
+Status write_take(const std::string& dir, const TakeFiles& files, const Clip& clip, const TakePlan& plan, double fps,
+                  const dataset::BoardPose& board, double units_per_metre) {
   namespace fs = std::filesystem;
   capture::BvhWriteOptions bvh;
   bvh.units_per_metre = units_per_metre;
   bvh.rotation_order = "ZXY";
   bvh.decimals = 5;
-  if (Status s = capture::write_bvh((fs::path(dir) / files.guide_bvh).string(), clip, bvh); !s)
-    return s;
+  if (Status s = capture::write_bvh((fs::path(dir) / files.guide_bvh).string(), clip, bvh); !s) return s;
   if (Status s = write_file_atomic((fs::path(dir) / files.visitor_csv).string(),
                                    visitor_csv(plan, clip.frame_count(), fps, board, units_per_metre));
       !s)

@@ -20,8 +20,7 @@ struct TakeFiles {
   std::string guide_bvh, visitor_csv, annotation_anvil;  // file names inside the folder
 };
 
-Status write_take(const std::string& dir, const TakeFiles& files, const Clip& clip,
-                  const TakePlan& plan, double fps, const dataset::BoardPose& board,
-                  double units_per_metre);
+Status write_take(const std::string& dir, const TakeFiles& files, const Clip& clip, const TakePlan& plan, double fps,
+                  const dataset::BoardPose& board, double units_per_metre);
 
 }  // namespace kiosk::performer

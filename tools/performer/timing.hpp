@@ -26,8 +26,7 @@ inline double reach_profile(double tau) {
 }
 
 // Fitts' law MT = a + b log2(2D/W); a ≈ 0.1–0.2 s, b ≈ 0.1–0.15 s/bit for arm pointing.
-inline double fitts_duration_s(double distance_m, double target_width_m, double a_s = 0.15,
-                               double b_s_per_bit = 0.12) {
+inline double fitts_duration_s(double distance_m, double target_width_m, double a_s = 0.15, double b_s_per_bit = 0.12) {
   const double id = std::log2(std::max(1.0, 2.0 * distance_m / target_width_m));
   return a_s + b_s_per_bit * id;
 }
@@ -86,16 +85,15 @@ class Channel {
     if (keys_.empty()) return initial_;
     if (t >= keys_.back().t) return keys_.back().value;
     if (t < keys_.front().t) return keys_.front().value;
-    auto it = std::upper_bound(keys_.begin(), keys_.end(), t,
-                               [](double x, const Key& k) { return x < k.t; });
+    auto it = std::upper_bound(keys_.begin(), keys_.end(), t, [](double x, const Key& k) { return x < k.t; });
     const Key& b = *it;
     const Key& a = *(it - 1);
     const double span = b.t - a.t;
     if (span <= 0) return b.value;
     const double tau = (t - a.t) / span;
-    const double s = b.profile == Profile::kReach      ? reach_profile(tau)
-                     : b.profile == Profile::kLinear   ? tau
-                                                       : minimum_jerk(tau);
+    const double s = b.profile == Profile::kReach    ? reach_profile(tau)
+                     : b.profile == Profile::kLinear ? tau
+                                                     : minimum_jerk(tau);
     return a.value + (b.value - a.value) * s;
   }
   double last_time() const { return keys_.empty() ? 0.0 : keys_.back().t; }

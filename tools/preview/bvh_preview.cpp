@@ -21,9 +21,9 @@ int run_bvh_preview(const Options& a) {
   auto staged = stage_bvh(a.bvh, a.stage);
   if (!staged) return fail(staged.error());
   const Clip& clip = staged->clip;
-  std::fprintf(stderr, "%s: %d joints, %d frames at %.1f fps; scale %.5f (%s); fingertip %s\n",
-               a.bvh.c_str(), clip.skeleton.joint_count(), clip.frame_count(), clip.fps,
-               staged->scale_used, staged->scale_reason.c_str(),
+  std::fprintf(stderr, "%s: %d joints, %d frames at %.1f fps; scale %.5f (%s); fingertip %s\n", a.bvh.c_str(),
+               clip.skeleton.joint_count(), clip.frame_count(), clip.fps, staged->scale_used,
+               staged->scale_reason.c_str(),
                staged->fingertip >= 0 ? clip.skeleton.names[staged->fingertip].c_str() : "none");
   auto poster = poster_or_placeholder(a.poster, 4 * a.width);
   if (!poster) return fail(poster.error());

@@ -32,12 +32,12 @@ int find_fingertip(const Skeleton& s) {
   for (int j = 0; j < s.joint_count(); ++j) {
     if (!s.is_end_site[j]) continue;
     const std::string parent = lower(s.names[s.parents[j]]);
-    const bool right = parent.find("right") != std::string::npos ||
-                       parent.ends_with("_r") || parent.starts_with("r");
+    const bool right = parent.find("right") != std::string::npos || parent.ends_with("_r") || parent.starts_with("r");
     if (!right) continue;
-    const int rank = parent.find("index") != std::string::npos ? 3
+    const int rank = parent.find("index") != std::string::npos    ? 3
                      : parent.find("finger") != std::string::npos ? 2
-                     : parent.find("hand") != std::string::npos ? 1 : 0;
+                     : parent.find("hand") != std::string::npos   ? 1
+                                                                  : 0;
     if (rank > best_rank) best = j, best_rank = rank;
   }
   return best;
@@ -56,8 +56,7 @@ Result<StagedClip> stage_bvh(const std::string& path, const StageOptions& option
     if (h > 50) {
       scale = 0.01, out.scale_reason = "figure is " + std::to_string(h) + " units tall: centimetres";
     } else if (h > 2.5f) {
-      scale = 1.70 / h, out.scale_reason = "figure is " + std::to_string(h) +
-                                           " units tall: scaled to 1.70 m";
+      scale = 1.70 / h, out.scale_reason = "figure is " + std::to_string(h) + " units tall: scaled to 1.70 m";
     } else {
       scale = 1.0, out.scale_reason = "figure is " + std::to_string(h) + " units tall: metres";
     }
@@ -82,13 +81,12 @@ Result<StagedClip> stage_bvh(const std::string& path, const StageOptions& option
 }
 
 void pose_in_world(const StagedClip& staged, const StageOptions& options, int frame,
-                   std::vector<Eigen::Vector3f>& positions,
-                   std::vector<Eigen::Quaternionf>& rotations) {
+                   std::vector<Eigen::Vector3f>& positions, std::vector<Eigen::Quaternionf>& rotations) {
   const Clip& clip = staged.clip;
   local_to_model(clip.skeleton, clip.pose(frame), positions, rotations);
   const Eigen::Vector3f origin(clip.root_positions[0].x(), 0, clip.root_positions[0].z());
-  const Eigen::Quaternionf yaw(Eigen::AngleAxisf(options.yaw_deg * std::numbers::pi_v<float> / 180.0f,
-                                                 Eigen::Vector3f::UnitY()));
+  const Eigen::Quaternionf yaw(
+      Eigen::AngleAxisf(options.yaw_deg * std::numbers::pi_v<float> / 180.0f, Eigen::Vector3f::UnitY()));
   const Eigen::Vector3f at(options.at_xz.x(), 0, options.at_xz.y());
   for (std::size_t j = 0; j < positions.size(); ++j) {
     positions[j] = yaw * (positions[j] - origin) + at;

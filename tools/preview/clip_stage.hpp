@@ -15,17 +15,17 @@
 namespace kiosk::preview {
 
 struct StageOptions {
-  double scale = 0;                          // file units -> metres; 0 guesses from the height
-  Eigen::Vector2f at_xz{1.75f, 0.45f};       // where the first frame's root stands (x, z)
-  float yaw_deg = 0;                         // turn about +y after placing
+  double scale = 0;                     // file units -> metres; 0 guesses from the height
+  Eigen::Vector2f at_xz{1.75f, 0.45f};  // where the first frame's root stands (x, z)
+  float yaw_deg = 0;                    // turn about +y after placing
 };
 
 struct StagedClip {
   Clip clip;
   double scale_used = 1;
   std::string scale_reason;
-  int fingertip = -1;                        // joint index of the pointing tip, -1 if none
-  std::vector<Eigen::Vector3f> bind_positions;   // frame 0, model space (root at origin)
+  int fingertip = -1;                           // joint index of the pointing tip, -1 if none
+  std::vector<Eigen::Vector3f> bind_positions;  // frame 0, model space (root at origin)
   std::vector<Eigen::Quaternionf> bind_rotations;
 };
 

@@ -55,17 +55,17 @@ std::string encode_mp4(const std::string& dir, double fps, const std::string& au
   const std::string out = dir + "/preview.mp4";
   const std::string audio_in = audio_wav.empty() ? "" : " -i '" + audio_wav + "'";
   const std::string audio_out = audio_wav.empty() ? "" : " -c:a aac -b:a 96k -shortest";
-  const std::string cmd = "ffmpeg -y -loglevel error -framerate " + std::to_string(fps) + " -i '" +
-                          dir + "/frame_%05d.png'" + audio_in +
-                          " -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'" + audio_out + " '" + out + "'";
+  const std::string cmd = "ffmpeg -y -loglevel error -framerate " + std::to_string(fps) + " -i '" + dir +
+                          "/frame_%05d.png'" + audio_in + " -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'" +
+                          audio_out + " '" + out + "'";
   return std::system(cmd.c_str()) == 0 ? "wrote " + out : "ffmpeg failed: " + cmd;
 }
 
 void progress(int done, int total) {
   constexpr int kWidth = 40;
   const int filled = total > 0 ? done * kWidth / total : kWidth;
-  std::fprintf(stderr, "\r[%.*s%*s] %d/%d", filled, "########################################",
-               kWidth - filled, "", done, total);
+  std::fprintf(stderr, "\r[%.*s%*s] %d/%d", filled, "########################################", kWidth - filled, "",
+               done, total);
   if (done == total) std::fprintf(stderr, "\n");
   std::fflush(stderr);
 }

@@ -5,8 +5,7 @@
 namespace kiosk::preview {
 
 Result<GlStage> GlStage::open(const Skeleton& skeleton, const render::RendererConfig& config,
-                              const render::BindPose* bind, const render::Image& poster,
-                              int width_px, int height_px) {
+                              const render::BindPose* bind, const render::Image& poster, int width_px, int height_px) {
   GlStage stage;
   auto display = hal::open_offscreen_display({width_px, height_px, hal::EglPlatform::kSurfaceless});
   if (!display) return display.error();

@@ -15,8 +15,7 @@ namespace kiosk::preview {
 class GlStage {
  public:
   static Result<GlStage> open(const Skeleton& skeleton, const render::RendererConfig& config,
-                              const render::BindPose* bind, const render::Image& poster,
-                              int width_px, int height_px);
+                              const render::BindPose* bind, const render::Image& poster, int width_px, int height_px);
 
   // Renders `frame` and reads it back; `out` is resized to the display's size.
   Status draw(const render::RenderFrame& frame, render::Image& out);

@@ -50,19 +50,19 @@ Result<Options> parse_options(int argc, char** argv) {
       auto variants = parse_variants(v);
       if (!variants) return bad("--variant " + v + ": not full, no-correction, ik-only or all");
       a.variants = *variants, route_option = true;
-    }
-    else if (k == "--voice") a.voice = v, route_option = true;
+    } else if (k == "--voice") a.voice = v, route_option = true;
     else if (k == "--rate") a.rate_wpm = std::atoi(c), route_option = true;
-    else if (k == "--at" && std::sscanf(c, "%f,%f", &a.stage.at_xz.x(), &a.stage.at_xz.y()) == 2) {}
-    else if (k == "--yaw") a.stage.yaw_deg = std::strtof(c, nullptr);
+    else if (k == "--at" && std::sscanf(c, "%f,%f", &a.stage.at_xz.x(), &a.stage.at_xz.y()) == 2) {
+    } else if (k == "--yaw") a.stage.yaw_deg = std::strtof(c, nullptr);
     else if (k == "--scale") a.stage.scale = std::strtod(c, nullptr);
-    else if (k == "--size" && std::sscanf(c, "%dx%d", &a.width, &a.height) == 2 && a.width > 0 && a.height > 0) {}
-    else if (k == "--every") a.every = std::max(1, std::atoi(c));
+    else if (k == "--size" && std::sscanf(c, "%dx%d", &a.width, &a.height) == 2 && a.width > 0 && a.height > 0) {
+    } else if (k == "--every") a.every = std::max(1, std::atoi(c));
     else if (k == "--max-frames") a.max_frames = std::atoi(c);
     else return bad("bad option " + k + " " + v);
   }
   if (a.out.empty()) return bad("--out is required");
-  if (!a.bvh.empty() && route_option) return bad("--bvh plays a clip: it takes no --motion/--map/--from/--to/--variant/--voice/--rate");
+  if (!a.bvh.empty() && route_option)
+    return bad("--bvh plays a clip: it takes no --motion/--map/--from/--to/--variant/--voice/--rate");
   if (a.route_mode() && (a.motion.empty() || a.map.empty() || a.to.empty()))
     return bad("--motion, --map and --to are required (or --bvh)");
   return a;

@@ -22,9 +22,9 @@ struct Options {
   StageOptions stage;
   // Route mode.
   std::string motion, map, from = "here", to;
-  std::optional<Eigen::Vector2f> visitor_xz;        // default: board centre, 1.5 m out
+  std::optional<Eigen::Vector2f> visitor_xz;                        // default: board centre, 1.5 m out
   std::vector<planner::Variant> variants{planner::Variant::kFull};  // "all": the three, paper order
-  std::string voice = "en-us";                      // espeak-ng voice of the legs' English; "none": silent
+  std::string voice = "en-us";  // espeak-ng voice of the legs' English; "none": silent
   int rate_wpm = 160;
 
   bool route_mode() const { return bvh.empty(); }

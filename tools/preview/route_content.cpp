@@ -22,8 +22,8 @@ std::string name_of(const map::MapView& map, std::uint32_t dest) {
 std::string RouteContent::from_name() const { return name_of(map.view(), route.from); }
 std::string RouteContent::to_name() const { return name_of(map.view(), route.to); }
 
-Result<RouteContent> load_route(const std::string& motion_path, const std::string& map_path,
-                                const std::string& from, const std::string& to) {
+Result<RouteContent> load_route(const std::string& motion_path, const std::string& map_path, const std::string& from,
+                                const std::string& to) {
   auto db = motion::MotionDatabase::open_file(motion_path);
   if (!db) return db.error();
   auto file = map::MapFile::open(map_path);

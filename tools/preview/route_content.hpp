@@ -26,7 +26,7 @@ struct RouteContent {
 };
 
 // Errors name the file or the destination that was not found.
-Result<RouteContent> load_route(const std::string& motion_path, const std::string& map_path,
-                                const std::string& from, const std::string& to);
+Result<RouteContent> load_route(const std::string& motion_path, const std::string& map_path, const std::string& from,
+                                const std::string& to);
 
 }  // namespace kiosk::preview

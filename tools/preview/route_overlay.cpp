@@ -9,8 +9,10 @@ RouteOverlay::RouteOverlay(const RouteContent& content) : content_(&content), la
   // Labels are string_views into the map's string section, which outlives this object.
   markers_.push_back({render::MarkerKind::kYouAreHere, route.here_world, "You are here"});
   if (route.from != map::kNone)
-    markers_.push_back({render::MarkerKind::kDestination, route.from_marker_world, map.text(map.destinations()[route.from].name_en)});
-  markers_.push_back({render::MarkerKind::kDestination, route.to_marker_world, map.text(map.destinations()[route.to].name_en)});
+    markers_.push_back(
+        {render::MarkerKind::kDestination, route.from_marker_world, map.text(map.destinations()[route.from].name_en)});
+  markers_.push_back(
+      {render::MarkerKind::kDestination, route.to_marker_world, map.text(map.destinations()[route.to].name_en)});
   route_title_ = content.from_name() + " → " + content.to_name();
 }
 

@@ -32,7 +32,7 @@ class RouteOverlay {
   const RouteContent* content_;
   std::vector<render::Marker> markers_;
   std::string route_title_;
-  std::vector<std::string> label_;           // the list's one item
+  std::vector<std::string> label_;  // the list's one item
 };
 
 }  // namespace kiosk::preview

@@ -21,12 +21,12 @@
 namespace kiosk::preview {
 
 struct PlayedTick {
-  std::vector<Eigen::Vector3f> positions_m;       // world frame, one per joint
+  std::vector<Eigen::Vector3f> positions_m;  // world frame, one per joint
   std::vector<Eigen::Quaternionf> rotations;
   planner::Phase phase = planner::Phase::kIdle;
   bool explaining = false;
-  int leg = -1;                                    // the leg being approached or traced
-  planner::TraceProgress trace;                    // how far the finger has traced the route
+  int leg = -1;                  // the leg being approached or traced
+  planner::TraceProgress trace;  // how far the finger has traced the route
   Eigen::Vector3f fingertip_m = Eigen::Vector3f::Zero();
   Eigen::Vector3f target_m = Eigen::Vector3f::Zero();
 };
@@ -34,16 +34,16 @@ struct PlayedTick {
 struct PlayedVariant {
   planner::Variant variant = planner::Variant::kFull;
   std::vector<PlayedTick> ticks;
-  int explain_ticks = 0;                           // ticks spent explaining
-  std::size_t jumps = 0;                           // transitions taken
-  int trace_ticks = 0;                             // ticks spent tracing
-  double trace_distance_sum_m = 0;                 // fingertip to the traced leg, summed over them
+  int explain_ticks = 0;            // ticks spent explaining
+  std::size_t jumps = 0;            // transitions taken
+  int trace_ticks = 0;              // ticks spent tracing
+  double trace_distance_sum_m = 0;  // fingertip to the traced leg, summed over them
   double mean_trace_distance_m() const { return trace_ticks ? trace_distance_sum_m / trace_ticks : 0; }
 };
 
 struct Playback {
-  std::vector<PlayedVariant> variants;             // all with the same number of ticks
-  std::vector<Eigen::Vector3f> bind_positions_m;   // the neutral standing pose, root at x = z = 0
+  std::vector<PlayedVariant> variants;            // all with the same number of ticks
+  std::vector<Eigen::Vector3f> bind_positions_m;  // the neutral standing pose, root at x = z = 0
   std::vector<Eigen::Quaternionf> bind_rotations;
   float fps = 30;
   std::size_t tick_count() const { return variants.empty() ? 0 : variants[0].ticks.size(); }

@@ -25,9 +25,12 @@ int fail(const Error& e) { return std::fprintf(stderr, "preview: %s\n", e.messag
 
 const char* panel_label(planner::Variant v) {
   switch (v) {
-    case planner::Variant::kIkOnly: return "IK only";
-    case planner::Variant::kNoCorrection: return "no correction";
-    case planner::Variant::kFull: return "full";
+    case planner::Variant::kIkOnly:
+      return "IK only";
+    case planner::Variant::kNoCorrection:
+      return "no correction";
+    case planner::Variant::kFull:
+      return "full";
   }
   return "";
 }
@@ -61,9 +64,11 @@ void report_playback(const RouteContent& c, const Playback& p) {
     // from "in front of it" without looking.
     Eigen::Vector3f lo = v.ticks[0].positions_m[0], hi = lo;
     for (const PlayedTick& t : v.ticks) lo = lo.cwiseMin(t.positions_m[0]), hi = hi.cwiseMax(t.positions_m[0]);
-    std::fprintf(stderr, "\n  %-13s %.1f s, %zu jumps, root x %.2f..%.2f z %.2f..%.2f m, fingertip %.1f cm from the leg"
-                 " while tracing (mean)", std::string(planner::variant_name(v.variant)).c_str(), v.explain_ticks / p.fps,
-                 v.jumps, lo.x(), hi.x(), lo.z(), hi.z(), 100 * v.mean_trace_distance_m());
+    std::fprintf(stderr,
+                 "\n  %-13s %.1f s, %zu jumps, root x %.2f..%.2f z %.2f..%.2f m, fingertip %.1f cm from the leg"
+                 " while tracing (mean)",
+                 std::string(planner::variant_name(v.variant)).c_str(), v.explain_ticks / p.fps, v.jumps, lo.x(),
+                 hi.x(), lo.z(), hi.z(), 100 * v.mean_trace_distance_m());
   }
   std::fprintf(stderr, "\n");
   if (c.route.segments.clamped_points > 0)
@@ -216,8 +221,8 @@ int run_route_preview(const Options& a) {
   auto poster = poster_or_placeholder(poster_file, std::max(256, a.width));
   if (!poster) return fail(poster.error());
   const render::BindPose bind{played->bind_positions_m, played->bind_rotations};
-  auto stage = GlStage::open(content->motion.skeleton(), stage_config(board, a.width, a.height), &bind,
-                             *poster, a.width, a.height);
+  auto stage = GlStage::open(content->motion.skeleton(), stage_config(board, a.width, a.height), &bind, *poster,
+                             a.width, a.height);
   if (!stage) return fail(stage.error());
   RouteOverlay overlay(*content);
   for (const std::string& s : overlay.strings()) stage->renderer().prepare_text(s);
@@ -241,10 +246,12 @@ int run_route_preview(const Options& a) {
   const double video_fps = played->fps / a.every;
   auto wav = write_voice(a.out, voices, *played, static_cast<double>(ticks.size()) / video_fps);
   if (!wav) return fail(wav.error());
-  std::fprintf(stderr, "wrote %zu frames (%zu panel(s) of %dx%d; %.1f frames/s with PNG writing), %s/contact.png%s; "
-               "poster %s; %s\n", ticks.size(), panels, a.width, a.height, ticks.size() / std::max(seconds, 1e-9),
-               a.out.c_str(), wav->empty() ? "" : (" and " + *wav).c_str(),
-               poster_file.empty() ? "placeholder" : poster_file.c_str(), encode_mp4(a.out, video_fps, *wav).c_str());
+  std::fprintf(stderr,
+               "wrote %zu frames (%zu panel(s) of %dx%d; %.1f frames/s with PNG writing), %s/contact.png%s; "
+               "poster %s; %s\n",
+               ticks.size(), panels, a.width, a.height, ticks.size() / std::max(seconds, 1e-9), a.out.c_str(),
+               wav->empty() ? "" : (" and " + *wav).c_str(), poster_file.empty() ? "placeholder" : poster_file.c_str(),
+               encode_mp4(a.out, video_fps, *wav).c_str());
   return 0;
 }
 

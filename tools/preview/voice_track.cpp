@@ -10,8 +10,8 @@ constexpr double kSubtitleHold_s = 1;  // the last subtitle stays up this long a
 
 }  // namespace
 
-VoiceTrack::VoiceTrack(const voice::UtteranceSet& set, std::span<const map::Leg> legs,
-                       const PlayedVariant& played, float fps)
+VoiceTrack::VoiceTrack(const voice::UtteranceSet& set, std::span<const map::Leg> legs, const PlayedVariant& played,
+                       float fps)
     : set_(&set), legs_(legs) {
   int last_leg = -1;
   double free_s = 0;  // when the voice is free again
@@ -36,8 +36,7 @@ VoiceMoment VoiceTrack::at(double t_s, bool explaining) const {
   const double local_s = t_s - p.start_s;
   const bool last = after == placed_.end();
   if (last && !explaining && local_s > u.duration_s() + kSubtitleHold_s) return {};
-  return {p.leg, voice::mouth_openness(u, local_s), voice::spoken_prefix(u, local_s),
-          legs_[p.leg].text_ja};
+  return {p.leg, voice::mouth_openness(u, local_s), voice::spoken_prefix(u, local_s), legs_[p.leg].text_ja};
 }
 
 double VoiceTrack::end_s() const {
@@ -45,9 +44,7 @@ double VoiceTrack::end_s() const {
   return placed_.back().start_s + set_->utterances[placed_.back().leg].duration_s();
 }
 
-int VoiceTrack::rate_hz() const {
-  return set_->utterances.empty() ? 22050 : set_->utterances.front().rate_hz;
-}
+int VoiceTrack::rate_hz() const { return set_->utterances.empty() ? 22050 : set_->utterances.front().rate_hz; }
 
 std::vector<std::int16_t> VoiceTrack::mix(double duration_s) const {
   const int rate = rate_hz();

@@ -36,8 +36,7 @@ struct VoiceMoment {
 class VoiceTrack {
  public:
   // `set` has one utterance per leg and must outlive the track.
-  VoiceTrack(const voice::UtteranceSet& set, std::span<const map::Leg> legs, const PlayedVariant& played,
-             float fps);
+  VoiceTrack(const voice::UtteranceSet& set, std::span<const map::Leg> legs, const PlayedVariant& played, float fps);
 
   // `explaining`: the guide is still explaining (keeps the last sentence's subtitle up).
   VoiceMoment at(double t_s, bool explaining) const;

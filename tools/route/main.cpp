@@ -25,8 +25,8 @@ std::string name_of(const MapView& map, std::uint32_t dest) {
   return std::string(map.text(map.destinations()[dest].name_en));
 }
 
-void print_json(const MapView& map, const Route& route, const std::vector<Leg>& legs,
-                std::uint32_t from, std::uint32_t to) {
+void print_json(const MapView& map, const Route& route, const std::vector<Leg>& legs, std::uint32_t from,
+                std::uint32_t to) {
   nlohmann::ordered_json j;
   j["from"] = from == kNone ? "here" : std::string(map.text(map.destinations()[from].id));
   j["to"] = std::string(map.text(map.destinations()[to].id));
@@ -40,8 +40,8 @@ void print_json(const MapView& map, const Route& route, const std::vector<Leg>& 
     leg["length_m"] = l.length_m;
     leg["turn"] = std::string(turn_name(l.turn));
     leg["turn_deg"] = l.turn_deg;
-    leg["landmark"] = l.landmark == kNone ? nlohmann::ordered_json(nullptr)
-                                          : nlohmann::ordered_json(name_of(map, l.landmark));
+    leg["landmark"] =
+        l.landmark == kNone ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(name_of(map, l.landmark));
     leg["text_en"] = l.text_en;
     leg["text_ja"] = l.text_ja;
     j["legs"].push_back(std::move(leg));
@@ -49,19 +49,17 @@ void print_json(const MapView& map, const Route& route, const std::vector<Leg>& 
   std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
 }
 
-void print_text(const MapView& map, const Route& route, const std::vector<Leg>& legs,
-                std::uint32_t from, std::uint32_t to) {
+void print_text(const MapView& map, const Route& route, const std::vector<Leg>& legs, std::uint32_t from,
+                std::uint32_t to) {
   std::printf("%s -> %s: %.3f m on the board (about %.0f m), %zu legs\n",
-              from == kNone ? "here" : name_of(map, from).c_str(), name_of(map, to).c_str(),
-              double(route.length_m), double(route.length_m * map.board().ground_m_per_board_m),
-              legs.size());
+              from == kNone ? "here" : name_of(map, from).c_str(), name_of(map, to).c_str(), double(route.length_m),
+              double(route.length_m * map.board().ground_m_per_board_m), legs.size());
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const Leg& l = legs[i];
-    std::printf("  %zu. [%.3f, %.3f] -> [%.3f, %.3f]  %.3f m  %s%s%s\n     %s\n     %s\n", i + 1,
-                double(l.start_m.x_m), double(l.start_m.y_m), double(l.end_m.x_m), double(l.end_m.y_m),
-                double(l.length_m), std::string(turn_name(l.turn)).c_str(),
-                l.landmark == kNone ? "" : " at ", name_of(map, l.landmark).c_str(),
-                l.text_en.c_str(), l.text_ja.c_str());
+    std::printf("  %zu. [%.3f, %.3f] -> [%.3f, %.3f]  %.3f m  %s%s%s\n     %s\n     %s\n", i + 1, double(l.start_m.x_m),
+                double(l.start_m.y_m), double(l.end_m.x_m), double(l.end_m.y_m), double(l.length_m),
+                std::string(turn_name(l.turn)).c_str(), l.landmark == kNone ? "" : " at ",
+                name_of(map, l.landmark).c_str(), l.text_en.c_str(), l.text_ja.c_str());
   }
 }
 

@@ -2,7 +2,8 @@
 // recording (for tuning the rejection thresholds on the "tune" split).
 //   speech_eval --map MAP.blob --manifest manifest.tsv [--split tune|held] [--every N] [--tsv OUT]
 //               [--garbage none|words|phones|both] [--garbage-weight W]
-//               [--min-speech-ms N] [--min-destination-ms N] [--max-garbage-share F] [--slot-garbage yes|no] [--vowel-variants yes|no] [--openers yes|no] [--hangover-ms N]
+//               [--min-speech-ms N] [--min-destination-ms N] [--max-garbage-share F] [--slot-garbage yes|no]
+//               [--vowel-variants yes|no] [--openers yes|no] [--hangover-ms N]
 //               [--ps -name=value]...   (any pocketsphinx option, e.g. --ps -topn=8)
 #include <cstdio>
 #include <fstream>
@@ -41,8 +42,9 @@ bool parse(int argc, char** argv, Args& a) {
     else if (k == "--split") a.split = v;
     else if (k == "--tsv") a.tsv = v;
     else if (k == "--every") a.every = std::size_t(std::stoul(v));
-    else if (k == "--garbage") { if (!parse_garbage(v, a.config.grammar.garbage)) return false; }
-    else if (k == "--garbage-weight") a.config.grammar.garbage_weight = std::stod(v);
+    else if (k == "--garbage") {
+      if (!parse_garbage(v, a.config.grammar.garbage)) return false;
+    } else if (k == "--garbage-weight") a.config.grammar.garbage_weight = std::stod(v);
     else if (k == "--min-speech-ms") a.config.rejection.min_speech_ms = std::stoi(v);
     else if (k == "--min-destination-ms") a.config.rejection.min_destination_ms = std::stoi(v);
     else if (k == "--vowel-variants") a.config.grammar.vowel_variants = v == "yes";
@@ -51,7 +53,8 @@ bool parse(int argc, char** argv, Args& a) {
     else if (k == "--max-garbage-share") a.config.rejection.max_garbage_share = std::stof(v);
     else if (k == "--hangover-ms") a.config.vad_hangover_ms = std::stoi(v);
     else if (k == "--ps" && v.find('=') != std::string::npos)  // --ps -beam=1e-60
-      a.config.decoder_options.insert(a.config.decoder_options.end(), {v.substr(0, v.find('=')), v.substr(v.find('=') + 1)});
+      a.config.decoder_options.insert(a.config.decoder_options.end(),
+                                      {v.substr(0, v.find('=')), v.substr(v.find('=') + 1)});
     else return false;
   }
   return argc % 2 == 1 && !a.map.empty() && !a.manifest.empty();
@@ -64,8 +67,9 @@ void write_tsv(const std::string& path, std::span<const Outcome> outcomes, std::
     const RecognitionResult* r = o.selection.reported();
     const std::int32_t got = o.selection.destination();
     out << o.item->path << '\t' << o.item->expected << '\t' << (got < 0 ? "-" : dests[std::size_t(got)].id) << '\t'
-        << (r ? verdict_name(r->verdict) : "silence") << '\t' << (r ? r->garbage_ms : 0) << '\t' << (r ? r->speech_ms : 0) << '\t' << o.latency_ms()
-        << '\t' << o.selection.utterances.size() << '\t' << (r ? r->confidence : 0.0f) << '\t' << (r ? r->text : "") << '\n';
+        << (r ? verdict_name(r->verdict) : "silence") << '\t' << (r ? r->garbage_ms : 0) << '\t'
+        << (r ? r->speech_ms : 0) << '\t' << o.latency_ms() << '\t' << o.selection.utterances.size() << '\t'
+        << (r ? r->confidence : 0.0f) << '\t' << (r ? r->text : "") << '\n';
   }
 }
 
@@ -88,10 +92,11 @@ int main(int argc, char** argv) {
   if (!outcomes) return std::fprintf(stderr, "speech_eval: %s\n", outcomes.error().message.c_str()), 1;
   if (!a.tsv.empty()) write_tsv(a.tsv, *outcomes, dests);
   const Score s = score(*outcomes);
-  std::printf("in-grammar %d: right %d (%.1f %%), wrong %d, rejected %d | out-of-grammar %d: rejected %d (%.1f %%) | "
-              "RTF %.4f | latency p50 %.0f ms, p95 %.0f ms, max %.0f ms\n",
-              s.in_total, s.in_correct, 100 * s.accuracy(), s.in_wrong, s.in_rejected, s.oog_total, s.oog_rejected,
-              100 * s.rejection(), s.rtf(), s.latency_percentile_ms(0.5), s.latency_percentile_ms(0.95),
-              s.latency_percentile_ms(1.0));
+  std::printf(
+      "in-grammar %d: right %d (%.1f %%), wrong %d, rejected %d | out-of-grammar %d: rejected %d (%.1f %%) | "
+      "RTF %.4f | latency p50 %.0f ms, p95 %.0f ms, max %.0f ms\n",
+      s.in_total, s.in_correct, 100 * s.accuracy(), s.in_wrong, s.in_rejected, s.oog_total, s.oog_rejected,
+      100 * s.rejection(), s.rtf(), s.latency_percentile_ms(0.5), s.latency_percentile_ms(0.95),
+      s.latency_percentile_ms(1.0));
   return 0;
 }

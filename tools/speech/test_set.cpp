@@ -93,7 +93,8 @@ Result<std::vector<Outcome>> run_items(Recognizer& recognizer, std::span<const D
     auto samples = load_mono_16k(item.path);
     if (!samples) return samples.error();
     const std::int32_t expected = item.in_grammar() ? index_of(destinations, item.expected) : -1;
-    if (item.in_grammar() && expected < 0) return make_error(item.path + ": no destination '" + item.expected + "' in the map");
+    if (item.in_grammar() && expected < 0)
+      return make_error(item.path + ": no destination '" + item.expected + "' in the map");
     out.push_back({&item, expected, run_recording(recognizer, *samples)});
   }
   return out;

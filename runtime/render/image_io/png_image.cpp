@@ -44,12 +44,11 @@ Status write_png(const std::string& path, const Image& image) {
   return {};
 }
 
-Result<ImageDifference> compare_images(const Image& expected, const Image& actual,
-                                       int tolerance) {
+Result<ImageDifference> compare_images(const Image& expected, const Image& actual, int tolerance) {
   if (expected.width != actual.width || expected.height != actual.height)
     return make_error("image sizes differ: expected " + std::to_string(expected.width) + "x" +
-                      std::to_string(expected.height) + ", got " + std::to_string(actual.width) +
-                      "x" + std::to_string(actual.height));
+                      std::to_string(expected.height) + ", got " + std::to_string(actual.width) + "x" +
+                      std::to_string(actual.height));
   ImageDifference d;
   d.visual = expected;
   const std::size_t n = static_cast<std::size_t>(expected.width) * expected.height;

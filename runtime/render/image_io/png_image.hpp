@@ -27,11 +27,10 @@ Result<Image> read_png_at_most(const std::string& path, int max_width_px);
 struct ImageDifference {
   int differing_pixels = 0;  // pixels where some channel differs by more than the tolerance
   int max_channel_delta = 0;
-  Image visual;              // differing pixels in red over a dimmed copy of `expected`
+  Image visual;  // differing pixels in red over a dimmed copy of `expected`
 };
 
 // Compares two same-sized images channel by channel.
-Result<ImageDifference> compare_images(const Image& expected, const Image& actual,
-                                       int channel_tolerance);
+Result<ImageDifference> compare_images(const Image& expected, const Image& actual, int channel_tolerance);
 
 }  // namespace kiosk::render

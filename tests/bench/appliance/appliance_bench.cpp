@@ -24,9 +24,9 @@ std::string visits_scenario(int visits) {
   s << "[scenario]\nname = \"bench-visits\"\nduration_s = " << 40 * visits + 4 << "\n";
   for (int k = 0; k < visits; ++k) {
     const double t0 = 40.0 * k;
-    s << "[[person]]\nname = \"visitor\"\npath = [ { at_s = " << t0 + 0.5 << ", x = 3.0, z = 3.2 }, { at_s = " << t0 + 3.5
-      << ", x = 0.1, z = 1.5 }, { at_s = " << t0 + 30 << ", x = 0.1, z = 1.5 }, { at_s = " << t0 + 34
-      << ", x = -2.6, z = 3.4 } ]\n";
+    s << "[[person]]\nname = \"visitor\"\npath = [ { at_s = " << t0 + 0.5
+      << ", x = 3.0, z = 3.2 }, { at_s = " << t0 + 3.5 << ", x = 0.1, z = 1.5 }, { at_s = " << t0 + 30
+      << ", x = 0.1, z = 1.5 }, { at_s = " << t0 + 34 << ", x = -2.6, z = 3.4 } ]\n";
     s << "[[level]]\nat_s = " << t0 + 3.6 << "\nline = \"presence\"\nactive = true\n";
     for (int i = 0; i < k; ++i) s << "[[press]]\nat_s = " << t0 + 8 + 0.4 * i << "\nline = \"down\"\nchatter = 2\n";
     s << "[[press]]\nat_s = " << t0 + 8.5 + 0.4 * k << "\nline = \"select\"\nchatter = 2\n";

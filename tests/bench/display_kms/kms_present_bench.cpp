@@ -98,8 +98,7 @@ void run_frames(benchmark::State& state, KmsIo& io, KmsPresenter& presenter) {
     ++frames;
   }
   (void)io;
-  state.counters["allocs_per_frame"] =
-      frames > 0 ? static_cast<double>(g_allocations.load() - before) / frames : 0;
+  state.counters["allocs_per_frame"] = frames > 0 ? static_cast<double>(g_allocations.load() - before) / frames : 0;
   state.counters["flips_missed"] = static_cast<double>(presenter.stats().flips_missed);
   state.counters["dropped_outage"] = static_cast<double>(presenter.stats().frames_dropped_outage);
 }

@@ -59,7 +59,8 @@ void BM_AssembleFrame(benchmark::State& state) {
   std::uint32_t sequence = 0;
   for (auto _ : state) {
     for (auto& packet : packets) {
-      if (packet.size() == kSubImageWithFooterBytes - 8 * kIsoPacketBytes) store_u32(packet, packet.size() - kFooterBytes + kFooterSequence, sequence);
+      if (packet.size() == kSubImageWithFooterBytes - 8 * kIsoPacketBytes)
+        store_u32(packet, packet.size() - kFooterBytes + kFooterSequence, sequence);
       if (assembler.push_packet(packet, true)) assembler.exchange(spare);
     }
     ++sequence;
@@ -90,7 +91,8 @@ void BM_DriverAt30Fps(benchmark::State& state) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t cpu0 = process_cpu_ns();
     const int got = test::read_frames(**source, 300, std::chrono::seconds(30), image);
-    const double wall_ns = static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
+    const double wall_ns = static_cast<double>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
     const double process_ns = static_cast<double>(process_cpu_ns() - cpu0);
     const Kinect2Stats after = (*source)->stats();
     const double driver_ns = static_cast<double>((after.decode_cpu_ns - before.decode_cpu_ns) +
@@ -98,9 +100,11 @@ void BM_DriverAt30Fps(benchmark::State& state) {
     state.counters["frames"] = got;
     state.counters["fps"] = got / (wall_ns / 1e9);
     state.counters["driver_cpu_share"] = driver_ns / wall_ns;
-    state.counters["decode_ms_per_frame"] = static_cast<double>(after.decode_cpu_ns - before.decode_cpu_ns) / 1e6 / std::max(1, got);
+    state.counters["decode_ms_per_frame"] =
+        static_cast<double>(after.decode_cpu_ns - before.decode_cpu_ns) / 1e6 / std::max(1, got);
     state.counters["process_cpu_share_incl_emulator_and_libusb_polling"] = process_ns / wall_ns;
-    state.counters["frames_incomplete"] = static_cast<double>(after.assembler.frames_incomplete - before.assembler.frames_incomplete);
+    state.counters["frames_incomplete"] =
+        static_cast<double>(after.assembler.frames_incomplete - before.assembler.frames_incomplete);
     state.counters["frames_dropped_busy"] = static_cast<double>(after.frames_dropped_busy - before.frames_dropped_busy);
   }
 }

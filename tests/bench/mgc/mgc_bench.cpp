@@ -28,7 +28,8 @@ const Explain& explain() {
     std::vector<std::uint32_t> frames;
     for (std::uint32_t f = 0; f < set->frame_count(); ++f)
       if (set->state[f] == set->explain_state) frames.push_back(f);
-    out.poses = state_poses(*set, world_joint_positions(*set), frames, std::vector<double>(static_cast<std::size_t>(set->joint_count()), 1.0));
+    out.poses = state_poses(*set, world_joint_positions(*set), frames,
+                            std::vector<double>(static_cast<std::size_t>(set->joint_count()), 1.0));
     out.ok = true;
     return out;
   }();
@@ -43,10 +44,17 @@ void BM_ExplainDistanceFast(benchmark::State& state) {
   DistanceStats stats;
   for (auto _ : state) benchmark::DoNotOptimize(find_local_minima(explain().poses, o, &stats));
   state.counters["frames"] = explain().poses.rows();
-  state.counters["ns_per_pair"] = benchmark::Counter(static_cast<double>(stats.pairs_evaluated) * 1e-9,
-                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_pair"] =
+      benchmark::Counter(static_cast<double>(stats.pairs_evaluated) * 1e-9,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_ExplainDistanceFast)->Args({1, 0})->Args({2, 0})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_ExplainDistanceFast)
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 
 // Reference on the first 600 frames vs fast on the whole state, both per pair, same run.
 void BM_SpeedupVsReference(benchmark::State& state) {

@@ -60,7 +60,9 @@ void BM_PlanEveryLeg(benchmark::State& state) {
     }
   }
   std::sort(leg_us.begin(), leg_us.end());
-  auto at = [&](double q) { return leg_us.empty() ? 0.0 : leg_us[std::min(leg_us.size() - 1, std::size_t(q * leg_us.size()))]; };
+  auto at = [&](double q) {
+    return leg_us.empty() ? 0.0 : leg_us[std::min(leg_us.size() - 1, std::size_t(q * leg_us.size()))];
+  };
   state.counters["legs"] = static_cast<double>(leg_us.size());
   state.counters["leg_p50_us"] = at(0.5);
   state.counters["leg_p99_us"] = at(0.99);

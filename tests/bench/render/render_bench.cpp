@@ -79,9 +79,7 @@ void frame_loop(benchmark::State& state, bool readback, Content content = Conten
 void BM_Frame1080p(benchmark::State& state) { frame_loop(state, false); }
 void BM_Frame1080pReadback(benchmark::State& state) { frame_loop(state, true); }
 // Where the time goes: an empty (cleared) frame, the character alone, the overlays alone.
-void BM_Parts1080p(benchmark::State& state) {
-  frame_loop(state, false, static_cast<Content>(state.range(0)));
-}
+void BM_Parts1080p(benchmark::State& state) { frame_loop(state, false, static_cast<Content>(state.range(0))); }
 
 void BM_Setup(benchmark::State& state) {
   const Skeleton skeleton = testing::make_test_human();
@@ -94,7 +92,13 @@ void BM_Setup(benchmark::State& state) {
 
 BENCHMARK(BM_Frame1080p)->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_Frame1080pReadback)->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK(BM_Parts1080p)->Unit(benchmark::kMillisecond)->MinTime(1.0)->MeasureProcessCPUTime()->UseRealTime()->ArgName("empty1_char2_ovl3")->DenseRange(1, 3);
+BENCHMARK(BM_Parts1080p)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->ArgName("empty1_char2_ovl3")
+    ->DenseRange(1, 3);
 BENCHMARK(BM_Setup)->Unit(benchmark::kMillisecond)->Iterations(8)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace

@@ -3,7 +3,6 @@
 // RTF <= 0.05, end of utterance -> destination <= 300 ms. Counters, no assertions.
 #include <benchmark/benchmark.h>
 
-
 #include "map/map_view.hpp"
 #include "speech/destination_speech.hpp"
 #include "test_set.hpp"

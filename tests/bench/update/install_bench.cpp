@@ -129,7 +129,8 @@ void BM_InstallerMemoryPeak(benchmark::State& state) {
   const std::string bundle = state.range(0) == 64 ? s.bundle : [&] {
     BundleSpec spec;
     spec.content_version = 1;
-    spec.blobs = {{BlobKind::motion, (kContent / "motion.blob").string()}, {BlobKind::map, (kContent / "map.blob").string()}};
+    spec.blobs = {{BlobKind::motion, (kContent / "motion.blob").string()},
+                  {BlobKind::map, (kContent / "map.blob").string()}};
     spec.key = s.keys.secret_key;
     const std::string out = (kDir / "content-small.bundle").string();
     (void)write_bundle(spec, out);
@@ -140,8 +141,8 @@ void BM_InstallerMemoryPeak(benchmark::State& state) {
     const std::string data = (kDir / "peak").string();
     const pid_t pid = ::fork();
     if (pid == 0) {
-      ::execl((std::string(KIOSK_BIN_DIR) + "/kiosk-update").c_str(), "kiosk-update", "install", bundle.c_str(), "--data",
-              data.c_str(), "--key", (kDir / "bundle.pub").c_str(), "--firmware-version", "1.0", nullptr);
+      ::execl((std::string(KIOSK_BIN_DIR) + "/kiosk-update").c_str(), "kiosk-update", "install", bundle.c_str(),
+              "--data", data.c_str(), "--key", (kDir / "bundle.pub").c_str(), "--firmware-version", "1.0", nullptr);
       ::_exit(127);
     }
     int status = 0;

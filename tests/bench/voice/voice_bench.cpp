@@ -20,9 +20,8 @@ const std::vector<std::string> kLegs = {
 void report(benchmark::State& state, double audio_s, std::size_t sentences) {
   state.counters["audio_s"] = benchmark::Counter(audio_s / double(sentences));
   // Seconds of synthesis per second of audio (smaller is faster).
-  state.counters["rtf"] = benchmark::Counter(audio_s / double(sentences),
-                                             benchmark::Counter::kIsIterationInvariantRate |
-                                                 benchmark::Counter::kInvert);
+  state.counters["rtf"] = benchmark::Counter(
+      audio_s / double(sentences), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_SynthesiseOneLeg(benchmark::State& state) {

@@ -52,12 +52,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         p = f.packet;
         break;
       case 1: {
-        const std::size_t data_bytes = (static_cast<std::size_t>(next()) << 8 | next(1)) % (kIsoPacketBytes - kFooterBytes + 1);
+        const std::size_t data_bytes =
+            (static_cast<std::size_t>(next()) << 8 | next(1)) % (kIsoPacketBytes - kFooterBytes + 1);
         at += 2;
         std::memset(f.packet.data(), 0x5A, data_bytes);
         std::span<std::uint8_t> footer(f.packet.data() + data_bytes, kFooterBytes);
         std::memset(footer.data(), 0, kFooterBytes);
-        store_u32(footer, kFooterSequence, static_cast<std::uint32_t>(next()) | static_cast<std::uint32_t>(next(1)) << 8);
+        store_u32(footer, kFooterSequence,
+                  static_cast<std::uint32_t>(next()) | static_cast<std::uint32_t>(next(1)) << 8);
         store_u32(footer, kFooterSubsequence, next(2) % 12);
         store_u32(footer, kFooterLength, next(3) < 250 ? static_cast<std::uint32_t>(kSubImageBytes) : next(3));
         store_u32(footer, kFooterMagic0, next(4) < 250 ? 0u : next(4));
@@ -65,7 +67,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         p = {f.packet.data(), data_bytes + kFooterBytes};
         break;
       }
-      case 2: break;
+      case 2:
+        break;
       case 3:
         ok = false;
         p = f.packet;
@@ -77,7 +80,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         at += n;
         break;
       }
-      case 5: filters = !filters; break;
+      case 5:
+        filters = !filters;
+        break;
     }
     if (op == 5) continue;
     if (assembler.push_packet(p, ok)) {

@@ -22,10 +22,13 @@ struct TagInfo {
   std::uint32_t tag;
   std::size_t record_size;
 };
-constexpr TagInfo kTags[] = {{kTagBoard, sizeof(BoardRecord)}, {kTagNodes, sizeof(NodeRecord)},
-                             {kTagEdgeOffsets, 4},             {kTagEdges, sizeof(EdgeRecord)},
+constexpr TagInfo kTags[] = {{kTagBoard, sizeof(BoardRecord)},
+                             {kTagNodes, sizeof(NodeRecord)},
+                             {kTagEdgeOffsets, 4},
+                             {kTagEdges, sizeof(EdgeRecord)},
                              {kTagDestinations, sizeof(DestinationRecord)},
-                             {kTagAliases, 4},                 {kTagRegistration, sizeof(RegistrationMark)},
+                             {kTagAliases, 4},
+                             {kTagRegistration, sizeof(RegistrationMark)},
                              {kTagStrings, 1}};
 
 std::vector<std::byte> wrap_sections(const std::uint8_t* data, std::size_t size) {

@@ -23,10 +23,10 @@ std::string alsa_board(const std::filesystem::path& dir, const std::string& capt
     if (at != std::string::npos) board.replace(at, from.size(), to);
     return at != std::string::npos;
   };
-  EXPECT_TRUE(replace("capture_backend = \"sim\"", "capture_backend = \"alsa\"\ncapture_device = \"" + capture_device +
-                                                       "\"\ncapture_channels = 4"));
-  EXPECT_TRUE(replace("playback_backend = \"sim\"", "playback_backend = \"alsa\"\nplayback_device = \"" +
-                                                         playback_device + "\""));
+  EXPECT_TRUE(replace("capture_backend = \"sim\"",
+                      "capture_backend = \"alsa\"\ncapture_device = \"" + capture_device + "\"\ncapture_channels = 4"));
+  EXPECT_TRUE(replace("playback_backend = \"sim\"",
+                      "playback_backend = \"alsa\"\nplayback_device = \"" + playback_device + "\""));
   const auto path = dir / "board.toml";
   std::ofstream(path) << board;
   return path.string();
@@ -58,7 +58,7 @@ TEST(ApplianceAlsa, TheVisitRunsWithMicrophoneAndSpeakerOnAlsa) {
   EXPECT_EQ(report["visits"][0]["destination"], "library");
   EXPECT_TRUE(report["visits"][0]["completed"].get<bool>());
   EXPECT_EQ(report["heap_allocations_in_ticks"].get<int>(), 0);  // the speaker queues without allocating
-  EXPECT_FALSE(std::filesystem::exists(dir / "voice.wav"));       // the voice went to the device
+  EXPECT_FALSE(std::filesystem::exists(dir / "voice.wav"));      // the voice went to the device
 }
 
 }  // namespace

@@ -73,9 +73,9 @@ TEST(ApplianceNotify, ReadyAfterTheFirstFrameThenWatchdogPingsThenStopping) {
   const std::string socket_path = (dir / "notify.sock").string();
   NotifyListener listener(socket_path);
   ASSERT_TRUE(listener.bound());
-  const ApplianceRun run = run_command("NOTIFY_SOCKET=" + socket_path + " WATCHDOG_USEC=1000000 " + kAppliance + " --board " +
-                              kSimBoard + " --content " + kContent + " --scenario " + kScenarios +
-                              "/library-by-buttons.toml --duration 4");
+  const ApplianceRun run =
+      run_command("NOTIFY_SOCKET=" + socket_path + " WATCHDOG_USEC=1000000 " + kAppliance + " --board " + kSimBoard +
+                  " --content " + kContent + " --scenario " + kScenarios + "/library-by-buttons.toml --duration 4");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const std::vector<Message> messages = listener.stop_and_take();
@@ -92,8 +92,9 @@ TEST(ApplianceNotify, ReadyAfterTheFirstFrameThenWatchdogPingsThenStopping) {
 }
 
 TEST(ApplianceNotify, RunsWithoutSystemd) {
-  const ApplianceRun run = run_command("env -u NOTIFY_SOCKET " + kAppliance + " --board " + kSimBoard + " --content " + kContent +
-                              " --scenario " + kScenarios + "/library-by-buttons.toml --fast --duration 1");
+  const ApplianceRun run =
+      run_command("env -u NOTIFY_SOCKET " + kAppliance + " --board " + kSimBoard + " --content " + kContent +
+                  " --scenario " + kScenarios + "/library-by-buttons.toml --fast --duration 1");
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 

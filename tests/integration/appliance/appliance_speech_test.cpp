@@ -11,7 +11,9 @@
 namespace kiosk::testing {
 namespace {
 
-bool have(const char* program) { return std::system(("command -v " + std::string(program) + " > /dev/null 2>&1").c_str()) == 0; }
+bool have(const char* program) {
+  return std::system(("command -v " + std::string(program) + " > /dev/null 2>&1").c_str()) == 0;
+}
 
 std::string spoken_scenario(const std::filesystem::path& dir) {
   return R"([scenario]
@@ -37,7 +39,8 @@ chatter = 2
 
 [[audio]]
 at_s = 8.1
-wav = ")" + (dir / "library.wav").string() + R"("
+wav = ")" +
+         (dir / "library.wav").string() + R"("
 
 [[press]]
 at_s = 13.5
@@ -58,8 +61,9 @@ TEST(ApplianceSpeech, ASpokenRequestIsConfirmedAndExplained) {
   ASSERT_EQ(std::system(("espeak-ng -v en-us -s 150 -w " + raw + " 'take me to the library'").c_str()), 0);
   ASSERT_EQ(std::system(("sox " + raw + " -r 16000 -c 1 -b 16 -e signed-integer " + wav + " pad 0.2 0.3").c_str()), 0);
   std::ofstream(dir / "scenario.toml") << spoken_scenario(dir);
-  const ApplianceRun run = run_command(kAppliance + " --board " + kSimBoard + " --content " + kContent + " --scenario " +
-                                       (dir / "scenario.toml").string() + " --fast --report " + (dir / "report.json").string());
+  const ApplianceRun run =
+      run_command(kAppliance + " --board " + kSimBoard + " --content " + kContent + " --scenario " +
+                  (dir / "scenario.toml").string() + " --fast --report " + (dir / "report.json").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json report = read_json(dir / "report.json");
   ASSERT_TRUE(report["speech"]["ready"].get<bool>()) << report["speech"].dump();

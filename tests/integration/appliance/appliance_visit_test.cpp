@@ -13,8 +13,9 @@ class LibraryVisit : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const auto dir = scratch_dir("library-by-buttons");
-    run_ = new ApplianceRun(run_command(kAppliance + " --board " + kSimBoard + " --content " + kContent + " --scenario " +
-                               kScenarios + "/library-by-buttons.toml --fast --report " + (dir / "report.json").string()));
+    run_ = new ApplianceRun(run_command(kAppliance + " --board " + kSimBoard + " --content " + kContent +
+                                        " --scenario " + kScenarios + "/library-by-buttons.toml --fast --report " +
+                                        (dir / "report.json").string()));
     report_ = new nlohmann::json(read_json(dir / "report.json"));
   }
   static void TearDownTestSuite() {
@@ -32,7 +33,8 @@ TEST_F(LibraryVisit, RunsToTheEndAndWritesItsReport) {
   ASSERT_FALSE(report_->is_discarded());
   EXPECT_GE((*report_)["ticks"].get<int>(), 1000) << "a visit of 34 s is 1,020 ticks";
   EXPECT_EQ((*report_)["overruns"].get<int>(), 0) << "--fast never overruns its simulated clock";
-  for (const char* key : {"first_frame_ms", "ticks", "overruns", "heap_allocations_in_ticks", "states", "stages", "visits"})
+  for (const char* key :
+       {"first_frame_ms", "ticks", "overruns", "heap_allocations_in_ticks", "states", "stages", "visits"})
     EXPECT_TRUE(report_->contains(key)) << key;
 }
 
@@ -61,9 +63,7 @@ TEST_F(LibraryVisit, TracksTheVisitorWithinFiveCentimetres) {
   EXPECT_LE(truth["error_max_cm"].get<double>(), 5.0);
 }
 
-TEST_F(LibraryVisit, AllocatesNothingInTicks) {
-  EXPECT_EQ((*report_)["heap_allocations_in_ticks"].get<int>(), 0);
-}
+TEST_F(LibraryVisit, AllocatesNothingInTicks) { EXPECT_EQ((*report_)["heap_allocations_in_ticks"].get<int>(), 0); }
 
 TEST_F(LibraryVisit, TimesEveryStage) {
   for (const char* stage : {"input", "tracking", "speech", "state", "planner", "pose", "voice", "render", "present"}) {

@@ -52,7 +52,8 @@ class BlobtoolTest : public ::testing::Test {
   // Flips a byte inside the second section (SKEL), wherever the writer put it.
   std::vector<std::byte> with_skel_byte_flipped() const {
     auto bad = bytes_;
-    const auto* table = reinterpret_cast<const kiosk::blob::SectionEntry*>(bad.data() + sizeof(kiosk::blob::BlobHeader));
+    const auto* table =
+        reinterpret_cast<const kiosk::blob::SectionEntry*>(bad.data() + sizeof(kiosk::blob::BlobHeader));
     bad[table[1].offset + 1] ^= std::byte{1};
     return bad;
   }

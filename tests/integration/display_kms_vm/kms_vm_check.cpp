@@ -43,12 +43,12 @@ struct Args {
   hal::KmsDisplayOptions display;
   int frames = 40;
   int capture_frame = 12;
-  int unplug_at = -1;       // frame at which the connector is forced off (-1: no hotplug)
-  int unplug_frames = 8;    // frames it stays off
-  int steal_master_at = -1; // frame at which another fd takes the DRM master
+  int unplug_at = -1;        // frame at which the connector is forced off (-1: no hotplug)
+  int unplug_frames = 8;     // frames it stays off
+  int steal_master_at = -1;  // frame at which another fd takes the DRM master
   int steal_frames = 20;
-  int tolerance = 2;        // per channel
-  bool verbose = false;     // a line per frame with its time
+  int tolerance = 2;     // per channel
+  bool verbose = false;  // a line per frame with its time
 };
 
 std::int64_t now_ns() {
@@ -66,26 +66,32 @@ bool parse(int argc, char** argv, Args& a) {
     else if (k == "--api" && v) {
       const std::string api = v;
       ++i;
-      a.display.api = api == "legacy" ? hal::KmsApi::kLegacy
-                      : api == "atomic" ? hal::KmsApi::kAtomic : hal::KmsApi::kAuto;
+      a.display.api = api == "legacy"   ? hal::KmsApi::kLegacy
+                      : api == "atomic" ? hal::KmsApi::kAtomic
+                                        : hal::KmsApi::kAuto;
     } else if (k == "--connector" && v) a.display.connector = v, ++i;
     else if (k == "--device" && v) a.display.device = v, ++i;
     else if (k == "--mode" && v) {
-      std::sscanf(v, "%dx%d@%d", &a.display.width_px, &a.display.height_px,
-                  &a.display.refresh_hz);
+      std::sscanf(v, "%dx%d@%d", &a.display.width_px, &a.display.height_px, &a.display.refresh_hz);
       ++i;
     } else if (k == "--rotation" && v) {
       a.display.mounting.rotation = static_cast<hal::Rotation>(std::atoi(v));
       ++i;
     } else if (k == "--mirror") a.display.mounting.mirror = true;
     else if (k == "--verbose") a.verbose = true;
-    else if (k == "--frames") { if (!next_int(a.frames)) return false; }
-    else if (k == "--capture") { if (!next_int(a.capture_frame)) return false; }
-    else if (k == "--unplug-at") { if (!next_int(a.unplug_at)) return false; }
-    else if (k == "--steal-master-at") { if (!next_int(a.steal_master_at)) return false; }
-    else if (k == "--unplug-frames") { if (!next_int(a.unplug_frames)) return false; }
-    else if (k == "--steal-frames") { if (!next_int(a.steal_frames)) return false; }
-    else if (k == "--list-outputs") {
+    else if (k == "--frames") {
+      if (!next_int(a.frames)) return false;
+    } else if (k == "--capture") {
+      if (!next_int(a.capture_frame)) return false;
+    } else if (k == "--unplug-at") {
+      if (!next_int(a.unplug_at)) return false;
+    } else if (k == "--steal-master-at") {
+      if (!next_int(a.steal_master_at)) return false;
+    } else if (k == "--unplug-frames") {
+      if (!next_int(a.unplug_frames)) return false;
+    } else if (k == "--steal-frames") {
+      if (!next_int(a.steal_frames)) return false;
+    } else if (k == "--list-outputs") {
       auto text = hal::list_kms_outputs();
       std::printf("%s", text ? text->c_str() : (text.error().message + "\n").c_str());
       std::exit(text ? 0 : 1);
@@ -123,10 +129,7 @@ struct Scene {
     if (Status s = display.begin_frame(); !s) return s;
     demo.frame.overlays.current_leg.reveal_fraction = static_cast<float>(frame % 50) / 50.0f;
     const hal::DisplaySize size = display.size();
-    if (Status s = renderer->render(demo.frame, {display.framebuffer(), size.width_px,
-                                                 size.height_px});
-        !s)
-      return s;
+    if (Status s = renderer->render(demo.frame, {display.framebuffer(), size.width_px, size.height_px}); !s) return s;
     stamp_frame_number(frame, size, display.framebuffer());
     return {};
   }
@@ -154,8 +157,7 @@ struct Comparison {
   long pixels = 0;
 };
 
-Comparison compare_rgb(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
-                       int tolerance) {
+Comparison compare_rgb(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int tolerance) {
   Comparison c;
   c.pixels = static_cast<long>(a.size() / 4);
   if (a.size() != b.size()) return {255, c.pixels, c.pixels};
@@ -192,8 +194,7 @@ int find_display_fd(int reader_fd) {
     if (fd <= 2 || fd == reader_fd) continue;
     char target[256] = {};
     const std::string link = std::string("/proc/self/fd/") + e->d_name;
-    if (readlink(link.c_str(), target, sizeof target - 1) > 0 &&
-        std::strncmp(target, "/dev/dri/card", 13) == 0)
+    if (readlink(link.c_str(), target, sizeof target - 1) > 0 && std::strncmp(target, "/dev/dri/card", 13) == 0)
       found = fd;
   }
   closedir(dir);
@@ -211,8 +212,7 @@ bool write_sysfs(const std::string& path, const char* value) {
 // Forces the connector's status and sends the card's change uevent, as a real plug does.
 bool force_connector(const std::string& card, const std::string& connector, const char* status) {
   const std::string base = "/sys/class/drm/" + card;
-  return write_sysfs(base + "-" + connector + "/status", status) &&
-         write_sysfs(base + "/uevent", "change");
+  return write_sysfs(base + "-" + connector + "/status", status) && write_sysfs(base + "/uevent", "change");
 }
 
 struct RunResult {
@@ -254,7 +254,8 @@ int run(const Args& args) {
   std::int64_t frame_ns_sum = 0, present_ns_sum = 0;
   long present_frames = 0, present_mallocs = 0, draw_frames = 0, draw_mallocs = 0;
   for (int i = 0; i < args.frames; ++i) {
-    if (i == args.unplug_at && !force_connector("card0", connector, "off")) result.fail("cannot force the connector off");
+    if (i == args.unplug_at && !force_connector("card0", connector, "off"))
+      result.fail("cannot force the connector off");
     if (i == args.unplug_at + args.unplug_frames && args.unplug_at >= 0 &&
         !force_connector("card0", connector, "detect"))
       result.fail("cannot give the connector back");
@@ -270,7 +271,10 @@ int run(const Args& args) {
     glFinish();  // the rasterising done, so present() below is the KMS path alone
     count_mallocs(false);
     if (i >= 2) draw_mallocs += malloc_count() - draw_mallocs_before, ++draw_frames;
-    if (!drawn) { result.fail("draw: " + drawn.error().message); break; }
+    if (!drawn) {
+      result.fail("draw: " + drawn.error().message);
+      break;
+    }
     const std::int64_t t1 = now_ns();
     // Steady frames only: a hotplug's probe or a modeset may allocate (rare, not per frame).
     const hal::KmsStats before = display->stats();
@@ -279,17 +283,24 @@ int run(const Args& args) {
     const Status presented = display->present();
     count_mallocs(false);
     const hal::KmsStats after = display->stats();
-    const bool steady = i >= 2 && after.modesets == before.modesets &&
-                        after.hotplug_events == before.hotplug_events && after.on_screen;
+    const bool steady =
+        i >= 2 && after.modesets == before.modesets && after.hotplug_events == before.hotplug_events && after.on_screen;
     if (steady) present_ns_sum += now_ns() - t1, ++present_frames, present_mallocs += malloc_count() - mallocs_before;
-    if (!presented) { result.fail("present: " + presented.error().message); break; }
+    if (!presented) {
+      result.fail("present: " + presented.error().message);
+      break;
+    }
     frame_ns_sum += now_ns() - t0;
     if (args.verbose) std::printf("vm-check %s: frame %d %.1f ms\n", args.name.c_str(), i, (now_ns() - t0) / 1e6);
-    if (i == 0) std::printf("vm-check %s: first frame on screen %.1f ms after start\n", args.name.c_str(), (now_ns() - start_ns) / 1e6);
+    if (i == 0)
+      std::printf("vm-check %s: first frame on screen %.1f ms after start\n", args.name.c_str(),
+                  (now_ns() - start_ns) / 1e6);
     if (check_order) {
       const int seen = read_frame_number(reader);
-      if (seen < 0 && display->stats().on_screen) result.fail("frame " + std::to_string(i) + ": scanout marker unreadable");
-      if (seen >= 0 && seen < last_seen) result.fail("frame " + std::to_string(i) + ": screen went back to " + std::to_string(seen));
+      if (seen < 0 && display->stats().on_screen)
+        result.fail("frame " + std::to_string(i) + ": scanout marker unreadable");
+      if (seen >= 0 && seen < last_seen)
+        result.fail("frame " + std::to_string(i) + ": screen went back to " + std::to_string(seen));
       if (seen > last_seen) ++distinct_seen, last_seen = seen;
       if (display->stats().on_screen && seen >= 0 && seen < i - 1) ++lagging;
     }
@@ -327,30 +338,28 @@ int run(const Args& args) {
   if (stats.first_flip_ns < 0) result.fail("no flip completed");
   const int shown_frames = args.frames - static_cast<int>(stats.frames_dropped_outage);
   if (check_order && distinct_seen < shown_frames / 2) result.fail("too few distinct frames on screen");
-  if (args.unplug_at >= 0 && (stats.outages < 1 || stats.modesets < 2)) result.fail("hotplug not seen or not recovered");
+  if (args.unplug_at >= 0 && (stats.outages < 1 || stats.modesets < 2))
+    result.fail("hotplug not seen or not recovered");
   if (args.steal_master_at >= 0 && stats.modesets < 2) result.fail("master not regained");
   if (stats.atomic != (args.display.api != hal::KmsApi::kLegacy)) result.fail("wrong API in use");
-  std::printf("VMTEST %s %s output=\"%s\" frames=%llu flips_requested=%llu flips_completed=%llu "
-              "flips_missed=%llu outages=%llu modesets=%llu hotplug_events=%llu dropped_outage=%llu "
-              "outage_ms=%.1f first_flip_since_boot_ms=%.0f start_to_first_flip_ms=%.1f "
-              "open_ms=%.1f renderer_ms=%.1f frame_ms_mean=%.1f distinct_frames_seen=%d lagging=%d "
-              "readback_max_diff=%d readback_over_tol=%ld scanout_max_diff=%d scanout_over_tol=%ld "
-              "pixels=%ld steady_frames=%ld present_ms_mean=%.2f present_mallocs_per_frame=%.2f draw_mallocs_per_frame=%.1f%s%s\n",
-              args.name.c_str(), result.ok ? "PASS" : "FAIL", output.c_str(),
-              (unsigned long long)stats.frames_presented, (unsigned long long)stats.flips_requested,
-              (unsigned long long)stats.flips_completed, (unsigned long long)stats.flips_missed,
-              (unsigned long long)stats.outages, (unsigned long long)stats.modesets,
-              (unsigned long long)stats.hotplug_events, (unsigned long long)stats.frames_dropped_outage,
-              stats.outage_ns / 1e6, stats.first_flip_ns / 1e6, (stats.first_flip_ns - start_ns) / 1e6,
-              (opened_ns - start_ns) / 1e6, (renderer_ns - opened_ns) / 1e6,
-              frame_ns_sum / 1e6 / std::max(1, args.frames), distinct_seen, lagging,
-              backend_cmp.max_diff, backend_cmp.over_tolerance, dumb_cmp.max_diff,
-              dumb_cmp.over_tolerance, backend_cmp.pixels,
-              present_frames, present_frames ? present_ns_sum / 1e6 / present_frames : 0.0,
-              present_frames ? double(present_mallocs) / present_frames : 0.0,
-              draw_frames ? double(draw_mallocs) / draw_frames : 0.0,
-              result.ok ? "" : " why=",
-              result.failures.c_str());
+  std::printf(
+      "VMTEST %s %s output=\"%s\" frames=%llu flips_requested=%llu flips_completed=%llu "
+      "flips_missed=%llu outages=%llu modesets=%llu hotplug_events=%llu dropped_outage=%llu "
+      "outage_ms=%.1f first_flip_since_boot_ms=%.0f start_to_first_flip_ms=%.1f "
+      "open_ms=%.1f renderer_ms=%.1f frame_ms_mean=%.1f distinct_frames_seen=%d lagging=%d "
+      "readback_max_diff=%d readback_over_tol=%ld scanout_max_diff=%d scanout_over_tol=%ld "
+      "pixels=%ld steady_frames=%ld present_ms_mean=%.2f present_mallocs_per_frame=%.2f "
+      "draw_mallocs_per_frame=%.1f%s%s\n",
+      args.name.c_str(), result.ok ? "PASS" : "FAIL", output.c_str(), (unsigned long long)stats.frames_presented,
+      (unsigned long long)stats.flips_requested, (unsigned long long)stats.flips_completed,
+      (unsigned long long)stats.flips_missed, (unsigned long long)stats.outages, (unsigned long long)stats.modesets,
+      (unsigned long long)stats.hotplug_events, (unsigned long long)stats.frames_dropped_outage, stats.outage_ns / 1e6,
+      stats.first_flip_ns / 1e6, (stats.first_flip_ns - start_ns) / 1e6, (opened_ns - start_ns) / 1e6,
+      (renderer_ns - opened_ns) / 1e6, frame_ns_sum / 1e6 / std::max(1, args.frames), distinct_seen, lagging,
+      backend_cmp.max_diff, backend_cmp.over_tolerance, dumb_cmp.max_diff, dumb_cmp.over_tolerance, backend_cmp.pixels,
+      present_frames, present_frames ? present_ns_sum / 1e6 / present_frames : 0.0,
+      present_frames ? double(present_mallocs) / present_frames : 0.0,
+      draw_frames ? double(draw_mallocs) / draw_frames : 0.0, result.ok ? "" : " why=", result.failures.c_str());
   return result.ok ? 0 : 1;
 }
 

@@ -22,8 +22,8 @@ Status ScanoutReader::open(const std::string& card) {
   return {};
 }
 
-Status ScanoutReader::map_current(const std::uint8_t*& base, std::uint32_t& pitch,
-                                  std::uint32_t& w, std::uint32_t& h, std::size_t& size) {
+Status ScanoutReader::map_current(const std::uint8_t*& base, std::uint32_t& pitch, std::uint32_t& w, std::uint32_t& h,
+                                  std::size_t& size) {
   drmModeRes* res = drmModeGetResources(fd_);
   if (res == nullptr) return make_error("scanout: drmModeGetResources failed");
   std::uint32_t fb_id = 0;
@@ -74,8 +74,7 @@ Status ScanoutReader::read(std::vector<std::uint8_t>& rgba, int& width_px, int& 
   return {};
 }
 
-Status ScanoutReader::read_pixels_at(const int* xs, const int* ys, int count,
-                                     std::uint8_t* rgb_out) {
+Status ScanoutReader::read_pixels_at(const int* xs, const int* ys, int count, std::uint8_t* rgb_out) {
   const std::uint8_t* base = nullptr;
   std::uint32_t pitch = 0, w = 0, h = 0;
   std::size_t size = 0;

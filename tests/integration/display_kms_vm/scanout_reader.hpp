@@ -22,8 +22,8 @@ class ScanoutReader {
   Status read_pixels_at(const int* xs, const int* ys, int count, std::uint8_t* rgb_out);
 
  private:
-  Status map_current(const std::uint8_t*& base, std::uint32_t& pitch, std::uint32_t& w,
-                     std::uint32_t& h, std::size_t& size);
+  Status map_current(const std::uint8_t*& base, std::uint32_t& pitch, std::uint32_t& w, std::uint32_t& h,
+                     std::size_t& size);
   int fd_ = -1;
   std::uint32_t crtc_id_ = 0;
 };

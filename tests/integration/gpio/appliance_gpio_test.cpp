@@ -19,7 +19,8 @@ const std::string kProgram = std::string(KIOSK_BIN_DIR) + "/appliance-on-fake-gp
 const std::string kBoard = std::string(KIOSK_SOURCE_DIR) + "/tests/integration/gpio/gpio_board.toml";
 const std::string kScenario = std::string(KIOSK_SOURCE_DIR) + "/tests/scenarios/library-by-buttons.toml";
 // The default content (build/data); KIOSK_CONTENT_DIR points elsewhere (a checkout's build).
-const std::string kContent = std::getenv("KIOSK_CONTENT_DIR") ? std::getenv("KIOSK_CONTENT_DIR") : std::string(KIOSK_BUILD_DIR) + "/data";
+const std::string kContent =
+    std::getenv("KIOSK_CONTENT_DIR") ? std::getenv("KIOSK_CONTENT_DIR") : std::string(KIOSK_BUILD_DIR) + "/data";
 
 struct ProgramRun {
   int exit_code = -1;
@@ -48,7 +49,7 @@ std::filesystem::path scratch(const std::string& name) {
 TEST(GpioAppliance, TheMainVisitRunsOnEmulatedButtonsPresenceAndLamps) {
   const auto dir = scratch("main-visit");
   const ProgramRun r = run("--board " + kBoard + " --content " + kContent + " --scenario " + kScenario +
-                    " --fast --report " + (dir / "report.json").string());
+                           " --fast --report " + (dir / "report.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(dir / "report.json");
   const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
@@ -77,7 +78,8 @@ TEST(GpioAppliance, AMissingChipIsRefusedAtBootNamingTheKey) {
   text.replace(text.find("chip = \"kiosk-buttons\""), 22, "chip = \"pinctrl-bcm2711\"");
   const auto board = dir / "board.toml";
   std::ofstream(board) << text;
-  const ProgramRun r = run("--board " + board.string() + " --content " + kContent + " --scenario " + kScenario + " --fast");
+  const ProgramRun r =
+      run("--board " + board.string() + " --content " + kContent + " --scenario " + kScenario + " --fast");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("board.toml: input.chip: no GPIO chip \"pinctrl-bcm2711\""), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("present: gpiochip0 [kiosk-buttons]"), std::string::npos) << r.output;

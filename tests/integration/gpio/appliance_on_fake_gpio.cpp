@@ -25,8 +25,9 @@ namespace {
 // The chip of tests/integration/gpio/gpio_board.toml: offsets 0-5 the inputs (in the board's
 // order), 8-13 the lamps.
 const std::vector<std::string> kInputs = {"up", "down", "select", "back", "talk", "presence"};
-const std::vector<std::string> kChipLines = {"BTN_UP", "BTN_DOWN", "BTN_SELECT", "BTN_BACK", "BTN_TALK", "PIR", "", "",
-                                             "LED_LISTEN", "LED_UP", "LED_DOWN", "LED_SELECT", "LED_BACK", "LED_TALK"};
+const std::vector<std::string> kChipLines = {"BTN_UP",   "BTN_DOWN",   "BTN_SELECT", "BTN_BACK",   "BTN_TALK",
+                                             "PIR",      "",           "",           "LED_LISTEN", "LED_UP",
+                                             "LED_DOWN", "LED_SELECT", "LED_BACK",   "LED_TALK"};
 const bool kActiveLow[] = {true, true, true, true, true, false};  // buttons pull low, the PIR drives high
 
 std::string scenario_of(int argc, char** argv) {
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
   presser.join();
   std::printf("fake-gpio: %zu edges injected\n", edges.size());
   for (std::uint32_t k = 8; k < kChipLines.size(); ++k)
-    std::printf("fake-gpio: %s writes=%d level=%d\n", kChipLines[k].c_str(), chip.value_writes(k), chip.physical_value(k));
+    std::printf("fake-gpio: %s writes=%d level=%d\n", kChipLines[k].c_str(), chip.value_writes(k),
+                chip.physical_value(k));
   return rc;
 }

@@ -221,7 +221,8 @@ gboolean on_handle_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpoint
     umockdev_ioctl_client_complete(client, -1, ENOTTY);
     return true;
   }
-  return answer<gpiohandle_data>(client, [s, k, request](gpiohandle_data& v) { return s->handle_values(k, request, v); });
+  return answer<gpiohandle_data>(client,
+                                 [s, k, request](gpiohandle_data& v) { return s->handle_values(k, request, v); });
 }
 
 void attach(const std::string& path, UMockdevIoctlBase* handler) {
@@ -294,7 +295,8 @@ void FakeGpioChip::reappear() {
 void FakeGpioChip::vanish() {
   if (!state_->present) return;
   umockdev_testbed_detach_ioctl(testbed(), state_->dev_path().c_str(), nullptr);
-  for (int k = 0; k < kHandleNodes; ++k) umockdev_testbed_detach_ioctl(testbed(), state_->handle_path(k).c_str(), nullptr);
+  for (int k = 0; k < kHandleNodes; ++k)
+    umockdev_testbed_detach_ioctl(testbed(), state_->handle_path(k).c_str(), nullptr);
   umockdev_testbed_remove_device(testbed(), state_->syspath.c_str());
   std::lock_guard lock(state_->mutex);
   state_->present = false;

@@ -23,9 +23,9 @@ class GpioLines : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!FakeGpioChip::available()) GTEST_SKIP() << "needs LD_PRELOAD=libumockdev-preload.so.0 (umockdev-wrapper)";
-    chip_ = std::make_unique<FakeGpioChip>("gpiochip3", "fake-kiosk-gpio",
-                                           std::vector<std::string>{"", "BTN_UP", "BTN_DOWN", "BTN_SELECT", "PIR",
-                                                                    "LED_SELECT", "LED_LISTEN", ""});
+    chip_ = std::make_unique<FakeGpioChip>(
+        "gpiochip3", "fake-kiosk-gpio",
+        std::vector<std::string>{"", "BTN_UP", "BTN_DOWN", "BTN_SELECT", "PIR", "LED_SELECT", "LED_LISTEN", ""});
   }
   static GpioChipConfig buttons(std::string chip) {
     GpioChipConfig c;
@@ -50,7 +50,8 @@ TEST_F(GpioLines, RequestsBothEdgesWithActiveLowAndBiasByOffsetAndByName) {
   const auto up = chip_->request_of(1);
   EXPECT_TRUE(up.requested);
   EXPECT_EQ(up.consumer, "guide-kiosk");
-  EXPECT_EQ(up.handle_flags, GPIOHANDLE_REQUEST_INPUT | GPIOHANDLE_REQUEST_ACTIVE_LOW | GPIOHANDLE_REQUEST_BIAS_PULL_UP);
+  EXPECT_EQ(up.handle_flags,
+            GPIOHANDLE_REQUEST_INPUT | GPIOHANDLE_REQUEST_ACTIVE_LOW | GPIOHANDLE_REQUEST_BIAS_PULL_UP);
   EXPECT_EQ(up.event_flags, GPIOEVENT_REQUEST_BOTH_EDGES);
   EXPECT_TRUE(chip_->request_of(3).requested);
   EXPECT_EQ(chip_->request_of(4).handle_flags, GPIOHANDLE_REQUEST_INPUT | GPIOHANDLE_REQUEST_BIAS_PULL_DOWN);
@@ -70,7 +71,7 @@ TEST_F(GpioLines, EdgesCarryTheKernelTimestampAndActiveLowMeansPressed) {
   EXPECT_EQ(poll_all(**lines, 0), 0u);
   ASSERT_TRUE(chip_->inject_edge(3, false, 5'000 * kMs));  // select: pulled low = pressed
   ASSERT_TRUE(chip_->inject_edge(3, true, 5'040 * kMs));
-  ASSERT_TRUE(chip_->inject_edge(4, true, 5'010 * kMs));   // presence: high = someone there
+  ASSERT_TRUE(chip_->inject_edge(4, true, 5'010 * kMs));  // presence: high = someone there
   ASSERT_EQ(poll_all(**lines, 6'000 * kMs), 3u);
   EXPECT_EQ(edges_[0].timestamp_ns, 5'000 * kMs);
   EXPECT_EQ(edges_[0].line, 1);
@@ -215,7 +216,6 @@ TEST_F(GpioLines, OutputsAreDrivenWithActiveLowAndOnlyOnChange) {
   ASSERT_TRUE((*out)->set(0, true, 0).ok());
   EXPECT_EQ(chip_->physical_value(5), 1);
   EXPECT_TRUE((*out)->level(0));
-
 }
 
 TEST_F(GpioLines, OutputsOfAVanishedChipAreReportedOnceAndRestoredWhenItIsBack) {

@@ -15,7 +15,7 @@
 namespace {
 std::atomic<long> g_allocations{0};
 thread_local bool t_counting = false;  // the test thread only, not umockdev's worker
-}
+}  // namespace
 
 // GCC 12 sees the replaced operator delete's free() inlined next to a new-expression.
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"

@@ -38,18 +38,29 @@ constexpr std::size_t kSetupBytes = 8;
 constexpr std::uint64_t kIsoPacketsPerMs = 8;
 
 std::vector<std::uint8_t> descriptors(const DeviceOptions& o) {
-  std::vector<std::uint8_t> d = {18, 1, 0x00, 0x03, 0xEF, 0x02, 0x01, 9, 0x5E, 0x04,
-                                 static_cast<std::uint8_t>(o.product_id), static_cast<std::uint8_t>(o.product_id >> 8),
-                                 0x00, 0x01, 1, 2, 3, 1};
+  std::vector<std::uint8_t> d = {18,
+                                 1,
+                                 0x00,
+                                 0x03,
+                                 0xEF,
+                                 0x02,
+                                 0x01,
+                                 9,
+                                 0x5E,
+                                 0x04,
+                                 static_cast<std::uint8_t>(o.product_id),
+                                 static_cast<std::uint8_t>(o.product_id >> 8),
+                                 0x00,
+                                 0x01,
+                                 1,
+                                 2,
+                                 3,
+                                 1};
   const std::vector<std::uint8_t> config = {
-      9, 2, 88, 0, 2, 1, 0, 0x80, 0xFA,
-      9, 4, 0, 0, 3, 0xFF, 0, 0, 0,
-      7, 5, 0x02, 2, 0x00, 0x04, 0, 6, 0x30, 0, 0, 0, 0,
-      7, 5, 0x81, 2, 0x00, 0x04, 0, 6, 0x30, 0, 0, 0, 0,
-      7, 5, 0x83, 2, 0x00, 0x04, 0, 6, 0x30, 0, 0, 0, 0,
-      9, 4, 1, 0, 0, 0xFF, 0, 0, 0,
-      9, 4, 1, 1, 1, 0xFF, 0, 0, 0,
-      7, 5, 0x84, 1, 0x00, 0x04, 1, 6, 0x30, 0x0A, 0x02, 0x00, 0x84};
+      9,    2,    88,   0, 2,    1,    0, 0x80, 0xFA, 9, 4, 0,    0, 3,    0xFF, 0, 0, 0,    7,    5,    0x02, 2,
+      0x00, 0x04, 0,    6, 0x30, 0,    0, 0,    0,    7, 5, 0x81, 2, 0x00, 0x04, 0, 6, 0x30, 0,    0,    0,    0,
+      7,    5,    0x83, 2, 0x00, 0x04, 0, 6,    0x30, 0, 0, 0,    0, 9,    4,    1, 0, 0,    0xFF, 0,    0,    0,
+      9,    4,    1,    1, 1,    0xFF, 0, 0,    0,    7, 5, 0x84, 1, 0x00, 0x04, 1, 6, 0x30, 0x0A, 0x02, 0x00, 0x84};
   d.insert(d.end(), config.begin(), config.end());
   if (!o.has_depth_interface) d[18 + 9 + 9 + 39 + 9 + 9 + 2] = 0x85;  // if 1 alt 1 without the 0x84 endpoint
   return d;
@@ -72,9 +83,9 @@ struct EmulatedKinect::State {
   std::string syspath, devnode;
   int devnum = 2;
   int pty_master = -1;
-  int pty_slave = -1;      // the emulator's own end, kept full while no URB is reapable
-  bool writable = true;    // what libusb's poll() sees on the node
-  std::thread ticker;      // makes the node writable when an iso URB's time has come
+  int pty_slave = -1;    // the emulator's own end, kept full while no URB is reapable
+  bool writable = true;  // what libusb's poll() sees on the node
+  std::thread ticker;    // makes the node writable when an iso URB's time has come
   bool stop_ticker = false;
   UMockdevIoctlBase* handler = nullptr;
   bool gone = false;
@@ -82,11 +93,11 @@ struct EmulatedKinect::State {
   int alt1 = 0;
   int status_polls = 0;
   int never_completed = 0;
-  std::deque<PendingUrb> ready;        // control / bulk done, or cancelled
-  std::deque<PendingUrb> bulk_in;      // 0x81 URBs waiting for data
+  std::deque<PendingUrb> ready;                         // control / bulk done, or cancelled
+  std::deque<PendingUrb> bulk_in;                       // 0x81 URBs waiting for data
   std::deque<std::vector<std::uint8_t>> bulk_out_data;  // what 0x81 sends next
-  std::deque<PendingUrb> iso;          // in schedule order
-  std::uint64_t iso_next_mf = 0;       // first microframe not yet given to a URB
+  std::deque<PendingUrb> iso;                           // in schedule order
+  std::uint64_t iso_next_mf = 0;                        // first microframe not yet given to a URB
   bool stream_started = false;
   std::chrono::steady_clock::time_point stream_t0;
   std::unique_ptr<RawFrameEncoder> encoder;
@@ -102,7 +113,10 @@ struct EmulatedKinect::State {
 
   std::uint64_t now_mf() const {
     if (!options.paced) return ~0ull >> 1;
-    return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - stream_t0).count()) / 125;
+    return static_cast<std::uint64_t>(
+               std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - stream_t0)
+                   .count()) /
+           125;
   }
   void handle(UMockdevIoctlClient* client);
   void submit(UMockdevIoctlClient* client, usbdevfs_urb* urb);
@@ -184,9 +198,12 @@ void EmulatedKinect::State::handle(UMockdevIoctlClient* client) {
       alts.emplace_back(static_cast<int>(s->interface), static_cast<int>(s->altsetting));
       return umockdev_ioctl_client_complete(client, 0, 0);
     }
-    case USBDEVFS_SUBMITURB: return submit(client, client_pointer<usbdevfs_urb>(client));
-    case USBDEVFS_DISCARDURB: return discard(client, client_pointer<void>(client));
-    default: return umockdev_ioctl_client_complete(client, -1, ENOTTY);
+    case USBDEVFS_SUBMITURB:
+      return submit(client, client_pointer<usbdevfs_urb>(client));
+    case USBDEVFS_DISCARDURB:
+      return discard(client, client_pointer<void>(client));
+    default:
+      return umockdev_ioctl_client_complete(client, -1, ENOTTY);
   }
 }
 
@@ -225,7 +242,9 @@ void EmulatedKinect::State::control(usbdevfs_urb* urb) {
     std::vector<std::uint8_t> s;
     if ((c.value & 0xFF) == 0) s = {4, 3, 0x09, 0x04};
     else {
-      const std::string text = (c.value & 0xFF) == 1 ? "Microsoft" : (c.value & 0xFF) == 2 ? "Xbox NUI Sensor" : options.serial;
+      const std::string text = (c.value & 0xFF) == 1   ? "Microsoft"
+                               : (c.value & 0xFF) == 2 ? "Xbox NUI Sensor"
+                                                       : options.serial;
       s = {static_cast<std::uint8_t>(2 + 2 * text.size()), 3};
       for (char ch : text) s.insert(s.end(), {static_cast<std::uint8_t>(ch), 0});
     }
@@ -234,7 +253,8 @@ void EmulatedKinect::State::control(usbdevfs_urb* urb) {
   } else if (c.request_type == 0x80 && c.request == 0) {  // GET_STATUS
     n = std::min<int>(2, c.length);
     std::memset(data, 0, static_cast<std::size_t>(n));
-  } else if ((c.request_type & 0x80) == 0 && !(c.request_type == 0 && (c.request == 0x31 || c.request == 0x03 || c.request == 0x30)) &&
+  } else if ((c.request_type & 0x80) == 0 &&
+             !(c.request_type == 0 && (c.request == 0x31 || c.request == 0x03 || c.request == 0x30)) &&
              !(c.request_type == 1 && c.request == 0x03)) {
     urb->status = -EPIPE;  // a request the sensor does not know: STALL
   }
@@ -259,10 +279,13 @@ void EmulatedKinect::State::answer(const DecodedRequest& r) {
     case Command::kReadFirmwareVersions:
       payload = faults.firmware_answer.empty() ? encode_firmware_versions(t.firmware) : faults.firmware_answer;
       break;
-    case Command::kReadHardwareInfo: payload.assign(kHardwareInfoBytes, 0x11); break;
+    case Command::kReadHardwareInfo:
+      payload.assign(kHardwareInfoBytes, 0x11);
+      break;
     case Command::kReadStatus: {
       std::uint32_t v = 0;
-      if (r.params[0] == kStatusReadyAddress) v = ++status_polls >= options.ready_after_polls ? 0x2603 : 0x2600;  // bit 0: ready
+      if (r.params[0] == kStatusReadyAddress)
+        v = ++status_polls >= options.ready_after_polls ? 0x2603 : 0x2600;  // bit 0: ready
       payload.assign(4, 0);
       store_u32(payload, 0, v);
       break;
@@ -273,8 +296,11 @@ void EmulatedKinect::State::answer(const DecodedRequest& r) {
       else if (r.params[0] == kPageDepthParams) payload = encode_depth_params(t.params);
       else payload.assign(12981, 0);
       break;
-    case Command::kReadData0x26: payload.assign(16, 0); break;
-    default: break;
+    case Command::kReadData0x26:
+      payload.assign(16, 0);
+      break;
+    default:
+      break;
   }
   if (r.max_response_bytes > 0 && !payload.empty()) {
     if (payload.size() > r.max_response_bytes) payload.resize(r.max_response_bytes);
@@ -334,8 +360,10 @@ int EmulatedKinect::State::submit_iso(usbdevfs_urb* urb) {
   const std::uint64_t now = options.paced ? now_mf() : iso_next_mf;
   if (options.strict_bus_timing && now > iso_next_mf) {
     counters.microframes_without_urb += now - iso_next_mf;
-    if (getenv("KINECT2_EMU_DEBUG")) std::fprintf(stderr, "gap of %llu microframes at %llu (iso queued %zu, ready %zu, writable %d)\n",
-                                                  static_cast<unsigned long long>(now - iso_next_mf), static_cast<unsigned long long>(now), iso.size(), ready.size(), writable);
+    if (getenv("KINECT2_EMU_DEBUG"))
+      std::fprintf(stderr, "gap of %llu microframes at %llu (iso queued %zu, ready %zu, writable %d)\n",
+                   static_cast<unsigned long long>(now - iso_next_mf), static_cast<unsigned long long>(now), iso.size(),
+                   ready.size(), writable);
     std::vector<std::uint8_t> sink(kIsoPacketBytes);
     writer->skip_packets(now - iso_next_mf, sink);
     iso_next_mf = now;
@@ -414,7 +442,8 @@ void EmulatedKinect::State::discard(UMockdevIoctlClient* client, void* urb) {
   umockdev_ioctl_client_complete(client, -1, EINVAL);
 }
 
-EmulatedKinect::EmulatedKinect(DeviceOptions options, Scene scene) : options_(std::move(options)), state_(std::make_unique<State>()) {
+EmulatedKinect::EmulatedKinect(DeviceOptions options, Scene scene)
+    : options_(std::move(options)), state_(std::make_unique<State>()) {
   state_->options = options_;
   state_->scene = std::move(scene);
   // The forward model's tables and the first frame now, so that the stream starts on time.
@@ -458,7 +487,8 @@ void EmulatedKinect::add_device() {
   s.syspath = syspath;
   g_free(syspath);
   auto d = descriptors(options_);
-  umockdev_testbed_set_attribute_binary(s.testbed, s.syspath.c_str(), "descriptors", d.data(), static_cast<gint>(d.size()));
+  umockdev_testbed_set_attribute_binary(s.testbed, s.syspath.c_str(), "descriptors", d.data(),
+                                        static_cast<gint>(d.size()));
   // The node: a pty slave, so that closing the master at unplug reports POLLERR to libusb.
   gchar* root = umockdev_testbed_get_root_dir(s.testbed);
   const std::filesystem::path node = std::filesystem::path(root) / ("dev/bus/usb/001/" + std::string(devnum));

@@ -50,7 +50,7 @@ struct Faults {
   std::function<int(std::uint64_t urb_index)> iso_urb_status;  // whole-URB status (0 or -EPIPE ...)
   std::uint32_t never_complete_command = 0xFFFFFFFF;           // that command gets no completion
   int never_complete_times = 1 << 30;
-  std::vector<std::uint8_t> firmware_answer;                   // non-empty: sent instead
+  std::vector<std::uint8_t> firmware_answer;  // non-empty: sent instead
 };
 
 struct CommandSeen {

@@ -14,7 +14,8 @@
 namespace kiosk::hal::kinect2::test {
 
 inline std::int64_t mono_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 // The scene of frame `sequence`, cached per sequence (rendering is the slow part).

@@ -29,7 +29,8 @@ std::string kinect2_board(const std::filesystem::path& dir) {
   const std::string from = "[depth]\nbackend = \"sim\"";
   const auto at = board.find(from);
   EXPECT_NE(at, std::string::npos);
-  if (at != std::string::npos) board.replace(at, from.size(), "[depth]\nbackend = \"kinect2\"\nserial = \"057120633647\"");
+  if (at != std::string::npos)
+    board.replace(at, from.size(), "[depth]\nbackend = \"kinect2\"\nserial = \"057120633647\"");
   const auto path = dir / "board.toml";
   std::ofstream(path) << board;
   return path.string();
@@ -44,7 +45,8 @@ TEST(Kinect2Appliance, MainVisitWithDepthFromTheEmulatedKinect) {
   emulator::DeviceOptions o;
   const tracking::DepthIntrinsics in = test::intrinsics_of(o.tables);
   // board/sim/board.toml's mount.
-  auto sim = hal::sim::SimDepthSource::create(*scenario, in, tracking::sensor_pose_from_mount({0.6f, 2.2f, 0.05f}, 35.0f, 0.0f));
+  auto sim = hal::sim::SimDepthSource::create(*scenario, in,
+                                              tracking::sensor_pose_from_mount({0.6f, 2.2f, 0.05f}, 35.0f, 0.0f));
   ASSERT_TRUE(sim) << sim.error().message;
   std::shared_ptr<hal::sim::SimDepthSource> camera = std::move(*sim);
   const auto t0 = std::chrono::steady_clock::now();

@@ -9,7 +9,6 @@
 #include "emulator_fixture.hpp"
 #include "hal/kinect2/usb_device.hpp"
 
-
 namespace kiosk::hal::kinect2 {
 namespace {
 
@@ -104,7 +103,8 @@ TEST(Kinect2Device, OpenAndStartSequencesAndEveryCommand) {
     ids.insert(c.command);
     if (c.command == 0x22) pages.insert(c.params.at(0));
   }
-  for (std::uint32_t id : {0x02u, 0x14u, 0x22u, 0x4Bu, 0x16u, 0x09u, 0x2Bu, 0x26u}) EXPECT_TRUE(ids.count(id)) << std::hex << id;
+  for (std::uint32_t id : {0x02u, 0x14u, 0x22u, 0x4Bu, 0x16u, 0x09u, 0x2Bu, 0x26u})
+    EXPECT_TRUE(ids.count(id)) << std::hex << id;
   EXPECT_EQ(pages, (std::set<std::uint32_t>{1, 2, 3}));
   const auto cmds = kinect->commands();
   const auto init = std::find_if(cmds.begin(), cmds.end(), [](const auto& c) { return c.command == 0x09; });

@@ -44,7 +44,8 @@ TEST(Kinect2Faults, LostSubImagesDropTheirFramesOnly) {
   const FaultRun r = run_with(f, 10);
   EXPECT_EQ(r.frames, 10);
   // Every other frame lost a sub-image: as many dropped as complete.
-  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete), static_cast<double>(r.stats.assembler.frames_complete), 2.0);
+  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete),
+              static_cast<double>(r.stats.assembler.frames_complete), 2.0);
   EXPECT_LE(r.last.median_error_mm, 5.0);
 }
 
@@ -64,9 +65,9 @@ TEST(Kinect2Faults, BadFootersAreCountedAndTheirFramesDropped) {
     const std::uint64_t in_frame = mf - (mf * 3 / 800) * 800 / 3;
     if (length == kSubImageWithFooterBytes - 8 * kIsoPacketBytes && in_odd_frame(mf)) {
       std::span<std::uint8_t> footer(data + length - kFooterBytes, kFooterBytes);
-      if (in_frame == 8) store_u32(footer, kFooterMagic0, 0xDEAD);             // sub-image 0
-      if (in_frame == 17) store_u32(footer, kFooterLength, 1234);              // sub-image 1
-      if (in_frame == 26) store_u32(footer, kFooterSubsequence, 12);           // sub-image 2
+      if (in_frame == 8) store_u32(footer, kFooterMagic0, 0xDEAD);    // sub-image 0
+      if (in_frame == 17) store_u32(footer, kFooterLength, 1234);     // sub-image 1
+      if (in_frame == 26) store_u32(footer, kFooterSubsequence, 12);  // sub-image 2
     }
   };
   const FaultRun r = run_with(f, 10);
@@ -74,7 +75,8 @@ TEST(Kinect2Faults, BadFootersAreCountedAndTheirFramesDropped) {
   EXPECT_GT(r.stats.assembler.footers_bad_magic, 0u);
   EXPECT_GT(r.stats.assembler.footers_bad_length, 0u);
   EXPECT_GT(r.stats.assembler.footers_bad_subsequence, 0u);
-  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete), static_cast<double>(r.stats.assembler.frames_complete), 2.0);
+  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete),
+              static_cast<double>(r.stats.assembler.frames_complete), 2.0);
 }
 
 TEST(Kinect2Faults, ShortAndEmptyPacketsLoseOnlyTheirSubImage) {
@@ -88,7 +90,8 @@ TEST(Kinect2Faults, ShortAndEmptyPacketsLoseOnlyTheirSubImage) {
   const FaultRun r = run_with(f, 10);
   EXPECT_EQ(r.frames, 10);
   EXPECT_GE(r.stats.assembler.sub_images_bad_size, r.stats.assembler.frames_incomplete);
-  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete), static_cast<double>(r.stats.assembler.frames_complete), 2.0);
+  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete),
+              static_cast<double>(r.stats.assembler.frames_complete), 2.0);
   EXPECT_LE(r.last.median_error_mm, 5.0);
 }
 
@@ -103,7 +106,8 @@ TEST(Kinect2Faults, PerPacketIsoErrorsSpoilTheirSubImage) {
   EXPECT_EQ(r.frames, 10);
   EXPECT_GE(r.stats.iso.packets_bad_status, 2 * r.stats.assembler.frames_incomplete);
   EXPECT_GE(r.stats.assembler.sub_images_spoilt, r.stats.assembler.frames_incomplete);
-  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete), static_cast<double>(r.stats.assembler.frames_complete), 2.0);
+  EXPECT_NEAR(static_cast<double>(r.stats.assembler.frames_incomplete),
+              static_cast<double>(r.stats.assembler.frames_complete), 2.0);
 }
 
 TEST(Kinect2Faults, StalledEndpointForAWhileThenTheStreamResumes) {

@@ -24,12 +24,13 @@ TEST(Kinect2Stream, ThirtyFramesPerSecondDecodedToTheScene) {
   }
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Kinect2Stats diag = (*source)->stats();
-  std::printf("frames %zu in %.2f s; incomplete %llu, dropped busy %llu, lost microframes %llu, decode cpu %.1f ms/frame\n",
-              stamps.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-              static_cast<unsigned long long>(diag.assembler.frames_incomplete),
-              static_cast<unsigned long long>(diag.frames_dropped_busy),
-              static_cast<unsigned long long>(kinect->counters().microframes_without_urb),
-              diag.decode_cpu_ns / 1e6 / std::max<double>(1, static_cast<double>(diag.frames_decoded)));
+  std::printf(
+      "frames %zu in %.2f s; incomplete %llu, dropped busy %llu, lost microframes %llu, decode cpu %.1f ms/frame\n",
+      stamps.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+      static_cast<unsigned long long>(diag.assembler.frames_incomplete),
+      static_cast<unsigned long long>(diag.frames_dropped_busy),
+      static_cast<unsigned long long>(kinect->counters().microframes_without_urb),
+      diag.decode_cpu_ns / 1e6 / std::max<double>(1, static_cast<double>(diag.frames_decoded)));
   ASSERT_GE(stamps.size(), 40u);
   EXPECT_GT(elapsed_s, 1.3) << "the sensor's pace: not faster than 30 fps";
   // The device clock says 30 fps: frames 33.3 ms apart (a slow reader skips some: multiples;

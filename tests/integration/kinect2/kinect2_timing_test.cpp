@@ -6,7 +6,6 @@
 
 #include "emulator_fixture.hpp"
 
-
 namespace kiosk::hal::kinect2 {
 namespace {
 

@@ -34,8 +34,8 @@ void expect_connected_with_destinations(const std::string& path, std::size_t min
     ASSERT_TRUE(finder.find(view->here_node(), view->destinations()[d].node, r).ok());
     ASSERT_TRUE(builder.build(*view, r, kNone, d, legs).ok());
   }
-  std::printf("%s: %zu nodes, %zu edges, %zu destinations\n", path.c_str(), c->report.nodes,
-              c->report.edges, c->report.destinations.size());
+  std::printf("%s: %zu nodes, %zu edges, %zu destinations\n", path.c_str(), c->report.nodes, c->report.edges,
+              c->report.destinations.size());
 }
 
 TEST(Osm, WestOaklandImportsConnectedWithNamedDestinations) {
@@ -52,9 +52,11 @@ TEST(Osm, FileWithoutWalkableWaysIsRefused) {
   const auto path = (std::filesystem::temp_directory_path() / "no_ways_test.osm").string();
   FILE* f = std::fopen(path.c_str(), "w");
   ASSERT_TRUE(f);
-  std::fputs("<?xml version='1.0'?>\n<osm version='0.6'>\n"
-             "<node id='1' lat='1' lon='1'/><node id='2' lat='1.001' lon='1'/>\n"
-             "<way id='3'><nd ref='1'/><nd ref='2'/><tag k='highway' v='motorway'/></way>\n</osm>\n", f);
+  std::fputs(
+      "<?xml version='1.0'?>\n<osm version='0.6'>\n"
+      "<node id='1' lat='1' lon='1'/><node id='2' lat='1.001' lon='1'/>\n"
+      "<way id='3'><nd ref='1'/><nd ref='2'/><tag k='highway' v='motorway'/></way>\n</osm>\n",
+      f);
   std::fclose(f);
   auto src = mapsrc::read_osm(path);
   ASSERT_FALSE(src.ok());

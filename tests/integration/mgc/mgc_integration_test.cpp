@@ -54,7 +54,8 @@ v_axis = [0, 1, 0]
 width_m = 1.2
 height_m = 0.9
 [skeleton]
-fingertip = ")") + fingertip + R"("
+fingertip = ")") +
+         fingertip + R"("
 [states]
 names = ["explain"]
 explain = "explain"
@@ -64,7 +65,8 @@ guide = "01_01.bvh"
 state = "explain"
 [[takes]]
 name = "second"
-guide = ")" + second + "\"\nstate = \"explain\"\n" + threshold;
+guide = ")" +
+         second + "\"\nstate = \"explain\"\n" + threshold;
 }
 
 std::string mgc() { return std::string(KIOSK_BIN_DIR) + "/mgc"; }
@@ -93,7 +95,8 @@ void expect_strongly_connected(const kiosk::motion::MotionDatabase& db, std::uin
         if (!seen[g]) seen[g] = 1, ++count, todo.push_back(g);
       };
       if (direction == 0) successors(f, visit);
-      else for (std::uint32_t g : reverse[f]) visit(g);
+      else
+        for (std::uint32_t g : reverse[f]) visit(g);
     }
     EXPECT_EQ(count, s.graph_frames.size()) << "direction " << direction;
   }
@@ -103,7 +106,7 @@ TEST(MgcIntegration, CmuFilesGiveAStronglyConnectedGraph) {
   const fs::path d = scratch("cmu");
   write(d / "dataset.toml", cmu_dataset("RThumb_end"));
   const Shell r = run(mgc() + " " + (d / "dataset.toml").string() + " -o " + (d / "motion.blob").string() +
-                    " --report " + (d / "report.json").string() + " --threads 2");
+                      " --report " + (d / "report.json").string() + " --threads 2");
   ASSERT_EQ(r.rc, 0) << r.output;
   const auto report = nlohmann::json::parse(*kiosk::read_file_text((d / "report.json").string()));
   const auto& explain = report["states"]["explain"];
@@ -123,7 +126,8 @@ TEST(MgcIntegration, CorruptedBlobIsRefusedByBlobtoolVerify) {
   ASSERT_EQ(run(mgc() + " " + (d / "dataset.toml").string() + " -o " + (d / "motion.blob").string()).rc, 0);
   auto bytes = *kiosk::read_file_bytes((d / "motion.blob").string());
   bytes[bytes.size() / 2] ^= std::byte{0x10};
-  std::ofstream(d / "bad.blob", std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(d / "bad.blob", std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   const Shell r = run(std::string(KIOSK_BIN_DIR) + "/blobtool verify " + (d / "bad.blob").string());
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.output.find("bad.blob"), std::string::npos) << r.output;
@@ -143,8 +147,10 @@ TEST(MgcIntegration, ErrorsNameTheProblem) {
   expect_error(cmu_dataset("RThumb_end"), " --threshold-m 0.0001", "at least");
   // A second take with another skeleton (two joints) at the same rate.
   write(d / "other.bvh",
-        "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-        " JOINT RThumb\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 5 0\n  }\n }\n}\n"
+        "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+        "Yrotation\n"
+        " JOINT RThumb\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 "
+        "5 0\n  }\n }\n}\n"
         "MOTION\nFrames: 3\nFrame Time: 0.0083333\n0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0\n");
   expect_error(cmu_dataset("RThumb_end", (d / "other.bvh").string()), "", "skeleton");
   std::string no_frames = cmu_dataset("RThumb_end");
@@ -163,7 +169,8 @@ fps = 30
 units = "cm"
 up_axis = "y"
 [paths]
-captures = ")" + real.string() + R"("
+captures = ")" + real.string() +
+                     R"("
 [board]
 origin = [0.0, 90.0, -100.0]
 u_axis = [1, 0, 0]
@@ -179,7 +186,8 @@ explain = "explain"
   int takes = 0;
   for (const auto& e : fs::directory_iterator(real)) {
     const std::string name = e.path().filename().string();
-    if (name.find("_guide_") == std::string::npos || e.path().extension() != ".bvh" || takes >= 1) continue;  // the clips come from several actors: one skeleton per take
+    if (name.find("_guide_") == std::string::npos || e.path().extension() != ".bvh" || takes >= 1)
+      continue;  // the clips come from several actors: one skeleton per take
     toml += "[[takes]]\nname = \"" + e.path().stem().string() + "\"\nguide = \"" + name + "\"\nstate = \"explain\"\n";
     ++takes;
   }
@@ -187,7 +195,7 @@ explain = "explain"
   const fs::path d = scratch("bandai");
   write(d / "dataset.toml", toml);
   const Shell r = run(mgc() + " " + (d / "dataset.toml").string() + " -o " + (d / "motion.blob").string() +
-                    " --report " + (d / "report.json").string());
+                      " --report " + (d / "report.json").string());
   ASSERT_EQ(r.rc, 0) << r.output;
   auto db = kiosk::motion::MotionDatabase::open_file((d / "motion.blob").string());
   ASSERT_TRUE(db.ok()) << db.error().message;

@@ -19,8 +19,7 @@ const std::string kBandai = std::string(KIOSK_TEST_DATA_DIR) + "/datasets/bandai
 const std::string kBandaiRoot = std::string(KIOSK_REALDATA_DIR) + "/bandai-namco-motiondataset-1";
 
 TEST(CmuDataset, LoadsBothTakesThroughTheImporters) {
-  if (!fs::exists("/usr/share/assimp/models/BVH/01_01.bvh"))
-    GTEST_SKIP() << "assimp-testmodels not installed";
+  if (!fs::exists("/usr/share/assimp/models/BVH/01_01.bvh")) GTEST_SKIP() << "assimp-testmodels not installed";
   auto d = dataset::load_dataset(kCmu);
   ASSERT_TRUE(d) << d.error().message;
   ASSERT_EQ(d->takes.size(), 2u);
@@ -37,8 +36,7 @@ TEST(CmuDataset, LoadsBothTakesThroughTheImporters) {
 }
 
 TEST(CmuDataset, PerformerCheckReportsEveryState) {
-  if (!fs::exists("/usr/share/assimp/models/BVH/01_01.bvh"))
-    GTEST_SKIP() << "assimp-testmodels not installed";
+  if (!fs::exists("/usr/share/assimp/models/BVH/01_01.bvh")) GTEST_SKIP() << "assimp-testmodels not installed";
   const auto r = test::run_tool(test::performer() + " --check " + kCmu + " --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
@@ -64,8 +62,8 @@ TEST(BandaiNamcoDataset, GuideClipsGoThroughTheSameCheck) {
   auto t = dataset::load_take(*d, 0);
   ASSERT_TRUE(t) << t.error().message;
   EXPECT_TRUE(t->guide.clip.skeleton.find("Hand_R_end").has_value());
-  const auto r = test::run_tool(test::performer() + " --check " + kBandai + " --captures-root " +
-                                kBandaiRoot + " --json");
+  const auto r =
+      test::run_tool(test::performer() + " --check " + kBandai + " --captures-root " + kBandaiRoot + " --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["takes"], 15);
@@ -76,8 +74,7 @@ TEST(BandaiNamcoDataset, GuideClipsGoThroughTheSameCheck) {
 TEST(BandaiNamcoDataset, WithoutTheRootTheMissingFileIsNamed) {
   auto d = dataset::load_dataset(kBandai);  // captures "." = the folder of the toml: no BVH there
   ASSERT_FALSE(d);
-  EXPECT_NE(d.error().message.find("takes[0].guide: file not found"), std::string::npos)
-      << d.error().message;
+  EXPECT_NE(d.error().message.find("takes[0].guide: file not found"), std::string::npos) << d.error().message;
 }
 
 }  // namespace

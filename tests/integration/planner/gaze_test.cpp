@@ -105,7 +105,8 @@ TEST(Gaze, StaysWithinTheNecksRangeOfTheCapturedHead) {
   const Standing s;
   const GazeSettings settings;
   // Straight behind the guide (through the wall) and straight up: far outside any neck's reach.
-  for (const Eigen::Vector3f& target : {Eigen::Vector3f(s.eyes - 3.0f * s.face), Eigen::Vector3f(s.eyes + Eigen::Vector3f(0, 5, 0))}) {
+  for (const Eigen::Vector3f& target :
+       {Eigen::Vector3f(s.eyes - 3.0f * s.face), Eigen::Vector3f(s.eyes + Eigen::Vector3f(0, 5, 0))}) {
     const Looked l = look(s.frame, target, 90);
     EXPECT_LE(angle_between(l.face, s.face), settings.max_angle_rad + 0.02f);
   }

@@ -121,7 +121,8 @@ TEST(GuidePlayerStates, GreetIsPlayedFromTheStartOfATakeWithinASecond) {
   EXPECT_EQ(player->set_state(), "greet");
   ASSERT_LT(ticks_until_state(*player, "greet", 30), 30) << "greet within a second";
   std::uint32_t first = player->output().frame;
-  EXPECT_TRUE(first == 0 || db.next_frame(first - 1) != first || db.frame_states()[first - 1] != db.frame_states()[first])
+  EXPECT_TRUE(first == 0 || db.next_frame(first - 1) != first ||
+              db.frame_states()[first - 1] != db.frame_states()[first])
       << "frame " << first << " is not the first of a run";
   for (int i = 0; i < 90; ++i) {
     player->tick(kVisitor);

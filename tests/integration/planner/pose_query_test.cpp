@@ -21,7 +21,8 @@ TEST(PoseQuery, FindsTheCheapestContactFrame) {
   EXPECT_TRUE(query.contact_only());
   Eigen::Vector3f point(0.3f, 0.5f, 0.0f);
   std::uint32_t best = query.find(point, kVisitor);
-  for (std::uint32_t f : query.candidates()) EXPECT_LE(query.cost(best, point, kVisitor), query.cost(f, point, kVisitor));
+  for (std::uint32_t f : query.candidates())
+    EXPECT_LE(query.cost(best, point, kVisitor), query.cost(f, point, kVisitor));
   EXPECT_LT((motion::to_eigen(db.fingertip_board_m()[best]) - point).norm(), 0.08f);
 }
 

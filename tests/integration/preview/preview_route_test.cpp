@@ -115,7 +115,8 @@ TEST(PreviewRoute, RendersARouteToFramesAContactSheetAndTheVoice) {
 
 TEST(PreviewRoute, VoiceNoneIsSilent) {
   const std::string out = out_dir("silent");
-  const Ran r = run(route_args(kMap, "library") + " --voice none --size 320x180 --every 30 --max-frames 2 --out " + out);
+  const Ran r =
+      run(route_args(kMap, "library") + " --voice none --size 320x180 --every 30 --max-frames 2 --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_FALSE(std::filesystem::exists(out + "/voice.wav"));
   if (have("ffprobe") && std::filesystem::exists(out + "/preview.mp4")) {
@@ -157,7 +158,8 @@ TEST(PreviewRoute, RefusesAMapForAnotherBoard) {
   const std::string wide = std::regex_replace(toml.str(), std::regex("width_m = 1\\.2"), "width_m = 1.5");
   ASSERT_NE(wide, toml.str());
   std::ofstream(dir + "/map.toml") << wide;
-  const std::string mapc = std::string(KIOSK_BIN_DIR) + "/mapc " + dir + "/map.toml -o " + dir + "/map.blob > /dev/null 2>&1";
+  const std::string mapc =
+      std::string(KIOSK_BIN_DIR) + "/mapc " + dir + "/map.toml -o " + dir + "/map.blob > /dev/null 2>&1";
   ASSERT_EQ(std::system(mapc.c_str()), 0) << mapc;
   const Ran r = run(route_args(dir + "/map.blob", "library") + " --size 320x180 --out " + dir + "/out");
   EXPECT_NE(r.status, 0);

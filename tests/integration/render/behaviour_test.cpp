@@ -21,8 +21,8 @@ ProjectorCalibration keystoned_stage() {
 }
 
 // The lit pixel farthest along `dir` within `radius` of `near`, as a pixel centre.
-Eigen::Vector2d extreme_lit_pixel(const Image& img, const Eigen::Vector2d& near,
-                                  const Eigen::Vector2d& dir, int radius) {
+Eigen::Vector2d extreme_lit_pixel(const Image& img, const Eigen::Vector2d& near, const Eigen::Vector2d& dir,
+                                  int radius) {
   Eigen::Vector2d best = near;
   double best_t = -1e9;
   for (int y = int(near.y()) - radius; y <= int(near.y()) + radius; ++y)
@@ -54,8 +54,7 @@ TEST(Fingertip, LandsOnThePointedSpotWithin2PxAfterAKeystoneWarp) {
   const Homography& H = h.renderer->homography();
   const Eigen::Vector2d spot_px = H.to_px(spot.cast<double>());
   const int knuckle = *h.skeleton.find("RightHandIndex2");
-  const Eigen::Vector2d dir =
-      (spot_px - H.to_px(guide.pose.positions[knuckle].head<2>().cast<double>())).normalized();
+  const Eigen::Vector2d dir = (spot_px - H.to_px(guide.pose.positions[knuckle].head<2>().cast<double>())).normalized();
   const Eigen::Vector2d tip_px = extreme_lit_pixel(*image, spot_px, dir, 30);
   EXPECT_LT((tip_px - spot_px).norm(), 2.0)
       << "fingertip pixel " << tip_px.transpose() << ", spot pixel " << spot_px.transpose();
@@ -135,13 +134,13 @@ TEST(FullHd, ACompleteFrameRendersAt1920x1080OnThisMachine) {
   if (write_png(out + "/full_hd.png", *image)) std::printf("wrote %s/full_hd.png\n", out.c_str());
   const Homography& H = h.renderer->homography();
   // The guide's chest and the list panel are lit; the floor below the board is dark.
-  const Eigen::Vector2d chest = H.to_px(scene.guide.pose.positions[*h.skeleton.find("Spine1")]
-                                            .head<2>().cast<double>());
-  EXPECT_GT(count_lit(*image, int(chest.x()) - 10, int(chest.y()) - 10, int(chest.x()) + 10,
-                      int(chest.y()) + 10, 60), 300);
+  const Eigen::Vector2d chest =
+      H.to_px(scene.guide.pose.positions[*h.skeleton.find("Spine1")].head<2>().cast<double>());
+  EXPECT_GT(count_lit(*image, int(chest.x()) - 10, int(chest.y()) - 10, int(chest.x()) + 10, int(chest.y()) + 10, 60),
+            300);
   const Eigen::Vector2d floor = H.to_px(Eigen::Vector2d(0.3, 0.15));
-  EXPECT_EQ(count_lit(*image, int(floor.x()) - 20, int(floor.y()) - 20, int(floor.x()) + 20,
-                      int(floor.y()) + 20, 20), 0);
+  EXPECT_EQ(count_lit(*image, int(floor.x()) - 20, int(floor.y()) - 20, int(floor.x()) + 20, int(floor.y()) + 20, 20),
+            0);
 }
 
 TEST(Calibration, RendererRefusesDegenerateCornersWithAClearError) {

@@ -40,8 +40,8 @@ TEST_F(Golden, CalibrationTestPatternOnAKeystonedProjector) {
   ProjectorCalibration c;
   c.width_px = 1920;
   c.height_px = 1080;
-  c.board_corners_px = {Eigen::Vector2d(640, 620), Eigen::Vector2d(1240, 660),
-                        Eigen::Vector2d(1220, 190), Eigen::Vector2d(680, 150)};
+  c.board_corners_px = {Eigen::Vector2d(640, 620), Eigen::Vector2d(1240, 660), Eigen::Vector2d(1220, 190),
+                        Eigen::Vector2d(680, 150)};
   ASSERT_TRUE(h.renderer->set_calibration(c));
   RenderFrame frame;
   frame.test_pattern = true;

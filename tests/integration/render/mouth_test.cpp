@@ -49,8 +49,8 @@ TEST(Mouth, OpensByScalingItsHeightAboutTheUpperLip) {
   const Eigen::Matrix4f closed = mouth_matrix(m, 0.0f);
   EXPECT_TRUE(apply(closed, lip).isApprox(lip));
   EXPECT_NEAR(apply(closed, chin).y(), 1.6f - 0.2f * 0.03f, 1e-6f);
-  EXPECT_NEAR(apply(closed, corner).x(), 0.02f, 1e-6f);  // as wide as ever
-  EXPECT_TRUE(mouth_matrix(m, 7.0f).isApprox(mouth_matrix(m, 1.0f)));   // clamped
+  EXPECT_NEAR(apply(closed, corner).x(), 0.02f, 1e-6f);                // as wide as ever
+  EXPECT_TRUE(mouth_matrix(m, 7.0f).isApprox(mouth_matrix(m, 1.0f)));  // clamped
   EXPECT_TRUE(mouth_matrix(m, -1.0f).isApprox(closed));
 }
 

@@ -25,8 +25,7 @@ TEST(Preview, RendersACaptureClipToFramesAndAContactSheet) {
 }
 
 TEST(Preview, RefusesAMissingFileWithItsName) {
-  const std::string cmd = std::string(KIOSK_BIN_DIR) +
-                          "/preview --bvh /nonexistent.bvh --out /tmp/x > /dev/null 2>&1";
+  const std::string cmd = std::string(KIOSK_BIN_DIR) + "/preview --bvh /nonexistent.bvh --out /tmp/x > /dev/null 2>&1";
   EXPECT_NE(std::system(cmd.c_str()), 0);
 }
 

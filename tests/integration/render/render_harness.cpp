@@ -26,8 +26,7 @@ std::string Harness::open(int width_px, int height_px, const RendererConfig& con
 Result<Image> Harness::render(const RenderFrame& frame) {
   if (Status s = display->begin_frame(); !s) return s.error();
   const auto size = display->size();
-  if (Status s = renderer->render(frame, {display->framebuffer(), size.width_px, size.height_px}); !s)
-    return s.error();
+  if (Status s = renderer->render(frame, {display->framebuffer(), size.width_px, size.height_px}); !s) return s.error();
   if (Status s = display->present(); !s) return s.error();
   Image image;
   image.width = size.width_px;
@@ -37,8 +36,7 @@ Result<Image> Harness::render(const RenderFrame& frame) {
   return image;
 }
 
-void expect_matches_golden(const std::string& name, const Image& actual, int tolerance,
-                           double max_fraction) {
+void expect_matches_golden(const std::string& name, const Image& actual, int tolerance, double max_fraction) {
   const std::string golden = std::string(KIOSK_TEST_DATA_DIR) + "/golden/" + name + ".png";
   const char* update = std::getenv("KIOSK_UPDATE_GOLDEN");
   if (update != nullptr && std::string(update) == "1") {
@@ -48,8 +46,7 @@ void expect_matches_golden(const std::string& name, const Image& actual, int tol
     return;
   }
   auto expected = read_png(golden);
-  ASSERT_TRUE(expected) << expected.error().message
-                        << " (create it with KIOSK_UPDATE_GOLDEN=1)";
+  ASSERT_TRUE(expected) << expected.error().message << " (create it with KIOSK_UPDATE_GOLDEN=1)";
   auto diff = compare_images(*expected, actual, tolerance);
   ASSERT_TRUE(diff) << name << ": " << diff.error().message;
   const int allowed = static_cast<int>(max_fraction * actual.width * actual.height);
@@ -60,9 +57,8 @@ void expect_matches_golden(const std::string& name, const Image& actual, int tol
   const std::string diff_path = dir + "/" + name + ".diff.png";
   (void)write_png(actual_path, actual);
   (void)write_png(diff_path, diff->visual);
-  ADD_FAILURE() << name << ": " << diff->differing_pixels << " pixels differ by more than "
-                << tolerance << " (allowed " << allowed << ", max delta "
-                << diff->max_channel_delta << ")\n  expected: " << golden
+  ADD_FAILURE() << name << ": " << diff->differing_pixels << " pixels differ by more than " << tolerance << " (allowed "
+                << allowed << ", max delta " << diff->max_channel_delta << ")\n  expected: " << golden
                 << "\n  actual:   " << actual_path << "\n  diff:     " << diff_path
                 << "\n  if the change is intended: KIOSK_UPDATE_GOLDEN=1 ctest -R render_gl_test";
 }

@@ -30,8 +30,8 @@ struct Harness {
 
 // Compares `actual` with tests/data/golden/<name>.png: fails when more than
 // max_differing_fraction of the pixels differ by more than channel_tolerance in some channel.
-void expect_matches_golden(const std::string& name, const Image& actual,
-                           int channel_tolerance = 40, double max_differing_fraction = 0.004);
+void expect_matches_golden(const std::string& name, const Image& actual, int channel_tolerance = 40,
+                           double max_differing_fraction = 0.004);
 
 // Counts pixels whose brightest channel exceeds `level` inside [x0, x1) x [y0, y1).
 int count_lit(const Image& image, int x0, int y0, int x1, int y1, int level = 128);

@@ -30,8 +30,8 @@ const std::string kListen = std::string(KIOSK_BIN_DIR) + "/listen";
 // The reduced set (held, opener, contraction), made once per build folder (200 recordings).
 const std::string& manifest() {
   static const std::string path = [] {
-    auto m = ensure_test_set(std::string(KIOSK_SOURCE_DIR) + "/tools/speech/make_test_set.sh", kListen, kMap, kSetDir,
-                             true);
+    auto m =
+        ensure_test_set(std::string(KIOSK_SOURCE_DIR) + "/tools/speech/make_test_set.sh", kListen, kMap, kSetDir, true);
     EXPECT_TRUE(m) << m.error().message;
     return m ? *m : kSetDir + "/manifest.tsv";
   }();
@@ -95,7 +95,7 @@ TEST(SpeechRecognition, RequestsAsPeopleSayThemAreHeard) {
     const char* name;
     double floor;  // this reduced set: now / before
   };
-  for (const Split& split : {Split{"opener", 0.75},        // 0.886 (39/44) / 0.500
+  for (const Split& split : {Split{"opener", 0.75},          // 0.886 (39/44) / 0.500
                              Split{"contraction", 0.72}}) {  // 0.841 (37/44) / 0.636
     auto items = read_manifest(manifest(), split.name);
     ASSERT_TRUE(items) << items.error().message;
@@ -130,7 +130,9 @@ TEST(SpeechRecognition, ListenHearsALiveAlsaMicrophone) {
   const TestItem& item = first_in_grammar(*items);
   const std::string home = kSetDir + "/alsa-home", raw = home + "/request.raw";
   std::filesystem::create_directories(home);
-  ASSERT_EQ(std::system(("sox " + item.path + " -t raw -r 16000 -c 1 -b 16 -e signed-integer " + raw + " pad 0 1.5").c_str()), 0);
+  ASSERT_EQ(
+      std::system(("sox " + item.path + " -t raw -r 16000 -c 1 -b 16 -e signed-integer " + raw + " pad 0 1.5").c_str()),
+      0);
   std::ofstream(home + "/.asoundrc") << "pcm.kiosk_test {\n  type file\n  slave.pcm \"null\"\n  file \"/dev/null\"\n"
                                      << "  infile \"" << raw << "\"\n  format \"raw\"\n}\n";
   const std::string out = run("HOME=" + home + " " + kListen + " --map " + kMap +
@@ -176,7 +178,7 @@ class RecordingSource : public hal::AudioSource {
 
 class StepClock : public hal::Clock {
  public:
-  std::int64_t now_ns() const override { return t_.fetch_add(1'000'000) ; }
+  std::int64_t now_ns() const override { return t_.fetch_add(1'000'000); }
   void sleep_until_ns(std::int64_t) override {}
   bool simulated() const override { return true; }
 

@@ -12,13 +12,12 @@ namespace {
 class ApplianceUpdate : public UpdateFixture {
  protected:
   int run_appliance(std::string* out, double duration_s = 3) {
-    const std::string cmd = std::string(KIOSK_BIN_DIR) + "/guide-appliance --board " + KIOSK_SOURCE_DIR +
-                            "/board/sim/board.toml --scenario " + KIOSK_SOURCE_DIR +
-                            "/tests/scenarios/library-by-buttons.toml --content " + default_content().string() +
-                            " --fast --duration " + std::to_string(duration_s) + " --update-data " +
-                            config_.data_dir.string() + " --update-key " + (dir_ / "keys/bundle.pub").string() +
-                            " --update-inbox " + (dir_ / "inbox").string() + " >'" + (dir_ / "appliance.log").string() +
-                            "' 2>&1";
+    const std::string cmd =
+        std::string(KIOSK_BIN_DIR) + "/guide-appliance --board " + KIOSK_SOURCE_DIR +
+        "/board/sim/board.toml --scenario " + KIOSK_SOURCE_DIR + "/tests/scenarios/library-by-buttons.toml --content " +
+        default_content().string() + " --fast --duration " + std::to_string(duration_s) + " --update-data " +
+        config_.data_dir.string() + " --update-key " + (dir_ / "keys/bundle.pub").string() + " --update-inbox " +
+        (dir_ / "inbox").string() + " >'" + (dir_ / "appliance.log").string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());
     *out = text_of(dir_ / "appliance.log");
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -48,7 +47,8 @@ TEST_F(ApplianceUpdate, AnInboxBundleRunsFromTheNextBootAndPassesItsHealthCheck)
   const std::string status_cmd = std::string(KIOSK_BIN_DIR) + "/guide-appliance --update-status --update-data " +
                                  config_.data_dir.string() + " >'" + (dir_ / "status.log").string() + "' 2>&1";
   ASSERT_EQ(std::system(status_cmd.c_str()), 0);
-  EXPECT_NE(text_of(dir_ / "status.log").find("content: v1 in slot a"), std::string::npos) << text_of(dir_ / "status.log");
+  EXPECT_NE(text_of(dir_ / "status.log").find("content: v1 in slot a"), std::string::npos)
+      << text_of(dir_ / "status.log");
 }
 
 TEST_F(ApplianceUpdate, ADamagedSlotBootsTheFallbackAndSaysWhy) {

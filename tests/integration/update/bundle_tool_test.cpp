@@ -22,7 +22,8 @@ TEST_F(BundleTool, KeygenCreateInfoVerify) {
   std::string out;
   ASSERT_EQ(bundle_tool("keygen --out " + d("k1"), &out), 0) << out;
   ASSERT_EQ(bundle_tool("keygen --out " + d("k2"), &out), 0) << out;
-  EXPECT_EQ(fs::status(dir_ / "k1/bundle.key").permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_EQ(fs::status(dir_ / "k1/bundle.key").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write);
   EXPECT_EQ(bundle_tool("keygen --out " + d("k1"), &out), 1) << out;  // never overwrites
   const std::string create = "create --map " + content("map.blob") + " --motion " + content("motion.blob") +
                              " --version 4 --min-firmware 1.2 --key " + d("k1/bundle.key") + " -o " + d("c.bundle");
@@ -32,7 +33,9 @@ TEST_F(BundleTool, KeygenCreateInfoVerify) {
   EXPECT_NE(out.find("\"min_firmware\": \"1.2\""), std::string::npos) << out;
   ASSERT_EQ(bundle_tool("verify " + d("c.bundle") + " --key " + d("k1/bundle.pub"), &out), 0) << out;
   EXPECT_NE(out.find("intact, signed by key"), std::string::npos) << out;
-  EXPECT_EQ(bundle_tool("verify " + d("c.bundle") + " --key " + d("k2/bundle.pub") + " --key " + d("k1/bundle.pub"), &out), 0);
+  EXPECT_EQ(
+      bundle_tool("verify " + d("c.bundle") + " --key " + d("k2/bundle.pub") + " --key " + d("k1/bundle.pub"), &out),
+      0);
   EXPECT_EQ(bundle_tool("verify " + d("c.bundle") + " --key " + d("k2/bundle.pub"), &out), 1);
   EXPECT_EQ(out.rfind("bundle: " + (dir_ / "c.bundle").string() + ": signature does not match", 0), 0u) << out;
   auto bytes = *read_file_bytes((dir_ / "c.bundle").string());
@@ -45,7 +48,8 @@ TEST_F(BundleTool, KeygenCreateInfoVerify) {
 TEST_F(BundleTool, CreateRefusesBlobsTheBoxWouldRefuse) {
   std::string out;
   ASSERT_EQ(bundle_tool("keygen --out " + d("k"), &out), 0) << out;
-  const std::string bad = damaged("map.blob", map::kTagEdges, edit_record<map::EdgeRecord>(0, [](auto& e) { e.to = 1u << 30; }));
+  const std::string bad =
+      damaged("map.blob", map::kTagEdges, edit_record<map::EdgeRecord>(0, [](auto& e) { e.to = 1u << 30; }));
   EXPECT_EQ(bundle_tool("create --map '" + bad + "' --motion " + content("motion.blob") + " --version 2 --key " +
                             d("k/bundle.key") + " -o " + d("x.bundle"),
                         &out),

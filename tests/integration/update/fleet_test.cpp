@@ -54,11 +54,28 @@ TEST_F(Fleet, TwentyPullersSurviveAServerRestartAndAllResume) {
   std::vector<pid_t> pullers;
   for (int i = 0; i < kPullers; ++i) {
     const fs::path data = dir_ / ("kiosk" + std::to_string(i));
-    pullers.push_back(spawn_logged({kiosk_update_bin(), "watch", "--data", data.string(), "--key", (dir_ / "keys/bundle.pub").string(),
-                             "--firmware-version", "1.0", "--factory", default_content().string(), "--url", url,
-                             "--backoff-initial-ms", "200", "--backoff-max-ms", "1000", "--http-interval-ms", "500",
-                             "--exit-after-install", "--timeout-s", "120"},
-                            dir_ / ("kiosk" + std::to_string(i) + ".log")));
+    pullers.push_back(spawn_logged({kiosk_update_bin(),
+                                    "watch",
+                                    "--data",
+                                    data.string(),
+                                    "--key",
+                                    (dir_ / "keys/bundle.pub").string(),
+                                    "--firmware-version",
+                                    "1.0",
+                                    "--factory",
+                                    default_content().string(),
+                                    "--url",
+                                    url,
+                                    "--backoff-initial-ms",
+                                    "200",
+                                    "--backoff-max-ms",
+                                    "1000",
+                                    "--http-interval-ms",
+                                    "500",
+                                    "--exit-after-install",
+                                    "--timeout-s",
+                                    "120"},
+                                   dir_ / ("kiosk" + std::to_string(i) + ".log")));
   }
   // Wait until every puller has part of the bundle, then take the server away for 2 s.
   const auto all_partway = [&] {

@@ -38,10 +38,12 @@ class HttpPull : public UpdateFixture {
     const std::string d = (dir_ / name).string();
     fs::create_directories(d);
     const std::string cmd =
-        "cd '" + d + "' && openssl req -x509 -newkey rsa:2048 -nodes -keyout ca.key -out ca.pem -days 2 -subj /CN=" + name +
+        "cd '" + d +
+        "' && openssl req -x509 -newkey rsa:2048 -nodes -keyout ca.key -out ca.pem -days 2 -subj /CN=" + name +
         "-ca && openssl req -newkey rsa:2048 -nodes -keyout server.key -out server.csr -subj /CN=127.0.0.1 && "
         "printf 'subjectAltName=IP:127.0.0.1\\n' > san.ext && "
-        "openssl x509 -req -in server.csr -CA ca.pem -CAkey ca.key -CAcreateserial -out server.pem -days 2 -extfile san.ext";
+        "openssl x509 -req -in server.csr -CA ca.pem -CAkey ca.key -CAcreateserial -out server.pem -days 2 -extfile "
+        "san.ext";
     return std::system(("(" + cmd + ") >'" + d + "/openssl.log' 2>&1").c_str()) == 0;
   }
 };
@@ -80,7 +82,8 @@ TEST_F(HttpPull, TlsWithThePinnedCaOnly) {
   if (std::system("command -v openssl >/dev/null 2>&1") != 0) GTEST_SKIP() << "openssl not installed";
   ASSERT_TRUE(make_ca_and_server_cert("good")) << text_of(dir_ / "good/openssl.log");
   ASSERT_TRUE(make_ca_and_server_cert("other")) << text_of(dir_ / "other/openssl.log");
-  NginxServer nginx({dir_ / "nginx", dir_ / "www", 0, (dir_ / "good/server.pem").string(), (dir_ / "good/server.key").string()});
+  NginxServer nginx(
+      {dir_ / "nginx", dir_ / "www", 0, (dir_ / "good/server.pem").string(), (dir_ / "good/server.key").string()});
   ASSERT_TRUE(nginx.start()) << text_of(nginx.error_log());
   PullOptions wrong = options(nginx.url("/content.bundle"));
   wrong.pinned_ca_file = (dir_ / "other/ca.pem").string();

@@ -134,14 +134,28 @@ TEST_F(Install, RefusesBlobsThatBreakTheirInvariantsDespiteRightHashes) {
     const char* why;
   };
   std::vector<Case> cases = {
-      {"transition to nowhere", damaged("motion.blob", kTagGraphEdges, edit_record<TransitionRecord>(0, [](auto& t) { t.to_frame = 0x7fffffff; })), "", "GEDG"},
-      {"negative transition distance", damaged("motion.blob", kTagGraphEdges, edit_record<TransitionRecord>(1, [](auto& t) { t.distance_m = -1; })), "", "GEDG"},
-      {"pose not finite", damaged("motion.blob", kTagGuideRoot, edit_record<Float3>(3, [&](auto& p) { p.y = nan; })), "", "GRTP"},
-      {"joint parent out of range", damaged("motion.blob", kTagSkeleton, edit_record<JointRecord>(2, [](auto& j) { j.parent = 40000; })), "", "SKEL"},
-      {"map edge to a missing node", "", damaged("map.blob", map::kTagEdges, edit_record<map::EdgeRecord>(0, [](auto& e) { e.to = 1u << 30; })), "EDGE"},
-      {"map cost NaN", "", damaged("map.blob", map::kTagEdges, edit_record<map::EdgeRecord>(2, [&](auto& e) { e.cost = nan; })), "EDGE"},
-      {"map length negative", "", damaged("map.blob", map::kTagEdges, edit_record<map::EdgeRecord>(4, [](auto& e) { e.length_m = -3; })), "EDGE"},
-      {"destination node out of range", "", damaged("map.blob", map::kTagDestinations, edit_record<map::DestinationRecord>(0, [](auto& d) { d.node = 1u << 31; })), "DEST"},
+      {"transition to nowhere",
+       damaged("motion.blob", kTagGraphEdges,
+               edit_record<TransitionRecord>(0, [](auto& t) { t.to_frame = 0x7fffffff; })),
+       "", "GEDG"},
+      {"negative transition distance",
+       damaged("motion.blob", kTagGraphEdges, edit_record<TransitionRecord>(1, [](auto& t) { t.distance_m = -1; })), "",
+       "GEDG"},
+      {"pose not finite", damaged("motion.blob", kTagGuideRoot, edit_record<Float3>(3, [&](auto& p) { p.y = nan; })),
+       "", "GRTP"},
+      {"joint parent out of range",
+       damaged("motion.blob", kTagSkeleton, edit_record<JointRecord>(2, [](auto& j) { j.parent = 40000; })), "",
+       "SKEL"},
+      {"map edge to a missing node", "",
+       damaged("map.blob", map::kTagEdges, edit_record<map::EdgeRecord>(0, [](auto& e) { e.to = 1u << 30; })), "EDGE"},
+      {"map cost NaN", "",
+       damaged("map.blob", map::kTagEdges, edit_record<map::EdgeRecord>(2, [&](auto& e) { e.cost = nan; })), "EDGE"},
+      {"map length negative", "",
+       damaged("map.blob", map::kTagEdges, edit_record<map::EdgeRecord>(4, [](auto& e) { e.length_m = -3; })), "EDGE"},
+      {"destination node out of range", "",
+       damaged("map.blob", map::kTagDestinations,
+               edit_record<map::DestinationRecord>(0, [](auto& d) { d.node = 1u << 31; })),
+       "DEST"},
   };
   const std::uint64_t version = 2;
   for (const Case& c : cases) {

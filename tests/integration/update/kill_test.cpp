@@ -58,7 +58,8 @@ TEST_F(KillTest, TwoHundredKillsLeaveExactlyOneCompleteContent) {
     ::waitpid(pid, &status, 0);
     // Restart: a new process picks the content, as the appliance does at boot.
     std::string out;
-    ASSERT_EQ(run_tool({"start-run", "--data", config_.data_dir.string(), "--factory", default_content().string()}, &out), 0)
+    ASSERT_EQ(
+        run_tool({"start-run", "--data", config_.data_dir.string(), "--factory", default_content().string()}, &out), 0)
         << "kill " << kill << ": " << out;
     const SlotState s = state();
     ASSERT_TRUE(s.active_version == old_version || s.active_version == old_version + 1) << "kill " << kill;

@@ -48,9 +48,9 @@ inline pid_t spawn_logged(const std::vector<std::string>& args, const std::files
 }
 
 struct NginxOptions {
-  std::filesystem::path dir;   // config, logs, temp files
-  std::filesystem::path root;  // what it serves
-  long rate_bytes_per_s = 0;   // 0: unlimited
+  std::filesystem::path dir;     // config, logs, temp files
+  std::filesystem::path root;    // what it serves
+  long rate_bytes_per_s = 0;     // 0: unlimited
   std::string certificate, key;  // PEM files: TLS when set
 };
 
@@ -66,7 +66,8 @@ class NginxServer {
     conf << "daemon off;\nworker_processes 1;\npid " << (o_.dir / "nginx.pid").string() << ";\n"
          << "error_log " << (o_.dir / "error.log").string() << ";\nevents { worker_connections 512; }\n"
          << "http {\n  access_log " << (o_.dir / "access.log").string() << ";\n";
-    for (const char* t : {"client_body", "proxy", "fastcgi", "uwsgi", "scgi"}) conf << "  " << t << "_temp_path " << tmp << ";\n";
+    for (const char* t : {"client_body", "proxy", "fastcgi", "uwsgi", "scgi"})
+      conf << "  " << t << "_temp_path " << tmp << ";\n";
     conf << "  server {\n    listen 127.0.0.1:" << port_ << (o_.certificate.empty() ? "" : " ssl") << ";\n";
     if (!o_.certificate.empty())
       conf << "    ssl_certificate " << o_.certificate << ";\n    ssl_certificate_key " << o_.key << ";\n";
@@ -85,7 +86,8 @@ class NginxServer {
 
   // True once it accepts connections.
   bool start() {
-    pid_ = spawn_logged({"/usr/sbin/nginx", "-p", o_.dir.string(), "-c", (o_.dir / "nginx.conf").string()}, o_.dir / "stdout.log");
+    pid_ = spawn_logged({"/usr/sbin/nginx", "-p", o_.dir.string(), "-c", (o_.dir / "nginx.conf").string()},
+                        o_.dir / "stdout.log");
     for (int i = 0; i < 100; ++i) {
       const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
       sockaddr_in a{};

@@ -68,7 +68,7 @@ struct BundleOptions {
   std::uint64_t version = 1;
   std::string min_firmware = "1.0";
   bool rollback = false;
-  std::string motion, map;        // empty: the default content
+  std::string motion, map;         // empty: the default content
   const SecretKey* key = nullptr;  // nullptr: the fixture's key
   bool unsigned_bundle = false;
 };
@@ -110,10 +110,12 @@ class UpdateFixture : public ::testing::Test {
   }
 
   // A damaged copy of a default blob, re-sealed, written under bundles/.
-  std::string damaged(const char* blob_name, std::uint32_t tag, const std::function<void(std::vector<std::byte>&)>& edit) {
+  std::string damaged(const char* blob_name, std::uint32_t tag,
+                      const std::function<void(std::vector<std::byte>&)>& edit) {
     auto original = read_file_bytes((default_content() / blob_name).string());
     auto bytes = reseal(*original, tag, edit);
-    const std::string out = (dir_ / "bundles" / ("damaged-" + std::to_string(damage_count_++) + "-" + blob_name)).string();
+    const std::string out =
+        (dir_ / "bundles" / ("damaged-" + std::to_string(damage_count_++) + "-" + blob_name)).string();
     EXPECT_TRUE(write_file_atomic(out, bytes));
     return out;
   }
@@ -138,8 +140,14 @@ class UpdateFixture : public ::testing::Test {
   }
 
   std::vector<std::string> common_args() const {
-    return {"--data", config_.data_dir.string(), "--key", (dir_ / "keys/bundle.pub").string(), "--firmware-version",
-            "1.0", "--factory", default_content().string()};
+    return {"--data",
+            config_.data_dir.string(),
+            "--key",
+            (dir_ / "keys/bundle.pub").string(),
+            "--firmware-version",
+            "1.0",
+            "--factory",
+            default_content().string()};
   }
 
   fs::path dir_;

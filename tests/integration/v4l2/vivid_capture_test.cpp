@@ -89,10 +89,11 @@ void check_stream(V4l2DepthSource& source, const std::string& device) {
   constexpr int kFrames = 40;
   const CaptureResult r = capture(source, kFrames, *tracker);
   const V4l2Stats& s = source.stats();
-  std::printf("%s (%s, %s): %d frames, %llu sequence gaps, %llu short, %llu error buffers, %llu timeouts, %.1f fps set\n",
-              device.c_str(), source.stream().driver.c_str(), source.stream().card.c_str(), r.frames,
-              (unsigned long long)s.sequence_gaps, (unsigned long long)s.short_buffers,
-              (unsigned long long)s.error_buffers, (unsigned long long)s.timeouts, source.stream().fps);
+  std::printf(
+      "%s (%s, %s): %d frames, %llu sequence gaps, %llu short, %llu error buffers, %llu timeouts, %.1f fps set\n",
+      device.c_str(), source.stream().driver.c_str(), source.stream().card.c_str(), r.frames,
+      (unsigned long long)s.sequence_gaps, (unsigned long long)s.short_buffers, (unsigned long long)s.error_buffers,
+      (unsigned long long)s.timeouts, source.stream().fps);
   ::testing::Test::RecordProperty("sequence_gaps", std::to_string(s.sequence_gaps));
   EXPECT_EQ(r.frames, kFrames);
   EXPECT_EQ(s.frames, std::uint64_t(r.frames));

@@ -84,18 +84,18 @@ TEST(Anvil, RejectsTrackWithoutName) {
 }
 
 TEST(Anvil, RejectsDuplicateTrack) {
-  expect_error(parse_anvil(replace(kAnvil, "name=\"gaze\"", "name=\"states\""), "take.anvil"), "take.anvil:14:",
-               "second track named 'states'");
+  expect_error(parse_anvil(replace(kAnvil, "name=\"gaze\"", "name=\"states\""), "take.anvil"),
+               "take.anvil:14:", "second track named 'states'");
 }
 
 TEST(Anvil, RejectsMissingStart) {
-  expect_error(parse_anvil(replace(kAnvil, "start=\"2.5\" ", ""), "take.anvil"), "take.anvil:6:",
-               "track 'states' el index=1: missing or bad start");
+  expect_error(parse_anvil(replace(kAnvil, "start=\"2.5\" ", ""), "take.anvil"),
+               "take.anvil:6:", "track 'states' el index=1: missing or bad start");
 }
 
 TEST(Anvil, RejectsBadEnd) {
-  expect_error(parse_anvil(replace(kAnvil, "end=\"4.0\"", "end=\"soon\""), "take.anvil"), "take.anvil:6:",
-               "el index=1: missing or bad end");
+  expect_error(parse_anvil(replace(kAnvil, "end=\"4.0\"", "end=\"soon\""), "take.anvil"),
+               "take.anvil:6:", "el index=1: missing or bad end");
 }
 
 TEST(Anvil, RejectsNonFiniteTime) {
@@ -103,18 +103,18 @@ TEST(Anvil, RejectsNonFiniteTime) {
 }
 
 TEST(Anvil, RejectsEndBeforeStart) {
-  expect_error(parse_anvil(replace(kAnvil, "end=\"4.0\"", "end=\"1.0\""), "take.anvil"), "take.anvil:6:",
-               "end is not after start");
+  expect_error(parse_anvil(replace(kAnvil, "end=\"4.0\"", "end=\"1.0\""), "take.anvil"),
+               "take.anvil:6:", "end is not after start");
 }
 
 TEST(Anvil, RejectsNegativeStart) {
-  expect_error(parse_anvil(replace(kAnvil, "start=\"0\"", "start=\"-1\""), "take.anvil"), "take.anvil:9:",
-               "negative start");
+  expect_error(parse_anvil(replace(kAnvil, "start=\"0\"", "start=\"-1\""), "take.anvil"),
+               "take.anvil:9:", "negative start");
 }
 
 TEST(Anvil, RejectsOverlap) {
-  expect_error(parse_anvil(replace(kAnvil, "start=\"2.5\"", "start=\"2.0\""), "take.anvil"), "take.anvil:6:",
-               "el index=1: overlaps");
+  expect_error(parse_anvil(replace(kAnvil, "start=\"2.5\"", "start=\"2.0\""), "take.anvil"),
+               "take.anvil:6:", "el index=1: overlaps");
 }
 
 TEST(Anvil, RejectsElementWithoutAttribute) {
@@ -177,7 +177,9 @@ TEST(AnnotationCsv, RejectsBadNumbers) {
   expect_error(parse_annotation_csv("0,nan,a\n", "s.csv"), "s.csv:1:", "bad end");
 }
 
-TEST(AnnotationCsv, RejectsEmptyState) { expect_error(parse_annotation_csv("0,1,\n", "s.csv"), "s.csv:1:", "empty state"); }
+TEST(AnnotationCsv, RejectsEmptyState) {
+  expect_error(parse_annotation_csv("0,1,\n", "s.csv"), "s.csv:1:", "empty state");
+}
 
 TEST(AnnotationCsv, RejectsEndNotAfterStart) {
   expect_error(parse_annotation_csv("1,1,a\n", "s.csv"), "s.csv:1:", "end is not after start");

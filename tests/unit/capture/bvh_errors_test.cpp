@@ -55,7 +55,7 @@ TEST(BvhErrors, TruncatedInsideHierarchy) {
   expect_error(text, 10, "truncated: end of file inside 'Spine'");
 }
 
-TEST(BvhErrors, TruncatedOffset) { 
+TEST(BvhErrors, TruncatedOffset) {
   const std::string header = kHeader;
   expect_error(header.substr(0, header.find("OFFSET 0 0 0") + 10), 4, "OFFSET: expected a number, found end of file");
 }
@@ -65,7 +65,8 @@ TEST(BvhErrors, TruncatedFrames) {
 }
 
 TEST(BvhErrors, TruncatedFrameLine) {
-  expect_error(std::string(kHeader) + "MOTION\nFrames: 2\nFrame Time: 0.01\n1 2 3 4 5 6 7 8 9\n1 2 3 4 5 6 7 8 9 1 2 3 4 5 6 7 8 9\n",
+  expect_error(std::string(kHeader) +
+                   "MOTION\nFrames: 2\nFrame Time: 0.01\n1 2 3 4 5 6 7 8 9\n1 2 3 4 5 6 7 8 9 1 2 3 4 5 6 7 8 9\n",
                20, "more than 9 values");
 }
 
@@ -79,8 +80,12 @@ TEST(BvhErrors, TooManyValuesOnAFrameLine) {
 
 TEST(BvhErrors, NaNValue) { expect_error(replace(good(), "70 80 90\n10", "70 nan 90\n10"), 19, "NaN or infinite"); }
 TEST(BvhErrors, InfValue) { expect_error(replace(good(), "70 80 90\n10", "70 inf 90\n10"), 19, "NaN or infinite"); }
-TEST(BvhErrors, OverflowingValue) { expect_error(replace(good(), "70 80 90\n10", "70 1e999 90\n10"), 19, "not a number"); }
-TEST(BvhErrors, GarbageValue) { expect_error(replace(good(), "70 80 90\n10", "70 8x 90\n10"), 19, "not a number: '8x'"); }
+TEST(BvhErrors, OverflowingValue) {
+  expect_error(replace(good(), "70 80 90\n10", "70 1e999 90\n10"), 19, "not a number");
+}
+TEST(BvhErrors, GarbageValue) {
+  expect_error(replace(good(), "70 80 90\n10", "70 8x 90\n10"), 19, "not a number: '8x'");
+}
 TEST(BvhErrors, NaNOffset) { expect_error(replace(good(), "OFFSET 0 10 0", "OFFSET 0 nan 0"), 8, "NaN or infinite"); }
 
 TEST(BvhErrors, UnknownChannel) {
@@ -98,14 +103,20 @@ TEST(BvhErrors, BadChannelCount) {
 
 TEST(BvhErrors, MissingMotion) { expect_error(kHeader, 16, "missing MOTION"); }
 
-TEST(BvhErrors, MisspelledMotion) { expect_error(replace(good(), "MOTION", "MOTON"), 16, "missing MOTION: found 'MOTON'"); }
+TEST(BvhErrors, MisspelledMotion) {
+  expect_error(replace(good(), "MOTION", "MOTON"), 16, "missing MOTION: found 'MOTON'");
+}
 
 TEST(BvhErrors, ZeroFrames) { expect_error(replace(good(), "Frames: 2", "Frames: 0"), 17, "Frames: must be positive"); }
-TEST(BvhErrors, NegativeFrames) { expect_error(replace(good(), "Frames: 2", "Frames: -3"), 17, "Frames: must be positive"); }
+TEST(BvhErrors, NegativeFrames) {
+  expect_error(replace(good(), "Frames: 2", "Frames: -3"), 17, "Frames: must be positive");
+}
 TEST(BvhErrors, FractionalFrames) { expect_error(replace(good(), "Frames: 2", "Frames: 2.5"), 17, "whole number"); }
 TEST(BvhErrors, ZeroFrameTime) { expect_error(replace(good(), "Time: 0.01", "Time: 0"), 18, "Frame Time"); }
 TEST(BvhErrors, NegativeFrameTime) { expect_error(replace(good(), "Time: 0.01", "Time: -0.01"), 18, "Frame Time"); }
-TEST(BvhErrors, MissingFrameTime) { expect_error(replace(good(), "Frame Time: 0.01", ""), 19, "expected 'Frame Time:'"); }
+TEST(BvhErrors, MissingFrameTime) {
+  expect_error(replace(good(), "Frame Time: 0.01", ""), 19, "expected 'Frame Time:'");
+}
 
 TEST(BvhErrors, AbsurdFrameCountRefusedBeforeAllocating) {
   expect_error(replace(good(), "Frames: 2", "Frames: 1000000000000"), 19, "absurd size");
@@ -129,7 +140,9 @@ TEST(BvhErrors, CapOnBytes) {
   EXPECT_NE(r.error().message.find("bad.bvh: absurd size"), std::string::npos);
 }
 
-TEST(BvhErrors, ExtraClosingBrace) { expect_error(replace(good(), "MOTION", "}\nMOTION"), 16, "missing MOTION: found '}'"); }
+TEST(BvhErrors, ExtraClosingBrace) {
+  expect_error(replace(good(), "MOTION", "}\nMOTION"), 16, "missing MOTION: found '}'");
+}
 
 TEST(BvhErrors, MissingOpeningBrace) {
   expect_error(replace(good(), "JOINT Spine\n  {", "JOINT Spine\n"), 8, "expected '{'");
@@ -141,17 +154,22 @@ TEST(BvhErrors, JointInsideEndSite) {
 }
 
 TEST(BvhErrors, ChannelsInEndSite) {
-  expect_error(replace(good(), "OFFSET 0 20 0", "OFFSET 0 20 0 CHANNELS 1 Xrotation"), 12, "an End Site has no CHANNELS");
+  expect_error(replace(good(), "OFFSET 0 20 0", "OFFSET 0 20 0 CHANNELS 1 Xrotation"), 12,
+               "an End Site has no CHANNELS");
 }
 
 TEST(BvhErrors, MissingOffset) { expect_error(replace(good(), "OFFSET 0 20 0", ""), 13, "has no OFFSET"); }
-TEST(BvhErrors, SecondOffset) { expect_error(replace(good(), "OFFSET 0 20 0", "OFFSET 0 20 0 OFFSET 1 1 1"), 12, "second OFFSET"); }
+TEST(BvhErrors, SecondOffset) {
+  expect_error(replace(good(), "OFFSET 0 20 0", "OFFSET 0 20 0 OFFSET 1 1 1"), 12, "second OFFSET");
+}
 
 TEST(BvhErrors, UnexpectedWord) {
   expect_error(replace(good(), "JOINT Spine", "BONE Spine"), 6, "unexpected 'BONE' in 'Hips'");
 }
 
-TEST(BvhErrors, DuplicateJointName) { expect_error(replace(good(), "JOINT Spine", "JOINT Hips"), 6, "duplicate joint name 'Hips'"); }
+TEST(BvhErrors, DuplicateJointName) {
+  expect_error(replace(good(), "JOINT Spine", "JOINT Hips"), 6, "duplicate joint name 'Hips'");
+}
 
 TEST(BvhErrors, SeveralRoots) {
   expect_error(replace(good(), "MOTION", "ROOT Other\n{ OFFSET 0 0 0 }\nMOTION"), 16, "several roots");

@@ -160,8 +160,8 @@ std::string six_channel_file(const std::string& frame0, const std::string& frame
 }
 
 TEST(BvhRead, DetectsValuesThatIncludeTheOffset) {
-  const std::string text = six_channel_file("0 0 0 0 0 0 0 50 0 0 0 0 0 10 0 0 0 0",
-                                            "0 0 0 0 0 0 30 52 0 0 0 0 0 10 0 0 0 0");
+  const std::string text =
+      six_channel_file("0 0 0 0 0 0 0 50 0 0 0 0 0 10 0 0 0 0", "0 0 0 0 0 0 30 52 0 0 0 0 0 10 0 0 0 0");
   Result<BvhClip> r = parse_bvh(text, "abs.bvh");
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r->info.joint_positions_used, JointPositionMode::kAbsolute);
@@ -176,8 +176,8 @@ TEST(BvhRead, DetectsValuesThatIncludeTheOffset) {
 }
 
 TEST(BvhRead, DetectsValuesAddedToTheOffset) {
-  const std::string text = six_channel_file("0 0 0 0 0 0 0 1 0 0 0 0 0 0 0 0 0 0",
-                                            "0 0 0 0 0 0 0 1 0 0 0 0 0 2 0 0 0 0");
+  const std::string text =
+      six_channel_file("0 0 0 0 0 0 0 1 0 0 0 0 0 0 0 0 0 0", "0 0 0 0 0 0 0 1 0 0 0 0 0 2 0 0 0 0");
   Result<BvhClip> r = parse_bvh(text, "add.bvh");
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r->info.joint_positions_used, JointPositionMode::kAddToOffset);
@@ -189,8 +189,8 @@ TEST(BvhRead, DetectsValuesAddedToTheOffset) {
 }
 
 TEST(BvhRead, ForcedModeOverridesDetection) {
-  const std::string text = six_channel_file("0 0 0 0 0 0 0 50 0 0 0 0 0 10 0 0 0 0",
-                                            "0 0 0 0 0 0 0 50 0 0 0 0 0 10 0 0 0 0");
+  const std::string text =
+      six_channel_file("0 0 0 0 0 0 0 50 0 0 0 0 0 10 0 0 0 0", "0 0 0 0 0 0 0 50 0 0 0 0 0 10 0 0 0 0");
   Result<BvhClip> r = parse_bvh(text, "forced.bvh", {.joint_positions = JointPositionMode::kAddToOffset});
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r->info.joint_positions_used, JointPositionMode::kAddToOffset);

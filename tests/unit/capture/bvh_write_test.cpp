@@ -19,7 +19,7 @@ Clip random_clip(int frames, unsigned seed) {
   s.names = {"root", "spine", "leg", "neck", "leg_end", "head_end"};
   s.parents = {-1, 0, 0, 1, 2, 3};
   s.is_end_site = {false, false, false, false, true, true};
-  s.rest_offsets = {Eigen::Vector3f(0.1f, 0.9f, 0), Eigen::Vector3f(0, 0.2f, 0), Eigen::Vector3f(0.1f, -0.4f, 0),
+  s.rest_offsets = {Eigen::Vector3f(0.1f, 0.9f, 0),  Eigen::Vector3f(0, 0.2f, 0),     Eigen::Vector3f(0.1f, -0.4f, 0),
                     Eigen::Vector3f(0, 0.3f, 0.05f), Eigen::Vector3f(0, -0.4f, 0.1f), Eigen::Vector3f(0, 0.1f, 0)};
   c.fps = 30;
   std::mt19937 rng(seed);
@@ -27,9 +27,10 @@ Clip random_clip(int frames, unsigned seed) {
   for (int f = 0; f < frames; ++f) {
     c.root_positions.emplace_back(u(rng), 0.9f + 0.1f * u(rng), u(rng));
     for (int j = 0; j < s.joint_count(); ++j) {
-      c.local_rotations.push_back(s.is_end_site[static_cast<std::size_t>(j)]
-                                      ? Eigen::Quaternionf::Identity()
-                                      : Eigen::Quaternionf(Eigen::Vector4f(u(rng), u(rng), u(rng), u(rng))).normalized());
+      c.local_rotations.push_back(
+          s.is_end_site[static_cast<std::size_t>(j)]
+              ? Eigen::Quaternionf::Identity()
+              : Eigen::Quaternionf(Eigen::Vector4f(u(rng), u(rng), u(rng), u(rng))).normalized());
     }
   }
   return c;
@@ -93,8 +94,8 @@ Frame Time: 0.0083333
 )";
   Result<BvhClip> first = parse_bvh(text, "a.bvh", {.scale = 0.01});
   ASSERT_TRUE(first.ok()) << first.error().message;
-  Result<BvhClip> second = parse_bvh(format_bvh(first->clip, {.units_per_metre = 100, .rotation_order = "ZYX"}),
-                                     "b.bvh", {.scale = 0.01});
+  Result<BvhClip> second =
+      parse_bvh(format_bvh(first->clip, {.units_per_metre = 100, .rotation_order = "ZYX"}), "b.bvh", {.scale = 0.01});
   ASSERT_TRUE(second.ok()) << second.error().message;
   EXPECT_DOUBLE_EQ(second->clip.fps, 120);
   EXPECT_LT(test::max_joint_distance(first->clip, second->clip), 1e-4f);

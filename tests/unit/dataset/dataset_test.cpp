@@ -122,8 +122,7 @@ TEST(Dataset, ErrorsNameTheFileTheLineAndTheKey) {
 TEST(Dataset, MissingFilesAreNamedWithTheirKey) {
   auto d = parse_dataset(kMinimal, "tiny.toml", "/nonexistent-dir");
   ASSERT_FALSE(d);
-  EXPECT_NE(d.error().message.find("takes[0].guide: file not found"), std::string::npos)
-      << d.error().message;
+  EXPECT_NE(d.error().message.find("takes[0].guide: file not found"), std::string::npos) << d.error().message;
 }
 
 TEST(Dataset, MissingFileOnDiskIsAnError) {

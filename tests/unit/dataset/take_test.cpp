@@ -7,9 +7,10 @@ namespace kiosk::dataset {
 namespace {
 
 TEST(VisitorCsv, ReadsPositionsInMetresAndInterpolates) {
-  auto t = parse_visitor_csv("time_s,x,y,z,facing_x,facing_y,facing_z\n0,100,0,0,0,0,1\n"
-                             "1,200,0,0,0,0,2\n",
-                             "v.csv", 0.01);
+  auto t = parse_visitor_csv(
+      "time_s,x,y,z,facing_x,facing_y,facing_z\n0,100,0,0,0,0,1\n"
+      "1,200,0,0,0,0,2\n",
+      "v.csv", 0.01);
   ASSERT_TRUE(t) << t.error().message;
   ASSERT_EQ(t->times_s.size(), 2u);
   EXPECT_TRUE(t->position_at(0.5).isApprox(Eigen::Vector3d(1.5, 0, 0)));

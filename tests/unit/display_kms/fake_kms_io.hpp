@@ -19,11 +19,10 @@ class FakeKmsIo final : public KmsIo {
   int next_flip_result = 0;     // request_flip's answer (0 or -errno), kept until changed
   int next_modeset_result = 0;  // modeset's answer
   int set_master_result = 0;
-  int pending_hotplug = 0;      // events take_hotplug_events hands out next
+  int pending_hotplug = 0;  // events take_hotplug_events hands out next
   std::int64_t clock_ns = 1'000'000'000;
 
-  int swaps = 0, locks = 0, releases = 0, flips = 0, waits = 0, modesets = 0, probes = 0,
-      master_calls = 0;
+  int swaps = 0, locks = 0, releases = 0, flips = 0, waits = 0, modesets = 0, probes = 0, master_calls = 0;
   std::uint32_t last_flip_fb = 0, last_modeset_fb = 0;
   OutputChoice last_modeset;
   bool flip_in_flight = false;

@@ -7,9 +7,7 @@ namespace {
 
 constexpr DisplaySize kScanout{8, 4};  // small and non-square: a swapped axis shows
 
-Pixel at(Rotation r, bool mirror, int x, int y) {
-  return logical_pixel_from_scanout({r, mirror}, kScanout, {x, y});
-}
+Pixel at(Rotation r, bool mirror, int x, int y) { return logical_pixel_from_scanout({r, mirror}, kScanout, {x, y}); }
 
 TEST(KmsMounting, LogicalSizeSwapsAtQuarterTurns) {
   EXPECT_EQ(logical_size({Rotation::k0, false}, kScanout).width_px, 8);

@@ -37,8 +37,8 @@ TEST(KmsOptions, ModeTextWithAndWithoutRefresh) {
 
 TEST(KmsOptions, BadModeTextIsRefused) {
   KmsDisplayOptions o;
-  for (const char* bad : {"", "1920", "1920x", "x1080", "1920x1080@", "1920x1080@60Hz",
-                          "0x1080", "1920x-1", "99999x1080", "1920 x 1080", "hd"}) {
+  for (const char* bad : {"", "1920", "1920x", "x1080", "1920x1080@", "1920x1080@60Hz", "0x1080", "1920x-1",
+                          "99999x1080", "1920 x 1080", "hd"}) {
     Status s = kms_mode_from_text(bad, o);
     EXPECT_FALSE(s) << bad;
     if (!s) {

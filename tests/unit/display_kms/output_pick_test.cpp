@@ -119,8 +119,7 @@ TEST(KmsOutputPick, OutputWithNoUsableCrtcIsAnError) {
 TEST(KmsOutputPick, OutputModeErrorNamesTheDevice) {
   auto o = pick_output(bochs_like_device(), "Virtual-1", {800, 600, 0});
   ASSERT_FALSE(o);
-  EXPECT_EQ(o.error().message.rfind("/dev/dri/card0: connector Virtual-1 has no mode 800x600", 0),
-            0u);
+  EXPECT_EQ(o.error().message.rfind("/dev/dri/card0: connector Virtual-1 has no mode 800x600", 0), 0u);
 }
 
 }  // namespace

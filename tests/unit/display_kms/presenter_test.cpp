@@ -67,7 +67,7 @@ TEST(KmsPresenter, AFlipStillPendingDropsTheNewFrameAndCountsIt) {
   r.io.flips_complete = false;  // the display stopped completing flips (slow vblank)
   r.frames(5);
   const KmsStats& s = r.presenter.stats();
-  EXPECT_EQ(s.flips_missed, 5u);  // frame 3's flip is still queued: frames 4..8 dropped
+  EXPECT_EQ(s.flips_missed, 5u);      // frame 3's flip is still queued: frames 4..8 dropped
   EXPECT_EQ(r.io.locked_count(), 2);  // dropped frames were released, never queued
   r.io.flips_complete = true;
   r.frames(2);
@@ -96,11 +96,10 @@ TEST(KmsPresenter, UnplugIsAnOutageCountedOnceAndFramesAreDropped) {
   EXPECT_EQ(s.outages, 1u);
   EXPECT_EQ(s.frames_dropped_outage, 30u);
   EXPECT_FALSE(s.on_screen);
-  EXPECT_EQ(r.io.flips, 9);  // no flip was asked for while unplugged
+  EXPECT_EQ(r.io.flips, 9);   // no flip was asked for while unplugged
   EXPECT_EQ(r.io.swaps, 40);  // but every frame was still swapped (the loop keeps its period)
   EXPECT_EQ(s.hotplug_events, 1u);
-  EXPECT_NE(r.presenter.last_problem().find("Virtual-1: connector disconnected"),
-            std::string::npos);
+  EXPECT_NE(r.presenter.last_problem().find("Virtual-1: connector disconnected"), std::string::npos);
 }
 
 TEST(KmsPresenter, ReplugRerunsTheModesetAndCountsTheOutageTime) {
@@ -153,8 +152,7 @@ TEST(KmsPresenter, ReplugWithoutTheSurfacesSizeStaysInOutageAndSaysWhy) {
   EXPECT_EQ(r.presenter.state(), OutputState::kOutage);
   EXPECT_EQ(r.presenter.outage_cause(), OutageCause::kNoMode);
   EXPECT_EQ(r.presenter.stats().outages, 1u);
-  EXPECT_NE(r.presenter.last_problem().find("no mode 1280x800 (modes: 1920x1080@60*)"),
-            std::string::npos);
+  EXPECT_NE(r.presenter.last_problem().find("no mode 1280x800 (modes: 1920x1080@60*)"), std::string::npos);
 }
 
 TEST(KmsPresenter, LostMasterIsSurvivedBySetMasterRetries) {

@@ -37,9 +37,10 @@ TEST(BoardConfig, ErrorsNameTheLineAndTheKey) {
 }
 
 TEST(BoardConfig, Kinect2DepthKeys) {
-  auto c = parse_board_config("[board]\nname = \"box\"\n[depth]\nbackend = \"kinect2\"\nserial = \"057120633647\"\n"
-                              "bilateral_filter = true\nedge_filter = true\n",
-                              "board.toml");
+  auto c = parse_board_config(
+      "[board]\nname = \"box\"\n[depth]\nbackend = \"kinect2\"\nserial = \"057120633647\"\n"
+      "bilateral_filter = true\nedge_filter = true\n",
+      "board.toml");
   ASSERT_TRUE(c) << c.error().message;
   EXPECT_EQ(c->depth_backend, "kinect2");
   EXPECT_EQ(c->depth_serial, "057120633647");
@@ -47,7 +48,8 @@ TEST(BoardConfig, Kinect2DepthKeys) {
   EXPECT_TRUE(c->depth_edge_filter);
   EXPECT_EQ(error_of("[board]\nname = \"x\"\n[depth]\nbackend = \"kinect2\"\nedge_filter = \"yes\"\n"),
             "board.toml:5: depth.edge_filter: must be true or false");
-  EXPECT_NE(error_of("[board]\nname = \"x\"\n[depth]\nbackend = \"kinect1\"\n").find("depth.backend"), std::string::npos);
+  EXPECT_NE(error_of("[board]\nname = \"x\"\n[depth]\nbackend = \"kinect1\"\n").find("depth.backend"),
+            std::string::npos);
 }
 
 // A misspelt or stale setting would otherwise keep its default without a word.
@@ -58,7 +60,8 @@ TEST(BoardConfig, UnknownKeysAreRefused) {
             "board.toml:5: input.line[0].debounce: unknown key (no such setting here: a typo?)");
   EXPECT_EQ(error_of("[board]\nname = \"x\"\n[dispaly]\nwidth_px = 640\n"),
             "board.toml:4: dispaly.width_px: unknown key (no such setting here: a typo?)");
-  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[display]\nwidth_px = 640\n[[input.line]]\nname = \"up\"\n"), "(no error)");
+  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[display]\nwidth_px = 640\n[[input.line]]\nname = \"up\"\n"),
+            "(no error)");
 }
 
 TEST(BoardConfig, SyntaxErrorsAndMissingNamesAreRefused) {
@@ -117,8 +120,9 @@ TEST(BoardConfig, BadKmsValuesAreRefusedNamingTheKey) {
   // The KMS mode gives the size; an offscreen board has no connector.
   EXPECT_NE(error_of(std::string(kKmsBoard) + "width_px = 1920\n").find("display.width_px: unknown key"),
             std::string::npos);
-  EXPECT_NE(error_of("[board]\nname = \"x\"\n[display]\nconnector = \"HDMI-A-1\"\n").find("display.connector: unknown key"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("[board]\nname = \"x\"\n[display]\nconnector = \"HDMI-A-1\"\n").find("display.connector: unknown key"),
+      std::string::npos);
 }
 
 }  // namespace

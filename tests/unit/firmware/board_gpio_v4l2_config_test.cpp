@@ -39,11 +39,14 @@ TEST(BoardGpioConfig, TheSimBoardHasRecordedLamps) {
 TEST(BoardGpioConfig, GpioLinesNeedAChipAndOnePlaceEach) {
   EXPECT_EQ(error_of("[board]\nname = \"x\"\n[input]\nbackend = \"gpio\"\n"),
             "board.toml:?: input.chip: missing (backend \"gpio\" needs the chip: a path, a /dev name or its label)");
-  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[input]\nbackend = \"gpio\"\nchip = \"gpiochip0\"\n[[input.line]]\nname = \"up\"\n"),
-            "board.toml:6: input.line[0].offset: give exactly one of offset and chip_line (the line's name on the chip)");
+  EXPECT_EQ(
+      error_of(
+          "[board]\nname = \"x\"\n[input]\nbackend = \"gpio\"\nchip = \"gpiochip0\"\n[[input.line]]\nname = \"up\"\n"),
+      "board.toml:6: input.line[0].offset: give exactly one of offset and chip_line (the line's name on the chip)");
   EXPECT_EQ(error_of("[board]\nname = \"x\"\n[input]\nbackend = \"gpio\"\nchip = \"c\"\n[[input.line]]\nname = \"up\"\n"
                      "offset = 3\nbias = \"pull-sideways\"\n"),
-            "board.toml:9: input.line[0].bias: is \"pull-sideways\"; expected one of \"as-is\", \"disable\", \"pull-up\", \"pull-down\"");
+            "board.toml:9: input.line[0].bias: is \"pull-sideways\"; expected one of \"as-is\", \"disable\", "
+            "\"pull-up\", \"pull-down\"");
 }
 
 TEST(BoardGpioConfig, LampsAreListeningOrABacklightOfAnInputLine) {
@@ -56,10 +59,12 @@ TEST(BoardGpioConfig, LampsAreListeningOrABacklightOfAnInputLine) {
 }
 
 TEST(BoardV4l2Config, TheCameraKeysAreReadAndCheckedBeforeAnythingOpens) {
-  auto c = parse_board_config("[board]\nname = \"x\"\n[depth]\nbackend = \"v4l2\"\n"
-                              "device = \"usb-Intel_R__RealSense_TM__Depth_Camera_435-video-index0\"\n"
-                              "format = \"Z16\"\nfps = 30\nbuffers = 6\ndepth_units_mm = 0.1\n"
-                              "width_px = 640\nheight_px = 480\nfx_px = 385\nfy_px = 385\n", "board.toml");
+  auto c = parse_board_config(
+      "[board]\nname = \"x\"\n[depth]\nbackend = \"v4l2\"\n"
+      "device = \"usb-Intel_R__RealSense_TM__Depth_Camera_435-video-index0\"\n"
+      "format = \"Z16\"\nfps = 30\nbuffers = 6\ndepth_units_mm = 0.1\n"
+      "width_px = 640\nheight_px = 480\nfx_px = 385\nfy_px = 385\n",
+      "board.toml");
   ASSERT_TRUE(c) << c.error().message;
   EXPECT_EQ(c->depth_backend, "v4l2");
   EXPECT_EQ(c->depth_buffers, 6);
@@ -67,8 +72,9 @@ TEST(BoardV4l2Config, TheCameraKeysAreReadAndCheckedBeforeAnythingOpens) {
   EXPECT_EQ(c->depth_intrinsics.width_px, 640);
   EXPECT_EQ(error_of("[board]\nname = \"x\"\n[depth]\nbackend = \"v4l2\"\n"),
             "board.toml:?: depth.device: missing (backend \"v4l2\" needs the node: a path or a /dev/v4l/by-id name)");
-  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[depth]\nbackend = \"v4l2\"\ndevice = \"/dev/video0\"\nformat = \"YUYV\"\n"),
-            "board.toml:6: depth.format: is \"YUYV\"; expected one of \"Z16\", \"Y16\"");
+  EXPECT_EQ(
+      error_of("[board]\nname = \"x\"\n[depth]\nbackend = \"v4l2\"\ndevice = \"/dev/video0\"\nformat = \"YUYV\"\n"),
+      "board.toml:6: depth.format: is \"YUYV\"; expected one of \"Z16\", \"Y16\"");
 }
 
 }  // namespace

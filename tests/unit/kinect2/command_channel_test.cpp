@@ -14,7 +14,15 @@ namespace {
 // Answers each request like a sensor unless told otherwise per request index.
 class ScriptedPipe final : public BulkPipe {
  public:
-  enum class Fault { kNone, kTimeoutCompletion, kPrematureCompletion, kWrongSequence, kShortResponse, kGone, kStaleFirst };
+  enum class Fault {
+    kNone,
+    kTimeoutCompletion,
+    kPrematureCompletion,
+    kWrongSequence,
+    kShortResponse,
+    kGone,
+    kStaleFirst
+  };
   std::vector<Fault> faults;  // per request, in order
   std::vector<DecodedRequest> requests;
   std::vector<std::uint8_t> payload = std::vector<std::uint8_t>(64, 0xAB);
@@ -89,7 +97,8 @@ TEST(Kinect2Channel, NeverCompletingCommandFailsNamingIt) {
   CommandChannel channel(pipe, "kinect2 057120633647");
   const Status s = channel.run_simple(Command::kInitStreams);
   ASSERT_FALSE(s);
-  EXPECT_NE(s.error().message.find("kinect2 057120633647: INIT_STREAMS: no completion within 1000 ms"), std::string::npos)
+  EXPECT_NE(s.error().message.find("kinect2 057120633647: INIT_STREAMS: no completion within 1000 ms"),
+            std::string::npos)
       << s.error().message;
   EXPECT_NE(s.error().message.find("retry"), std::string::npos);
   EXPECT_EQ(pipe.requests.size(), 2u);

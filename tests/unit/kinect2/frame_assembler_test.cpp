@@ -16,7 +16,8 @@ namespace {
 
 // Frame `sequence`: every byte derived from (sequence, offset).
 void pattern_frame(std::uint32_t sequence, RawFrame& frame) {
-  for (std::size_t i = 0; i < kRawFrameBytes; i += 4) store_u32(frame.bytes, i, static_cast<std::uint32_t>(i) * 2654435761u + sequence);
+  for (std::size_t i = 0; i < kRawFrameBytes; i += 4)
+    store_u32(frame.bytes, i, static_cast<std::uint32_t>(i) * 2654435761u + sequence);
 }
 
 bool matches_pattern(const RawFrame& frame) {
@@ -34,7 +35,7 @@ struct StreamRun {
 // Streams `frames` frames through `mutate` (may change or drop a packet: return false to drop)
 // into an assembler.
 StreamRun stream(int frames, const std::function<bool(std::uint64_t, std::vector<std::uint8_t>&, bool&)>& mutate = {},
-           const std::function<void(IsoStreamWriter&, std::uint32_t)>& plan = {}) {
+                 const std::function<void(IsoStreamWriter&, std::uint32_t)>& plan = {}) {
   IsoStreamWriter writer(pattern_frame);
   FrameAssembler assembler;
   RawFrame spare;
@@ -71,7 +72,9 @@ TEST(Kinect2Assembler, CleanStreamGivesEveryFrameExactly) {
 }
 
 TEST(Kinect2Assembler, ReorderedSubImagesLandInTheirSlots) {
-  const StreamRun r = stream(4, {}, [](IsoStreamWriter& w, std::uint32_t) { w.set_plan({9, 3, 0, 1, 2, 8, 7, 4, 5, 6}); });
+  const StreamRun r = stream(4, {}, [](IsoStreamWriter& w, std::uint32_t) {
+    w.set_plan({9, 3, 0, 1, 2, 8, 7, 4, 5, 6});
+  });
   EXPECT_EQ(r.sequences.size(), 4u);
   EXPECT_TRUE(r.all_exact);
 }
@@ -87,19 +90,24 @@ TEST(Kinect2Assembler, LostSubImageDropsThatFrameOnly) {
 }
 
 TEST(Kinect2Assembler, RepeatedSubImageIsCountedNotUsedTwice) {
-  const StreamRun r = stream(3, {}, [](IsoStreamWriter& w, std::uint32_t) { w.set_plan({0, 1, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9}); });
+  const StreamRun r = stream(3, {}, [](IsoStreamWriter& w, std::uint32_t) {
+    w.set_plan({0, 1, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9});
+  });
   EXPECT_EQ(r.sequences.size(), 3u);
   EXPECT_TRUE(r.all_exact);
   EXPECT_EQ(r.counters.sub_images_duplicate, 6u);
 }
 
 // Microframe of packet p (0..8) of sub-image s of frame f, with the default plan.
-std::uint64_t packet_at(std::uint32_t f, int s, int p) { return static_cast<std::uint64_t>(f) * 800 / 3 + static_cast<std::uint64_t>(s * 9 + p); }
+std::uint64_t packet_at(std::uint32_t f, int s, int p) {
+  return static_cast<std::uint64_t>(f) * 800 / 3 + static_cast<std::uint64_t>(s * 9 + p);
+}
 
 TEST(Kinect2Assembler, BadFooterFieldsDropTheFrame) {
   for (std::size_t field : {kFooterMagic0, kFooterLength, kFooterSubsequence}) {
     const StreamRun r = stream(4, [field](std::uint64_t mf, std::vector<std::uint8_t>& p, bool&) {
-      if (mf == packet_at(1, 4, 8)) store_u32(p, p.size() - kFooterBytes + field, field == kFooterSubsequence ? 10 : 77);
+      if (mf == packet_at(1, 4, 8))
+        store_u32(p, p.size() - kFooterBytes + field, field == kFooterSubsequence ? 10 : 77);
       return true;
     });
     EXPECT_EQ(r.sequences, (std::vector<std::uint32_t>{0, 2, 3})) << field;
@@ -109,7 +117,8 @@ TEST(Kinect2Assembler, BadFooterFieldsDropTheFrame) {
 }
 
 TEST(Kinect2Assembler, LostPacketShortPacketAndLongPacketAreCaught) {
-  const StreamRun lost = stream(4, [](std::uint64_t mf, std::vector<std::uint8_t>&, bool&) { return mf != packet_at(1, 2, 3); });
+  const StreamRun lost =
+      stream(4, [](std::uint64_t mf, std::vector<std::uint8_t>&, bool&) { return mf != packet_at(1, 2, 3); });
   EXPECT_EQ(lost.sequences, (std::vector<std::uint32_t>{0, 2, 3}));
   EXPECT_GE(lost.counters.sub_images_bad_size, 1u);
   const StreamRun shortened = stream(4, [](std::uint64_t mf, std::vector<std::uint8_t>& p, bool&) {

@@ -39,8 +39,8 @@ inline std::vector<std::uint16_t> room_with_people(const DeviceTables& tables, d
   s.room.back_wall_z_m = 4.0f;
   sim::SimDepthSettings settings;
   settings.noise = false;
-  auto source = sim::SimDepthSource::create(s, intrinsics_of(tables),
-                                            tracking::sensor_pose_from_mount({0.6f, 2.2f, 0.05f}, 35.0f, 0.0f), settings);
+  auto source = sim::SimDepthSource::create(
+      s, intrinsics_of(tables), tracking::sensor_pose_from_mount({0.6f, 2.2f, 0.05f}, 35.0f, 0.0f), settings);
   EXPECT_TRUE(source) << (source ? "" : source.error().message);
   std::vector<std::uint16_t> depth(kPixels, 0);
   if (source) (*source)->render(t_s, 0, depth);

@@ -17,7 +17,8 @@ namespace kiosk::hal::kinect2 {
 namespace {
 
 std::string temp_path(const char* name) {
-  return (std::filesystem::temp_directory_path() / (std::string("kinect2_") + name + std::to_string(::getpid()))).string();
+  return (std::filesystem::temp_directory_path() / (std::string("kinect2_") + name + std::to_string(::getpid())))
+      .string();
 }
 
 RecordedResponses responses_of(const DeviceTables& t) {

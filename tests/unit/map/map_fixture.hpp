@@ -41,9 +41,8 @@ inline MapSource make_source(const std::vector<std::pair<std::string, Vec2d>>& n
   return s;
 }
 
-inline void add_destination(MapSource& s, const std::string& id, const std::string& node,
-                            const std::string& en, const std::string& ja,
-                            std::vector<std::string> aliases = {}) {
+inline void add_destination(MapSource& s, const std::string& id, const std::string& node, const std::string& en,
+                            const std::string& ja, std::vector<std::string> aliases = {}) {
   mapsrc::SourceDestination d;
   d.id = id;
   d.name_en = en;

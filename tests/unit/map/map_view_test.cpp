@@ -80,7 +80,9 @@ std::string open_error(const std::function<void(Sections&)>& corrupt) {
   return v.ok() ? std::string("(opened)") : v.error().message;
 }
 
-TEST(MapView, RebuiltSectionsOpen) { EXPECT_EQ(open_error([](Sections&) {}), "(opened)"); }
+TEST(MapView, RebuiltSectionsOpen) {
+  EXPECT_EQ(open_error([](Sections&) {}), "(opened)");
+}
 
 TEST(MapView, RefusesAnEdgeToAMissingNode) {
   auto e = open_error([](Sections& s) { s.edges[0].to = 7; });

@@ -12,8 +12,7 @@ namespace {
 // A 40 m square a-b-c-d with a diagonal a-c (56.6 m) and a detour a-e-c.
 MapSource square() {
   return make_source({{"a", {10, 10}}, {"b", {50, 10}}, {"c", {50, 50}}, {"d", {10, 50}}, {"e", {90, 10}}},
-                     {{"a", "b"}, {"b", "c"}, {"c", "d"}, {"d", "a"}, {"a", "c"}, {"a", "e"}, {"e", "c"}},
-                     "a");
+                     {{"a", "b"}, {"b", "c"}, {"c", "d"}, {"d", "a"}, {"a", "c"}, {"a", "e"}, {"e", "c"}}, "a");
 }
 
 TEST(RouteFinder, TakesTheDiagonalWhenItIsShortest) {

@@ -94,7 +94,8 @@ TEST(MotionDatabase, RefusesAFlippedByteNamingTheSection) {
 // Rewrites the blob with one section replaced (hashes recomputed), so only the index check
 // inside MotionDatabase can catch it.
 template <class T>
-std::vector<std::byte> with_section(std::span<const std::byte> bytes, std::uint32_t tag, const std::vector<T>& records) {
+std::vector<std::byte> with_section(std::span<const std::byte> bytes, std::uint32_t tag,
+                                    const std::vector<T>& records) {
   auto view = blob::BlobView::open(bytes, "tiny.blob");
   blob::BlobWriter w(kMotionKind);
   for (const auto& e : view->sections()) {

@@ -11,9 +11,7 @@
 namespace kiosk::performer {
 namespace {
 
-double angle_deg(const Vec3& a, const Vec3& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / M_PI;
-}
+double angle_deg(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / M_PI; }
 
 struct Fixture : ::testing::Test {
   Body body = make_body(1.70);
@@ -48,17 +46,20 @@ TEST_F(Fixture, ElbowAndWristBendTheHumanWay) {
   PoseSolver solver(body, skeleton);
   WorldPose pose;
   for (int seed = 1; seed < 40; ++seed) {
-  const TakePlan plan = plan_take(body, board, {"t", seed, 27.0, std::uint64_t(seed) * 7919});
-  for (double t = 0; t < plan.duration_s; t += 0.1) {
-    solver.solve(plan, t, pose);
-    const auto& p = pose.positions;
-    const double elbow = angle_deg(p[kRightElbow] - p[kRightShoulder], p[kRightWrist] - p[kRightElbow]);
-    const double wrist = angle_deg(p[kRightWrist] - p[kRightElbow], p[kRightIndex1] - p[kRightWrist]);
-    std::string state;
-    for (const Span& sp : plan.states) if (t >= sp.start_s && t < sp.end_s) state = sp.label;
-    ASSERT_LT(elbow, 140.5) << "seed " << seed << " t " << t << " " << state << " blend " << plan.arm_blend.at(t) << " point " << plan.pointing.at(t);
-    ASSERT_LT(wrist, 69) << "seed " << seed << " t " << t << " " << state << " blend " << plan.arm_blend.at(t) << " point " << plan.pointing.at(t);
-  }
+    const TakePlan plan = plan_take(body, board, {"t", seed, 27.0, std::uint64_t(seed) * 7919});
+    for (double t = 0; t < plan.duration_s; t += 0.1) {
+      solver.solve(plan, t, pose);
+      const auto& p = pose.positions;
+      const double elbow = angle_deg(p[kRightElbow] - p[kRightShoulder], p[kRightWrist] - p[kRightElbow]);
+      const double wrist = angle_deg(p[kRightWrist] - p[kRightElbow], p[kRightIndex1] - p[kRightWrist]);
+      std::string state;
+      for (const Span& sp : plan.states)
+        if (t >= sp.start_s && t < sp.end_s) state = sp.label;
+      ASSERT_LT(elbow, 140.5) << "seed " << seed << " t " << t << " " << state << " blend " << plan.arm_blend.at(t)
+                              << " point " << plan.pointing.at(t);
+      ASSERT_LT(wrist, 69) << "seed " << seed << " t " << t << " " << state << " blend " << plan.arm_blend.at(t)
+                           << " point " << plan.pointing.at(t);
+    }
   }
 }
 
@@ -109,8 +110,8 @@ TEST(DefaultSession, EveryFrameKeepsTheWristAndElbowInRange) {
       solver.solve(plan, t, pose);
       const auto& p = pose.positions;
       const double wrist = angle_deg(p[kRightWrist] - p[kRightElbow], p[kRightIndex1] - p[kRightWrist]);
-      ASSERT_LT(wrist, 70) << r.name << " f " << f << " blend " << plan.arm_blend.at(t)
-                           << " point " << plan.pointing.at(t) << " lift " << plan.lift_m.at(t);
+      ASSERT_LT(wrist, 70) << r.name << " f " << f << " blend " << plan.arm_blend.at(t) << " point "
+                           << plan.pointing.at(t) << " lift " << plan.lift_m.at(t);
     }
   }
 }

@@ -15,10 +15,10 @@ struct JointSpec {
 
 // Offsets as fractions of standing height H; the comments give the landmark heights.
 constexpr JointSpec kJoints[] = {
-    {"Hips", nullptr, 0, 0.547f, 0, false},                 // pelvis centre
-    {"LeftUpLeg", "Hips", 0.0478f, -0.017f, 0, false},      // hip joint 0.530 H
-    {"LeftLeg", "LeftUpLeg", 0, -0.245f, 0, false},         // knee 0.285 H
-    {"LeftFoot", "LeftLeg", 0, -0.246f, 0, false},          // ankle 0.039 H
+    {"Hips", nullptr, 0, 0.547f, 0, false},             // pelvis centre
+    {"LeftUpLeg", "Hips", 0.0478f, -0.017f, 0, false},  // hip joint 0.530 H
+    {"LeftLeg", "LeftUpLeg", 0, -0.245f, 0, false},     // knee 0.285 H
+    {"LeftFoot", "LeftLeg", 0, -0.246f, 0, false},      // ankle 0.039 H
     {"LeftToeBase", "LeftFoot", 0, -0.025f, 0.070f, false},
     {"LeftToeBase_end", "LeftToeBase", 0, 0, 0.035f, true},
     {"RightUpLeg", "Hips", -0.0478f, -0.017f, 0, false},
@@ -53,11 +53,11 @@ int joint(const Skeleton& s, const char* name) { return *s.find(name); }
 // Arms hang a little away from the body; the head and legs rest.
 std::vector<Eigen::Quaternionf> relaxed_locals(const Skeleton& s) {
   std::vector<Eigen::Quaternionf> local(s.joint_count(), Eigen::Quaternionf::Identity());
-  local[joint(s, "LeftArm")] = Eigen::Quaternionf::FromTwoVectors(
-      Eigen::Vector3f::UnitX(), Eigen::Vector3f(0.2f, -1.0f, 0.06f).normalized());
+  local[joint(s, "LeftArm")] =
+      Eigen::Quaternionf::FromTwoVectors(Eigen::Vector3f::UnitX(), Eigen::Vector3f(0.2f, -1.0f, 0.06f).normalized());
   local[joint(s, "LeftForeArm")] = Eigen::Quaternionf(Eigen::AngleAxisf(0.25f, Eigen::Vector3f::UnitY()));
-  local[joint(s, "RightArm")] = Eigen::Quaternionf::FromTwoVectors(
-      -Eigen::Vector3f::UnitX(), Eigen::Vector3f(-0.2f, -1.0f, 0.06f).normalized());
+  local[joint(s, "RightArm")] =
+      Eigen::Quaternionf::FromTwoVectors(-Eigen::Vector3f::UnitX(), Eigen::Vector3f(-0.2f, -1.0f, 0.06f).normalized());
   local[joint(s, "RightForeArm")] = Eigen::Quaternionf(Eigen::AngleAxisf(-0.25f, Eigen::Vector3f::UnitY()));
   return local;
 }
@@ -88,8 +88,8 @@ WorldPose standing(const Skeleton& s, const Eigen::Vector3f& root_world) {
   return pose_from_locals(s, root_world, relaxed_locals(s));
 }
 
-PointingPose pointing_at(const Skeleton& s, float root_x, float yaw_rad,
-                         const Eigen::Vector2f& target_wall, float gap_m) {
+PointingPose pointing_at(const Skeleton& s, float root_x, float yaw_rad, const Eigen::Vector2f& target_wall,
+                         float gap_m) {
   std::vector<Eigen::Quaternionf> local = relaxed_locals(s);
   const Eigen::Quaternionf body = yaw(yaw_rad);
   local[0] = body;

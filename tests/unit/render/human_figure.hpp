@@ -35,8 +35,8 @@ struct PointingPose {
 // the wall), turned by yaw_rad about +y (0 faces the room), pointing with the right index
 // finger at target_wall (x, y on the wall); the fingertip stops `gap_m` in front of the wall.
 // The left arm hangs, the head turns back toward the room.
-PointingPose pointing_at(const Skeleton& skeleton, float root_x, float yaw_rad,
-                         const Eigen::Vector2f& target_wall, float gap_m = 0.015f);
+PointingPose pointing_at(const Skeleton& skeleton, float root_x, float yaw_rad, const Eigen::Vector2f& target_wall,
+                         float gap_m = 0.015f);
 
 // Standing still, arms hanging, at root_world, facing the room.
 WorldPose standing(const Skeleton& skeleton, const Eigen::Vector3f& root_world);

@@ -19,7 +19,7 @@ TEST(Mannequin, IsBuiltFromTheTestHumanWithinATriangleBudget) {
   auto mesh = build_mannequin(make_test_human());
   ASSERT_TRUE(mesh) << mesh.error().message;
   EXPECT_GT(mesh->triangle_count(), 1000);
-  EXPECT_LT(mesh->triangle_count(), 12000);  // llvmpipe draws it twice per frame
+  EXPECT_LT(mesh->triangle_count(), 12000);            // llvmpipe draws it twice per frame
   EXPECT_NEAR(mesh->standing_height_m, 1.70f, 0.04f);  // toe joint to crown
 }
 
@@ -51,8 +51,7 @@ TEST(Mannequin, FingertipGeometryEndsAtTheFingertipEndSite) {
   float farthest = 1e9f;
   for (const auto& v : mesh->vertices)
     if (v.joints[0] == owner)
-      farthest = std::min(farthest, Eigen::Vector3f(v.position_model[0], v.position_model[1],
-                                                    v.position_model[2]).x());
+      farthest = std::min(farthest, Eigen::Vector3f(v.position_model[0], v.position_model[1], v.position_model[2]).x());
   EXPECT_NEAR(farthest, tip_pos.x(), 1e-3f);  // the right arm points along -x in the T-pose
 }
 
@@ -69,15 +68,14 @@ TEST(Mannequin, EveryVertexIsWeightedToARealJoint) {
 TEST(Mannequin, AHandWithoutFingerJointsStillGetsAPointingFinger) {
   // Bandai-Namco style: Hand -> End Site, no finger joints.
   Skeleton s;
-  s.names = {"joint_Root", "Hips", "Spine", "Chest", "Neck", "Head", "Head_end", "Shoulder_R",
-             "UpperArm_R", "LowerArm_R", "Hand_R", "Hand_R_end", "UpperLeg_R", "LowerLeg_R",
-             "Foot_R", "Foot_R_end"};
+  s.names = {"joint_Root", "Hips",       "Spine",  "Chest",      "Neck",       "Head",       "Head_end", "Shoulder_R",
+             "UpperArm_R", "LowerArm_R", "Hand_R", "Hand_R_end", "UpperLeg_R", "LowerLeg_R", "Foot_R",   "Foot_R_end"};
   s.parents = {-1, 0, 1, 2, 3, 4, 5, 3, 7, 8, 9, 10, 1, 12, 13, 14};
-  s.rest_offsets = {{0, 0, 0},      {0, 0.93f, 0},   {0, 0.1f, 0},    {0, 0.15f, 0},
-                    {0, 0.25f, 0},  {0, 0.09f, 0},   {0, 0.18f, 0},   {-0.02f, 0.19f, 0},
-                    {-0.16f, 0, 0}, {-0.31f, 0, 0},  {-0.25f, 0, 0},  {-0.17f, 0, 0},
+  s.rest_offsets = {{0, 0, 0},           {0, 0.93f, 0},  {0, 0.1f, 0},   {0, 0.15f, 0},
+                    {0, 0.25f, 0},       {0, 0.09f, 0},  {0, 0.18f, 0},  {-0.02f, 0.19f, 0},
+                    {-0.16f, 0, 0},      {-0.31f, 0, 0}, {-0.25f, 0, 0}, {-0.17f, 0, 0},
                     {-0.08f, -0.03f, 0}, {0, -0.42f, 0}, {0, -0.42f, 0}, {0, -0.04f, 0.15f}};
-  s.is_end_site = {false, false, false, false, false, false, true, false,
+  s.is_end_site = {false, false, false, false, false, false, true,  false,
                    false, false, false, true,  false, false, false, true};
   auto mesh = build_mannequin(s);
   ASSERT_TRUE(mesh) << mesh.error().message;
@@ -110,8 +108,7 @@ TEST(BodyParts, NamesFromSeveralConventionsAreRecognised) {
   EXPECT_EQ(classify_bone(s, *s.find("RightForeArm"), *s.find("RightHand")), BodyPart::kForearm);
   EXPECT_EQ(classify_bone(s, *s.find("RightShoulder"), *s.find("RightArm")), BodyPart::kClavicle);
   EXPECT_EQ(classify_bone(s, *s.find("Hips"), *s.find("LeftUpLeg")), BodyPart::kPelvis);
-  EXPECT_EQ(classify_bone(s, *s.find("RightHandIndex1"), *s.find("RightHandIndex2")),
-            BodyPart::kFinger);
+  EXPECT_EQ(classify_bone(s, *s.find("RightHandIndex1"), *s.find("RightHandIndex2")), BodyPart::kFinger);
 }
 
 }  // namespace

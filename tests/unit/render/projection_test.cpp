@@ -14,8 +14,8 @@ ProjectorCalibration keystoned() {
   ProjectorCalibration c;
   c.width_px = 1920;
   c.height_px = 1080;
-  c.board_corners_px = {Eigen::Vector2d(700, 860), Eigen::Vector2d(1330, 840),
-                        Eigen::Vector2d(1300, 380), Eigen::Vector2d(720, 350)};
+  c.board_corners_px = {Eigen::Vector2d(700, 860), Eigen::Vector2d(1330, 840), Eigen::Vector2d(1300, 380),
+                        Eigen::Vector2d(720, 350)};
   return c;
 }
 
@@ -25,8 +25,7 @@ TEST(Homography, MapsEachBoardCornerOntoItsCalibratedPixel) {
   auto h = solve_board_homography(board, c);
   ASSERT_TRUE(h) << h.error().message;
   const auto wall = board.corners_wall_m();
-  for (int i = 0; i < 4; ++i)
-    EXPECT_LT((h->to_px(wall[i]) - c.board_corners_px[i]).norm(), 1e-6) << "corner " << i;
+  for (int i = 0; i < 4; ++i) EXPECT_LT((h->to_px(wall[i]) - c.board_corners_px[i]).norm(), 1e-6) << "corner " << i;
 }
 
 TEST(Homography, ToWallInvertsToPx) {

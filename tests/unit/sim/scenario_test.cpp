@@ -59,7 +59,8 @@ TEST(Scenario, GoodFileReadsEveryField) {
 }
 
 TEST(Scenario, NegativeTimeNamesFileLineAndKey) {
-  EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[press]]\nline = \"up\"\nat_s = -1\n"), "s.toml:5: press.at_s: must be >= 0");
+  EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[press]]\nline = \"up\"\nat_s = -1\n"),
+            "s.toml:5: press.at_s: must be >= 0");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[level]]\nat_s = -0.5\nline = \"presence\"\n"),
             "s.toml:4: level.at_s: must be >= 0");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\nduration_s = 0\n"), "s.toml:3: scenario.duration_s: must be > 0");
@@ -70,8 +71,10 @@ TEST(Scenario, NegativeTimeNamesFileLineAndKey) {
 }
 
 TEST(Scenario, UnsortedPathKeysAreRefused) {
-  EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[person]]\npath = [\n {at_s = 2, x = 0, z = 1},\n {at_s = 1, x = 0, z = 1}]\n"),
-            "s.toml:6: person.path.at_s: keys must be sorted: 1 is not after 2");
+  EXPECT_EQ(
+      error_of(
+          "[scenario]\nname = \"x\"\n[[person]]\npath = [\n {at_s = 2, x = 0, z = 1},\n {at_s = 1, x = 0, z = 1}]\n"),
+      "s.toml:6: person.path.at_s: keys must be sorted: 1 is not after 2");
 }
 
 TEST(Scenario, WrongTypesAreRefused) {
@@ -82,7 +85,8 @@ TEST(Scenario, WrongTypesAreRefused) {
             "s.toml:6: press.chatter: must be an integer");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[level]]\nat_s = 1\nline = \"up\"\nactive = 1\n"),
             "s.toml:6: level.active: must be true or false");
-  EXPECT_EQ(error_of("press = 4\n[scenario]\nname = \"x\"\n"), "s.toml:1: press: must be an array of tables ([[press]])");
+  EXPECT_EQ(error_of("press = 4\n[scenario]\nname = \"x\"\n"),
+            "s.toml:1: press: must be an array of tables ([[press]])");
   EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[person]]\npath = [1, 2]\n"),
             "s.toml:4: person.path: must be tables { at_s, x, z }");
 }

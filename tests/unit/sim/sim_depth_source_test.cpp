@@ -49,8 +49,9 @@ TEST(SimDepthSource, PersonIsNearerThanTheFloorBehindThem) {
   ASSERT_TRUE(*(*empty)->read_frame(1'000'000'000, 0, a));
   ASSERT_TRUE(*(*person)->read_frame(1'000'000'000, 0, b));
   int nearer = 0;
-  for (std::size_t i = 0; i < a.depth_mm.size(); ++i) nearer += b.depth_mm[i] != 0 && b.depth_mm[i] + 100 < a.depth_mm[i];
-  EXPECT_GT(nearer, 5000);   // a standing person at 1.5 m covers thousands of pixels
+  for (std::size_t i = 0; i < a.depth_mm.size(); ++i)
+    nearer += b.depth_mm[i] != 0 && b.depth_mm[i] + 100 < a.depth_mm[i];
+  EXPECT_GT(nearer, 5000);  // a standing person at 1.5 m covers thousands of pixels
   EXPECT_LT(nearer, 60000);
 }
 

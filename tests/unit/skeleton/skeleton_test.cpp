@@ -30,8 +30,8 @@ Quaternionf rot_z(float angle) { return Quaternionf(AngleAxisf(angle, Vector3f::
 Quaternionf rot_x(float angle) { return Quaternionf(AngleAxisf(angle, Vector3f::UnitX())); }
 
 void expect_near(const Vector3f& actual, const Vector3f& expected) {
-  EXPECT_NEAR((actual - expected).norm(), 0.0f, 1e-6f) << "actual " << actual.transpose()
-                                                       << " expected " << expected.transpose();
+  EXPECT_NEAR((actual - expected).norm(), 0.0f, 1e-6f)
+      << "actual " << actual.transpose() << " expected " << expected.transpose();
 }
 
 TEST(Skeleton, FindReturnsIndexOrNothing) {
@@ -118,8 +118,7 @@ TEST(LocalToModel, IdentityPoseStacksRestOffsets) {
 // bone to -x: root (0,0,0), a (0,1,0), b (-1,1,0).
 TEST(LocalToModel, NinetyDegreeTurnsAboutZ) {
   const Skeleton s = chain3();
-  const std::vector<Quaternionf> rotations = {rot_z(kHalfPi), rot_z(kHalfPi),
-                                              Quaternionf::Identity()};
+  const std::vector<Quaternionf> rotations = {rot_z(kHalfPi), rot_z(kHalfPi), Quaternionf::Identity()};
   std::vector<Vector3f> positions(3);
   std::vector<Quaternionf> model(3);
   local_to_model(s, PoseView{Vector3f::Zero(), rotations}, positions, model);
@@ -136,8 +135,7 @@ TEST(LocalToModel, NinetyDegreeTurnsAboutZ) {
 TEST(LocalToModel, NinetyDegreeTurnsAboutDifferentAxes) {
   Skeleton s = chain3();
   s.rest_offsets[2] = Vector3f(0, 1, 0);  // b sits 1 m along a's local y
-  const std::vector<Quaternionf> rotations = {rot_z(kHalfPi), rot_x(kHalfPi),
-                                              Quaternionf::Identity()};
+  const std::vector<Quaternionf> rotations = {rot_z(kHalfPi), rot_x(kHalfPi), Quaternionf::Identity()};
   std::vector<Vector3f> positions(3);
   std::vector<Quaternionf> model(3);
   local_to_model(s, PoseView{Vector3f(1, 0, 0), rotations}, positions, model);

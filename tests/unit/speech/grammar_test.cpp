@@ -103,7 +103,9 @@ TEST(Grammar, PhrasesComeLongestFirstWithTheirDestination) {
   EXPECT_EQ(g->phrases[0].words.size(), 2u);
   EXPECT_EQ(g->phrases.back().words.size(), 1u);
   for (const DestinationPhrase& p : g->phrases)
-    if (join_words(p.words) == "lunch") { EXPECT_EQ(p.destination, 1); }
+    if (join_words(p.words) == "lunch") {
+      EXPECT_EQ(p.destination, 1);
+    }
 }
 
 TEST(Grammar, WithoutGarbageTheTopRuleIsTheRequest) {
@@ -170,7 +172,9 @@ TEST(Grammar, PhraseNamingTwoDestinationsStaysWithTheFirst) {
   auto g = build_grammar(d, any_word(), {});
   ASSERT_TRUE(g);
   for (const DestinationPhrase& p : g->phrases)
-    if (join_words(p.words) == "hall") { EXPECT_EQ(p.destination, 0); }
+    if (join_words(p.words) == "hall") {
+      EXPECT_EQ(p.destination, 0);
+    }
   ASSERT_EQ(g->warnings.size(), 1u);
   EXPECT_NE(g->warnings[0].find("names another destination"), std::string::npos);
 }
@@ -215,8 +219,12 @@ TEST(Grammar, OneSyllableOneWordPhrasesGetAnAlternatePronunciation) {
   std::vector<DestinationSpeech> d = {{"gym", {"gym", "sports hall"}}, {"pond", {"the pond"}}};
   GrammarOptions o;
   o.garbage = GarbageKind::none;
-  auto lookup = dictionary({{"gym", "JH IH M"}, {"sports", "S P AO R T S"}, {"hall", "HH AO L"},
-                            {"the", "DH AH"}, {"pond", "P AA N D"}, {"pond(2)", "P AO N D"}});
+  auto lookup = dictionary({{"gym", "JH IH M"},
+                            {"sports", "S P AO R T S"},
+                            {"hall", "HH AO L"},
+                            {"the", "DH AH"},
+                            {"pond", "P AA N D"},
+                            {"pond(2)", "P AO N D"}});
   auto g = build_grammar(d, lookup, o);
   ASSERT_TRUE(g);
   ASSERT_EQ(g->added_words.size(), 1u);  // "the pond", "sports hall": one-syllable words of longer phrases

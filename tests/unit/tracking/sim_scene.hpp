@@ -37,8 +37,8 @@ struct Frame {
 };
 
 // Renders the scene at 30 fps from 0 to until_s and hands every estimate to `check`.
-inline void run_scene(const hal::sim::Scenario& scenario, double until_s, const std::function<void(const Frame&)>& check,
-                      const TrackerSettings& settings = {}) {
+inline void run_scene(const hal::sim::Scenario& scenario, double until_s,
+                      const std::function<void(const Frame&)>& check, const TrackerSettings& settings = {}) {
   const DepthIntrinsics intrinsics;
   auto source = hal::sim::SimDepthSource::create(scenario, intrinsics, board_sensor_pose());
   ASSERT_TRUE(source) << source.error().message;

@@ -35,8 +35,9 @@ TEST(TrackerAccuracy, WalkIsTrackedWithin5cmOfTheScenario) {
     ++n;
     EXPECT_LT(error_m, 0.05) << "t = " << f.t_s << " truth " << truth.transpose() << " tracked " << tracked.transpose();
   });
-  std::printf("walk: %d frames, position error mean %.1f cm, max %.1f cm (raw max %.1f cm, raw bias %.1f, %.1f cm)\n", n,
-              100 * sum_error_m / n, 100 * max_error_m, 100 * max_raw_m, 100 * raw_bias.x() / n, 100 * raw_bias.y() / n);
+  std::printf("walk: %d frames, position error mean %.1f cm, max %.1f cm (raw max %.1f cm, raw bias %.1f, %.1f cm)\n",
+              n, 100 * sum_error_m / n, 100 * max_error_m, 100 * max_raw_m, 100 * raw_bias.x() / n,
+              100 * raw_bias.y() / n);
   EXPECT_GT(n, 150);
 }
 

@@ -146,7 +146,8 @@ TEST_F(BundleReaderTest, InspectReadsTheManifestWithoutAKey) {
 
 TEST_F(BundleReaderTest, KeyFilesRoundTripAndTheSecretIsPrivate) {
   ASSERT_TRUE(write_key_pair((dir_ / "keys").string(), keys_));
-  EXPECT_EQ(fs::status(dir_ / "keys/bundle.key").permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_EQ(fs::status(dir_ / "keys/bundle.key").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write);
   auto pub = read_public_key((dir_ / "keys/bundle.pub").string());
   auto sec = read_secret_key((dir_ / "keys/bundle.key").string());
   ASSERT_TRUE(pub && sec);

@@ -16,7 +16,8 @@ SlotState sample() {
   s.trial = true;
   s.boot_attempts = 2;
   s.highest_version = 9;
-  s.last = {"2026-12-21T13:40:00Z", "http:http://x/c.bundle", Outcome::installed, 9, "installed into slot b\nsecond line"};
+  s.last = {"2026-12-21T13:40:00Z", "http:http://x/c.bundle", Outcome::installed, 9,
+            "installed into slot b\nsecond line"};
   return s;
 }
 

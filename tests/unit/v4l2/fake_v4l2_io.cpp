@@ -85,7 +85,9 @@ int FakeV4l2Io::format_ioctl(unsigned long request, void* arg) {
   if (std::find(device_.formats.begin(), device_.formats.end(), f->fmt.pix.pixelformat) == device_.formats.end())
     f->fmt.pix.pixelformat = device_.formats.front();
   auto nearest = std::min_element(device_.sizes.begin(), device_.sizes.end(), [f](const auto& a, const auto& b) {
-    auto d = [f](const auto& s) { return std::abs(int(s.first) - int(f->fmt.pix.width)) + std::abs(int(s.second) - int(f->fmt.pix.height)); };
+    auto d = [f](const auto& s) {
+      return std::abs(int(s.first) - int(f->fmt.pix.width)) + std::abs(int(s.second) - int(f->fmt.pix.height));
+    };
     return d(a) < d(b);
   });
   f->fmt.pix.width = nearest->first;

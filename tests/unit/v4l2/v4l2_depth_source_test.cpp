@@ -125,10 +125,13 @@ TEST_F(V4l2Source, NodesThatCannotStreamAreRefused) {
 }
 
 TEST_F(V4l2Source, EveryFailingSetupCallIsNamedAndLeavesNothingOpen) {
-  const std::vector<std::pair<unsigned long, std::string>> calls = {
-      {VIDIOC_QUERYCAP, "not a V4L2 device"}, {VIDIOC_S_FMT, "S_FMT refused"}, {VIDIOC_S_PARM, "S_PARM"},
-      {VIDIOC_REQBUFS, "REQBUFS"}, {VIDIOC_QUERYBUF, "QUERYBUF 0"}, {VIDIOC_QBUF, "QBUF 0"},
-      {VIDIOC_STREAMON, "STREAMON"}};
+  const std::vector<std::pair<unsigned long, std::string>> calls = {{VIDIOC_QUERYCAP, "not a V4L2 device"},
+                                                                    {VIDIOC_S_FMT, "S_FMT refused"},
+                                                                    {VIDIOC_S_PARM, "S_PARM"},
+                                                                    {VIDIOC_REQBUFS, "REQBUFS"},
+                                                                    {VIDIOC_QUERYBUF, "QUERYBUF 0"},
+                                                                    {VIDIOC_QBUF, "QBUF 0"},
+                                                                    {VIDIOC_STREAMON, "STREAMON"}};
   for (const auto& [request, words] : calls) {
     io_.fail_next(request, EIO);
     const std::string e = open_error();
@@ -237,7 +240,8 @@ TEST_F(V4l2Source, AnUnpluggedCameraIsReportedOnceAndReopenedWhenBack) {
   io_.unplug();
   auto lost = s->read_frame(100 * kMs, 140 * kMs, image_);
   ASSERT_FALSE(lost.ok());
-  EXPECT_NE(lost.error().message.find("depth.device: /dev/video2 (uvcvideo"), std::string::npos) << lost.error().message;
+  EXPECT_NE(lost.error().message.find("depth.device: /dev/video2 (uvcvideo"), std::string::npos)
+      << lost.error().message;
   EXPECT_NE(lost.error().message.find("lost"), std::string::npos) << lost.error().message;
   EXPECT_EQ(s->stats().losses, 1u);
   EXPECT_FALSE(s->stats().streaming);

@@ -143,9 +143,7 @@ TEST(VoiceSynth, ThreadsWithDifferentSettingsGetWhatTheyAskedFor) {
   ASSERT_TRUE(slow_alone && fast_alone);
   std::vector<std::future<Result<Utterance>>> runs;
   for (int i = 0; i < 6; ++i)
-    runs.push_back(std::async(std::launch::async, [&, i] {
-      return (i % 2 ? *fast : *slow).synthesise(kSentence);
-    }));
+    runs.push_back(std::async(std::launch::async, [&, i] { return (i % 2 ? *fast : *slow).synthesise(kSentence); }));
   for (int i = 0; i < 6; ++i) {
     auto u = runs[i].get();
     ASSERT_TRUE(u) << u.error().message;
