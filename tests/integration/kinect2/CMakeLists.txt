@@ -31,7 +31,7 @@ set_tests_properties(kinect2_probe_replay_test PROPERTIES LABELS integration)
 
 # The appliance's main visit with its depth from the emulated Kinect (real time, ~40 s).
 kiosk_add_test(kinect2_appliance_test
-  SOURCES kinect2_appliance_test.cpp kinect2_preload.cpp
+  SOURCES kinect2_appliance_test.cpp kinect2_preload.cpp $<TARGET_OBJECTS:kiosk_alloc_counter>
   LIBS kiosk_firmware kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim
   LABELS slow)
 if(TARGET kinect2_appliance_test)

@@ -92,10 +92,15 @@ struct Standing {
   Eigen::Vector3f eyes, face;
 };
 
+// A point 2 m from the eyes, `yaw_rad` to the side of where the captured face points.
+Eigen::Vector3f beside_the_face(const Standing& s, float yaw_rad) {
+  return s.eyes + 2.0f * (Eigen::AngleAxisf(yaw_rad, Eigen::Vector3f::UnitY()) * s.face);
+}
+
 TEST(Gaze, TurnsTheFaceTowardTheVisitor) {
   const Standing s;
-  // A visitor off to one side of where the face points, at eye height, in the room.
-  const Eigen::Vector3f visitor(s.eyes.x() + 1.2f, 1.6f, s.eyes.z() + 1.5f);
+  // A visitor 40 degrees to one side of where the face points: within the neck's range.
+  const Eigen::Vector3f visitor = beside_the_face(s, 0.7f);
   const float before = angle_between(s.face, visitor - s.eyes);
   const Looked after = look(s.frame, visitor, 60);
   EXPECT_LT(after.off_target_rad, 0.5f * before) << "before " << before << " rad";
@@ -115,7 +120,8 @@ TEST(Gaze, StaysWithinTheNecksRangeOfTheCapturedHead) {
 TEST(Gaze, TurnsNoFasterThanItsSpeedLimit) {
   const Standing s;
   const GazeSettings settings;
-  const Looked l = look(s.frame, Eigen::Vector3f(s.eyes.x() - 2.0f, 1.0f, s.eyes.z() + 0.5f), 30);
+  // A turn of 50 degrees the other way: more than one tick's worth at the speed limit.
+  const Looked l = look(s.frame, beside_the_face(s, -0.87f), 30);
   EXPECT_LE(l.max_step_rad, settings.max_speed_rad_s * kDt + 0.01f);
 }
 

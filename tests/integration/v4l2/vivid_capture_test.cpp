@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 
@@ -64,7 +65,11 @@ CaptureResult capture(V4l2DepthSource& source, int want, tracking::Tracker& trac
       EXPECT_GT(image.sequence, r.last_sequence) << "frames in order";
       EXPECT_GT(image.timestamp_ns, last_timestamp) << "monotonic buffer timestamps";
     }
-    EXPECT_LE(image.timestamp_ns, monotonic_ns()) << "CLOCK_MONOTONIC, not realtime";
+    // On CLOCK_MONOTONIC, not realtime (which would be decades away). Not "before now": vivid
+    // stamps a buffer with its frame's nominal time, seen ~32 ms ahead of now, and under TCG a
+    // buffer waits up to ~0.5 s before it is dequeued; 5 s tells the clocks apart either way.
+    const std::int64_t after = monotonic_ns();
+    EXPECT_LT(std::abs(image.timestamp_ns - after), 5'000'000'000) << "CLOCK_MONOTONIC, not realtime";
     r.last_sequence = image.sequence;
     last_timestamp = image.timestamp_ns;
     (void)tracker.update(image.view());

@@ -127,9 +127,9 @@ TEST(Scenario, WavPathIsRelativeToTheScenarioFile) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Scenario, TomlSyntaxErrorNamesTheLine) {
+TEST(Scenario, TomlSyntaxErrorNamesTheLineAndColumn) {
   const std::string e = error_of("[scenario]\nname = \"x\"\nduration_s = = 3\n");
-  EXPECT_EQ(e.rfind("s.toml:3: ", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("s.toml:3:14: ", 0), 0u) << e;  // file:line:column, as every config reader says it
 }
 
 TEST(Scenario, PersonIsInTheRoomOnlyBetweenFirstAndLastKey) {
