@@ -10,7 +10,6 @@
 #include "hal/clock/monotonic_clock.hpp"
 #include "hal/clock/sim_clock.hpp"
 #include "hal/display_offscreen/offscreen_display.hpp"
-#include "hal/sim/sim_output_lines.hpp"
 #include "hal/systemd_notify/systemd_notifier.hpp"
 
 namespace kiosk::firmware {
@@ -30,16 +29,6 @@ Status open_display(Board& board) {
   return {};
 }
 
-namespace {
-
-std::vector<std::string> output_names(const BoardConfig& c) {
-  std::vector<std::string> names;
-  for (const OutputLineConfig& o : c.outputs) names.push_back(o.name);
-  return names;
-}
-
-}  // namespace
-
 Status open_devices(Board& board, const BoardOptions& options) {
   const BoardConfig& c = board.config;
   if (board_uses_sim(c))
@@ -48,7 +37,7 @@ Status open_devices(Board& board, const BoardOptions& options) {
     if (Status s = open_gpio_inputs(board, board.clock->now_ns()); !s) return s;
   if (c.output_backend == "gpio")
     if (Status s = open_gpio_outputs(board); !s) return s;
-  if (c.output_backend == "sim") board.outputs = std::make_unique<hal::sim::SimOutputLines>(output_names(c));
+  if (c.output_backend == "sim") open_sim_outputs(board);
   if (c.depth_backend == "v4l2")
     if (Status s = open_v4l2_depth(board); !s) return s;
   if (c.depth_backend == "kinect2")

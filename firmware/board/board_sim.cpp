@@ -9,6 +9,7 @@
 #include "hal/sim/sim_audio.hpp"
 #include "hal/sim/sim_depth_source.hpp"
 #include "hal/sim/sim_input_lines.hpp"
+#include "hal/sim/sim_output_lines.hpp"
 
 namespace kiosk::firmware {
 namespace {
@@ -57,7 +58,17 @@ std::vector<std::string> line_names(const BoardConfig& config) {
   return names;
 }
 
+std::vector<std::string> output_names(const BoardConfig& config) {
+  std::vector<std::string> names;
+  for (const OutputLineConfig& o : config.outputs) names.push_back(o.name);
+  return names;
+}
+
 }  // namespace
+
+void open_sim_outputs(Board& board) {
+  board.outputs = std::make_unique<hal::sim::SimOutputLines>(output_names(board.config));
+}
 
 bool board_uses_sim(const BoardConfig& b) {
   return b.input_backend == "sim" || b.depth_backend == "sim" || b.audio_capture_backend == "sim" ||

@@ -10,5 +10,7 @@ namespace kiosk::firmware {
 bool board_uses_sim(const BoardConfig& config);
 // Opens every interface the config serves with "sim" from `scenario`, and the sim's checks.
 Status open_sim_devices(Board& board, const std::filesystem::path& scenario);
+// The lamps, recorded for the report (an [output] backend of "sim"; no scenario needed).
+void open_sim_outputs(Board& board);
 
 }  // namespace kiosk::firmware
