@@ -1,5 +1,6 @@
 // Replaces the global operator new/delete (every form) with malloc-backed ones that count the
-// allocations of threads marked as counting. Linked into the appliance and its tests only.
+// allocations that alloc_counter.hpp says are counted. Linked into the appliance and the tests
+// that count allocations.
 #include "firmware/loop/alloc_counter.hpp"
 
 #include <atomic>
@@ -11,7 +12,14 @@ namespace kiosk::firmware::alloc_counter {
 namespace {
 
 std::atomic<std::uint64_t> g_count{0};
+std::atomic<bool> g_all_threads{false};
 thread_local bool t_counting = false;
+thread_local bool t_excluded = false;
+
+bool counts_this_allocation() {
+  if (t_excluded) return false;
+  return t_counting || g_all_threads.load(std::memory_order_relaxed);
+}
 
 }  // namespace
 
@@ -22,7 +30,7 @@ thread_local bool t_counting = false;
 namespace {
 
 void* allocate(std::size_t size, std::size_t alignment) {
-  if (t_counting) {
+  if (counts_this_allocation()) {
     g_count.fetch_add(1, std::memory_order_relaxed);
     counted_allocation();
   }
@@ -36,6 +44,8 @@ void* allocate(std::size_t size, std::size_t alignment) {
 }  // namespace
 
 void set_counting(bool on) { t_counting = on; }
+void count_all_threads(bool on) { g_all_threads.store(on, std::memory_order_relaxed); }
+void exclude_this_thread() { t_excluded = true; }
 std::uint64_t count() { return g_count.load(std::memory_order_relaxed); }
 bool installed() { return true; }
 

@@ -41,10 +41,11 @@ SystemdNotifier::~SystemdNotifier() {
 void SystemdNotifier::send(std::string_view prefix, std::string_view text) {
   if (fd_ < 0) return;
   char buffer[512];
+  // An empty string_view's data() may be null, and memcpy from null is undefined even for 0 bytes.
   std::size_t n = std::min(prefix.size(), sizeof buffer);
-  std::memcpy(buffer, prefix.data(), n);
+  if (n > 0) std::memcpy(buffer, prefix.data(), n);
   std::size_t m = std::min(text.size(), sizeof buffer - n);
-  std::memcpy(buffer + n, text.data(), m);
+  if (m > 0) std::memcpy(buffer + n, text.data(), m);
   sendto(fd_, buffer, n + m, MSG_NOSIGNAL | MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&address_), address_size_);
 }
 

@@ -18,24 +18,9 @@
 #include <new>
 
 #include "fake_kms_io.hpp"
+#include "firmware/loop/alloc_counter.hpp"
 #include "hal/display_kms/kms_presenter.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// GCC sees the replaced new (malloc) and delete (free) in one file and warns of a mismatch.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace kiosk::hal::kms {
 namespace {
@@ -87,7 +72,9 @@ OutputChoice bochs_output() { return *pick_output(bochs_like_device(), "", {}); 
 
 void run_frames(benchmark::State& state, KmsIo& io, KmsPresenter& presenter) {
   for (int i = 0; i < 10; ++i) (void)presenter.present();  // modeset + warm-up
-  const long before = g_allocations.load();
+  namespace counter = firmware::alloc_counter;
+  const auto before = counter::count();
+  counter::count_all_threads(true);
   std::int64_t frames = 0;
   for (auto _ : state) {
     Status s = presenter.present();
@@ -97,8 +84,10 @@ void run_frames(benchmark::State& state, KmsIo& io, KmsPresenter& presenter) {
     }
     ++frames;
   }
+  counter::count_all_threads(false);
   (void)io;
-  state.counters["allocs_per_frame"] = frames > 0 ? static_cast<double>(g_allocations.load() - before) / frames : 0;
+  const auto allocations = static_cast<double>(counter::count() - before);
+  state.counters["allocs_per_frame"] = frames > 0 ? allocations / static_cast<double>(frames) : 0;
   state.counters["flips_missed"] = static_cast<double>(presenter.stats().flips_missed);
   state.counters["dropped_outage"] = static_cast<double>(presenter.stats().frames_dropped_outage);
 }

@@ -2,35 +2,19 @@
 // bad input, the behaviour states (play_state), and no heap allocation while it plays.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <string>
 #include <string_view>
 
 #include "default_content.hpp"
+#include "firmware/loop/alloc_counter.hpp"
 #include "planner_fixtures.hpp"
 #include "planner/guide_player.hpp"
 
-// Counts every heap allocation of the process while `counting` is set. (GCC cannot see that the
-// replaced new and delete below are a matching pair.)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace kiosk::planner {
 namespace {
 
+namespace alloc_counter = firmware::alloc_counter;
 using testing::default_content;
 using testing::route_to;
 using testing_support::kVisitor;
@@ -91,15 +75,15 @@ TEST(GuidePlayer, NoHeapAllocationOverAThousandTicks) {
     player->plan_ahead();
     player->tick(kVisitor);
   }
-  allocations = 0;
-  counting = true;
+  const auto before = alloc_counter::count();
+  alloc_counter::count_all_threads(true);  // every heap allocation of the process
   for (int i = 0; i < 1000; ++i) {
     if (!player->explaining()) (void)player->start_route(i % 2 ? legs_a : legs_b, kVisitor);
     player->plan_ahead();
     player->tick(kVisitor);
   }
-  counting = false;
-  EXPECT_EQ(allocations.load(), 0);
+  alloc_counter::count_all_threads(false);
+  EXPECT_EQ(alloc_counter::count() - before, 0u);
 }
 
 // Ticks until the state playing is `name`; how many ticks that took (or `limit`).
@@ -196,8 +180,8 @@ TEST(GuidePlayerStates, NoHeapAllocationWhileStatesChange) {
     player->plan_ahead();
     player->tick(kVisitor);
   }
-  allocations = 0;
-  counting = true;
+  const auto before = alloc_counter::count();
+  alloc_counter::count_all_threads(true);  // every heap allocation of the process
   for (int i = 0; i < 1500; ++i) {
     if (i % 150 == 0) (void)player->play_state(states[(i / 150) % 4]);
     if (i % 500 == 250 && !player->explaining()) (void)player->start_route(legs, kVisitor);
@@ -205,8 +189,8 @@ TEST(GuidePlayerStates, NoHeapAllocationWhileStatesChange) {
     player->tick(kVisitor);
     (void)player->current_state();
   }
-  counting = false;
-  EXPECT_EQ(allocations.load(), 0);
+  alloc_counter::count_all_threads(false);
+  EXPECT_EQ(alloc_counter::count() - before, 0u);
 }
 
 }  // namespace

@@ -1,27 +1,9 @@
-// Tracker::update allocates nothing: counted through a replaced global operator new.
+// Tracker::update allocates nothing: counted by the project's counting operator new
+// (firmware/loop/alloc_counter) on the test thread.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "firmware/loop/alloc_counter.hpp"
 #include "sim_scene.hpp"
-
-// The replaced operator new/delete pair malloc and free on purpose; GCC cannot see that.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace kiosk::tracking {
 namespace {
@@ -35,16 +17,14 @@ TEST(TrackerAllocation, UpdateAllocatesNothingOverAWalk) {
   ASSERT_TRUE(tracker);
   DepthImage image;
   image.allocate(DepthIntrinsics{});
-  long allocations = 0;
+  const auto before = firmware::alloc_counter::count();
   int seen_frames = 0;
   for (int k = 0; k < 150; ++k) {
     ASSERT_TRUE((*source)->read_frame(k * 33'333'333LL, 0, image));
-    g_counting = true;
+    firmware::alloc_counter::CountedScope counted;
     seen_frames += tracker->update(image.view()).seen ? 1 : 0;
-    g_counting = false;
-    allocations += g_allocations.exchange(0);
   }
-  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(firmware::alloc_counter::count() - before, 0u);
   EXPECT_GT(seen_frames, 50);
 }
 

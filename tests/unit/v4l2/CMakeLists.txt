@@ -8,4 +8,4 @@ target_include_directories(kiosk_test_fake_v4l2 PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(kiosk_test_fake_v4l2 PUBLIC kiosk_hal_v4l2 PRIVATE kiosk_options)
 
 kiosk_add_test(v4l2_test SOURCES depth_convert_test.cpp v4l2_depth_source_test.cpp v4l2_no_allocation_test.cpp
-  LIBS kiosk_hal_v4l2 kiosk_test_fake_v4l2)
+  LIBS kiosk_hal_v4l2 kiosk_test_fake_v4l2 kiosk_alloc_counter)

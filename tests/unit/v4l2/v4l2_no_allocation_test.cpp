@@ -1,24 +1,10 @@
-// Streaming allocates nothing per frame: a counting operator new around read_frame().
+// Streaming allocates nothing per frame: the project's counting operator new
+// (firmware/loop/alloc_counter) around read_frame().
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "fake_v4l2_io.hpp"
+#include "firmware/loop/alloc_counter.hpp"
 #include "hal/v4l2/v4l2_depth_source.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace kiosk::hal::v4l2 {
 namespace {
@@ -34,14 +20,17 @@ TEST(V4l2NoAllocation, ReadFrameAllocatesNothingPerFrame) {
   tracking::DepthImage image;
   image.allocate((*s)->intrinsics());
   const std::vector<std::uint16_t> counts(640 * 480, 1234);
-  const long before = g_allocations.load();
+  namespace counter = firmware::alloc_counter;
+  const auto before = counter::count();
+  counter::count_all_threads(true);
   int frames = 0;
   for (int f = 0; f < 100; ++f) {
     io.deliver(counts, f);
     auto got = (*s)->read_frame(f, f + 1, image);
     frames += got.ok() && *got;
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  counter::count_all_threads(false);
+  EXPECT_EQ(counter::count() - before, 0u);
   EXPECT_EQ(frames, 100);
   EXPECT_EQ(image.depth_mm[0], 123);
 }
