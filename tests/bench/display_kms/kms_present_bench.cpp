@@ -21,7 +21,6 @@
 #include "firmware/loop/alloc_counter.hpp"
 #include "hal/display_kms/kms_presenter.hpp"
 
-
 namespace kiosk::hal::kms {
 namespace {
 

@@ -1,6 +1,7 @@
 // GpioInputLines::poll() allocates nothing per edge or per call: the project's counting operator
-// new (firmware/loop/alloc_counter), on the test thread only, around polls that read edges (libgpiod and umockdev allocate with malloc, outside the count; poll()
-// itself calls neither at steady state). It found std::stable_sort taking a heap buffer per poll.
+// new (firmware/loop/alloc_counter), on the test thread only, around polls that read edges
+// (libgpiod and umockdev allocate with malloc, outside the count; poll() itself calls neither at
+// steady state). It found std::stable_sort taking a heap buffer per poll.
 #include <gtest/gtest.h>
 
 #include <array>

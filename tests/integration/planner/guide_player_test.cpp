@@ -10,7 +10,6 @@
 #include "planner_fixtures.hpp"
 #include "planner/guide_player.hpp"
 
-
 namespace kiosk::planner {
 namespace {
 
