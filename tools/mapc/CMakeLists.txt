@@ -7,7 +7,7 @@ find_package(BZip2 REQUIRED)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png)
 
-add_library(kiosk_mapsrc toml_source.cpp osm_source.cpp compile.cpp poster.cpp report_json.cpp
+add_library(kiosk_mapsrc toml_source.cpp osm_source.cpp off_network.cpp compile.cpp poster.cpp report_json.cpp
             load_source.cpp)
 target_include_directories(kiosk_mapsrc PUBLIC ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(kiosk_mapsrc

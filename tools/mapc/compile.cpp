@@ -273,6 +273,50 @@ Result<MapToBoard> fit_to_board(const MapSource& s) {
   return t;
 }
 
+namespace {
+
+// Which destinations a visitor can be guided to: their node is reachable from "you are here"
+// and they lie within options.max_off_network_m of a walkable way.
+std::vector<bool> reachable_destinations(const MapSource& s, const std::vector<SourceEdge>& edges,
+                                         const CompileOptions& options, CompileReport& report) {
+  const auto reach = reachable_from(s.here, s.nodes.size(), edges);
+  std::vector<bool> keep(s.destinations.size(), true);
+  for (std::size_t i = 0; i < s.destinations.size(); ++i) {
+    const auto& d = s.destinations[i];
+    keep[i] = reach[d.node] && !(d.off_network_m > options.max_off_network_m);
+    report.destinations.push_back({d.id, d.name_en, d.name_ja, keep[i]});
+    if (!keep[i]) report.unreachable.push_back(d.id);
+  }
+  return keep;
+}
+
+std::string metres(double m) {
+  if (!std::isfinite(m)) return "more than 500 m";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f m", m);
+  return text;
+}
+
+Error unreachable_error(const MapSource& s, const CompileOptions& options, const std::vector<bool>& keep) {
+  std::string cut_off, far;
+  for (std::size_t i = 0; i < s.destinations.size(); ++i) {
+    if (keep[i]) continue;
+    const auto& d = s.destinations[i];
+    if (d.off_network_m > options.max_off_network_m)
+      far += (far.empty() ? "" : ", ") + d.id + " (" + metres(d.off_network_m) + ")";
+    else cut_off += (cut_off.empty() ? "" : ", ") + d.id;
+  }
+  std::string what;
+  if (!cut_off.empty())
+    what = "destinations not reachable from \"you are here\" (node '" + s.nodes[s.here].id + "'): " + cut_off;
+  if (!far.empty())
+    what += (what.empty() ? "" : "; ") + std::string("destinations farther than ") + metres(options.max_off_network_m) +
+            " from any walkable way of the network: " + far;
+  return Error{s.name + ": " + what + " (--drop-unreachable leaves them out)"};
+}
+
+}  // namespace
+
 Result<CompiledMap> compile_map(const MapSource& s, const CompileOptions& options) {
   if (auto st = check_source(s); !st) return st.error();
   auto edges = unique_edges(s);
@@ -282,20 +326,8 @@ Result<CompiledMap> compile_map(const MapSource& s, const CompileOptions& option
 
   CompiledMap out;
   out.placement = *place;
-  const auto reach = reachable_from(s.here, s.nodes.size(), *edges);
-  std::vector<bool> keep(s.destinations.size(), true);
-  for (std::size_t i = 0; i < s.destinations.size(); ++i) {
-    const auto& d = s.destinations[i];
-    keep[i] = reach[d.node];
-    out.report.destinations.push_back({d.id, d.name_en, d.name_ja, keep[i]});
-    if (!keep[i]) out.report.unreachable.push_back(d.id);
-  }
-  if (!out.report.unreachable.empty() && !options.drop_unreachable) {
-    std::string list;
-    for (const auto& id : out.report.unreachable) list += (list.empty() ? "" : ", ") + id;
-    return make_error(s.name + ": destinations not reachable from \"you are here\" (node '" + s.nodes[s.here].id +
-                      "'): " + list + " (--drop-unreachable leaves them out)");
-  }
+  auto keep = reachable_destinations(s, *edges, options, out.report);
+  if (!out.report.unreachable.empty() && !options.drop_unreachable) return unreachable_error(s, options, keep);
 
   Sections sec;
   build_graph(s, *place, *edges, sec);

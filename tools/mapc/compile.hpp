@@ -16,6 +16,9 @@ namespace kiosk::mapsrc {
 
 struct CompileOptions {
   bool drop_unreachable = false;  // leave unreachable destinations out instead of failing
+  // A destination farther than this from every walkable way of the network is unreachable
+  // (OSM imports: snapped places; mapc --max-off-network).
+  double max_off_network_m = 30.0;
   std::uint64_t content_version = 1;
 };
 

@@ -18,7 +18,7 @@ using namespace kiosk::mapsrc;
 
 constexpr const char* kUsage =
     "usage: mapc SOURCE -o map.blob [--poster poster.png|poster.pdf] [--dpi N] [--report r.json]\n"
-    "            [--drop-unreachable] [--content-version N]\n"
+    "            [--drop-unreachable] [--max-off-network M] [--content-version N]\n"
     "  OpenStreetMap input only: [--board WxH] [--lower-edge M] [--rotation DEG] [--margin M]\n"
     "            [--steps-weight W] [--road-weight W] [--here LAT,LON]\n"
     "SOURCE: map.toml (schema: data/maps/README.md) or .osm / .osm.bz2 / .osm.gz / .pbf\n";
@@ -56,6 +56,8 @@ Result<Args> parse_args(int argc, char** argv) {
     else if (arg == "--report") ok = (v = value()) && (a.report = v, true);
     else if (arg == "--dpi") ok = (v = value()) && parse_number(v, a.dpi);
     else if (arg == "--drop-unreachable") a.compile.drop_unreachable = true;
+    else if (arg == "--max-off-network")
+      ok = (v = value()) && parse_number(v, a.compile.max_off_network_m) && a.compile.max_off_network_m >= 0;
     else if (arg == "--content-version")
       ok = (v = value()) && parse_number(v, x) && (a.compile.content_version = std::uint64_t(x), x >= 0);
     else if (arg == "--board") ok = (v = value()) && parse_pair(v, 'x', a.osm.board.width_m, a.osm.board.height_m);

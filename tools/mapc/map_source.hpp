@@ -39,6 +39,9 @@ struct SourceDestination {
   std::uint32_t node = map::kNone;  // where routes end
   std::optional<Vec2d> marker;      // default: centre of the outline, else the node
   std::vector<Vec2d> outline;       // the building, drawn on the poster (may be empty)
+  // How far the place lies from the nearest walkable way it is routed on (set by the OSM
+  // importer, which snaps places to the network; 0 where the source names the node itself).
+  double off_network_m = 0.0;
 };
 
 // A building without a destination of its own (drawn, not routed to).

@@ -14,6 +14,7 @@
 #include <osmium/visitor.hpp>
 
 #include "mapc/compile.hpp"
+#include "mapc/off_network.hpp"
 
 namespace kiosk::mapsrc {
 namespace {
@@ -172,7 +173,11 @@ void build_network(const Collector& c, const osmium::Box& box, const Projection&
   s.weights[std::uint32_t(map::PathKind::road)] = o.road_weight;
 }
 
+// Places farther than this from the kept network get "more than" in mapc's refusal.
+constexpr double kOffNetworkSearchM = 500.0;
+
 void add_destinations(const Collector& c, const osmium::Box& box, const Projection& proj, MapSource& s) {
+  const NetworkIndex network(s, 25.0);
   std::unordered_map<std::string, int> used;
   for (const auto& f : c.features) {
     std::vector<Vec2d> outline;
@@ -197,6 +202,7 @@ void add_destinations(const Collector& c, const osmium::Box& box, const Projecti
     }
     d.node = 0;  // marker_of() needs a node only when there is neither outline nor marker
     d.node = nearest_node(s, marker_of(s, d));
+    d.off_network_m = network.distance_m(s, d, kOffNetworkSearchM);
     s.destinations.push_back(std::move(d));
   }
 }

@@ -1,7 +1,8 @@
 // Importing an OpenStreetMap extract (.osm, .osm.bz2, .osm.pbf) with libosmium into a
 // MapSource: walkable ways become the path network (clipped to the extract's <bounds>, kept
 // to the largest connected part), named buildings and amenities (also shops, tourism, leisure,
-// offices, stations) become destinations snapped to the nearest walkable node, and "you are
+// offices, stations) become destinations snapped to the nearest walkable node (with their distance
+// from the nearest walkable way, which mapc checks: off_network.hpp), and "you are
 // here" is the walkable node nearest the centre unless --here gives a position. The ODbL
 // attribution travels into the blob and onto the poster.
 #pragma once

@@ -45,7 +45,9 @@ void BM_CompileWestOakland(benchmark::State& state) {
   for (auto _ : state) {
     auto src = mapsrc::read_osm(kWestOakland);
     if (!src) return state.SkipWithError(src.error().message.c_str());
-    auto compiled = mapsrc::compile_map(*src);
+    mapsrc::CompileOptions options;
+    options.drop_unreachable = true;  // two cafés the extract cuts off its streets
+    auto compiled = mapsrc::compile_map(*src, options);
     if (!compiled) return state.SkipWithError(compiled.error().message.c_str());
     benchmark::DoNotOptimize(compiled->blob.data());
   }
