@@ -23,6 +23,7 @@ constexpr double kStepMovedM = 0.05;  // a foot that moved this far between two 
 struct Metrics {
   std::map<std::string, long> frames_by_state;
   double foot_slide_max_m = 0;
+  std::string foot_slide_worst_at;  // "take:frame" of the largest slide
   long stances = 0;
   double contact_max_m = 0, contact_sum_m = 0;
   long contact_frames = 0;
@@ -76,7 +77,7 @@ Status joint_limits(const dataset::Dataset& d, const std::string& take, JointLim
   return {};
 }
 
-void foot_slide(const WorldTake& w, int joint, Metrics& m) {
+void foot_slide(const WorldTake& w, const std::string& take, int joint, Metrics& m) {
   float lowest = 1e9f;
   for (int f = 0; f < w.frames; ++f) lowest = std::min(lowest, w.at(f, joint).y());
   const int min_frames = std::max(2, static_cast<int>(std::ceil(kMinStanceS * w.fps)));
@@ -87,7 +88,9 @@ void foot_slide(const WorldTake& w, int joint, Metrics& m) {
       const Eigen::Vector3f a = w.at(start, joint);
       for (int f = start; f < end; ++f) {
         const Eigen::Vector3f b = w.at(f, joint);
-        m.foot_slide_max_m = std::max(m.foot_slide_max_m, double(std::hypot(b.x() - a.x(), b.z() - a.z())));
+        const double slide = std::hypot(b.x() - a.x(), b.z() - a.z());
+        if (slide > m.foot_slide_max_m)
+          m.foot_slide_max_m = slide, m.foot_slide_worst_at = take + ":" + std::to_string(f);
       }
     }
     start = -1;
@@ -155,6 +158,7 @@ nlohmann::json report_of(const dataset::Dataset& d, const Metrics& m, const Join
   for (const auto& [s, n] : m.frames_by_state) j["frames_by_state"][s.empty() ? "(none)" : s] = n;
   j["explain_frames"] = m.frames_by_state.count(d.explain_state) ? m.frames_by_state.at(d.explain_state) : 0;
   j["foot_slide_max_cm"] = round_to(m.foot_slide_max_m * 100, 0.001);
+  j["foot_slide_worst_at"] = m.foot_slide_worst_at;
   j["stances"] = m.stances;
   j["joint_limit_violations"] = limits ? limits->violations() : 0;
   nlohmann::json lim = nlohmann::json::object();
@@ -207,7 +211,8 @@ Result<CheckResult> check_dataset(const std::string& path, const CheckOptions& o
     frames_total += w->frames;
     for (const auto& s : w->states) ++m.frames_by_state[s];
     for (const char* role : foot_roles)
-      if (auto j = w->skeleton.find(d->joint_for(role))) foot_slide(*w, *j, m);
+      if (auto j = w->skeleton.find(d->joint_for(role)))
+        foot_slide(*w, d->takes[static_cast<std::size_t>(i)].name, *j, m);
     contacts_and_reaches(*d, *w, m);
     if (options.keep_takes) result.takes.push_back(std::move(*w));
   }

@@ -53,6 +53,11 @@ TwoBone two_bone(const Vec3& s, const Vec3& w, double a, double b, const Vec3& p
   return r;
 }
 
+// Shoulder extension (the upper arm behind the chest's frontal plane) stays 5° inside the 60°
+// active range of human-motion.md: the check measures the chest frame from joint positions.
+constexpr double kMaxShoulderExtensionRad = 55.0 * M_PI / 180;
+constexpr double kPoleBackTilt = 1.25;  // how far a lowered arm's elbow pole leans backward
+
 const Vec3 kDown(0, -1, 0);
 const Vec3 kArmHingeRest(-1, 0, 0);  // elbow flexes the forearm toward +z
 const Vec3 kLegHingeRest(1, 0, 0);   // knee flexes the shank toward −z
@@ -80,10 +85,11 @@ Vec3 swing_between(const Vec3& s, const Vec3& from, const Vec3& to, double blend
 // The elbow swivel pole, in the chest frame: out by the take's swivel style and down for a
 // raised arm; for a lowered arm it turns backward (behind the shoulder-to-wrist line), so
 // the pole never lines up with the arm: near that line the elbow would whirl about the
-// shoulder-to-wrist axis from one frame to the next.
-Vec3 elbow_pole(const Quat& chest, const Vec3& shoulder_to_wrist, double swivel) {
+// shoulder-to-wrist axis from one frame to the next. A hand low and to the side with the elbow
+// bent would put the upper arm too far behind: solve_right_arm leans the pole less (back_tilt).
+Vec3 elbow_pole(const Quat& chest, const Vec3& shoulder_to_wrist, double swivel, double back_tilt) {
   const Vec3 d = chest.conjugate() * shoulder_to_wrist.normalized();
-  return chest * Vec3(-swivel, -1, -1.25 * std::max(0.0, -d.y())).normalized();
+  return chest * Vec3(-swivel, -1, -back_tilt * std::max(0.0, -d.y())).normalized();
 }
 
 // World rotation of the right forearm (bone along local −y, elbow hinge along local −x).
@@ -96,9 +102,17 @@ Quat forearm_rotation(const Vec3& s, const Vec3& elbow, const Vec3& wrist, const
 
 // The right hand: relaxed it continues the forearm, palm in; pointing (point = 1) it is
 // pronated about the forearm axis (palm down) and swung, without twist, onto u_point.
+// The swing stays within kMaxWristBendRad of the forearm (the wrist's range; the chain is then
+// solved to where this hand puts the wrist, so the fingertip still lands on its target).
+constexpr double kMaxWristBendRad = 66.0 * M_PI / 180;  // 70° extension, 80° flexion: the tighter, less a margin
 Quat pointing_hand(const Quat& forearm, const Vec3& u_point, double point) {
   const Vec3 axis = forearm * kDown;
-  const Quat swing = Quat::Identity().slerp(point, Quat::FromTwoVectors(axis, u_point));
+  const double bend = std::atan2(axis.cross(u_point).norm(), axis.dot(u_point));
+  // A soft limit (tanh): a hard one makes the hand, and through it the wrist target, jump with
+  // small changes of the forearm.
+  const double wanted = bend * point;
+  const double share = bend > 1e-9 ? kMaxWristBendRad * std::tanh(wanted / kMaxWristBendRad) / bend : point;
+  const Quat swing = Quat::Identity().slerp(share, Quat::FromTwoVectors(axis, u_point));
   return (swing * forearm * rot_y(kPronationRad * point)).normalized();
 }
 
@@ -178,7 +192,7 @@ void PoseSolver::solve_trunk(const TakePlan& plan, double t) {
   // The torso opens toward the listener while talking to them and turns toward the map while
   // pointing; at most ~26° of the 35° trunk rotation range.
   const double arm_out = plan.arm_blend.at(t);
-  double twist = 0.45 * w_vis * (1 - 0.5 * arm_out) * std::clamp(yaw_to(visitor), -0.9, 0.9);
+  double twist = 0.45 * w_vis * (1 - 0.85 * arm_out) * std::clamp(yaw_to(visitor), -0.9, 0.9);
   twist += 0.25 * arm_out * (1 - w_vis) * std::clamp(yaw_to(plan.arm_target.at(t)), -0.9, 0.9);
   twist = std::clamp(twist, -0.45, 0.45);
   const double breath = 0.012 * std::sin(2 * M_PI * t / plan.breath_period_s);
@@ -224,22 +238,56 @@ void PoseSolver::solve_right_arm(const TakePlan& plan, double t) {
   Vec3 target = swing_between(s, rest_tip, target_out, blend);
   target.z() += plan.lift_m.at(t);
   // Pointing hand: the index continues the forearm (wrist near neutral), tilted a little into
-  // the board when touching it, forearm pronated (palm down). First solve the arm as if forearm
-  // and hand were one straight segment to find where the forearm points, then bend the wrist
-  // slightly and solve the real two-bone chain to the wrist. Relaxed hand: along the forearm,
+  // the board when touching it, forearm pronated (palm down). Relaxed hand: along the forearm,
   // palm in. The hand's roll comes from the forearm (pronation about its own axis), never from
   // a world "palm" direction, which the hand axis can sweep through.
-  const Vec3 pole = elbow_pole(chest, target - s, plan.elbow_swivel);
-  const TwoBone straight = two_bone(s, target, a, b + tip_local.norm(), pole, 0.995);
-  const Vec3 u_point = ((target - straight.mid).normalized() + 0.25 * board * Vec3(0, 0, -1)).normalized();
-  // Two fixed passes (no data-dependent branching, so the pose is continuous in time): the
-  // forearm frame of the straight solve, then of the real chain.
-  Quat forearm = forearm_rotation(s, straight.mid, target, pole);
-  Quat hand = pointing_hand(forearm, u_point, point);
-  TwoBone ik = two_bone(s, target - hand * tip_local, a, b, pole, kArmMaxReach);
-  forearm = forearm_rotation(s, ik.mid, ik.end, pole);
-  hand = pointing_hand(forearm, u_point, point);
-  ik = two_bone(s, target - hand * tip_local, a, b, pole, kArmMaxReach);
+  // The arm for an elbow pole: first solved as if forearm and hand were one straight segment
+  // to find where the forearm points, then the wrist bent slightly and the real two-bone chain
+  // solved to the wrist. Two fixed passes (no data-dependent branching, so the pose is
+  // continuous in time): the forearm frame of the straight solve, then of the real chain.
+  struct Arm {
+    Vec3 pole;
+    TwoBone ik;
+    Quat hand;
+  };
+  auto solve_for = [&](double back_tilt) {
+    Arm arm{elbow_pole(chest, target - s, plan.elbow_swivel, back_tilt), {}, {}};
+    const TwoBone straight = two_bone(s, target, a, b + tip_local.norm(), arm.pole, 0.995);
+    const Vec3 u_point = ((target - straight.mid).normalized() + 0.25 * board * Vec3(0, 0, -1)).normalized();
+    Quat forearm = forearm_rotation(s, straight.mid, target, arm.pole);
+    arm.hand = pointing_hand(forearm, u_point, point);
+    arm.ik = two_bone(s, target - arm.hand * tip_local, a, b, arm.pole, kArmMaxReach);
+    forearm = forearm_rotation(s, arm.ik.mid, arm.ik.end, arm.pole);
+    arm.hand = pointing_hand(forearm, u_point, point);
+    arm.ik = two_bone(s, target - arm.hand * tip_local, a, b, arm.pole, kArmMaxReach);
+    return arm;
+  };
+  auto extension = [&](const Arm& arm) { return -(arm.ik.mid - s).normalized().dot(chest_fwd); };
+  // The pole leans back as far as the shoulder's range allows: the largest tilt whose upper arm
+  // stays in range. The extension is not monotonic in the tilt, so the first tilt in range is
+  // found walking down in small steps, then refined by bisection within the step: it moves
+  // smoothly from frame to frame, where a bisection over the whole span jumps between roots.
+  const double max_ext = std::sin(kMaxShoulderExtensionRad);
+  Arm arm = solve_for(kPoleBackTilt);
+  if (extension(arm) > max_ext) {
+    constexpr double kStep = 0.05, kLowest = -1.0;
+    double too_far = kPoleBackTilt, ok = kLowest;
+    for (double tilt = kPoleBackTilt - kStep; tilt > kLowest; tilt -= kStep) {
+      if (extension(solve_for(tilt)) <= max_ext) {
+        ok = tilt;
+        break;
+      }
+      too_far = tilt;
+    }
+    for (int i = 0; i < 12 && ok > kLowest; ++i) {
+      const double mid = 0.5 * (ok + too_far);
+      (extension(solve_for(mid)) <= max_ext ? ok : too_far) = mid;
+    }
+    arm = solve_for(ok);
+  }
+  const Vec3& pole = arm.pole;
+  const TwoBone& ik = arm.ik;
+  const Quat& hand = arm.hand;
   const Vec3 du = (ik.mid - s).normalized(), df = (ik.end - ik.mid).normalized();
   Vec3 hinge = du.cross(df);
   if (hinge.norm() < 1e-6) hinge = du.cross(pole);

@@ -278,9 +278,14 @@ void Planner::greet() {
   begin_state("greet");
   look_at_visitor(t_);
   bow(t_ + 0.3, 0.6, t_ + 1.1, 0.7, rng_.uniform(0.15, 0.25), 0.2);
-  plan_.left_gesture.move(t_ + 1.6, t_ + 2.1, rng_.uniform(0.5, 0.9));
+  const double offered = t_ + 2.1;
+  plan_.left_gesture.move(t_ + 1.6, offered, rng_.uniform(0.5, 0.9));
   t_ += rng_.uniform(2.2, 2.8);
-  plan_.left_gesture.move(t_ - 0.4, t_, 0.0);
+  // The hand comes down over 0.4 s, never sooner than it went up (a shorter greet would have
+  // dropped it in a tenth of a second).
+  const double lowered = std::max(t_ - 0.4, offered);
+  plan_.left_gesture.move(lowered, lowered + 0.4, 0.0);
+  t_ = lowered + 0.4;
 }
 
 void Planner::listen(double dur) {

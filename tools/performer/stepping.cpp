@@ -11,6 +11,7 @@ constexpr double kFootHalfSpacing = 0.13;  // ankle centres about 0.26 m apart
 constexpr double kToeOut = 0.10;           // rad, each foot
 constexpr double kMaxFootStep = 0.32;      // m
 constexpr double kShoulderWallGap = 0.40;  // m from the wall to the pointing shoulder
+constexpr double kBehindM = 0.06;          // a target farther behind the shoulder needs a step
 
 }  // namespace
 
@@ -45,6 +46,8 @@ bool stance_reaches(const Body& body, const Stance& s, const std::vector<Vec3>& 
     if ((q - shoulder).norm() > reach_fraction * body.comfortable_reach_m()) return false;
     const double dx = q.x() - shoulder.x();
     if (dx > 0.02 || dx < -0.34) return false;
+    // Not behind the shoulder's frontal plane (the trunk turns ~15° toward the hand, no more).
+    if ((q - shoulder).dot(facing_of(s.yaw)) < -kBehindM) return false;
   }
   return true;
 }
@@ -122,7 +125,9 @@ FootState foot_at(const FootPlan& foot, double t) {
     }
     if (t > st.start_s) {
       const double tau = (t - st.start_s) / (st.end_s - st.start_s);
-      const double a = minimum_jerk(tau);
+      // The foot arrives over its spot a little before it sets down, as a foot is placed: a
+      // foot still gliding the last millimetres on the floor would slide.
+      const double a = minimum_jerk(std::min(1.0, tau / 0.9));
       s.ankle = st.from + (st.to - st.from) * a;
       s.ankle.y() = st.from.y() + st.lift_m * std::sin(M_PI * tau);
       s.yaw = st.yaw_from + (st.yaw_to - st.yaw_from) * a;
