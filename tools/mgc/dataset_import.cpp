@@ -2,7 +2,9 @@
 #include "mgc/dataset_import.hpp"
 
 #include <algorithm>
+#include <optional>
 
+#include "dataset/same_skeleton.hpp"
 #include "dataset/take.hpp"
 
 namespace kiosk::mgc {
@@ -44,9 +46,13 @@ Result<MotionSet> import_dataset(const dataset::Dataset& d) {
   if (d.takes.empty()) return make_error(d.source + ": no takes");
   const Eigen::Matrix3d rotation = d.board.capture_to_world_rotation();
   const Eigen::Vector3d translation = d.board.capture_to_world(Eigen::Vector3d::Zero());
+  std::optional<capture::BvhClip> first;
   for (int t = 0; t < static_cast<int>(d.takes.size()); ++t) {
     auto take = dataset::load_take(d, t);
     if (!take) return take.error();
+    if (!first) first = take->guide;
+    else if (Status s = dataset::same_skeleton(*first, take->guide, take->take->guide_path); !s)
+      return make_error(d.source + ": " + s.error().message);
     const Clip& source = take->guide.clip;
     auto tip = source.skeleton.find(d.fingertip);
     if (!tip)

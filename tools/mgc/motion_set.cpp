@@ -12,17 +12,14 @@ PoseView MotionSet::pose(std::uint32_t frame) const {
 
 namespace {
 
-Status same_skeleton(const Skeleton& a, const Skeleton& b, const std::string& take) {
+// The set keeps one skeleton and every take's local rotations: joint names and parents must
+// be the first take's. (Bones are compared where the takes are read, where it is known which
+// joints have position channels: dataset::same_skeleton.)
+Status same_joints(const Skeleton& a, const Skeleton& b, const std::string& take) {
   if (a.names != b.names || a.parents != b.parents)
     return make_error("take " + take + ": its skeleton (" + std::to_string(b.joint_count()) +
                       " joints) differs from the first take's (" + std::to_string(a.joint_count()) +
                       " joints): takes must share one skeleton");
-  for (int i = 0; i < a.joint_count(); ++i) {
-    const auto u = static_cast<std::size_t>(i);
-    if ((a.rest_offsets[u] - b.rest_offsets[u]).norm() > 1e-3f)
-      return make_error("take " + take + ": joint " + a.names[u] +
-                        " has another rest offset than in the first take: takes must share one skeleton");
-  }
   return {};
 }
 
@@ -33,7 +30,7 @@ Status append_take(MotionSet& set, const TakeFrames& take) {
   if (Status s = clip.skeleton.validate(); !s) return make_error("take " + take.name + ": " + s.error().message);
   if (set.skeleton.joint_count() == 0) {
     set.skeleton = clip.skeleton;
-  } else if (Status s = same_skeleton(set.skeleton, clip.skeleton, take.name); !s) {
+  } else if (Status s = same_joints(set.skeleton, clip.skeleton, take.name); !s) {
     return s;
   }
   const int frames = clip.frame_count();

@@ -57,7 +57,8 @@ struct TakeFrames {
 };
 
 // Appends a take: checks the skeleton matches the set's (names and parents; the first take sets
-// it), drops unlabelled frames, and cuts runs where the state changes.
+// it; its rest offsets stay the set's), drops unlabelled frames, and cuts runs where the state
+// changes.
 Status append_take(MotionSet& set, const TakeFrames& take);
 
 // Brings a clip from capture coordinates into the world frame: p_world = R p + t for the root

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
+#include "dataset/same_skeleton.hpp"
 #include "dataset/take.hpp"
 #include "performer/joint_limits.hpp"
 #include "performer/joint_speed.hpp"
@@ -195,13 +197,14 @@ Result<CheckResult> check_dataset(const std::string& path, const CheckOptions& o
   JointLimitCheck* limits = nullptr;
   JointSpeedCheck speeds;
   long frames_total = 0;
+  std::optional<capture::BvhClip> first_guide;
   const char* foot_roles[] = {"left_ankle", "right_ankle", "left_toe", "right_toe"};
   for (int i = 0; i < static_cast<int>(d->takes.size()); ++i) {
     auto loaded = dataset::load_take(*d, i);
     if (!loaded) return loaded.error();
-    if (owner && loaded->guide.clip.skeleton.names != owner->skeleton().names)
-      return make_error(d->takes[static_cast<std::size_t>(i)].guide_path +
-                        ": skeleton differs from the first take's (" + d->source + ")");
+    if (!first_guide) first_guide = loaded->guide;
+    else if (Status s = dataset::same_skeleton(*first_guide, loaded->guide, loaded->take->guide_path); !s)
+      return make_error(d->source + ": " + s.error().message);
     if (Status s = joint_limits(*d, d->takes[static_cast<std::size_t>(i)].name, limits, owner, loaded->guide.clip); !s)
       return s.error();
     speeds.set_take(d->takes[static_cast<std::size_t>(i)].name);

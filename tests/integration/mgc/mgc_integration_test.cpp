@@ -186,8 +186,9 @@ explain = "explain"
   int takes = 0;
   for (const auto& e : fs::directory_iterator(real)) {
     const std::string name = e.path().filename().string();
-    if (name.find("_guide_") == std::string::npos || e.path().extension() != ".bvh" || takes >= 1)
-      continue;  // the clips come from several actors: one skeleton per take
+    // Every guide clip together: their Hips has position channels (its OFFSET is where the
+    // take starts), the bones agree, so they share one skeleton.
+    if (name.find("_guide_") == std::string::npos || e.path().extension() != ".bvh") continue;
     toml += "[[takes]]\nname = \"" + e.path().stem().string() + "\"\nguide = \"" + name + "\"\nstate = \"explain\"\n";
     ++takes;
   }
