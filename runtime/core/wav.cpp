@@ -19,6 +19,18 @@ std::uint16_t le16(const std::byte* p) {
 }
 bool tag_is(const std::byte* p, const char* tag) { return std::memcmp(p, tag, 4) == 0; }
 
+constexpr std::size_t kSizeUnknown = 0xFFFFFFFFu;
+
+// The chunk's four-character tag for messages, with bytes that are not printable as '?'.
+std::string chunk_name(const std::byte* p) {
+  std::string tag = "'";
+  for (int i = 0; i < 4; ++i) {
+    const auto c = std::to_integer<unsigned char>(p[i]);
+    tag += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
+  }
+  return tag + "'";
+}
+
 struct Format {
   std::uint16_t tag = 0;
   int channels = 0;
@@ -64,17 +76,22 @@ Result<WavData> parse_wav(std::span<const std::byte> bytes, const std::string& n
     const std::byte* head = bytes.data() + at;
     const std::size_t size = le32(head + 4);
     const std::size_t body = at + 8;
-    if (size > bytes.size() - body) {
-      if (!tag_is(head, "data"))
-        return make_error(name + ": chunk at byte " + std::to_string(at) + ": runs past the end");
-    }
-    const std::size_t avail = std::min(size, bytes.size() - body);  // a truncated data chunk: keep what is there
+    // A streaming writer that cannot seek back leaves the data size at 0xFFFFFFFF: "to the end".
+    const bool open_ended = tag_is(head, "data") && size == kSizeUnknown;
+    if (size > bytes.size() - body && !open_ended)
+      return make_error(name + ": " + chunk_name(head) + " chunk at byte " + std::to_string(at) + " says " +
+                        std::to_string(size) + " bytes but the file holds " + std::to_string(bytes.size() - body) +
+                        " after its header (truncated)");
+    const std::size_t avail = std::min(size, bytes.size() - body);
     if (tag_is(head, "fmt ")) {
       if (Status s = read_fmt(bytes.subspan(body, avail), name, f); !s) return s.error();
     } else if (tag_is(head, "data")) {
       if (!f.seen) return make_error(name + ": data chunk before the fmt chunk");
       WavData wav{f.rate, f.channels, {}};
       const std::size_t frame_bytes = 2 * static_cast<std::size_t>(f.channels);
+      if (avail % frame_bytes != 0)
+        return make_error(name + ": data chunk: " + std::to_string(avail) + " bytes is not a whole number of " +
+                          std::to_string(frame_bytes) + "-byte frames (truncated)");
       wav.samples.resize(avail / frame_bytes * static_cast<std::size_t>(f.channels));
       for (std::size_t i = 0; i < wav.samples.size(); ++i)
         wav.samples[i] = static_cast<std::int16_t>(le16(bytes.data() + body + 2 * i));
@@ -86,7 +103,7 @@ Result<WavData> parse_wav(std::span<const std::byte> bytes, const std::string& n
 }
 
 Result<WavData> read_wav(const std::string& path) {
-  auto bytes = read_file_bytes(path);
+  auto bytes = read_file_bytes(path, kMaxWavFileBytes);
   if (!bytes) return bytes.error();
   return parse_wav(*bytes, path);
 }

@@ -20,6 +20,10 @@ struct WavData {
   std::size_t frames() const { return channels > 0 ? samples.size() / static_cast<std::size_t>(channels) : 0; }
 };
 
+// A chunk that says more bytes than the file holds (a truncated copy) is refused, except a data
+// chunk whose size is 0xFFFFFFFF, which streaming writers leave to mean "to the end of the file".
+// Files over kMaxWavFileBytes (about 35 min of 16 kHz stereo) are refused.
+inline constexpr std::size_t kMaxWavFileBytes = std::size_t{256} << 20;
 Result<WavData> read_wav(const std::string& path);
 // The same from bytes already in memory; `name` is used in errors.
 Result<WavData> parse_wav(std::span<const std::byte> bytes, const std::string& name);
