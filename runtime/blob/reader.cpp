@@ -38,6 +38,7 @@ bool check_header(std::span<const std::byte> bytes, const std::string& name, Blo
   std::uint64_t table_end = kHeaderSize + std::uint64_t(h.section_count) * kEntrySize;
   if (table_end > bytes.size()) return fail("section table out of bounds");
   if (hash_header_and_table(bytes.first(table_end)) != h.header_hash) return fail("header hash mismatch");
+  if (h.reserved != 0) return fail("reserved field is " + std::to_string(h.reserved) + ", not zero");
   return true;
 }
 
@@ -45,6 +46,7 @@ void check_section_bounds(std::uint64_t table_end, std::uint64_t blob_size, cons
                           std::vector<std::string>& problems) {
   const SectionEntry& e = s.entry;
   std::string where = section_prefix(name, e.tag);
+  if (e.reserved != 0 || e.reserved2 != 0) problems.push_back(where + "reserved fields are not zero");
   if (e.offset % kAlignment != 0) {
     problems.push_back(where + "offset " + std::to_string(e.offset) + " is not 64-byte aligned");
   } else if (e.offset < table_end || e.offset > blob_size || e.size > blob_size - e.offset) {
@@ -78,6 +80,29 @@ void check_overlaps_and_tags(const std::string& name, std::vector<SectionReport>
       }
 }
 
+// No byte of the blob is outside every check: the bytes between the table and the first
+// section, between sections and after the last are padding, which the writer leaves zero and no
+// hash covers, so anything else there is damage. Runs after the bounds checks, on in-bounds
+// sections only (an out-of-bounds one is a problem already).
+void check_padding(std::span<const std::byte> bytes, std::uint64_t table_end, const std::string& name,
+                   const std::vector<SectionReport>& sections, std::vector<std::string>& problems) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> covered;
+  for (const SectionReport& s : sections)
+    if (s.in_bounds) covered.emplace_back(s.entry.offset, s.entry.offset + s.entry.size);
+  if (covered.size() != sections.size()) return;
+  std::sort(covered.begin(), covered.end());
+  covered.emplace_back(bytes.size(), bytes.size());
+  std::uint64_t at = table_end;
+  for (const auto& [begin, end] : covered) {
+    for (std::uint64_t i = at; i < begin; ++i)
+      if (bytes[i] != std::byte{0}) {
+        problems.push_back(name + ": padding at byte " + std::to_string(i) + " is not zero");
+        return;
+      }
+    at = std::max(at, end);
+  }
+}
+
 }  // namespace
 
 BlobReport inspect(std::span<const std::byte> bytes, const std::string& name) {
@@ -91,6 +116,7 @@ BlobReport inspect(std::span<const std::byte> bytes, const std::string& name) {
     check_section_bounds(table_end, bytes.size(), name, report.sections[i], report.problems);
   }
   check_overlaps_and_tags(name, report.sections, report.problems);
+  check_padding(bytes, table_end, name, report.sections, report.problems);
   for (SectionReport& s : report.sections) {
     if (!s.in_bounds) continue;
     s.hash_ok = hash_bytes(bytes.subspan(s.entry.offset, s.entry.size)) == s.entry.hash;

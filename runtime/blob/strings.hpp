@@ -24,7 +24,14 @@ class StringTableBuilder {
   std::unordered_map<std::string, std::uint32_t> offsets_;
 };
 
-// nullopt when `offset` is outside the table or the string has no terminating NUL inside it.
+// nullopt when `offset` is outside the table, the string has no terminating NUL inside it, or
+// the offset points into the middle of a UTF-8 sequence.
 std::optional<std::string_view> string_at(std::span<const char> table, std::uint32_t offset);
+
+// The offset of the first byte that is not well-formed UTF-8 (overlong forms, surrogates and
+// code points over U+10FFFF included), or nullopt when all of `text` is. Readers check a whole
+// table once at open: with that and string_at()'s boundary check, every string handed out is UTF-8
+// (names go into JSON reports and onto the wall, where a bad byte is an error or garbage).
+std::optional<std::size_t> first_invalid_utf8(std::span<const char> text);
 
 }  // namespace kiosk::blob

@@ -35,6 +35,8 @@ Result<MapView> MapView::open(std::span<const std::byte> bytes, const std::strin
   auto strings = v.section(kTagStrings);
   if (!strings) return v.section_error(kTagStrings, "missing");
   map.strings_ = {reinterpret_cast<const char*>(strings->data()), strings->size()};
+  if (auto bad = blob::first_invalid_utf8(map.strings_))
+    return v.section_error(kTagStrings, "byte " + std::to_string(*bad) + " is not UTF-8 (names must be UTF-8)");
 
   Status s;
   if (s = take_array(v, kTagNodes, map.nodes_, true); !s) return s.error();

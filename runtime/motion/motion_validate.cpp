@@ -16,6 +16,19 @@ std::string at(std::size_t index) { return "record " + std::to_string(index) + "
 
 bool finite3(const Float3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
+// An RMS joint distance per joint above this is no pose match at all: a threshold (and so a
+// transition) beyond it is what a broken compiler writes, and its cost would swamp every other.
+constexpr float kMaxThresholdM = 10.0f;
+// A blend longer than ten seconds at 30 fps is no blend (mgc writes its window, 5-30 frames).
+constexpr std::uint32_t kMaxBlendFrames = 300;
+
+template <class T, std::size_t N>
+bool all_zero(const T (&values)[N]) {
+  for (const T& v : values)
+    if (v != 0) return false;
+  return true;
+}
+
 template <class T>
 Status read_array(const blob::BlobView& view, std::uint32_t tag, std::span<const T>& out) {
   auto a = view.required_array<T>(tag);
@@ -53,6 +66,7 @@ Status MotionDatabase::read_sections() {
     return view_.section_error(kTagHeader, "board size is not positive");
   if (!(h.max_fingertip_quantisation_error_m >= 0 && std::isfinite(h.max_fingertip_quantisation_error_m)))
     return view_.section_error(kTagHeader, "fingertip quantisation error is negative or not finite");
+  if (!all_zero(h.reserved)) return view_.section_error(kTagHeader, "reserved fields are not zero");
   std::span<const char> meta;
   const bool ok =
       read_array(view_, kTagStrings, strings_) && read_array(view_, kTagSkeleton, joints_) &&
@@ -73,6 +87,8 @@ Status MotionDatabase::read_sections() {
     }
     return view_.section_error(kTagHeader, "a section has the wrong record size or alignment");
   }
+  if (auto bad = blob::first_invalid_utf8(strings_))
+    return view_.section_error(kTagStrings, "byte " + std::to_string(*bad) + " is not UTF-8 (names must be UTF-8)");
   auto alignments = view_.array<TransitionAlignment>(kTagGraphAlignment);  // optional section
   if (!alignments) return alignments.error();
   alignments_ = *alignments;
@@ -115,6 +131,7 @@ Status MotionDatabase::validate_quantisation() {
     if (q.index_bits != 0 && q.index_bits != 2)
       return view_.section_error(kTagJointQuant, at(i) + "index_bits not 0 or 2");
     if (q.fixed_index > 3) return view_.section_error(kTagJointQuant, at(i) + "fixed_index > 3");
+    if (!all_zero(q.reserved)) return view_.section_error(kTagJointQuant, at(i) + "reserved bytes are not zero");
     if (q.bit_offset != bit)
       return view_.section_error(kTagJointQuant, at(i) + "bit_offset does not follow the previous joint");
     bit += q.index_bits;
@@ -196,8 +213,10 @@ Status MotionDatabase::validate_states() {
     auto name = blob::string_at(strings_, s.name_offset);
     if (!name) return view_.section_error(kTagStates, at(i) + "name offset outside STRS");
     if (!names.insert(*name).second) return view_.section_error(kTagStates, at(i) + "duplicate state name");
-    if (!(std::isfinite(s.threshold_m) && s.threshold_m >= 0))
-      return view_.section_error(kTagStates, at(i) + "threshold negative or not finite");
+    if (!(std::isfinite(s.threshold_m) && s.threshold_m >= 0 && s.threshold_m <= kMaxThresholdM))
+      return view_.section_error(kTagStates, at(i) + "threshold " + std::to_string(s.threshold_m) +
+                                                 " m is negative, not finite or over " +
+                                                 std::to_string(kMaxThresholdM) + " m");
     if (std::uint64_t{s.node_offset} + s.node_count > state_nodes_.size() || s.node_offset != nodes_total)
       return view_.section_error(kTagStates, at(i) + "node range outside SNOD or not in order");
     nodes_total += s.node_count;
@@ -244,8 +263,18 @@ Status MotionDatabase::validate_graph() {
           !(frame_flags_[t.to_frame] & kFrameInGraph))
         return view_.section_error(kTagGraphEdges, at(k) + "target frame " + std::to_string(t.to_frame) +
                                                        " is not an in-graph frame of the same state");
-      if (!std::isfinite(t.distance_m) || t.distance_m < 0 || t.blend_frames == 0)
-        return view_.section_error(kTagGraphEdges, at(k) + "distance negative or not finite, or no blend");
+      // The compiler keeps only transitions under their state's threshold: a distance over it
+      // (or negative: a negative cost makes the graph search relabel frames forever) is refused.
+      const float threshold_m = states_[frame_states_[f]].threshold_m;
+      if (!std::isfinite(t.distance_m) || t.distance_m < 0 || t.distance_m > threshold_m)
+        return view_.section_error(kTagGraphEdges, at(k) + "distance " + std::to_string(t.distance_m) +
+                                                       " m is negative, not finite or over its state's threshold " +
+                                                       std::to_string(threshold_m) + " m");
+      if (t.blend_frames == 0 || t.blend_frames > kMaxBlendFrames)
+        return view_.section_error(kTagGraphEdges, at(k) + "blend of " + std::to_string(t.blend_frames) +
+                                                       " frames (1.." + std::to_string(kMaxBlendFrames) + ")");
+      if ((t.flags & ~std::uint16_t{kTransitionAligned}) != 0)
+        return view_.section_error(kTagGraphEdges, at(k) + "unknown flag bits");
     }
   }
   return {};

@@ -270,7 +270,8 @@ bool GraphSearch::search_forward(std::uint32_t from, std::uint32_t to, std::size
   heap_.clear();
   label_start(from);
   heap_.push({nodes_[from].bound, from});
-  while (!heap_.empty()) {
+  std::size_t pops_left = pop_budget();
+  while (!heap_.empty() && pops_left-- > 0) {
     auto [key, frame] = heap_.pop();
     const Node& node = nodes_[frame];
     if (key > node.cost + node.bound) continue;  // a stale entry

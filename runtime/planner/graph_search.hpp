@@ -144,6 +144,11 @@ class GraphSearch {
     return s.weight * std::sqrt(eu * eu + ev * ev + p.z * p.z);
   }
   float run_cost(std::uint32_t first, std::uint32_t last);
+  // A bound on the heap entries one search pops. With the non-negative costs a validated blob
+  // gives (motion_validate.cpp), a frame is settled once per side and every entry comes from a
+  // relaxation, so a search pops far fewer; a cost that broke that (a negative or NaN cost) could
+  // otherwise relabel frames forever. Out of budget, the search says "no path".
+  std::size_t pop_budget() const { return 8 * (nodes_.size() + jumps_.size()) + 64; }
   bool build_path(std::uint32_t from, std::uint32_t to, std::size_t max_frames, std::vector<std::uint32_t>& path) const;
 
   const motion::MotionDatabase* db_;

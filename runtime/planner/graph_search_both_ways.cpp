@@ -103,7 +103,9 @@ bool GraphSearch::search_both_ways(std::uint32_t from, std::uint32_t to, std::si
   meet_ = to;
   heap_.push({start.bound, from});
   back_heap_.push({-goal.bound, to});
-  while (!heap_.empty() && !back_heap_.empty() && heap_.top_key() + back_heap_.top_key() < best_cost_) {
+  std::size_t pops_left = pop_budget();
+  while (!heap_.empty() && !back_heap_.empty() && heap_.top_key() + back_heap_.top_key() < best_cost_ &&
+         pops_left-- > 0) {
     if (heap_.size() <= back_heap_.size()) {
       auto [key, frame] = heap_.pop();
       if (key > nodes_[frame].cost + nodes_[frame].bound) continue;  // a stale entry

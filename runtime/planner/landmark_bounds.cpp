@@ -58,7 +58,10 @@ std::vector<float> distances(const Rows& rows, std::uint32_t source) {
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
   d[source] = 0.0f;
   queue.push({0.0f, source});
-  while (!queue.empty()) {
+  // With the non-negative costs of a validated blob every edge pushes at most once; the budget
+  // only stops a search that a negative cost would keep relabelling (and growing) forever.
+  std::size_t pops_left = 8 * (d.size() + rows.cost.size()) + 64;
+  while (!queue.empty() && pops_left-- > 0) {
     auto [c, n] = queue.top();
     queue.pop();
     if (c > d[n]) continue;

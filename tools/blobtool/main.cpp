@@ -1,8 +1,9 @@
 // blobtool: what an operator or content author runs to look inside a blob.
 //
 //   blobtool info FILE [--json]   kind, versions, sections (tag, offset, size, count, hash ok)
-//   blobtool verify FILE          exit 0 when intact; otherwise one line naming the file, the
-//                                 section and the problem, and exit 1
+//   blobtool verify FILE          exit 0 when intact and the runtime's own reader for its kind
+//                                 (MotionDatabase, MapView) accepts it; otherwise one line naming
+//                                 the file, the section and the problem, and exit 1
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,9 +11,12 @@
 
 #include "blob/reader.hpp"
 #include "core/file_io.hpp"
+#include "map/map_view.hpp"
+#include "motion/motion_database.hpp"
 
 namespace {
 
+using kiosk::Status;
 using kiosk::blob::BlobReport;
 using kiosk::blob::fourcc_text;
 
@@ -68,6 +72,24 @@ void print_text(const std::string& path, const BlobReport& r) {
   for (const auto& p : r.problems) std::printf("  problem: %s\n", p.c_str());
 }
 
+// What the runtime's reader for the blob's kind finds wrong inside the sections: the same
+// validation the appliance runs when it opens the blob, so verify never passes what it refuses.
+void check_contents(std::span<const std::byte> bytes, const std::string& path, BlobReport& report) {
+  if (!report.problems.empty()) return;
+  Status opened;
+  if (report.header.kind == kiosk::motion::kMotionKind) {
+    auto db = kiosk::motion::MotionDatabase::open(bytes, path);
+    if (!db) opened = db.error();
+  } else if (report.header.kind == kiosk::map::kMapKind) {
+    auto map = kiosk::map::MapView::open(bytes, path);
+    if (!map) opened = map.error();
+  } else {
+    opened = kiosk::make_error(path + ": header: kind '" + fourcc_text(report.header.kind) +
+                               "' is none the runtime reads (MOTN, MAP )");
+  }
+  if (!opened) report.problems.push_back(opened.error().message);
+}
+
 int usage() {
   std::fprintf(stderr, "usage: blobtool info FILE [--json]\n       blobtool verify FILE\n");
   return 2;
@@ -88,12 +110,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   BlobReport report = kiosk::blob::inspect(file->bytes(), path);
+  check_contents(file->bytes(), path, report);
   if (command == "verify") {
     if (report.problems.empty()) return 0;
     std::fprintf(stderr, "%s\n", report.problems.front().c_str());
     return 1;
   }
-  if (json) std::cout << report_json(path, report).dump(2) << "\n";
+  if (json)
+    std::cout << report_json(path, report).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   else print_text(path, report);
   return report.problems.empty() ? 0 : 1;
 }

@@ -62,10 +62,20 @@ class BlobtoolTest : public ::testing::Test {
   std::vector<std::byte> bytes_;
 };
 
-TEST_F(BlobtoolTest, VerifyAcceptsAnIntactBlob) {
+// verify opens the blob with the runtime's reader for its kind: the default content passes, and
+// an intact container of garbage sections (a kind the runtime reads, sections it does not) does not.
+TEST_F(BlobtoolTest, VerifyAcceptsTheDefaultContent) {
+  for (const char* blob : {"/data/map.blob", "/data/motion.blob"}) {
+    auto r = run(std::string("verify ") + KIOSK_BUILD_DIR + blob);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output, "");
+  }
+}
+
+TEST_F(BlobtoolTest, VerifyRunsTheRuntimeValidationOnAnIntactContainer) {
   auto r = run("verify " + write("ok.blob", bytes_));
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(r.output, "");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("section MHDR: missing"), std::string::npos) << r.output;
 }
 
 TEST_F(BlobtoolTest, VerifyNamesTheSectionOfAFlippedByte) {

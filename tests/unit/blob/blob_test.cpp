@@ -3,6 +3,8 @@
 
 #include <cstring>
 #include <filesystem>
+#include <optional>
+#include <string_view>
 
 #include "blob/hash.hpp"
 #include "blob/reader.hpp"
@@ -257,6 +259,41 @@ TEST(BlobFile, WriteFileReplacesAtomicallyAndMapsBack) {
   EXPECT_EQ(files, 1) << "a temporary file was left behind";
   EXPECT_FALSE(writer.write_file((dir / "no-such-dir" / "t.blob").string()));
   std::filesystem::remove_all(dir);
+}
+
+// No byte outside every check: padding (no hash covers it) must be zero, reserved fields too.
+TEST(BlobReader, RefusesNonZeroPaddingAndReservedFields) {
+  auto padded = make_blob();
+  const std::size_t table_end = sizeof(BlobHeader) + 2 * sizeof(SectionEntry);
+  ASSERT_LT(table_end, entry_of(padded, 0).offset) << "the writer pads the table to 64 bytes";
+  padded[table_end] = std::byte{1};
+  EXPECT_EQ(open_error(padded), "t.blob: padding at byte " + std::to_string(table_end) + " is not zero");
+  auto tail = make_blob();
+  tail.back() = std::byte{1};  // after the last section (BYTS: 100 bytes, padded to 128)
+  EXPECT_NE(open_error(tail).find("padding at byte"), std::string::npos);
+
+  auto header = make_blob();
+  header_of(header).reserved = 5;
+  rehash(header);
+  EXPECT_EQ(open_error(header), "t.blob: header: reserved field is 5, not zero");
+  auto entry = make_blob();
+  entry_of(entry, 1).reserved2 = 1;
+  rehash(entry);
+  EXPECT_EQ(open_error(entry), "t.blob: section BYTS: reserved fields are not zero");
+}
+
+TEST(BlobStrings, FindsTheFirstByteThatIsNotUtf8) {
+  auto bad = [](std::string_view s) { return first_invalid_utf8(std::span(s.data(), s.size())); };
+  using namespace std::literals;
+  EXPECT_EQ(bad("Library\0図書館\0"sv), std::nullopt);
+  EXPECT_EQ(bad("ab\xff"), 2u);
+  EXPECT_EQ(bad("\xc0\xaf"), 0u);          // overlong '/'
+  EXPECT_EQ(bad("x\xed\xa0\x80"), 1u);     // a UTF-16 surrogate
+  EXPECT_EQ(bad("\xf4\x90\x80\x80"), 0u);  // over U+10FFFF
+  EXPECT_EQ(bad("\xe5\x9b"), 0u);          // cut short
+  const char table[] = "\xe5\x9b\xb3";     // 図
+  EXPECT_TRUE(string_at(std::span(table, sizeof table), 0));
+  EXPECT_FALSE(string_at(std::span(table, sizeof table), 1)) << "an offset inside a sequence";
 }
 
 }  // namespace

@@ -183,6 +183,31 @@ TEST(MotionDatabase, RefusesANaNStateThresholdAndANonPositiveBoard) {
   EXPECT_NE(db.error().message.find("MHDR"), std::string::npos) << db.error().message;
 }
 
+// The compiler keeps transitions under their state's threshold: a distance over it (an absurd
+// cost, 3e38 overflowing the search's sums) is refused, as are unknown flags and reserved bytes.
+TEST(MotionDatabase, RefusesADistanceOverItsStateThresholdAndNonZeroReserved) {
+  Fixture f = compiled();
+  auto view = blob::BlobView::open(f.bytes, "tiny.blob");
+  auto edges = view->required_array<TransitionRecord>(kTagGraphEdges);
+  ASSERT_TRUE(edges.ok() && !edges->empty());
+  std::vector<TransitionRecord> huge(edges->begin(), edges->end());
+  huge[0].distance_m = 3e38f;
+  auto db = MotionDatabase::open(with_section(f.bytes, kTagGraphEdges, huge), "tiny.blob");
+  ASSERT_FALSE(db.ok());
+  EXPECT_NE(db.error().message.find("over its state's threshold"), std::string::npos) << db.error().message;
+  std::vector<TransitionRecord> flagged(edges->begin(), edges->end());
+  flagged[0].flags = 0x80;
+  db = MotionDatabase::open(with_section(f.bytes, kTagGraphEdges, flagged), "tiny.blob");
+  ASSERT_FALSE(db.ok());
+  EXPECT_NE(db.error().message.find("unknown flag bits"), std::string::npos) << db.error().message;
+  auto header = view->required_array<MotionHeader>(kTagHeader);
+  std::vector<MotionHeader> reserved(header->begin(), header->end());
+  reserved[0].reserved[0] = 1;
+  db = MotionDatabase::open(with_section(f.bytes, kTagHeader, reserved), "tiny.blob");
+  ASSERT_FALSE(db.ok());
+  EXPECT_NE(db.error().message.find("MHDR: reserved"), std::string::npos) << db.error().message;
+}
+
 // Writes the fuzz seeds (tests/fuzz/motion_blob/seeds) when KIOSK_WRITE_MOTION_SEEDS names a
 // folder: the tiny compiled blob, and one with a short (3-frame) take.
 TEST(MotionDatabase, WritesFuzzSeedsOnRequest) {
