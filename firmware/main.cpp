@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "core/file_io.hpp"
+#include "core/number_text.hpp"
 #include "firmware/appliance.hpp"
 #include "firmware/report/report_json.hpp"
 #include "hal/clock/monotonic_clock.hpp"
@@ -32,6 +34,11 @@ void usage() {
 }
 
 bool g_update_status = false;
+
+bool strict(const kiosk::Status& s) {
+  if (!s) std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
+  return s.ok();
+}
 
 bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
   for (int i = 1; i < argc; ++i) {
@@ -58,15 +65,13 @@ bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
     else if (a == "--scenario" && (v = value("--scenario"))) o.scenario = v;
     else if (a == "--frames-out" && (v = value("--frames-out"))) o.frames_out = v;
     else if (a == "--report" && (v = value("--report"))) o.report = v;
-    else if (a == "--frame-every" && (v = value("--frame-every"))) o.frame_every = std::atoi(v);
-    else if (a == "--duration" && (v = value("--duration"))) {
-      char* end = nullptr;
-      double d = std::strtod(v, &end);
-      if (*end || !(d > 0)) {
-        std::fprintf(stderr, "guide-appliance: --duration: \"%s\" is not a positive number of seconds\n", v);
-        return false;
-      }
-      o.duration_s = d;
+    else if (a == "--frame-every" && (v = value("--frame-every"))) {
+      if (!strict(kiosk::parse_into(a, v, o.frame_every, 1, 1000000))) return false;
+    } else if (a == "--duration" && (v = value("--duration"))) {
+      double seconds = 0;
+      if (!strict(kiosk::parse_into(a, v, seconds, 0.0, 1e9))) return false;
+      if (!(seconds > 0)) return strict(kiosk::make_error(a + ": '" + v + "' is not a positive number of seconds"));
+      o.duration_s = seconds;
     } else {
       if (a == "--help" || a == "-h") return usage(), false;
       if (!v) std::fprintf(stderr, "guide-appliance: unknown or incomplete option \"%s\"\n", a.c_str());
@@ -103,13 +108,22 @@ int main(int argc, char** argv) {
     std::fputs(text->c_str(), stdout);
     return 0;
   }
-  std::signal(SIGTERM, on_signal);
-  std::signal(SIGINT, on_signal);
+  // The report's path is checked before the run, not after it.
+  if (!options.report.empty())
+    if (auto s = kiosk::check_output_path(options.report); !s) {
+      std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
+      return 1;
+    }
+  // SIGTERM and SIGINT keep their default action while booting (loading and checking content,
+  // building the planner's tables): a stop then ends the process at once, with nothing written.
+  // Once booted they ask the loop to stop, so the run ends cleanly and the report is written.
   auto appliance = kiosk::firmware::Appliance::boot(options, g_process_start_ns);
   if (!appliance) {
     std::fprintf(stderr, "guide-appliance: %s\n", appliance.error().message.c_str());
     return 1;
   }
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGINT, on_signal);
   auto report = (*appliance)->run();
   if (!report) {
     std::fprintf(stderr, "guide-appliance: %s\n", report.error().message.c_str());

@@ -175,7 +175,7 @@ Result<BoardConfig> parse_board_config(std::string_view toml_text, const std::st
 }
 
 Result<BoardConfig> load_board_config(const std::filesystem::path& file) {
-  auto text = read_file_text(file.string());
+  auto text = read_file_text(file.string(), kMaxTextFileBytes);
   if (!text) return text.error();
   return parse_board_config(*text, file.string());
 }

@@ -76,7 +76,7 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
          {"confidence", e.confidence}});
   j["speech"] = {{"ready", r.speech_ready}, {"error", r.speech_error}, {"heard", heard}};
   j["wall_s"] = r.wall_s;
-  return write_file_atomic(file.string(), j.dump(2) + "\n");
+  return write_file_atomic(file.string(), j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace kiosk::firmware

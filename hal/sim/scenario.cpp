@@ -212,7 +212,7 @@ Result<Scenario> parse_scenario(std::string_view toml_text, const std::string& s
 }
 
 Result<Scenario> load_scenario(const std::filesystem::path& file) {
-  auto text = read_file_text(file.string());
+  auto text = read_file_text(file.string(), kMaxTextFileBytes);
   if (!text) return text.error();
   const fs::path base = file.parent_path();
   return parse_scenario(*text, file.string(), base.empty() ? fs::path(".") : base);

@@ -144,7 +144,7 @@ int info(const Args& a) {
   auto r = BundleReader::inspect(std::make_unique<FileSource>(std::move(*source)));
   if (!r) return fail(r.error().message);
   if (a.json) {
-    std::printf("%s\n", manifest_json(*r).dump(2).c_str());
+    std::printf("%s\n", manifest_json(*r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
     return 0;
   }
   const Manifest& m = r->manifest();

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "capture/bvh.hpp"
+#include "core/number_text.hpp"
 
 namespace {
 
@@ -37,13 +38,15 @@ std::optional<Args> parse_args(int argc, char** argv) {
       args.json = true;
     } else if ((a == "--scale" || a == "--frame") && i + 1 < argc) {
       const std::string v = argv[++i];
-      char* end = nullptr;
       if (a == "--scale") {
-        args.scale = std::strtod(v.c_str(), &end);
-        if (*end != '\0' || !(args.scale > 0)) return std::nullopt;
+        auto scale = kiosk::parse_real(a, v, 0.0);
+        if (scale && !(*scale > 0)) scale = kiosk::make_error(a + ": '" + v + "' must be above 0");
+        if (!scale) return std::fprintf(stderr, "bvhinfo: %s\n", scale.error().message.c_str()), std::nullopt;
+        args.scale = *scale;
       } else {
-        args.frame = std::strtol(v.c_str(), &end, 10);
-        if (*end != '\0' || v.empty()) return std::nullopt;
+        auto frame = kiosk::parse_integer(a, v, 0);
+        if (!frame) return std::fprintf(stderr, "bvhinfo: %s\n", frame.error().message.c_str()), std::nullopt;
+        args.frame = static_cast<long>(*frame);
       }
     } else if (!a.empty() && a[0] != '-' && args.path.empty()) {
       args.path = a;

@@ -170,7 +170,7 @@ Result<Annotation> parse_anvil(std::string_view xml, const std::string& name, co
 }
 
 Result<Annotation> read_anvil(const std::string& path, const std::string& label_attribute) {
-  Result<std::string> text = read_file_text(path);
+  Result<std::string> text = read_file_text(path, kMaxTextFileBytes);
   if (!text) return text.error();
   return parse_anvil(*text, path, label_attribute);
 }
@@ -214,7 +214,7 @@ Result<Annotation> parse_annotation_csv(std::string_view text, const std::string
 }
 
 Result<Annotation> read_annotation_csv(const std::string& path) {
-  Result<std::string> text = read_file_text(path);
+  Result<std::string> text = read_file_text(path, kMaxTextFileBytes);
   if (!text) return text.error();
   return parse_annotation_csv(*text, path);
 }

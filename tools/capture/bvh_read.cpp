@@ -57,6 +57,9 @@ Status expect_label(Lexer& lex, std::string_view first, std::string_view second)
   return lex.error(t.line, "expected '" + std::string(first) + ":'");
 }
 
+// Frame lines past the count in "Frames:" that are taken as an exporter's quirk (see parse_bvh).
+constexpr int kToleratedExtraFrameLines = 1;
+
 Result<MotionHeader> parse_motion_header(Lexer& lex) {
   const Token motion = lex.next();
   if (motion.text == "ROOT") return lex.error(motion.line, "several roots are not supported");
@@ -296,12 +299,16 @@ Result<BvhClip> parse_bvh(std::string_view text, const std::string& name, const 
       return lex.error(lex.line() - 1, "frame " + std::to_string(f) + ": root position out of range");
     }
   }
-  // Real exporters sometimes write more lines than "Frames:" says (Boxing_Toes.bvh: one more);
-  // they are counted, not read.
+  // Real exporters sometimes write one line more than "Frames:" says (Boxing_Toes.bvh); that
+  // one is counted, not read. More than that is a header that disagrees with its data (a take
+  // claiming 10 frames over 1237 rows): refused, naming both numbers, rather than cut silently.
   while (!lex.at_end()) {
     const Token extra = lex.rest_of_line();
     if (extra.text.find_first_not_of(" \t\r\f\v") != std::string_view::npos) ++out.info.ignored_frame_lines;
   }
+  if (out.info.ignored_frame_lines > kToleratedExtraFrameLines)
+    return make_error(name + ": Frames: says " + std::to_string(header->frames) + " but the file has " +
+                      std::to_string(header->frames + out.info.ignored_frame_lines) + " frame lines");
   if (Status st = out.clip.skeleton.validate(); !st) return make_error(name + ": " + st.error().message);
   return out;
 }
@@ -313,7 +320,7 @@ Result<BvhClip> read_bvh(const std::string& path, const BvhReadOptions& options)
     return make_error(path + ": absurd size: " + std::to_string(size) + " bytes is over the cap of " +
                       std::to_string(options.max_bytes));
   }
-  Result<std::string> text = read_file_text(path);
+  Result<std::string> text = read_file_text(path, options.max_bytes);
   if (!text) return text.error();
   return parse_bvh(*text, path, options);
 }

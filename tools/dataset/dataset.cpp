@@ -307,7 +307,7 @@ Result<Dataset> parse_dataset(std::string_view text, const std::string& name, co
 }
 
 Result<Dataset> load_dataset(const std::string& path, const LoadOptions& options) {
-  auto text = read_file_text(path);
+  auto text = read_file_text(path, kMaxTextFileBytes);
   if (!text) return text.error();
   const std::string base = fs::path(path).parent_path().string();
   return parse_dataset(*text, path, base.empty() ? "." : base, options);

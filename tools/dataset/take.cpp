@@ -99,7 +99,7 @@ Result<VisitorTrack> parse_visitor_csv(std::string_view text, const std::string&
 }
 
 Result<VisitorTrack> read_visitor_csv(const std::string& path, double metres_per_unit) {
-  auto text = read_file_text(path);
+  auto text = read_file_text(path, kMaxTextFileBytes);
   if (!text) return text.error();
   return parse_visitor_csv(*text, path, metres_per_unit);
 }

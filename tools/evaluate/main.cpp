@@ -14,6 +14,7 @@
 #include <string>
 
 #include "core/file_io.hpp"
+#include "core/number_text.hpp"
 #include "map/map_view.hpp"
 #include "metrics.hpp"
 #include "motion/motion_database.hpp"
@@ -31,27 +32,45 @@ struct Args {
   std::uint64_t seed = 1;
 };
 
-int usage(const char* why) {
+int usage(const std::string& why) {
   std::fprintf(stderr,
                "evaluate: %s\nusage: evaluate --motion M --map P [--routes N] [--visitors K] [--seed S] "
                "[--variant full|no-correction|ik-only|all] [--json out.json]\n",
-               why);
+               why.c_str());
   return 2;
 }
 
-bool parse(int argc, char** argv, Args& a) {
-  for (int i = 1; i + 1 < argc; i += 2) {
-    std::string k = argv[i], v = argv[i + 1];
+// A failure of the run itself (a file missing or refused): exit 1, not the usage's 2.
+int fail(const std::string& why) {
+  std::fprintf(stderr, "evaluate: %s\n", why.c_str());
+  return 1;
+}
+
+// Numbers are parsed strictly (runtime/core/number_text.hpp): "1e3" routes or seed "abc" used
+// to become 1 and 0; an unknown variant used to run none and exit 0.
+Status parse(int argc, char** argv, Args& a) {
+  for (int i = 1; i < argc; i += 2) {
+    std::string k = argv[i];
+    if (i + 1 >= argc) return make_error(k + " needs a value");
+    std::string v = argv[i + 1];
+    Status s;
     if (k == "--motion") a.motion = v;
     else if (k == "--map") a.map = v;
     else if (k == "--json") a.json = v;
     else if (k == "--variant") a.variant = v;
-    else if (k == "--routes") a.routes = std::atoi(v.c_str());
-    else if (k == "--visitors") a.visitors = std::atoi(v.c_str());
-    else if (k == "--seed") a.seed = std::strtoull(v.c_str(), nullptr, 10);
-    else return false;
+    else if (k == "--routes") s = parse_into(k, v, a.routes, 1, 100000);
+    else if (k == "--visitors") s = parse_into(k, v, a.visitors, 1, 1000);
+    else if (k == "--seed") {
+      auto seed = parse_unsigned(k, v);
+      if (seed) a.seed = *seed;
+      else s = seed.error();
+    } else return make_error("unknown option " + k);
+    if (!s) return s;
   }
-  return argc % 2 == 1 && !a.motion.empty() && !a.map.empty() && a.routes > 0 && a.visitors > 0;
+  if (a.motion.empty() || a.map.empty()) return make_error("--motion and --map are required");
+  if (a.variant != "all" && !planner::parse_variant(a.variant))
+    return make_error("--variant " + a.variant + ": not full, no-correction, ik-only or all");
+  return {};
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -106,14 +125,16 @@ void print_table(const nlohmann::json& report) {
 
 int main(int argc, char** argv) {
   Args args;
-  if (!parse(argc, argv, args)) return usage("missing or bad arguments");
+  if (Status s = parse(argc, argv, args); !s) return usage(s.error().message);
+  if (!args.json.empty())
+    if (Status s = check_output_path(args.json); !s) return fail(s.error().message);
   auto db = motion::MotionDatabase::open_file(args.motion);
-  if (!db) return usage(db.error().message.c_str());
+  if (!db) return fail(db.error().message);
   auto map = map::MapFile::open(args.map);
-  if (!map) return usage(map.error().message.c_str());
-  if (Status same = planner::check_same_board(map->view(), *db); !same) return usage(same.error().message.c_str());
+  if (!map) return fail(map.error().message);
+  if (Status same = planner::check_same_board(map->view(), *db); !same) return fail(same.error().message);
   auto routes = evaluate::make_routes(map->view(), args.routes, args.seed);
-  if (!routes) return usage(routes.error().message.c_str());
+  if (!routes) return fail(routes.error().message);
   auto visitors = evaluate::make_visitors(map->view(), args.visitors, args.seed);
   double captured_p99 = evaluate::captured_speed_p99(*db);
 
@@ -129,17 +150,20 @@ int main(int argc, char** argv) {
     settings.variant = variant;
     settings.seed = args.seed;
     auto player = planner::GuidePlayer::create(*db, settings);
-    if (!player) return usage(player.error().message.c_str());
+    if (!player) return fail(player.error().message);
     evaluate::VariantMetrics metrics(*db, (*player)->arm());
     for (const auto& c : *routes)
       for (const auto& visitor : visitors) run_case(**player, metrics, c.route, visitor);
     report["variants"][name] = metrics.report(captured_p99);
   }
   if (args.json.empty()) {
-    std::cout << report.dump(2) << "\n";
+    std::cout << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
-  if (Status s = write_file_atomic(args.json, report.dump(2) + "\n"); !s) return usage(s.error().message.c_str());
+  if (Status s =
+          write_file_atomic(args.json, report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+      !s)
+    return fail(s.error().message);
   print_table(report);
   return 0;
 }

@@ -27,7 +27,7 @@ void print_heard(const speech::RecognitionResult& r, std::span<const speech::Des
     j["text"] = r.text;
     j["confidence"] = r.confidence;
     j["verdict"] = std::string(speech::verdict_name(r.verdict));
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     std::printf("%s  (heard \"%s\", confidence %.3f, %s)\n", id ? id : "rejected", r.text.c_str(), double(r.confidence),
                 std::string(speech::verdict_name(r.verdict)).c_str());

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/number_text.hpp"
 #include "live.hpp"
 #include "map/map_view.hpp"
 #include "recording.hpp"
@@ -34,24 +35,21 @@ struct Args {
   kiosk::listen::LiveOptions live;  // live.device set: listen to a microphone
 };
 
-bool number(const char* text, double& out) {
-  char* end = nullptr;
-  out = std::strtod(text, &end);
-  return end != text && *end == '\0' && out >= 0;
-}
-
+// Options are parsed strictly (runtime/core/number_text.hpp); a refusal is said on stderr.
 bool parse(int argc, char** argv, Args& a) {
+  auto strict = [](kiosk::Status s) {
+    if (!s) std::fprintf(stderr, "listen: %s\n", s.error().message.c_str());
+    return s.ok();
+  };
   for (int i = 1; i < argc; ++i) {
     const std::string_view k = argv[i];
     if (k == "--map" && i + 1 < argc) a.map = argv[++i];
     else if (k == "--json") a.json = a.live.json = true;
     else if (k == "--device" && i + 1 < argc) a.live.device = argv[++i];
     else if (k == "--seconds" && i + 1 < argc) {
-      if (!number(argv[++i], a.live.seconds)) return false;
+      if (!strict(kiosk::parse_into(k, argv[++i], a.live.seconds, 0.0, 1e6))) return false;
     } else if (k == "--channels" && i + 1 < argc) {
-      double c = 0;
-      if (!number(argv[++i], c) || c > 8) return false;
-      a.live.channels = int(c);
+      if (!strict(kiosk::parse_into(k, argv[++i], a.live.channels, 0, 8))) return false;
     } else if (k == "--phrases") a.phrases = true;
     else if (k == "--grammar") a.grammar = true;
     else if (!k.starts_with("--") && a.wav.empty()) a.wav = std::string(k);
@@ -87,7 +85,7 @@ void print_selection(const Selection& s, const std::vector<DestinationSpeech>& d
                                  {"verdict", std::string(verdict_name(u.verdict))},
                                  {"speech_ms", u.speech_ms},
                                  {"garbage_ms", u.garbage_ms}});
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
     return;
   }
   std::printf("%s  (heard \"%s\", confidence %.3f, %s; RTF %.4f)\n",

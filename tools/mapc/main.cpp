@@ -2,10 +2,13 @@
 // optionally the wall poster (PNG/PDF) and a JSON report. See README.md.
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
+#include <span>
 #include <string>
 #include <string_view>
 
 #include "core/file_io.hpp"
+#include "core/number_text.hpp"
 #include "mapc/compile.hpp"
 #include "mapc/load_source.hpp"
 #include "mapc/poster.hpp"
@@ -30,17 +33,27 @@ struct Args {
   OsmOptions osm;
 };
 
-bool parse_number(const char* text, double& out) {
-  char* end = nullptr;
-  out = std::strtod(text, &end);
-  return end != text && *end == '\0';
+// Strict numbers (runtime/core/number_text.hpp): "1e3x", "abc" and "-1" where a count is
+// meant are refused instead of read partly or wrapped.
+bool parse_number(std::string_view flag, const char* text, double& out, std::string& why) {
+  auto v = parse_real(flag, text, std::numeric_limits<double>::lowest());
+  if (!v) return why = v.error().message, false;
+  out = *v;
+  return true;
 }
 
-bool parse_pair(const char* text, char sep, double& a, double& b) {
+bool parse_pair(std::string_view flag, const char* text, char sep, double& a, double& b, std::string& why) {
   const std::string t(text);
   const auto at = t.find(sep);
-  return at != std::string::npos && parse_number(t.substr(0, at).c_str(), a) &&
-         parse_number(t.substr(at + 1).c_str(), b);
+  if (at == std::string::npos) return why = std::string(flag) + ": '" + t + "' has no '" + sep + "'", false;
+  return parse_number(flag, t.substr(0, at).c_str(), a, why) && parse_number(flag, t.substr(at + 1).c_str(), b, why);
+}
+
+bool parse_version(const char* text, std::uint64_t& out, std::string& why) {
+  auto v = parse_unsigned("--content-version", text);
+  if (!v) return why = v.error().message, false;
+  out = *v;
+  return true;
 }
 
 Result<Args> parse_args(int argc, char** argv) {
@@ -51,45 +64,54 @@ Result<Args> parse_args(int argc, char** argv) {
     const char* v = nullptr;
     double x = 0, y = 0;
     bool ok = true;
+    std::string why;
     if (arg == "-o" || arg == "--output") ok = (v = value()) && (a.out = v, true);
     else if (arg == "--poster") ok = (v = value()) && (a.poster = v, true);
     else if (arg == "--report") ok = (v = value()) && (a.report = v, true);
-    else if (arg == "--dpi") ok = (v = value()) && parse_number(v, a.dpi);
+    else if (arg == "--dpi") ok = (v = value()) && parse_number(arg, v, a.dpi, why);
     else if (arg == "--drop-unreachable") a.compile.drop_unreachable = true;
-    else if (arg == "--content-version")
-      ok = (v = value()) && parse_number(v, x) && (a.compile.content_version = std::uint64_t(x), x >= 0);
-    else if (arg == "--board") ok = (v = value()) && parse_pair(v, 'x', a.osm.board.width_m, a.osm.board.height_m);
-    else if (arg == "--lower-edge") ok = (v = value()) && parse_number(v, a.osm.board.lower_edge_m);
-    else if (arg == "--rotation") ok = (v = value()) && parse_number(v, a.osm.placement.rotation_deg);
-    else if (arg == "--margin") ok = (v = value()) && parse_number(v, a.osm.placement.margin_m);
+    else if (arg == "--content-version") ok = (v = value()) && parse_version(v, a.compile.content_version, why);
+    else if (arg == "--board")
+      ok = (v = value()) && parse_pair(arg, v, 'x', a.osm.board.width_m, a.osm.board.height_m, why);
+    else if (arg == "--lower-edge") ok = (v = value()) && parse_number(arg, v, a.osm.board.lower_edge_m, why);
+    else if (arg == "--rotation") ok = (v = value()) && parse_number(arg, v, a.osm.placement.rotation_deg, why);
+    else if (arg == "--margin") ok = (v = value()) && parse_number(arg, v, a.osm.placement.margin_m, why);
     else if (arg == "--steps-weight")
-      ok = (v = value()) && parse_number(v, a.osm.steps_weight) && a.osm.steps_weight > 0;
-    else if (arg == "--road-weight") ok = (v = value()) && parse_number(v, a.osm.road_weight) && a.osm.road_weight > 0;
+      ok = (v = value()) && parse_number(arg, v, a.osm.steps_weight, why) && a.osm.steps_weight > 0;
+    else if (arg == "--road-weight")
+      ok = (v = value()) && parse_number(arg, v, a.osm.road_weight, why) && a.osm.road_weight > 0;
     else if (arg == "--here")
-      ok = (v = value()) && parse_pair(v, ',', x, y) && (a.osm.here = OsmOptions::LatLon{x, y}, true);
+      ok = (v = value()) && parse_pair(arg, v, ',', x, y, why) && (a.osm.here = OsmOptions::LatLon{x, y}, true);
     else if (arg == "-h" || arg == "--help") return make_error("");
     else if (!arg.empty() && arg[0] == '-') return make_error("mapc: unknown option " + std::string(arg));
     else if (a.source.empty()) a.source = arg;
     else return make_error("mapc: more than one SOURCE");
-    if (!ok) return make_error("mapc: " + std::string(arg) + ": missing or bad value");
+    if (!ok) return make_error("mapc: " + (why.empty() ? std::string(arg) + ": missing value" : why));
   }
   if (a.source.empty() || a.out.empty()) return make_error("mapc: need SOURCE and -o map.blob");
   return a;
 }
 
+// Every output is checked before the work and all are replaced together after it: a bad
+// --poster or --report path fails the run before anything, and no failure leaves a new blob
+// beside an old poster.
 int run(const Args& a) {
+  for (const std::string* path : {&a.out, &a.report, &a.poster})
+    if (auto s = path->empty() ? Status{} : check_output_path(*path); !s)
+      return std::fprintf(stderr, "mapc: %s\n", s.error().message.c_str()), 1;
   auto source = load_source(a.source, a.osm);
   if (!source) return std::fprintf(stderr, "mapc: %s\n", source.error().message.c_str()), 1;
   auto compiled = compile_map(*source, a.compile);
   if (!compiled) return std::fprintf(stderr, "mapc: %s\n", compiled.error().message.c_str()), 1;
-  if (auto s = write_file_atomic(a.out, compiled->blob); !s)
-    return std::fprintf(stderr, "mapc: %s\n", s.error().message.c_str()), 1;
-  if (!a.report.empty())
-    if (auto s = write_file_atomic(a.report, report_json(compiled->report)); !s)
-      return std::fprintf(stderr, "mapc: %s\n", s.error().message.c_str()), 1;
-  if (!a.poster.empty())
-    if (auto s = write_poster(*source, *compiled, {a.poster, a.dpi}); !s)
-      return std::fprintf(stderr, "mapc: %s\n", s.error().message.c_str()), 1;
+  StagedOutputs outputs;
+  Status staged = outputs.stage(a.out, compiled->blob);
+  if (staged && !a.report.empty()) staged = outputs.stage(a.report, report_json(compiled->report));
+  if (staged && !a.poster.empty()) {
+    auto poster = render_poster(*source, *compiled, {a.poster, a.dpi});
+    staged = poster ? outputs.stage(a.poster, std::span<const std::byte>(*poster)) : Status{poster.error()};
+  }
+  if (staged) staged = outputs.commit();
+  if (!staged) return std::fprintf(stderr, "mapc: %s\n", staged.error().message.c_str()), 1;
   const auto& r = compiled->report;
   std::printf(
       "mapc: %s: %zu nodes, %zu edges, %zu destinations (%zu unreachable dropped), "

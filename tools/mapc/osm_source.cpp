@@ -1,5 +1,7 @@
 #include "mapc/osm_source.hpp"
 
+#include "core/file_io.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -203,6 +205,8 @@ void add_destinations(const Collector& c, const osmium::Box& box, const Projecti
 
 }  // namespace
 
+constexpr std::size_t kMaxOsmFileBytes = std::size_t{512} << 20;
+
 Result<MapSource> read_osm(const std::string& path, const OsmOptions& o) {
   MapSource s;
   s.name = path;
@@ -211,6 +215,9 @@ Result<MapSource> read_osm(const std::string& path, const OsmOptions& o) {
   s.placement = o.placement;
   s.placement.extent_min.reset();
   s.placement.extent_max.reset();
+  // libosmium opens the file itself: the same door as every other reader first (a FIFO or
+  // /dev/zero would hang or fill memory). Extracts for one campus are a few MB.
+  if (Status st = check_input_file(path, kMaxOsmFileBytes); !st) return st.error();
   Collector c;
   osmium::Box box;
   try {

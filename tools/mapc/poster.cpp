@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <span>
+
+#include "core/file_io.hpp"
 
 namespace kiosk::mapsrc {
 namespace {
@@ -214,38 +217,52 @@ void paint(cairo_surface_t* surface, double units_per_m, const MapSource& s, con
   Painter(cr.get(), s, c).draw();
 }
 
+// cairo's stream writer: the whole file collects in memory, so it can be staged with the other
+// outputs and nothing is written in place.
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  auto* out = static_cast<std::vector<std::byte>*>(closure);
+  const auto* first = reinterpret_cast<const std::byte*>(data);
+  out->insert(out->end(), first, first + length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
 }  // namespace
 
 PixelSize poster_pixels(const BoardGeometry& board, double dpi) {
   return {int(std::lround(board.width_m / kInch_m * dpi)), int(std::lround(board.height_m / kInch_m * dpi))};
 }
 
-Status write_poster(const MapSource& s, const CompiledMap& c, const PosterOptions& o) {
+Result<std::vector<std::byte>> render_poster(const MapSource& s, const CompiledMap& c, const PosterOptions& o) {
   const std::string where = o.path + ": poster: ";
-  if (ends_with(o.path, ".pdf")) {
+  std::vector<std::byte> bytes;
+  const bool pdf = ends_with(o.path, ".pdf");
+  if (!pdf && !ends_with(o.path, ".png")) return make_error(where + "the file name must end in .png or .pdf");
+  if (!pdf && !(o.dpi >= 10 && o.dpi <= 1200)) return make_error(where + "dpi must be within 10..1200");
+  if (pdf) {
     const double pt_per_m = 72.0 / kInch_m;
-    SurfacePtr surface(
-        cairo_pdf_surface_create(o.path.c_str(), s.board.width_m * pt_per_m, s.board.height_m * pt_per_m),
-        cairo_surface_destroy);
+    SurfacePtr surface(cairo_pdf_surface_create_for_stream(append_bytes, &bytes, s.board.width_m * pt_per_m,
+                                                           s.board.height_m * pt_per_m),
+                       cairo_surface_destroy);
     paint(surface.get(), pt_per_m, s, c);
     cairo_surface_finish(surface.get());
     if (auto st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
       return make_error(where + cairo_status_to_string(st));
-    return {};
+    return bytes;
   }
-  if (!ends_with(o.path, ".png")) return make_error(where + "the file name must end in .png or .pdf");
-  if (!(o.dpi >= 10 && o.dpi <= 1200)) return make_error(where + "dpi must be within 10..1200");
   const PixelSize px = poster_pixels(s.board, o.dpi);
   SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, px.width, px.height), cairo_surface_destroy);
   if (auto st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
     return make_error(where + cairo_status_to_string(st));
   paint(surface.get(), px.width / s.board.width_m, s, c);
-  // cairo writes in place; write to a temporary and rename so a reader never sees half a file.
-  const std::string tmp = o.path + ".tmp";
-  if (auto st = cairo_surface_write_to_png(surface.get(), tmp.c_str()); st != CAIRO_STATUS_SUCCESS)
+  if (auto st = cairo_surface_write_to_png_stream(surface.get(), append_bytes, &bytes); st != CAIRO_STATUS_SUCCESS)
     return make_error(where + cairo_status_to_string(st));
-  if (std::rename(tmp.c_str(), o.path.c_str()) != 0) return make_error(where + "cannot rename " + tmp);
-  return {};
+  return bytes;
+}
+
+Status write_poster(const MapSource& s, const CompiledMap& c, const PosterOptions& o) {
+  auto bytes = render_poster(s, c, o);
+  if (!bytes) return bytes.error();
+  return write_file_atomic(o.path, std::span<const std::byte>(*bytes));
 }
 
 }  // namespace kiosk::mapsrc

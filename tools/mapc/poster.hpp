@@ -6,7 +6,9 @@
 // PNG: width_px = round(width_m / 0.0254 × dpi), likewise the height. PDF: vector, in points.
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "core/result.hpp"
 #include "mapc/compile.hpp"
@@ -26,6 +28,10 @@ struct PixelSize {
 };
 PixelSize poster_pixels(const BoardGeometry& board, double dpi);
 
+// The poster file's bytes (PNG or PDF by the path's ending), for staging with the other outputs.
+Result<std::vector<std::byte>> render_poster(const MapSource& source, const CompiledMap& compiled,
+                                             const PosterOptions& options);
+// render_poster, then write_file_atomic.
 Status write_poster(const MapSource& source, const CompiledMap& compiled, const PosterOptions& options);
 
 }  // namespace kiosk::mapsrc

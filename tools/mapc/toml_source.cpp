@@ -309,7 +309,7 @@ Result<MapSource> parse_map_toml(std::string_view text, const std::string& name)
 }
 
 Result<MapSource> read_map_toml(const std::string& path) {
-  auto text = read_file_text(path);
+  auto text = read_file_text(path, kMaxTextFileBytes);
   if (!text) return text.error();
   return parse_map_toml(*text, path);
 }

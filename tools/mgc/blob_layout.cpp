@@ -80,7 +80,7 @@ std::string metadata_json(const LayoutInputs& in) {
   m["threshold_quantile"] = o.threshold.quantile;
   m["joint_weights"] = o.joint_weights;
   m["quantisation_tolerance_m"] = in.packed.tolerance_m;
-  return m.dump();
+  return m.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::array<std::uint8_t, 16> build_id(const std::string& text, std::size_t frames) {

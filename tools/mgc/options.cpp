@@ -1,20 +1,37 @@
 // Parsing mgc's arguments.
 #include "mgc/options.hpp"
 
-#include <charconv>
+#include "core/number_text.hpp"
 
 namespace kiosk::mgc {
 
 namespace {
 
-Result<double> number(const std::string& flag, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (...) {
+Error flag_error(const Error& e) { return make_error("mgc: " + e.message); }
+
+// The numeric options, each parsed strictly with its range (a wrapped, negative or partly read
+// number used to be taken: --content-version -1 became 2^64-1, which no later content can top).
+Status numeric_option(const std::string& flag, const std::string& text, CompileOptions& o) {
+  Status s;
+  auto positive = [&](double& out, double scale) -> Status {
+    auto v = parse_real(flag, text, 0.0);
+    if (!v) return v.error();
+    if (!(*v > 0)) return make_error(flag + ": '" + text + "' must be above 0");
+    out = *v * scale;
+    return {};
+  };
+  if (flag == "--threads") s = parse_into(flag, text, o.distance.threads, 0, 1024);
+  else if (flag == "--window") s = parse_into(flag, text, o.distance.window_frames, 1, 300);
+  else if (flag == "--min-jump") s = parse_into(flag, text, o.distance.min_jump_frames, 0);
+  else if (flag == "--threshold-m") s = parse_into(flag, text, o.threshold.threshold_m, 0.0, 10.0);
+  else if (flag == "--threshold-quantile") s = parse_into(flag, text, o.threshold.quantile, 0.0, 1.0);
+  else if (flag == "--max-fingertip-error-mm") s = positive(o.quantise.max_fingertip_error_m, 1.0 / 1000.0);
+  else if (flag == "--content-version") {
+    auto v = parse_unsigned(flag, text);
+    if (!v) return v.error();
+    o.content_version = *v;
   }
-  return make_error("mgc: " + flag + ": expected a number, got \"" + text + "\"");
+  return s;
 }
 
 }  // namespace
@@ -27,11 +44,6 @@ Result<CommandLine> parse_command_line(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) return make_error("mgc: " + a + " needs a value");
       return args[++i];
     };
-    auto numeric = [&]() -> Result<double> {
-      auto v = value();
-      if (!v) return v.error();
-      return number(a, *v);
-    };
     if (a == "-o" || a == "--output" || a == "--report") {
       auto v = value();
       if (!v) return v.error();
@@ -43,23 +55,14 @@ Result<CommandLine> parse_command_line(const std::vector<std::string>& args) {
       if (!v) return v.error();
       const auto eq = v->find('=');
       if (eq == std::string::npos) return make_error("mgc: --joint-weight: expected NAME=W, got \"" + *v + "\"");
-      auto w = number(a, v->substr(eq + 1));
-      if (!w) return w.error();
+      auto w = parse_real(a, v->substr(eq + 1), 0.0, 1000.0);
+      if (!w) return flag_error(w.error());
       c.compile.joint_weights[v->substr(0, eq)] = *w;
     } else if (a == "--threads" || a == "--window" || a == "--min-jump" || a == "--threshold-m" ||
                a == "--threshold-quantile" || a == "--max-fingertip-error-mm" || a == "--content-version") {
-      auto v = numeric();
+      auto v = value();
       if (!v) return v.error();
-      if (a == "--threads") c.compile.distance.threads = static_cast<int>(*v);
-      if (a == "--window") c.compile.distance.window_frames = static_cast<int>(*v);
-      if (a == "--min-jump") c.compile.distance.min_jump_frames = static_cast<int>(*v);
-      if (a == "--threshold-m") c.compile.threshold.threshold_m = *v;
-      if (a == "--threshold-quantile") c.compile.threshold.quantile = *v;
-      if (a == "--max-fingertip-error-mm") c.compile.quantise.max_fingertip_error_m = *v / 1000.0;
-      if (a == "--content-version") c.compile.content_version = static_cast<std::uint64_t>(*v);
-      if ((a == "--window" && *v < 1) || (a == "--threshold-quantile" && (*v < 0 || *v > 1)) ||
-          (a == "--max-fingertip-error-mm" && *v <= 0))
-        return make_error("mgc: " + a + ": value out of range");
+      if (Status s = numeric_option(a, *v, c.compile); !s) return flag_error(s.error());
     } else if (!a.empty() && a[0] == '-') {
       return make_error("mgc: unknown option " + a);
     } else if (c.dataset.empty()) {

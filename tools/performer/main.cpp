@@ -11,6 +11,8 @@
 #include <iostream>
 #include <string>
 
+#include "core/file_io.hpp"
+#include "core/number_text.hpp"
 #include "performer/check.hpp"
 #include "performer/session.hpp"
 #include "performer/sheet.hpp"
@@ -26,10 +28,28 @@ int usage() {
   return 2;
 }
 
-bool parse_number(const char* s, double& out) {
-  char* end = nullptr;
-  out = std::strtod(s, &end);
-  return end && *end == '\0' && end != s;
+// Strict numbers (runtime/core/number_text.hpp): a negative or partly read count is refused
+// with its option named, instead of being cast into the session.
+bool number_option(const std::string& a, const char* v, kiosk::performer::SessionOptions& session,
+                   kiosk::performer::SheetOptions& sheet) {
+  kiosk::Status s;
+  if (a == "--seed") {
+    auto seed = kiosk::parse_unsigned(a, v);
+    if (seed) session.seed = *seed;
+    else s = seed.error();
+  } else if (a == "--takes") s = kiosk::parse_into(a, v, session.takes, 1, 999);
+  else if (a == "--fps") s = kiosk::parse_into(a, v, session.fps, 10.0, 240.0);
+  else if (a == "--threads") s = kiosk::parse_into(a, v, session.threads, 0, 256);
+  else if (a == "--sheet-columns") s = kiosk::parse_into(a, v, sheet.columns, 1, 64);
+  else if (a == "--sheet-rows") s = kiosk::parse_into(a, v, sheet.max_rows, 1, 1000);
+  else return false;
+  if (!s) std::fprintf(stderr, "performer: %s\n", s.error().message.c_str());
+  return s.ok();
+}
+
+bool is_number_option(const std::string& a) {
+  return a == "--seed" || a == "--takes" || a == "--fps" || a == "--threads" || a == "--sheet-columns" ||
+         a == "--sheet-rows";
 }
 
 int run_check(const std::string& target, bool json, const std::string& sheet, const std::string& captures_root,
@@ -37,6 +57,11 @@ int run_check(const std::string& target, bool json, const std::string& sheet, co
   namespace fs = std::filesystem;
   std::string toml = target;
   if (fs::is_directory(target)) toml = (fs::path(target) / "dataset.toml").string();
+  if (!sheet.empty())
+    if (auto s = kiosk::check_output_path(sheet); !s) {
+      std::fprintf(stderr, "performer: %s\n", s.error().message.c_str());
+      return 1;
+    }
   kiosk::performer::CheckOptions options;
   options.load.captures_root = captures_root;
   options.keep_takes = !sheet.empty();
@@ -52,7 +77,7 @@ int run_check(const std::string& target, bool json, const std::string& sheet, co
     }
   }
   if (json) {
-    std::cout << result->report.dump(2) << "\n";
+    std::cout << result->report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     const auto& r = result->report;
     std::printf(
@@ -74,20 +99,14 @@ int main(int argc, char** argv) {
   kiosk::performer::SheetOptions sheet_options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](double& out) { return i + 1 < argc && parse_number(argv[++i], out); };
-    double v = 0;
     if (a == "--out" && i + 1 < argc) session.out_dir = argv[++i];
     else if (a == "--check" && i + 1 < argc) check = argv[++i];
     else if (a == "--sheet" && i + 1 < argc) sheet = argv[++i];
     else if (a == "--captures-root" && i + 1 < argc) captures_root = argv[++i];
     else if (a == "--json") json = true;
-    else if (a == "--seed" && value(v)) session.seed = static_cast<std::uint64_t>(v);
-    else if (a == "--takes" && value(v)) session.takes = static_cast<int>(v);
-    else if (a == "--fps" && value(v)) session.fps = v;
-    else if (a == "--threads" && value(v)) session.threads = static_cast<int>(v);
-    else if (a == "--sheet-columns" && value(v)) sheet_options.columns = std::max(1, static_cast<int>(v));
-    else if (a == "--sheet-rows" && value(v)) sheet_options.max_rows = std::max(1, static_cast<int>(v));
-    else return usage();
+    else if (is_number_option(a) && i + 1 < argc) {
+      if (!number_option(a, argv[++i], session, sheet_options)) return 2;
+    } else return usage();
   }
   if (!check.empty()) return run_check(check, json, sheet, captures_root, sheet_options);
   if (session.out_dir.empty()) return usage();

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/file_io.hpp"
 #include "performer/body.hpp"
 #include "performer/script.hpp"
 #include "performer/take_writer.hpp"
@@ -85,13 +86,21 @@ dataset::BoardPose session_board_pose() {
   return b;
 }
 
-Result<SessionSummary> write_session(const SessionOptions& o) {
-  if (o.takes < 1 || o.takes > 999) return make_error("performer: --takes must be 1..999");
-  if (!(o.fps >= 10 && o.fps <= 240)) return make_error("performer: --fps must be 10..240");
-  std::error_code ec;
-  std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) return make_error(o.out_dir + ": cannot create folder: " + ec.message());
+namespace {
 
+// Only a folder that holds a session (a dataset.toml), an empty one or none is replaced: --out
+// pointed at a folder of other files must not wipe it.
+Status check_replaceable(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return {};  // made, with its parents, by staging_folder
+  if (!fs::is_directory(dir, ec)) return make_error(dir + ": exists and is not a folder");
+  if (fs::exists(fs::path(dir) / "dataset.toml", ec) || fs::is_empty(dir, ec)) return {};
+  return make_error(dir + ": exists and holds no dataset.toml: not replacing a folder that is not a capture session");
+}
+
+// The session's files into o.out_dir, which exists and is empty.
+Result<SessionSummary> write_session_into(const SessionOptions& o) {
   const SessionScript script = script_session(o);
   const Body& body = script.body;
   const std::vector<TakeRequest>& requests = script.takes;
@@ -127,6 +136,29 @@ Result<SessionSummary> write_session(const SessionOptions& o) {
 
   const std::string toml = (std::filesystem::path(o.out_dir) / "dataset.toml").string();
   if (Status s = dataset::write_dataset(toml, describe(o, files)); !s) return s.error();
+  return summary;
+}
+
+}  // namespace
+
+Result<SessionSummary> write_session(const SessionOptions& o) {
+  if (o.takes < 1 || o.takes > 999) return make_error("performer: --takes must be 1..999");
+  if (!(o.fps >= 10 && o.fps <= 240)) return make_error("performer: --fps must be 10..240");
+  if (o.threads < 0 || o.threads > 256) return make_error("performer: --threads must be 0..256");
+  if (Status s = check_replaceable(o.out_dir); !s) return s.error();
+  // The takes go into a fresh sibling folder that is swapped in at the end: a killed or failed
+  // run leaves the old session whole, never old and new takes mixed.
+  auto staged = staging_folder(o.out_dir);
+  if (!staged) return staged.error();
+  SessionOptions into = o;
+  into.out_dir = *staged;
+  auto summary = write_session_into(into);
+  if (!summary) {
+    std::error_code ec;
+    std::filesystem::remove_all(*staged, ec);
+    return summary.error();
+  }
+  if (Status s = replace_folder(*staged, o.out_dir); !s) return s.error();
   return summary;
 }
 

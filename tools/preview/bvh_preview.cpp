@@ -18,6 +18,7 @@ int fail(const Error& e) { return std::fprintf(stderr, "preview: %s\n", e.messag
 }  // namespace
 
 int run_bvh_preview(const Options& a) {
+  if (Status s = prepare_output_folder(a.out); !s) return fail(s.error());
   auto staged = stage_bvh(a.bvh, a.stage);
   if (!staged) return fail(staged.error());
   const Clip& clip = staged->clip;
@@ -30,7 +31,6 @@ int run_bvh_preview(const Options& a) {
   const render::BindPose bind{staged->bind_positions, staged->bind_rotations};
   auto stage = GlStage::open(clip.skeleton, render::RendererConfig{}, &bind, *poster, a.width, a.height);
   if (!stage) return fail(stage.error());
-  std::filesystem::create_directories(a.out);
 
   int total = (clip.frame_count() + a.every - 1) / a.every;
   if (a.max_frames > 0) total = std::min(total, a.max_frames);
@@ -62,8 +62,9 @@ int run_bvh_preview(const Options& a) {
     progress(i + 1, total);
   }
   if (Status s = sheet.write(a.out + "/contact.png"); !s) return fail(s.error());
-  std::fprintf(stderr, "wrote %d frames and %s/contact.png; %s\n", total, a.out.c_str(),
-               encode_mp4(a.out, clip.fps / a.every).c_str());
+  auto mp4 = encode_mp4(a.out, clip.fps / a.every);
+  if (!mp4) return fail(mp4.error());
+  std::fprintf(stderr, "wrote %d frames and %s/contact.png; %s\n", total, a.out.c_str(), mp4->c_str());
   return 0;
 }
 

@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+#include "core/file_io.hpp"
+#include "core/run_program.hpp"
 
 namespace kiosk::preview {
 
@@ -50,15 +55,25 @@ Status ContactSheet::write(const std::string& path) const {
   return render::write_png(path, sheet);
 }
 
-std::string encode_mp4(const std::string& dir, double fps, const std::string& audio_wav) {
-  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) return "ffmpeg not installed: no MP4";
+Status prepare_output_folder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return make_error(dir + ": cannot create the output folder: " + ec.message());
+  if (!std::filesystem::is_directory(dir, ec)) return make_error(dir + ": not a folder");
+  return check_output_path(frame_path(dir, 0));
+}
+
+Result<std::string> encode_mp4(const std::string& dir, double fps, const std::string& audio_wav) {
+  if (!program_available("ffmpeg")) return std::string("ffmpeg not installed: no MP4");
   const std::string out = dir + "/preview.mp4";
-  const std::string audio_in = audio_wav.empty() ? "" : " -i '" + audio_wav + "'";
-  const std::string audio_out = audio_wav.empty() ? "" : " -c:a aac -b:a 96k -shortest";
-  const std::string cmd = "ffmpeg -y -loglevel error -framerate " + std::to_string(fps) + " -i '" + dir +
-                          "/frame_%05d.png'" + audio_in + " -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'" +
-                          audio_out + " '" + out + "'";
-  return std::system(cmd.c_str()) == 0 ? "wrote " + out : "ffmpeg failed: " + cmd;
+  std::vector<std::string> argv = {
+      "ffmpeg", "-y", "-loglevel", "error", "-framerate", std::to_string(fps), "-i", dir + "/frame_%05d.png"};
+  if (!audio_wav.empty()) argv.insert(argv.end(), {"-i", audio_wav});
+  argv.insert(argv.end(), {"-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"});
+  if (!audio_wav.empty()) argv.insert(argv.end(), {"-c:a", "aac", "-b:a", "96k", "-shortest"});
+  argv.push_back(out);
+  if (Status s = run_program(argv, dir + "/ffmpeg.log"); !s) return make_error(out + ": " + s.error().message);
+  return "wrote " + out;
 }
 
 void progress(int done, int total) {

@@ -24,9 +24,15 @@ class ContactSheet {
   std::vector<render::Image> thumbs_;
 };
 
-// Runs ffmpeg on DIR/frame_%05d.png if ffmpeg is on PATH, with `audio_wav` muxed in as AAC
-// when given (as long as the frames); says what happened.
-std::string encode_mp4(const std::string& dir, double fps, const std::string& audio_wav = {});
+// Makes the output folder (and its parents) and checks that files can be created in it, before
+// any work: an unwritable --out is an error naming it, not an exception after the rendering.
+Status prepare_output_folder(const std::string& dir);
+
+// Runs ffmpeg (exec'd with an argv, no shell: any path is safe) on DIR/frame_%05d.png if ffmpeg
+// is on PATH, with `audio_wav` muxed in as AAC when given (as long as the frames); says what
+// happened ("ffmpeg not installed: no MP4" is not an error). An error when ffmpeg fails (its
+// output is in DIR/ffmpeg.log): the preview then fails too.
+Result<std::string> encode_mp4(const std::string& dir, double fps, const std::string& audio_wav = {});
 
 void progress(int done, int total);
 

@@ -203,6 +203,7 @@ Result<std::string> write_voice(const std::string& dir, std::span<const VoiceTra
 }  // namespace
 
 int run_route_preview(const Options& a) {
+  if (Status s = prepare_output_folder(a.out); !s) return fail(s.error());
   auto content = load_route(a.motion, a.map, a.from, a.to);
   if (!content) return fail(content.error());
   const map::BoardRecord& board = content->map.view().board();
@@ -226,7 +227,6 @@ int run_route_preview(const Options& a) {
   if (!stage) return fail(stage.error());
   RouteOverlay overlay(*content);
   for (const std::string& s : overlay.strings()) stage->renderer().prepare_text(s);
-  std::filesystem::create_directories(a.out);
 
   const auto ticks = ticks_to_write(played->tick_count(), a.every, a.max_frames);
   const auto picks = sheet_picks(ticks.size());
@@ -246,12 +246,14 @@ int run_route_preview(const Options& a) {
   const double video_fps = played->fps / a.every;
   auto wav = write_voice(a.out, voices, *played, static_cast<double>(ticks.size()) / video_fps);
   if (!wav) return fail(wav.error());
+  auto mp4 = encode_mp4(a.out, video_fps, *wav);
+  if (!mp4) return fail(mp4.error());
   std::fprintf(stderr,
                "wrote %zu frames (%zu panel(s) of %dx%d; %.1f frames/s with PNG writing), %s/contact.png%s; "
                "poster %s; %s\n",
                ticks.size(), panels, a.width, a.height, ticks.size() / std::max(seconds, 1e-9), a.out.c_str(),
                wav->empty() ? "" : (" and " + *wav).c_str(), poster_file.empty() ? "placeholder" : poster_file.c_str(),
-               encode_mp4(a.out, video_fps, *wav).c_str());
+               mp4->c_str());
   return 0;
 }
 

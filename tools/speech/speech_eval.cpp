@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/number_text.hpp"
 #include "map/map_view.hpp"
 #include "speech/destination_speech.hpp"
 #include "test_set.hpp"
@@ -33,6 +34,33 @@ bool parse_garbage(std::string_view v, GarbageKind& out) {
   return true;
 }
 
+// Strict numbers (runtime/core/number_text.hpp); a refused one is said on stderr.
+bool numeric(std::string_view k, const std::string& v, Args& a) {
+  kiosk::Status s;
+  int whole = 0;
+  double real = 0;
+  auto ms = [&](std::int32_t& out) {
+    if ((s = kiosk::parse_into(k, v, whole, 0, 60000))) out = whole;
+  };
+  if (k == "--every") {
+    if ((s = kiosk::parse_into(k, v, whole, 1, 1000000))) a.every = static_cast<std::size_t>(whole);
+  } else if (k == "--garbage-weight") {
+    if ((s = kiosk::parse_into(k, v, real, 0.0, 1.0))) a.config.grammar.garbage_weight = real;
+  } else if (k == "--max-garbage-share") {
+    if ((s = kiosk::parse_into(k, v, real, 0.0, 1.0))) a.config.rejection.max_garbage_share = static_cast<float>(real);
+  } else if (k == "--min-speech-ms") ms(a.config.rejection.min_speech_ms);
+  else if (k == "--min-destination-ms") ms(a.config.rejection.min_destination_ms);
+  else if (k == "--hangover-ms") ms(a.config.vad_hangover_ms);
+  else return false;
+  if (!s) std::fprintf(stderr, "speech_eval: %s\n", s.error().message.c_str());
+  return s.ok();
+}
+
+bool is_numeric(std::string_view k) {
+  return k == "--every" || k == "--garbage-weight" || k == "--max-garbage-share" || k == "--min-speech-ms" ||
+         k == "--min-destination-ms" || k == "--hangover-ms";
+}
+
 bool parse(int argc, char** argv, Args& a) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string_view k = argv[i];
@@ -41,17 +69,13 @@ bool parse(int argc, char** argv, Args& a) {
     else if (k == "--manifest") a.manifest = v;
     else if (k == "--split") a.split = v;
     else if (k == "--tsv") a.tsv = v;
-    else if (k == "--every") a.every = std::size_t(std::stoul(v));
-    else if (k == "--garbage") {
+    else if (is_numeric(k)) {
+      if (!numeric(k, v, a)) return false;
+    } else if (k == "--garbage") {
       if (!parse_garbage(v, a.config.grammar.garbage)) return false;
-    } else if (k == "--garbage-weight") a.config.grammar.garbage_weight = std::stod(v);
-    else if (k == "--min-speech-ms") a.config.rejection.min_speech_ms = std::stoi(v);
-    else if (k == "--min-destination-ms") a.config.rejection.min_destination_ms = std::stoi(v);
-    else if (k == "--vowel-variants") a.config.grammar.vowel_variants = v == "yes";
+    } else if (k == "--vowel-variants") a.config.grammar.vowel_variants = v == "yes";
     else if (k == "--openers") a.config.grammar.openers = v == "yes";
     else if (k == "--slot-garbage") a.config.grammar.garbage_in_destination_slot = v == "yes";
-    else if (k == "--max-garbage-share") a.config.rejection.max_garbage_share = std::stof(v);
-    else if (k == "--hangover-ms") a.config.vad_hangover_ms = std::stoi(v);
     else if (k == "--ps" && v.find('=') != std::string::npos)  // --ps -beam=1e-60
       a.config.decoder_options.insert(a.config.decoder_options.end(),
                                       {v.substr(0, v.find('=')), v.substr(v.find('=') + 1)});

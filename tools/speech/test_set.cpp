@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/run_program.hpp"
+
 namespace kiosk::speech {
 
 namespace {
@@ -52,8 +54,9 @@ Result<std::string> ensure_test_set(const std::string& script, const std::string
   if (fs::exists(manifest, ec) && fs::last_write_time(manifest, ec) >= fs::last_write_time(script, ec) && !ec)
     return manifest;
   fs::remove_all(folder, ec);
-  const std::string cmd = script + " " + listen + " " + map + " " + folder + (reduced ? " --reduced" : "");
-  if (std::system(cmd.c_str()) != 0) return make_error(cmd + ": failed");
+  std::vector<std::string> argv = {script, listen, map, folder};
+  if (reduced) argv.emplace_back("--reduced");
+  if (Status s = run_program(argv); !s) return s.error();  // no shell: any path is one argument
   return manifest;
 }
 

@@ -6,21 +6,32 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <span>
+#include <vector>
+
+#include "core/file_io.hpp"
 
 namespace kiosk::render {
 namespace {
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
+constexpr std::size_t kMaxPngFileBytes = std::size_t{256} << 20;
+constexpr std::uint64_t kMaxPngPixels = std::uint64_t{16384} * 16384;
 
 }  // namespace
 
 Result<Image> read_png(const std::string& path) {
+  // Through the one reader (regular file, size limit, no blocking on a FIFO), then from memory.
+  auto bytes = read_file_bytes(path, kMaxPngFileBytes);
+  if (!bytes) return bytes.error();
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&png, path.c_str()))
+  if (!png_image_begin_read_from_memory(&png, bytes->data(), bytes->size()))
     return make_error(path + ": cannot read PNG: " + png.message);
+  if (static_cast<std::uint64_t>(png.width) * png.height > kMaxPngPixels) {
+    png_image_free(&png);
+    return make_error(path + ": PNG of " + std::to_string(png.width) + "x" + std::to_string(png.height) +
+                      " pixels is over the limit");
+  }
   png.format = PNG_FORMAT_RGBA;
   Image image;
   image.width = static_cast<int>(png.width);
@@ -39,9 +50,15 @@ Status write_png(const std::string& path, const Image& image) {
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGBA;
-  if (!png_image_write_to_file(&png, path.c_str(), 0, image.rgba.data(), 0, nullptr))
-    return make_error(path + ": cannot write PNG: " + png.message);
-  return {};
+  // To memory, then the atomic replace: a reader never sees half a PNG.
+  png_alloc_size_t size = 0;
+  if (!png_image_write_get_memory_size(png, size, 0, image.rgba.data(), 0, nullptr))
+    return make_error(path + ": cannot encode PNG: " + png.message);
+  std::vector<std::byte> bytes(size);
+  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, image.rgba.data(), 0, nullptr))
+    return make_error(path + ": cannot encode PNG: " + png.message);
+  bytes.resize(size);
+  return write_file_atomic(path, std::span<const std::byte>(bytes));
 }
 
 Result<ImageDifference> compare_images(const Image& expected, const Image& actual, int tolerance) {
