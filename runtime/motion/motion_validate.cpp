@@ -67,26 +67,26 @@ Status MotionDatabase::read_sections() {
   if (!(h.max_fingertip_quantisation_error_m >= 0 && std::isfinite(h.max_fingertip_quantisation_error_m)))
     return view_.section_error(kTagHeader, "fingertip quantisation error is negative or not finite");
   if (!all_zero(h.reserved)) return view_.section_error(kTagHeader, "reserved fields are not zero");
+  // Each section in turn, so the error names the one that is wrong (re-reading them all as
+  // bytes named the first whose element count is not its byte count: SKEL, for any problem).
   std::span<const char> meta;
-  const bool ok =
-      read_array(view_, kTagStrings, strings_) && read_array(view_, kTagSkeleton, joints_) &&
-      read_array(view_, kTagJointQuant, quant_) && read_array(view_, kTagFrames, frames_) &&
-      read_array(view_, kTagGuideRoot, guide_root_world_m_) && read_array(view_, kTagGuideFacing, guide_facing_rad_) &&
-      read_array(view_, kTagFingertip, fingertip_board_m_) &&
-      read_array(view_, kTagVisitorRoot, visitor_root_world_m_) && read_array(view_, kTagFrameState, frame_states_) &&
-      read_array(view_, kTagFrameFlags, frame_flags_) && read_array(view_, kTagTakes, takes_) &&
-      read_array(view_, kTagStates, states_) && read_array(view_, kTagStateNodes, state_nodes_) &&
-      read_array(view_, kTagGraphOffsets, graph_offsets_) && read_array(view_, kTagGraphEdges, edges_) &&
-      read_array(view_, kTagMetadata, meta);
-  if (!ok) {
-    // Find the first failing section again to return its message.
-    for (std::uint32_t tag : {kTagStrings, kTagSkeleton, kTagJointQuant, kTagFrames, kTagGuideRoot, kTagGuideFacing,
-                              kTagFingertip, kTagVisitorRoot, kTagFrameState, kTagFrameFlags, kTagTakes, kTagStates,
-                              kTagStateNodes, kTagGraphOffsets, kTagGraphEdges, kTagMetadata}) {
-      if (auto r = view_.required_array<std::byte>(tag); !r) return r.error();
-    }
-    return view_.section_error(kTagHeader, "a section has the wrong record size or alignment");
-  }
+  Status s = read_array(view_, kTagStrings, strings_);
+  if (s) s = read_array(view_, kTagSkeleton, joints_);
+  if (s) s = read_array(view_, kTagJointQuant, quant_);
+  if (s) s = read_array(view_, kTagFrames, frames_);
+  if (s) s = read_array(view_, kTagGuideRoot, guide_root_world_m_);
+  if (s) s = read_array(view_, kTagGuideFacing, guide_facing_rad_);
+  if (s) s = read_array(view_, kTagFingertip, fingertip_board_m_);
+  if (s) s = read_array(view_, kTagVisitorRoot, visitor_root_world_m_);
+  if (s) s = read_array(view_, kTagFrameState, frame_states_);
+  if (s) s = read_array(view_, kTagFrameFlags, frame_flags_);
+  if (s) s = read_array(view_, kTagTakes, takes_);
+  if (s) s = read_array(view_, kTagStates, states_);
+  if (s) s = read_array(view_, kTagStateNodes, state_nodes_);
+  if (s) s = read_array(view_, kTagGraphOffsets, graph_offsets_);
+  if (s) s = read_array(view_, kTagGraphEdges, edges_);
+  if (s) s = read_array(view_, kTagMetadata, meta);
+  if (!s) return s;
   if (auto bad = blob::first_invalid_utf8(strings_))
     return view_.section_error(kTagStrings, "byte " + std::to_string(*bad) + " is not UTF-8 (names must be UTF-8)");
   auto alignments = view_.array<TransitionAlignment>(kTagGraphAlignment);  // optional section

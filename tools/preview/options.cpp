@@ -87,7 +87,6 @@ Result<Options> parse_options(int argc, char** argv) {
     const std::string k = argv[i];
     if (i + 1 >= argc) return bad(k + " needs a value");
     const std::string v = argv[++i];
-    const char* c = v.c_str();
     if (k == "--bvh") a.bvh = v;
     else if (k == "--poster") a.poster = v;
     else if (k == "--out") a.out = v;

@@ -378,7 +378,9 @@ TEST_P(BadInput, FailsWithItsExitCodeAndMessage) {
   EXPECT_EQ(r.exit_code, c.exit_code) << command << "\n" << r.output;
   EXPECT_NE(r.output.find(c.message), std::string::npos) << command << "\nexpected: " << c.message << "\n" << r.output;
   EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
-  if (c.keeps) EXPECT_EQ(slurp(c.keeps(in)), kOld) << c.keeps(in) << " was replaced by a failed command";
+  if (c.keeps) {
+    EXPECT_EQ(slurp(c.keeps(in)), kOld) << c.keeps(in) << " was replaced by a failed command";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(cases()),
