@@ -42,6 +42,7 @@ class KmsDisplayImpl final : public KmsDisplay {
   Status read_pixels(std::span<std::uint8_t> out_rgba) override;
   std::string describe() const override { return description_; }
   KmsStats stats() const override;
+  DisplayStats presentation_stats() const override { return presenter_->display_stats(); }
   std::string output_name() const override;
 
  private:
@@ -159,12 +160,10 @@ Status KmsDisplayImpl::begin_frame() {
 
 Status KmsDisplayImpl::present() {
   if (blit_.active()) blit_.draw(scanout_);
-  const bool first = presenter_->stats().frames_presented == 0;
-  if (Status s = presenter_->present(); !s) return s;
-  // READY=1 follows the first present: it must leave a frame on screen, or say why not.
-  if (first && !presenter_->stats().on_screen)
-    return make_error("display kms: the first frame could not be shown: " + presenter_->last_problem());
-  return {};
+  // A first frame that could not be shown (the projector unplugged since open, the master
+  // taken) is an outage like any later one: READY=1 waits for presentation_stats() to say a
+  // frame is on screen, and the modeset is retried as after any outage.
+  return presenter_->present();
 }
 
 Status KmsDisplayImpl::read_pixels(std::span<std::uint8_t> out_rgba) {

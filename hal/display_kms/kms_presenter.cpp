@@ -185,6 +185,19 @@ void KmsPresenter::handle_hotplug(int events) {
   state_ = OutputState::kNeedModeset;
 }
 
+DisplayStats KmsPresenter::display_stats() const {
+  DisplayStats d;
+  d.frames_presented = stats_.frames_presented;
+  d.frames_shown = stats_.flips_completed;
+  d.flips_missed = stats_.flips_missed;
+  d.frames_dropped_outage = stats_.frames_dropped_outage;
+  d.outages = stats_.outages;
+  d.outage_ns = stats_.outage_ns + (cause_ != OutageCause::kNone ? io_.now_ns() - outage_start_ns_ : 0);
+  d.first_shown_ns = stats_.first_flip_ns;
+  d.on_screen = stats_.on_screen;
+  return d;
+}
+
 void KmsPresenter::settle() {
   if (!pending_) return;
   std::int64_t completed_ns = 0;

@@ -43,6 +43,8 @@ class KmsPresenter {
   Status present();
 
   const KmsStats& stats() const { return stats_; }
+  // The same in hal::Display's terms; an outage still going on counts up to now.
+  DisplayStats display_stats() const;
   OutputState state() const { return state_; }
   OutageCause outage_cause() const { return cause_; }
   const OutputChoice& output() const { return output_; }

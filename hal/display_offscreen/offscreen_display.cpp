@@ -8,6 +8,8 @@
 #include <EGL/eglext.h>
 #include <GLES3/gl3.h>
 
+#include <time.h>
+
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -56,6 +58,7 @@ class OffscreenDisplay final : public Display {
   Status present() override;
   Status read_pixels(std::span<std::uint8_t> out_rgba) override;
   std::string describe() const override { return description_; }
+  DisplayStats presentation_stats() const override { return stats_; }
 
  private:
   Result<EGLDisplay> get_display();
@@ -70,6 +73,7 @@ class OffscreenDisplay final : public Display {
   GLuint depth_rb_ = 0;
   std::vector<std::uint8_t> row_scratch_;
   std::string description_;
+  DisplayStats stats_;
 };
 
 OffscreenDisplay::~OffscreenDisplay() {
@@ -187,6 +191,15 @@ Status OffscreenDisplay::begin_frame() {
 Status OffscreenDisplay::present() {
   glFinish();
   if (GLenum e = glGetError(); e != GL_NO_ERROR) return gl_error("frame (at glFinish)", e);
+  // The FBO is this backend's screen: a finished frame is a shown one.
+  ++stats_.frames_presented;
+  ++stats_.frames_shown;
+  stats_.on_screen = true;
+  if (stats_.first_shown_ns < 0) {
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    stats_.first_shown_ns = static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+  }
   return {};
 }
 

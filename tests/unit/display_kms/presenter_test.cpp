@@ -120,6 +120,49 @@ TEST(KmsPresenter, ReplugRerunsTheModesetAndCountsTheOutageTime) {
   EXPECT_LE(r.io.max_locked, 2);
 }
 
+// hal::Display's generic counters (the report's display section, READY=1's condition).
+TEST(KmsPresenter, DisplayStatsCountShownFramesMissedFlipsAndOutagesSoFar) {
+  Rig r;
+  EXPECT_EQ(r.presenter.display_stats().first_shown_ns, -1);  // nothing shown yet: no READY
+  r.frames(5);
+  r.io.next_flip_result = -EBUSY;
+  r.frames(1);
+  r.unplug();
+  r.frames(4);
+  DisplayStats d = r.presenter.display_stats();
+  EXPECT_EQ(d.frames_presented, 10u);
+  EXPECT_EQ(d.frames_shown, 5u);  // the modeset and four completed flips
+  EXPECT_EQ(d.flips_missed, 1u);
+  EXPECT_EQ(d.frames_dropped_outage, 4u);
+  EXPECT_EQ(d.outages, 1u);
+  EXPECT_EQ(d.outage_ns, 4LL * 33'333'333);  // still going on: counted up to now
+  EXPECT_EQ(d.first_shown_ns, 1'000'000'000);
+  EXPECT_FALSE(d.on_screen);
+  r.replug();
+  r.frames(3);
+  r.io.clock_ns += 1'000'000'000;
+  d = r.presenter.display_stats();
+  EXPECT_EQ(d.outage_ns, 4LL * 33'333'333);  // over: no longer grows
+  EXPECT_TRUE(d.on_screen);
+  EXPECT_EQ(d.frames_shown, 7u);  // the replug's modeset and one flip; the last is pending
+}
+
+// A first frame that cannot be shown is not an error: nothing is on screen (READY=1 waits)
+// until the retried modeset succeeds.
+TEST(KmsPresenter, NothingIsShownUntilAFailedFirstModesetIsRetried) {
+  Rig r;
+  r.io.next_modeset_result = -EACCES;  // another process holds the master at boot
+  r.frames(3);
+  EXPECT_EQ(r.presenter.display_stats().first_shown_ns, -1);
+  EXPECT_EQ(r.presenter.display_stats().frames_shown, 0u);
+  r.io.next_modeset_result = 0;
+  r.frames(17);  // the next master retry (at most 500 ms later), then the modeset
+  const DisplayStats d = r.presenter.display_stats();
+  EXPECT_GT(d.first_shown_ns, 1'000'000'000);
+  EXPECT_TRUE(d.on_screen);
+  EXPECT_EQ(d.outages, 1u);
+}
+
 TEST(KmsPresenter, UnplugAndReplugSeenInOneDrainStillModesets) {
   Rig r;
   r.frames(5);
