@@ -8,6 +8,7 @@
 #include "firmware/appliance_parts.hpp"
 #include "firmware/appliance_steps.hpp"
 #include "firmware/loop/alloc_counter.hpp"
+#include "firmware/loop/ready_gate.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 
 namespace kiosk::firmware {
@@ -126,6 +127,24 @@ Status get_ready_for_visitors(ApplianceParts& p, TickRunner& runner) {
   return runner.warm_up();
 }
 
+// READY=1 once the display has a frame on screen (ReadyGate), with the time in boot_ms.
+void notify_ready_once_shown(ApplianceParts& p, ReadyGate& gate) {
+  if (gate.ready() || !gate.poll(*p.board.display, *p.board.notifier, "guide on the wall, attract")) return;
+  p.report.boot_ms.emplace_back("ready", static_cast<double>(real_now_ns() - p.process_start_ns) * 1e-6);
+}
+
+void report_display(ApplianceParts& p) {
+  const hal::DisplayStats s = p.board.display->presentation_stats();
+  DisplayReport& d = p.report.display;
+  d.frames_presented = s.frames_presented;
+  d.frames_shown = s.frames_shown;
+  d.flips_missed = s.flips_missed;
+  d.frames_dropped_outage = s.frames_dropped_outage;
+  d.outages = s.outages;
+  d.outage_s = static_cast<double>(s.outage_ns) * 1e-9;
+  if (s.first_shown_ns >= 0) d.first_shown_ms = static_cast<double>(s.first_shown_ns - p.process_start_ns) * 1e-6;
+}
+
 void finish_report(ApplianceParts& p, std::uint64_t ticks, double wall_s) {
   RunReport& r = p.report;
   r.ticks = ticks;
@@ -145,6 +164,7 @@ void finish_report(ApplianceParts& p, std::uint64_t ticks, double wall_s) {
   r.voice_ready = p.guide->voice().ready();
   r.speech_ready = p.speech.ready();
   r.speech_error = p.speech.error();
+  report_display(p);
   r.wall_s = wall_s;
 }
 
@@ -160,11 +180,13 @@ Result<RunReport> Appliance::run() {
   if (!board.clock->simulated()) p.visitor->start_worker(*board.clock);
   else if (Status s = p.visitor->run_once(start_ns); !s) return s.error();
 
-  // The first frame, then READY: the service is up when the guide is on the wall.
+  // The first frame, then READY: the service is up when the guide is on the wall (a frame on
+  // screen: after this tick, or after a later one while the output is away).
   if (Status s = runner.tick(start_ns); !s) return s.error();
   p.report.first_frame_ms = static_cast<double>(real_now_ns() - p.process_start_ns) * 1e-6;
   p.report.boot_ms.emplace_back("first_frame", p.report.first_frame_ms);
-  board.notifier->ready("guide on the wall, attract");
+  ReadyGate ready;
+  notify_ready_once_shown(p, ready);
   if (Status s = get_ready_for_visitors(p, runner); !s) return s.error();
   p.report.boot_ms.emplace_back("ready_for_visitors", static_cast<double>(real_now_ns() - p.process_start_ns) * 1e-6);
   if (p.updates) {  // the content drew its frames: health check passed; then bundles are looked for
@@ -189,6 +211,7 @@ Result<RunReport> Appliance::run() {
         ++p.report.watchdog_pings;
       }
     }
+    notify_ready_once_shown(p, ready);
     if (p.frames) (void)p.frames->capture(*board.display, ticks);
     ++ticks;
   }

@@ -65,6 +65,14 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
                               {"error_mean_cm", r.tracking_truth.error_sum_cm / r.tracking_truth.samples},
                               {"error_max_cm", r.tracking_truth.error_max_cm}};
   j["watchdog_pings"] = r.watchdog_pings;
+  const DisplayReport& d = r.display;
+  j["display"] = {{"frames_presented", d.frames_presented},
+                  {"frames_shown", d.frames_shown},
+                  {"flips_missed", d.flips_missed},
+                  {"frames_dropped_outage", d.frames_dropped_outage},
+                  {"outages", d.outages},
+                  {"outage_s", d.outage_s},
+                  {"first_shown_ms", d.first_shown_ms}};
   j["voice"] = {{"ready", r.voice_ready}, {"sentences_spoken", r.sentences_spoken}};
   nlohmann::json heard = nlohmann::json::array();
   for (const auto& e : r.speech_events)

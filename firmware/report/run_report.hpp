@@ -60,6 +60,17 @@ struct LampEntry {
   double on_s = 0;
 };
 
+// What the display did over the run (hal::DisplayStats, whatever the backend).
+struct DisplayReport {
+  std::uint64_t frames_presented = 0;
+  std::uint64_t frames_shown = 0;  // reached the screen (KMS: flips completed)
+  std::uint64_t flips_missed = 0;
+  std::uint64_t frames_dropped_outage = 0;
+  std::uint64_t outages = 0;  // projector unplugged, DRM master lost
+  double outage_s = 0;
+  double first_shown_ms = -1;  // process start -> the first frame on screen; -1: none
+};
+
 struct RunReport {
   double first_frame_ms = 0;
   std::vector<std::pair<std::string, double>> boot_ms;  // phase -> ms since process start
@@ -79,6 +90,7 @@ struct RunReport {
   std::uint64_t tracking_frames = 0;
   std::vector<LampEntry> lamps;
   std::uint64_t watchdog_pings = 0;
+  DisplayReport display;
   double wall_s = 0;
   std::string board, device;
 };

@@ -1,6 +1,6 @@
 // The systemd contract without systemd (platform-notes §6): the test binds the NOTIFY_SOCKET
 // datagram socket first, then runs the appliance in real time with a 1 s watchdog: READY=1
-// comes after the first frame, WATCHDOG=1 at least every half interval from completed ticks,
+// comes after the first frame on screen, WATCHDOG=1 at least every half interval from completed ticks,
 // STOPPING=1 at the end.
 #include <gtest/gtest.h>
 #include <sys/socket.h>
@@ -89,6 +89,40 @@ TEST(ApplianceNotify, ReadyAfterTheFirstFrameThenWatchdogPingsThenStopping) {
   // cadence beyond the 1 s watchdog.
   ASSERT_GE(pings.size(), 4u);
   for (std::size_t i = 1; i < pings.size(); ++i) EXPECT_LT(pings[i] - pings[i - 1], 1.0) << "ping " << i;
+}
+
+// READY=1 waits for the display to say a frame is on screen (hal::Display::presentation_stats);
+// the offscreen backend shows every finished frame, so READY comes after the first tick and
+// the report's display section counts every tick's frame as shown, none missed, no outage.
+TEST(ApplianceNotify, ReadyFollowsTheFirstFrameOnScreenAndTheReportCountsTheFrames) {
+  const auto dir = scratch_dir("notify-shown");
+  const std::string socket_path = (dir / "notify.sock").string();
+  NotifyListener listener(socket_path);
+  ASSERT_TRUE(listener.bound());
+  const ApplianceRun run =
+      run_command("NOTIFY_SOCKET=" + socket_path + " " + kAppliance + " --board " + kSimBoard + " --content " +
+                  kContent + " --scenario " + kScenarios + "/library-by-buttons.toml --fast --duration 1 --report " +
+                  (dir / "report.json").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const std::vector<Message> messages = listener.stop_and_take();
+  std::size_t readies = 0;
+  for (const Message& m : messages) readies += m.text.rfind("READY=1", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(readies, 1u);
+  const nlohmann::json report = read_json(dir / "report.json");
+  ASSERT_FALSE(report.is_discarded());
+  const nlohmann::json& display = report["display"];
+  const auto ticks = report["ticks"].get<std::uint64_t>();
+  EXPECT_EQ(display["frames_presented"].get<std::uint64_t>(), ticks);
+  EXPECT_EQ(display["frames_shown"].get<std::uint64_t>(), ticks);
+  EXPECT_EQ(display["flips_missed"].get<int>(), 0);
+  EXPECT_EQ(display["outages"].get<int>(), 0);
+  EXPECT_EQ(display["outage_s"].get<double>(), 0.0);
+  const double shown_ms = display["first_shown_ms"].get<double>();
+  EXPECT_GT(shown_ms, 0.0);
+  ASSERT_TRUE(report["boot_ms"].contains("ready"));
+  EXPECT_GE(report["boot_ms"]["ready"].get<double>(), shown_ms);
+  EXPECT_GE(shown_ms, report["boot_ms"]["backends_runtime_renderer"].get<double>());
 }
 
 TEST(ApplianceNotify, RunsWithoutSystemd) {

@@ -1,6 +1,6 @@
 # Unit tests of the appliance's logic: the guide state machine, the fixed-period loop, the
-# board config reader and the stage timer (firmware/).
+# board config reader, the stage timer and READY=1's gate (firmware/).
 kiosk_add_test(firmware_test
   SOURCES state_machine_test.cpp tick_loop_test.cpp board_config_test.cpp stage_timer_test.cpp
-          board_gpio_v4l2_config_test.cpp
+          board_gpio_v4l2_config_test.cpp ready_gate_test.cpp
   LIBS kiosk_firmware)
