@@ -127,11 +127,12 @@ TEST(KmsPresenter, DisplayStatsCountShownFramesMissedFlipsAndOutagesSoFar) {
   r.frames(5);
   r.io.next_flip_result = -EBUSY;
   r.frames(1);
+  r.io.next_flip_result = 0;
   r.unplug();
   r.frames(4);
   DisplayStats d = r.presenter.display_stats();
   EXPECT_EQ(d.frames_presented, 10u);
-  EXPECT_EQ(d.frames_shown, 5u);  // the modeset and four completed flips
+  EXPECT_EQ(d.frames_shown, 5u);  // the modeset and four completed flips (frame 6's was refused)
   EXPECT_EQ(d.flips_missed, 1u);
   EXPECT_EQ(d.frames_dropped_outage, 4u);
   EXPECT_EQ(d.outages, 1u);
