@@ -1,7 +1,7 @@
 // hal::ServiceNotifier: the systemd service-manager contract (sd_notify protocol): READY=1
-// once the first frame is on screen (firmware/loop/ready_gate.hpp), WATCHDOG=1 from completed ticks, STATUS= lines, STOPPING=1.
-// Without NOTIFY_SOCKET (not run by systemd) every call is a no-op, so the program runs alike
-// from a shell.
+// once the first frame is on screen (hal::Display::presentation_stats), WATCHDOG=1 from
+// completed ticks, STATUS= lines, STOPPING=1. Without NOTIFY_SOCKET (not run by systemd)
+// every call is a no-op, so the program runs alike from a shell.
 #pragma once
 
 #include <cstdint>
