@@ -4,6 +4,7 @@
 #   VMTEST <name> PASS|FAIL ...   one per check, from the suite's programs
 #   VM-UPTIME <event> <seconds>   guest time since the kernel started
 #   VM-DONE rc=<status>           the suite finished
+#   VMFILE <name>|<line>          a guest file sent back (vm-send-file FILE NAME in a suite)
 /bin/busybox --install -s /usr/bin
 mount -t proc proc /proc
 mount -t sysfs sysfs /sys
@@ -14,6 +15,8 @@ while read -r ko; do insmod "$ko" || echo "init: insmod $ko failed"; done < /mod
 export LD_LIBRARY_PATH=/usr/lib/x86_64-linux-gnu HOME=/tmp XDG_RUNTIME_DIR=/tmp
 export LP_NUM_THREADS=${LP_NUM_THREADS:-2}
 echo "VM-UPTIME modules $(cut -d' ' -f1 /proc/uptime)"
+printf '#!/bin/busybox sh\nsed "s/^/VMFILE $2|/" "$1"\n' > /usr/bin/vm-send-file
+chmod 755 /usr/bin/vm-send-file
 sh /suite.sh
 echo "VM-DONE rc=$?"
 sync

@@ -4,11 +4,14 @@
 #   programs from BIN_DIR with their ldd closure, Mesa's EGL vendor (libEGL_mesa + glvnd's
 #   50_mesa.json) and DRI drivers (kms_swrast, swrast) with their closure when a program
 #   links libEGL, the suite's data
-#   files, and the kernel modules the suite names with their dependencies (modprobe
+#   files (host paths, kept), files of the build (under /build) and of the source tree (under
+#   /source), and the kernel modules the suite names with their dependencies (modprobe
 #   --show-depends against the installed linux-image-amd64), in load order.
 # The suite file says what it needs in header lines:  # modules: bochs
 #                                                     # programs: kms_vm_check
 #                                                     # data: /usr/share/fonts/...
+#                                                     # build-files: data/map.blob
+#                                                     # source-files: board/vm/board.toml
 set -euo pipefail
 out=$1 suite=$2 bin_dir=$3
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -28,16 +31,21 @@ copy_file() { # path: copied to the same (resolved) place, hard links kept for t
   cp -L "$src" "$dst"
 }
 
-copy_with_libs() { # binary or library and everything ldd says it needs
-  local f=$1 lib
-  copy_file "$f"
-  while read -r lib; do copy_file "$lib"; done < <(ldd "$f" 2>/dev/null | awk '/=> \//{print $3} /^\t\/lib/{print $1}')
+copy_libs() { # everything ldd says a binary or library needs
+  local lib
+  while read -r lib; do copy_file "$lib"; done < <(ldd "$1" 2>/dev/null | awk '/=> \//{print $3} /^\t\/lib/{print $1}')
 }
+copy_with_libs() { copy_file "$1"; copy_libs "$1"; }
 
 cp /bin/busybox "$stage/usr/bin/busybox"
 install -m 755 "$here/init.sh" "$stage/init"
 install -m 755 "$suite" "$stage/suite.sh"
-for p in $(header programs); do copy_with_libs "$bin_dir/$p"; cp "$bin_dir/$p" "$stage/usr/bin/$p"; done
+# Programs in /usr/bin only, without their debug info (guide-appliance: 107 MB with, 2.2 MB
+# without): every MB of the initramfs costs unpack time under TCG.
+for p in $(header programs); do
+  copy_libs "$bin_dir/$p"
+  objcopy --strip-debug "$bin_dir/$p" "$stage/usr/bin/$p"
+done
 
 # Mesa, when a program uses EGL: glvnd picks libEGL_mesa from its JSON; libgbm loads the DRI
 # driver (kms_swrast on a KMS card, swrast surfaceless).
@@ -49,6 +57,13 @@ if [ -e "$stage$multiarch/libEGL.so.1" ]; then
   ln -f "$stage$multiarch/dri/kms_swrast_dri.so" "$stage$multiarch/dri/swrast_dri.so"  # one megadriver
 fi
 for f in $(header data); do copy_file "$f"; done
+copy_tree_file() { # root relative-path guest-dir
+  [ -f "$1/$2" ] || { echo "make-initramfs: $1/$2 is missing" >&2; exit 1; }
+  mkdir -p "$stage$3/$(dirname "$2")"
+  cp -L "$1/$2" "$stage$3/$2"
+}
+for f in $(header build-files); do copy_tree_file "$(dirname "$bin_dir")" "$f" /build; done
+for f in $(header source-files); do copy_tree_file "$here/../.." "$f" /source; done
 
 # Kernel modules in dependency order.
 modules_order="$stage/modules.order"

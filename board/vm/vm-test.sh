@@ -5,6 +5,10 @@
 # libraries, Mesa, its data and kernel modules), then reads the serial console: every
 # "VMTEST <name> PASS|FAIL" line is a check; the run passes when the suite's "# expect: N"
 # checks all passed and the guest finished. Log and initramfs in DIR/vm/.
+# Files come back on the console too: each line of a guest file is printed as
+# "VMFILE <name>|<line>" (vm-send-file, made by init.sh) and written to DIR/vm/SUITE.out/<name>; a
+# suite's "# host-check: SCRIPT" (in suites/) then runs on the host with that folder and the
+# log, and its own "VMTEST <name> PASS|FAIL" lines count with the guest's.
 # Exit 77 (CTest: skipped) only where qemu, the kernel image or the initramfs tools are missing.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -46,10 +50,23 @@ timeout "$timeout_s" qemu-system-x86_64 -machine q35 -accel tcg -cpu max -smp 2 
 qemu_rc=$?
 set -e
 t2=$(date +%s.%N)
-tr -d '\r' < "$log" | grep -E '^(VMTEST|VM-|vm-check|init:)|^ *(/dev/dri|  [A-Z])' || true
+tr -d '\r' < "$log" | grep -E '^(VMTEST|VM-|vm-check|init:|guide-appliance)|^ *(/dev/dri|  [A-Z])' || true
+out_dir="$build_dir/vm/$suite.out"
+rm -rf "$out_dir"
+mkdir -p "$out_dir"
+tr -d '\r' < "$log" | awk -v dir="$out_dir" '
+  /^VMFILE [A-Za-z0-9._-]+\|/ { i = index($0, "|"); name = substr($0, 8, i - 8)
+                                print substr($0, i + 1) > (dir "/" name) }'
+checks="$log"
+host_check=$(sed -n 's/^# host-check: *//p' "$suite_file")
+if [ -n "$host_check" ]; then
+  checks="$build_dir/vm/$suite.checks"
+  { tr -d '\r' < "$log"; python3 "$here/suites/$host_check" "$out_dir" "$log" 2>&1; } > "$checks" || true
+  grep -E '^(VMTEST|host-check)' "$checks" | grep -v -x -F -f <(tr -d '\r' < "$log") || true
+fi
 expect=$(sed -n 's/^# expect: *//p' "$suite_file")
-passed=$(tr -d '\r' < "$log" | grep -c "^VMTEST [^ ]* PASS" || true)
-failed=$(tr -d '\r' < "$log" | grep -c "^VMTEST [^ ]* FAIL" || true)
+passed=$(tr -d '\r' < "$checks" | grep -c "^VMTEST [^ ]* PASS" || true)
+failed=$(tr -d '\r' < "$checks" | grep -c "^VMTEST [^ ]* FAIL" || true)
 awk -v a="$t0" -v b="$t1" -v c="$t2" -v rc="$qemu_rc" -v p="$passed" -v f="$failed" -v e="$expect" \
   'BEGIN { printf "vm-test: initramfs %.1f s, qemu %.1f s (exit %d); %d passed, %d failed, %s expected\n", b - a, c - b, rc, p, f, e }'
 if [ "$qemu_rc" -eq 124 ]; then echo "vm-test: FAIL: the VM ran past ${timeout_s}s"; tail -20 "$log"; exit 1; fi

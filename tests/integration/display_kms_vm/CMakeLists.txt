@@ -8,3 +8,11 @@ kiosk_add_program(kms_vm_check
 add_test(NAME vm_display_kms
   COMMAND ${PROJECT_SOURCE_DIR}/board/vm/vm-test.sh --build-dir ${CMAKE_BINARY_DIR})
 set_tests_properties(vm_display_kms PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# The appliance itself in the VM (board/vm/suites/appliance_kms.sh): guide-appliance with the
+# VM board ([display] backend = "kms") through the VM's short visit, atomic with a hotplug and
+# legacy forced; its reports come back over the console and appliance_kms_check.py checks
+# them on the host. Needs guide-appliance and the default content (build/data).
+add_test(NAME vm_appliance_kms
+  COMMAND ${PROJECT_SOURCE_DIR}/board/vm/vm-test.sh --build-dir ${CMAKE_BINARY_DIR} --suite appliance_kms)
+set_tests_properties(vm_appliance_kms PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 900)
