@@ -1,6 +1,7 @@
 // The scenario reader (format in README.md), on the one checked TOML reader (runtime/config).
 #include "hal/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -143,6 +144,24 @@ bool read_audio(TomlReader& r, const toml::table& t, const fs::path& base_dir, S
   return true;
 }
 
+// [[event]]: at_s (or at) and what happens; the one kind so far is `bundle = "FILE"`.
+bool read_event(TomlReader& r, const toml::table& t, const fs::path& base_dir, Scenario& s) {
+  BundleArrival b;
+  b.source_line = line_of(t);
+  std::string file;
+  if (!r.only_keys(t, "event.", {"at_s", "at", "bundle"})) return false;
+  if (t.contains("at_s") == t.contains("at")) return r.refuse(t, "event.at_s", "give the time as at_s (or at), once");
+  const char* at_key = t.contains("at_s") ? "at_s" : "at";
+  if (!r.number_in(t, "event.", at_key, b.at_s, true) || !r.string_in(t, "event.", "bundle", file, true)) return false;
+  if (!check_time(r, t, "event.", at_key, b.at_s)) return false;
+  b.bundle = fs::path(file).is_absolute() ? fs::path(file) : (base_dir / file).lexically_normal();
+  std::error_code ec;
+  if (file.empty() || !fs::is_regular_file(b.bundle, ec))
+    return r.refuse(*t.get("bundle"), "event.bundle", "no such file: " + b.bundle.string());
+  s.bundles.push_back(std::move(b));
+  return true;
+}
+
 bool read_room(TomlReader& r, const toml::table& root, Room& room) {
   const toml::node* n = root.get("room");
   if (!n) return true;
@@ -201,13 +220,16 @@ Result<Scenario> parse_scenario(std::string_view toml_text, const std::string& s
   TomlReader r(root, source_name);
   Scenario s;
   s.source_name = source_name;
-  const bool ok = r.only_keys(root, "", {"scenario", "person", "level", "press", "audio", "room"}) &&
+  const bool ok = r.only_keys(root, "", {"scenario", "person", "level", "press", "audio", "room", "event"}) &&
                   read_header(r, root, s) && read_room(r, root, s.room) &&
                   read_all(r, root, "person", [&](const toml::table& t) { return read_person(r, t, s); }) &&
                   read_all(r, root, "level", [&](const toml::table& t) { return read_level(r, t, s); }) &&
                   read_all(r, root, "press", [&](const toml::table& t) { return read_press(r, t, s); }) &&
-                  read_all(r, root, "audio", [&](const toml::table& t) { return read_audio(r, t, base_dir, s); });
+                  read_all(r, root, "audio", [&](const toml::table& t) { return read_audio(r, t, base_dir, s); }) &&
+                  read_all(r, root, "event", [&](const toml::table& t) { return read_event(r, t, base_dir, s); });
   if (!ok) return r.error();
+  std::stable_sort(s.bundles.begin(), s.bundles.end(),
+                   [](const BundleArrival& a, const BundleArrival& b) { return a.at_s < b.at_s; });
   return s;
 }
 

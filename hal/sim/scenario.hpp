@@ -56,6 +56,14 @@ struct AudioClip {
   int source_line = 0;
 };
 
+// Something that happens to the box rather than in the room: a content-update bundle arriving
+// at at_s (the sim board drops it into the update inbox, as a USB courier or a pull would).
+struct BundleArrival {
+  double at_s = 0;
+  std::filesystem::path bundle;  // relative paths: to the scenario file
+  int source_line = 0;
+};
+
 // The static room the depth camera sees besides the people: the floor (y = 0) and the wall
 // (z = 0) always; side walls and a back wall when given (0 = none).
 struct Room {
@@ -73,7 +81,8 @@ struct Scenario {
   std::vector<LineLevel> levels;
   std::vector<Person> people;
   std::vector<AudioClip> audio;
-  float noise_floor_dbfs = -60;  // the sim microphone's noise floor between and under clips
+  std::vector<BundleArrival> bundles;  // [[event]] bundle = ..., sorted by at_s
+  float noise_floor_dbfs = -60;        // the sim microphone's noise floor between and under clips
   Room room;
   std::uint64_t seed = 1;  // depth noise and microphone noise
 };

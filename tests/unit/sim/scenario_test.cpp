@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/wav.hpp"
 #include "hal/sim/scenario.hpp"
@@ -124,6 +125,34 @@ TEST(Scenario, WavPathIsRelativeToTheScenarioFile) {
   auto s = parse_scenario("[scenario]\nname = \"x\"\n[[audio]]\nat_s = 1\nwav = \"clips/a.wav\"\n", "s.toml", dir);
   ASSERT_TRUE(s) << s.error().message;
   EXPECT_EQ(s->audio[0].wav, dir / "clips/a.wav");
+  std::filesystem::remove_all(dir);
+}
+
+// [[event]] bundle = ...: a content bundle arriving at at_s (or at), relative to the scenario
+// file, sorted by time; a missing file, a missing or doubled time, an unknown key are refused.
+TEST(Scenario, BundleEventsArriveInTimeOrder) {
+  const auto dir = std::filesystem::temp_directory_path() / ("scenario_bundle_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "bundles");
+  for (const char* name : {"bundles/v2.bundle", "bundles/v3.bundle"}) std::ofstream(dir / name) << "x";
+  auto s = parse_scenario(
+      "[scenario]\nname = \"x\"\n[[event]]\nat_s = 20.0\nbundle = \"bundles/v3.bundle\"\n"
+      "[[event]]\nat = 12.5\nbundle = \"bundles/v2.bundle\"\n",
+      "s.toml", dir);
+  ASSERT_TRUE(s) << s.error().message;
+  ASSERT_EQ(s->bundles.size(), 2u);
+  EXPECT_EQ(s->bundles[0].at_s, 12.5);
+  EXPECT_EQ(s->bundles[0].bundle, dir / "bundles/v2.bundle");
+  EXPECT_EQ(s->bundles[1].at_s, 20.0);
+  EXPECT_EQ(s->bundles[1].source_line, 3);
+  EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[event]]\nat_s = 1\nbundle = \"none.bundle\"\n", dir.string()),
+            "s.toml:5: event.bundle: no such file: " + (dir / "none.bundle").string());
+  EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[event]]\nbundle = \"bundles/v2.bundle\"\n", dir.string()),
+            "s.toml:3: event.at_s: give the time as at_s (or at), once");
+  EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[event]]\nat_s = -1\nbundle = \"bundles/v2.bundle\"\n", dir.string()),
+            "s.toml:4: event.at_s: must be >= 0");
+  EXPECT_EQ(error_of("[scenario]\nname = \"x\"\n[[event]]\nat_s = 1\nbundle = \"bundles/v2.bundle\"\nkind = 1\n",
+                     dir.string()),
+            "s.toml:6: event.kind: unknown key (no such setting here: a typo?)");
   std::filesystem::remove_all(dir);
 }
 
