@@ -147,6 +147,29 @@ void read_audio_and_guide(TomlReader& r, BoardConfig& c) {
   c.farewell_s = r.number("guide.farewell_s", c.farewell_s, {0, 60});
 }
 
+std::filesystem::path board_relative(const std::string& source, const std::string& path) {
+  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
+  return (std::filesystem::path(source).parent_path() / path).lexically_normal();
+}
+
+void read_update(TomlReader& r, BoardConfig& c) {
+  BoardUpdateConfig& u = c.update;
+  const std::string& src = c.source.string();
+  u.data_dir = board_relative(src, r.string("update.data_dir", ""));
+  u.inbox = board_relative(src, r.string("update.inbox", ""));
+  u.usb = r.boolean("update.usb", u.usb);
+  u.url = r.string("update.url", "");
+  if (r.ok() && !u.url.empty() && u.url.rfind("http://", 0) != 0 && u.url.rfind("https://", 0) != 0)
+    r.fail(nullptr, "update.url", "must start with http:// or https://");
+  u.ca = board_relative(src, r.string("update.ca", ""));
+  u.interval_s = r.number("update.interval_s", u.interval_s, {1, 7 * 24 * 3600});
+  for (const std::string& k : r.strings("update.keys")) u.keys.push_back(board_relative(src, k));
+  u.allow_rollback = r.boolean("update.allow_rollback", u.allow_rollback);
+  const bool sources = !u.inbox.empty() || u.usb || !u.url.empty();
+  if (r.ok() && sources && u.data_dir.empty())
+    r.fail(nullptr, "update.data_dir", "missing (bundles need slots to be installed into)");
+}
+
 }  // namespace
 
 int BoardConfig::line_index(std::string_view line_name) const {
@@ -169,6 +192,7 @@ Result<BoardConfig> parse_board_config(std::string_view toml_text, const std::st
   read_depth(r, c);
   read_tracking(r, c);
   read_audio_and_guide(r, c);
+  read_update(r, c);
   if (r.ok()) r.refuse_unread_keys();
   if (!r.ok()) return r.error();
   return c;

@@ -35,6 +35,19 @@ struct OutputLineConfig {
   GpioWiring gpio;
 };
 
+// [update]: content updates (firmware/update). Relative paths are from the board.toml's folder;
+// guide-appliance's --update-* flags override each key.
+struct BoardUpdateConfig {
+  std::filesystem::path data_dir;           // the slots: <data_dir>/content/{a,b} and the state; empty: updates off
+  std::filesystem::path inbox;              // a folder bundles are dropped into; empty: none
+  bool usb = false;                         // bundles at the root of newly mounted filesystems
+  std::string url;                          // a fleet channel (http:// or https://); empty: none
+  std::filesystem::path ca;                 // a pinned CA (PEM) for the channel; empty: the system's CAs
+  double interval_s = 15 * 60;              // how often the channel is asked
+  std::vector<std::filesystem::path> keys;  // trusted public keys (several: rotation)
+  bool allow_rollback = false;              // accept a lower version signed as a rollback bundle
+};
+
 struct BoardConfig {
   std::string name;
   std::filesystem::path source;  // the file it came from (relative paths are resolved from it)
@@ -101,6 +114,7 @@ struct BoardConfig {
   double select_timeout_s = 30.0;
   double confirm_timeout_s = 8.0;
   double farewell_s = 3.0;
+  BoardUpdateConfig update;
 
   // The index of a line by name, or -1.
   int line_index(std::string_view line_name) const;

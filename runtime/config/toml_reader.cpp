@@ -134,6 +134,25 @@ std::vector<double> TomlReader::numbers(std::string_view path, std::vector<doubl
   return out;
 }
 
+std::vector<std::string> TomlReader::strings(std::string_view path) {
+  std::vector<std::string> out;
+  const toml::node* n = find(path);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) {
+    fail(n, path, "must be an array of strings");
+    return out;
+  }
+  for (const toml::node& e : *a) {
+    if (!e.is_string()) {
+      fail(&e, path, "must be an array of strings");
+      return {};
+    }
+    out.push_back(*e.value<std::string>());
+  }
+  return out;
+}
+
 std::vector<const toml::table*> TomlReader::tables(std::string_view path) {
   std::vector<const toml::table*> out;
   const toml::node* n = find(path);

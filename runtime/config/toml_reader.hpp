@@ -47,6 +47,8 @@ class TomlReader {
   bool boolean(std::string_view path, bool fallback);
   // A fixed-length array of numbers ([x, y, z]); `fallback` when absent.
   std::vector<double> numbers(std::string_view path, std::vector<double> fallback, std::size_t count);
+  // An array of strings (["a.pub", "b.pub"]), empty when absent.
+  std::vector<std::string> strings(std::string_view path);
   // The tables of an array of tables ([[input.line]]), empty when absent.
   std::vector<const toml::table*> tables(std::string_view path);
 
