@@ -22,7 +22,7 @@ target_link_libraries(kiosk_workers PUBLIC kiosk_hal kiosk_tracking kiosk_speech
 add_library(kiosk_firmware
   board/board_open.cpp board/board_sim.cpp board/board_alsa.cpp board/board_gpio.cpp board/board_v4l2.cpp board/board_kms.cpp board/board_kinect2.cpp
   guide/content.cpp guide/guide.cpp guide/button_panel.cpp guide/guide_state_machine.cpp guide/guide_scene.cpp
-  guide/guide_voice.cpp guide/lamps.cpp
+  guide/guide_voice.cpp guide/lamps.cpp guide/guide_build.cpp
   report/report_recorder.cpp report/report_json.cpp report/frame_recorder.cpp
   loop/tick_loop.cpp loop/stage_timer.cpp
   appliance_boot.cpp appliance_run.cpp appliance_update.cpp)

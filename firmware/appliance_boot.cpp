@@ -49,7 +49,7 @@ Status make_runtime(ApplianceParts& p) {
   auto feed = VisitorFeed::create(*p.board.depth, tracker_settings(p.board.config));
   if (!feed) return feed.error();
   p.visitor = std::move(*feed);
-  auto guide = Guide::create(p.content, p.board.config, p.recorder);
+  auto guide = Guide::create(std::move(p.boot_content), p.board.config, p.recorder);
   if (!guide) return guide.error();
   p.guide = std::move(*guide);
   const double period_us = 1e6 / p.board.config.fps;
@@ -60,10 +60,10 @@ Status make_runtime(ApplianceParts& p) {
   return {};
 }
 
-Status make_renderer(ApplianceParts& p) {
+Status make_renderer(ApplianceParts& p, const Content& content) {
   if (Status s = p.board.display->begin_frame(); !s) return s;
-  auto renderer = render::Renderer::create(p.content.motion.skeleton(),
-                                           renderer_config(p.content.map.view().board(), p.board.config));
+  auto renderer =
+      render::Renderer::create(content.motion.skeleton(), renderer_config(content.map.view().board(), p.board.config));
   if (!renderer) return renderer.error();
   p.renderer = std::move(*renderer);
   // The first frame (attract) shows no text but the marker label; the rest of the strings
@@ -88,9 +88,10 @@ std::int64_t duration_ns(const ApplianceOptions& options, const Board& board) {
 // After the first frame: decoding the printed map's image (a 17-megapixel PNG for the default
 // content, most of a core for ~0.2 s) would compete with the boot's two threads for the cores.
 void start_poster_loader(ApplianceParts& p) {
-  if (!p.board.config.show_poster || p.content.poster_png.empty()) return;
-  p.poster_loader = std::thread([&p] {
-    auto img = render::read_png_at_most(p.content.poster_png.string(), p.board.config.display_width_px);
+  const std::filesystem::path png = p.guide->content().poster_png;
+  if (!p.board.config.show_poster || png.empty()) return;
+  p.poster_loader = std::thread([&p, png] {
+    auto img = render::read_png_at_most(png.string(), p.board.config.display_width_px);
     if (img) p.poster = std::make_unique<render::Image>(std::move(*img));
   });
 }
@@ -98,7 +99,7 @@ void start_poster_loader(ApplianceParts& p) {
 // After the first frame: the recogniser on its own thread, then its worker, published to the tick.
 void start_speech(ApplianceParts& p) {
   if (!p.board.microphone || p.board.config.listen_mode == "off") return;
-  p.speech.start(p.content.map.view(), *p.board.microphone, *p.board.clock);
+  p.speech.start(p.guide->content().map.view(), *p.board.microphone, *p.board.clock);
 }
 
 Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& options, std::int64_t process_start_ns) {
@@ -110,18 +111,18 @@ Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& optio
   auto board = load_board_config(options.board);
   if (!board) return board.error();
   p.board.config = std::move(*board);
-  if (!options.update.data_dir.empty()) {
-    auto updates = ApplianceUpdates::open(options.update, options.content);
+  p.options.update = merged_update_options(p.board.config.update, options.update);
+  if (!p.options.update.data_dir.empty()) {
+    auto updates = ApplianceUpdates::open(p.options.update, options.content);
     if (!updates) return updates.error();
     p.updates = std::move(*updates);
   }
   auto content = p.updates ? p.updates->load_boot_content() : load_content(options.content);
   if (!content) return content.error();
-  p.content = std::move(*content);
-  auto roles = line_roles(p.board.config, p.content.map.view());
-  if (!roles) return roles.error();
-  p.lamps = std::make_unique<Lamps>(p.board.config, *roles);
-  p.buttons = std::make_unique<ButtonPanel>(p.board.config, std::move(*roles));
+  p.boot_content = std::make_unique<Content>(std::move(*content));
+  const Content& booted = *p.boot_content;  // the Guide takes it over on the side thread
+  if (auto roles = line_roles(p.board.config, booted.map.view()); !roles) return roles.error();
+  p.renderer_fit = RendererFit::of(booted);
   phase.done("config_and_content");
   const BoardOptions board_options{options.fast, options.scenario};
   open_clock_and_notifier(p.board, board_options);
@@ -133,10 +134,14 @@ Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& optio
     if (side_status) side_status = make_runtime(p);
   });
   Status gl_status = open_display(p.board);
-  if (gl_status) gl_status = make_renderer(p);
+  if (gl_status) gl_status = make_renderer(p, booted);
   side.join();
   if (!gl_status) return gl_status.error();
   if (!side_status) return side_status.error();
+  if (p.board.checks->delivers_bundles() && (!p.updates || p.options.update.inbox.empty()))
+    return make_error(options.scenario.string() +
+                      ": the scenario delivers bundles: the appliance needs "
+                      "--update-data and an update inbox (--update-inbox or board.toml [update] inbox)");
   p.duration_ns = duration_ns(options, p.board);
   phase.done("backends_runtime_renderer");
   p.report.board = p.board.config.name;
@@ -148,6 +153,6 @@ Appliance::Appliance(std::unique_ptr<ApplianceParts> parts) : parts_(std::move(p
 
 Appliance::~Appliance() = default;
 
-const Content& Appliance::content() const { return parts_->content; }
+const Content& Appliance::content() const { return parts_->guide->content(); }
 
 }  // namespace kiosk::firmware

@@ -10,6 +10,7 @@
 #include "firmware/board/board.hpp"
 #include "firmware/guide/button_panel.hpp"
 #include "firmware/guide/guide.hpp"
+#include "firmware/guide/guide_build.hpp"
 #include "firmware/guide/lamps.hpp"
 #include "firmware/loop/stage_timer.hpp"
 #include "firmware/loop/tick_loop.hpp"
@@ -28,6 +29,7 @@ struct ApplianceParts {
   ApplianceParts& operator=(const ApplianceParts&) = delete;
   // Also on a failed boot: the workers are joined before anything they use goes.
   ~ApplianceParts() {
+    updates.reset();  // the agent and the loader joined first: they build on the board and the recorder
     if (visitor) visitor->stop();
     if (poster_loader.joinable()) poster_loader.join();
     speech.stop();
@@ -40,12 +42,19 @@ struct ApplianceParts {
 
   Board board;
   std::unique_ptr<ApplianceUpdates> updates;  // with --update-data: the slots and the agent
-  Content content;
   RunReport report;
   ReportRecorder recorder;  // the Guide's observer, into `report`
-  std::unique_ptr<ButtonPanel> buttons;
-  std::unique_ptr<Lamps> lamps;  // drives board.outputs when the board has lamps
+  // The Guide owns the content and what derives from it (button panel, lamps); a hot swap
+  // replaces it in one place (TickRunner::swap_content). Until make_runtime, the booted content.
+  std::unique_ptr<Content> boot_content;
   std::unique_ptr<Guide> guide;
+  RendererFit renderer_fit;  // what the renderer was made for: content must fit it to swap in
+  // A hot swap's content, taken from the loader between ticks and held until its strings are in
+  // the renderer's glyph atlas and the guide is at attract.
+  std::unique_ptr<GuideBuild> incoming;
+  std::size_t incoming_prepared = 0;  // incoming->strings given to prepare_text so far
+  std::int64_t incoming_ready_ns = 0;
+  std::unique_ptr<render::Image> poster_next;  // the swapped content's, uploaded after the tick
 
   std::unique_ptr<VisitorFeed> visitor;
   SpeechService speech;

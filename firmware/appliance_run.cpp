@@ -27,26 +27,100 @@ class TickRunner {
 
   Status tick(std::int64_t now_ns);
   Status warm_up();
+  // Between ticks (on this thread, never inside a counted tick): a content the loader built is
+  // taken (an exchange) and its strings go into the renderer's glyph atlas, a few per period.
+  void prepare_incoming(std::int64_t now_ns);
+  // Between ticks, after a swap: the new content's printed map goes to the GPU.
+  void upload_new_poster();
 
  private:
+  Guide& guide() { return *p_.guide; }
+  void swap_content(std::int64_t now_ns);
+  void check_health(Status frame);
   void hear(StateInputs& in);
   void light(std::int64_t now_ns);
   Status submit(const render::RenderFrame& frame);
 
   ApplianceParts& p_;
   Board& board_ = p_.board;
-  Guide& guide_ = *p_.guide;
   std::uint64_t tick_ = 0;
   VisitorSnapshot visitor_;
   render::CharacterPose pose_;
-  bool listening_ = false;  // the recogniser is told to listen this tick
+  bool listening_ = false;             // the recogniser is told to listen this tick
+  std::int64_t attract_since_ns_ = 0;  // clock time of the current attract state's first tick
+  int health_ticks_left_ = 0;          // > 0: frames on swapped content still to check
 };
+
+// Frames a swapped content must render (finite pose, render and present succeed) to pass.
+constexpr int kHealthTicks = 15;
+constexpr std::size_t kStringsPerGap = 4;
+
+void TickRunner::prepare_incoming(std::int64_t now_ns) {
+  if (auto built = p_.updates->take_ready()) {  // a newer one replaces one still waiting
+    if (p_.incoming) p_.updates->retire(std::move(p_.incoming));
+    p_.incoming = std::move(built);
+    p_.incoming_prepared = 0;
+    p_.incoming_ready_ns = now_ns;
+  }
+  if (!p_.incoming) return;
+  const std::vector<std::string>& strings = p_.incoming->strings;
+  for (std::size_t n = 0; n < kStringsPerGap && p_.incoming_prepared < strings.size(); ++n)
+    p_.renderer->prepare_text(strings[p_.incoming_prepared++]);
+}
+
+void TickRunner::upload_new_poster() {
+  if (!p_.poster_next) return;
+  p_.poster_uploaded =
+      static_cast<bool>(p_.renderer->set_poster(p_.poster_next->rgba, p_.poster_next->width, p_.poster_next->height));
+  p_.poster_next.reset();
+}
+
+// The one place content changes: at the attract state (never mid-visit), once the new content's
+// strings are prepared, the Guide (content, player, scene, voice, buttons, lamps) is exchanged;
+// the speech worker is handed the new grammar; the old Guide goes to the loader thread to be
+// freed. Pointer exchanges and plain copies into storage of the same size: no allocation.
+void TickRunner::swap_content(std::int64_t now_ns) {
+  GuideBuild* next = p_.incoming.get();
+  if (!next || p_.incoming_prepared < next->strings.size() || guide().machine().state() != GuideState::kAttract) return;
+  if (board_.microphone && board_.config.listen_mode != "off" && !p_.speech.settled()) return;
+  std::swap(p_.guide, next->guide);  // `next` now holds the old Guide
+  guide().lamps().carry_over(next->guide->lamps());
+  if (SpeechWorker* w = p_.speech.worker(); w && next->recognizer)
+    next->recognizer = w->replace_recognizer(std::move(next->recognizer));
+  if (next->poster) p_.poster_next = std::move(next->poster);  // uploaded after this tick
+  else p_.poster_uploaded = false;                             // the new content has none
+  p_.updates->swapped(*next, tick_, static_cast<double>(now_ns - attract_since_ns_) * 1e-9,
+                      static_cast<double>(now_ns - p_.incoming_ready_ns) * 1e-9);
+  p_.updates->retire(std::move(p_.incoming));
+  health_ticks_left_ = kHealthTicks;
+  for (const planner::RouteExplanation& route : guide().content().routes)
+    if (route.segments.segments.empty()) {
+      p_.updates->swap_health(SwapHealth::route_unplanned);
+      health_ticks_left_ = 0;
+      return;
+    }
+}
+
+// The health check after a swap: blobs valid and every route planned were checked by the
+// loader (load_content) and at the swap; here the frames: a finite pose, rendered and presented.
+void TickRunner::check_health(Status frame) {
+  if (health_ticks_left_ <= 0) return;
+  SwapHealth failed = SwapHealth::pending;
+  if (!frame) failed = SwapHealth::render_failed;
+  else if (!guide().pose_finite()) failed = SwapHealth::pose_not_finite;
+  if (failed != SwapHealth::pending) {
+    p_.updates->swap_health(failed);
+    health_ticks_left_ = 0;
+  } else if (--health_ticks_left_ == 0) {
+    p_.updates->swap_health(SwapHealth::healthy);
+  }
+}
 
 // The lamps for the state just decided; a lost chip is said once (the backend retries).
 void TickRunner::light(std::int64_t now_ns) {
   if (!board_.outputs) return;
-  const GuideStateMachine& m = guide_.machine();
-  if (Status s = p_.lamps->update(*board_.outputs, m.state(), m.wants_speech(), listening_, now_ns); !s)
+  const GuideStateMachine& m = guide().machine();
+  if (Status s = guide().lamps().update(*board_.outputs, m.state(), m.wants_speech(), listening_, now_ns); !s)
     std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
 }
 
@@ -54,14 +128,14 @@ void TickRunner::light(std::int64_t now_ns) {
 void TickRunner::hear(StateInputs& in) {
   SpeechWorker* w = p_.speech.worker();
   if (!w) return;
-  const GuideStateMachine& m = guide_.machine();
-  w->set_push_to_talk(p_.buttons->talk_held());
+  const GuideStateMachine& m = guide().machine();
+  w->set_push_to_talk(guide().buttons().talk_held());
   w->set_presence(in.present);
   // Always listening only while a request makes sense and the guide is not speaking itself
   // (the sim has no echo, a real room does: there is no echo canceller yet).
   const bool always = board_.config.listen_mode == "presence" && m.wants_speech() && m.state() != GuideState::kExplain;
   w->set_always_listening(always);
-  listening_ = p_.buttons->talk_held() || (always && in.present);
+  listening_ = guide().buttons().talk_held() || (always && in.present);
   while (auto e = w->poll()) {
     const bool heard = e->kind == SpeechEvent::Kind::heard;
     if (heard) in.heard_destination = e->destination;
@@ -77,36 +151,43 @@ Status TickRunner::submit(const render::RenderFrame& frame) {
 }
 
 // Every overlay and the poster drawn once (not presented), before the counted ticks.
-Status TickRunner::warm_up() { return submit(guide_.warm_up_frame(p_.poster_uploaded, pose_)); }
+Status TickRunner::warm_up() { return submit(guide().warm_up_frame(p_.poster_uploaded, pose_)); }
 
 Status TickRunner::tick(std::int64_t now_ns) {
   StageTimer& t = *p_.timer;
   t.begin_tick();
+  if (tick_ == 0) attract_since_ns_ = now_ns;
+  if (p_.updates) swap_content(now_ns);
+  Guide& guide = this->guide();
   StateInputs in;
   in.now_s = static_cast<double>(now_ns - p_.start_ns) * 1e-9;
-  p_.buttons->read(*board_.lines, now_ns, in);
+  guide.buttons().read(*board_.lines, now_ns, in);
   t.end(Stage::kInput);
   visitor_ = p_.visitor->latest();
   board_.checks->tracked(in.now_s, visitor_);
-  in.present = p_.buttons->presence() || visitor_.present;
+  in.present = guide.buttons().presence() || visitor_.present;
   in.passer_by = !in.present && visitor_.people_seen > 0;
   t.end(Stage::kTracking);
   hear(in);
   t.end(Stage::kSpeech);
-  guide_.decide(tick_, in, board_.speaker.get(), now_ns);
+  const GuideState before = guide.machine().state();
+  guide.decide(tick_, in, board_.speaker.get(), now_ns);
+  if (guide.machine().state() == GuideState::kAttract && before != GuideState::kAttract) attract_since_ns_ = now_ns;
   light(now_ns);
   t.end(Stage::kState);
-  guide_.plan(tick_, visitor_);
+  guide.plan(tick_, visitor_);
   t.end(Stage::kPlanner);
-  guide_.pose(visitor_);
+  guide.pose(visitor_);
   t.end(Stage::kPose);
-  guide_.speak(board_.speaker.get(), now_ns);
+  guide.speak(board_.speaker.get(), now_ns);
   t.end(Stage::kVoice);
   const bool poster = board_.config.show_poster && p_.poster_uploaded;
-  if (Status s = submit(guide_.frame(now_ns, p_.buttons->talk_held(), poster, pose_)); !s) return s;
+  Status drawn = submit(guide.frame(now_ns, guide.buttons().talk_held(), poster, pose_));
   t.end(Stage::kRender);
-  if (Status s = board_.display->present(); !s) return s;
+  if (drawn) drawn = board_.display->present();
   t.end(Stage::kPresent);
+  if (health_ticks_left_ > 0) check_health(drawn);  // swapped content on trial: a failure rolls back
+  else if (!drawn) return drawn;
   ++tick_;
   return {};
 }
@@ -137,7 +218,7 @@ void finish_report(ApplianceParts& p, std::uint64_t ticks, double wall_s) {
   r.tracking_frames = p.visitor->frames();
   const std::int64_t end_ns = p.board.clock->now_ns();
   for (std::size_t i = 0; p.board.outputs && i < p.board.config.outputs.size(); ++i) {
-    const LampUse u = p.lamps->use(i, end_ns);
+    const LampUse u = p.guide->lamps().use(i, end_ns);
     r.lamps.push_back({p.board.config.outputs[i].name, u.switched_on, static_cast<double>(u.on_ns) * 1e-9});
   }
   r.tracking_truth = p.board.checks->tracking_truth();
@@ -146,6 +227,27 @@ void finish_report(ApplianceParts& p, std::uint64_t ticks, double wall_s) {
   r.speech_ready = p.speech.ready();
   r.speech_error = p.speech.error();
   r.wall_s = wall_s;
+  if (p.updates) {
+    r.content_swaps = p.updates->swaps();
+    r.content_update_json = p.updates->status_json();
+  }
+}
+
+// With updates: installed content is built on the loader thread and swapped in at attract.
+void start_updates(ApplianceParts& p) {
+  if (!p.updates) return;
+  p.updates->frames_presented();  // the content drew its frames: health check passed
+  GuideBuildOptions build;
+  build.renderer = &p.renderer_fit;
+  build.speech = p.board.microphone && p.board.config.listen_mode != "off";
+  build.poster = p.board.config.show_poster;
+  p.updates->enable_hot_swap(
+      [&p, build](const update::ContentChoice& choice) {
+        return build_guide(choice.dir, p.board.config, p.recorder, build);
+      },
+      [&p](const std::string& line) { p.board.notifier->status(line); });
+  p.updates->start_agent();  // then bundles are looked for
+  p.board.notifier->status(p.updates->status_line());
 }
 
 }  // namespace
@@ -167,11 +269,7 @@ Result<RunReport> Appliance::run() {
   board.notifier->ready("guide on the wall, attract");
   if (Status s = get_ready_for_visitors(p, runner); !s) return s.error();
   p.report.boot_ms.emplace_back("ready_for_visitors", static_cast<double>(real_now_ns() - p.process_start_ns) * 1e-6);
-  if (p.updates) {  // the content drew its frames: health check passed; then bundles are looked for
-    p.updates->frames_presented();
-    p.updates->start_agent();
-    board.notifier->status(p.updates->status_line());
-  }
+  start_updates(p);
   std::uint64_t ticks = 1;
   const std::int64_t ping_every_ns = board.notifier->watchdog_interval_us() * 500;  // half the interval
   std::int64_t last_ping_ns = 0;
@@ -190,6 +288,12 @@ Result<RunReport> Appliance::run() {
       }
     }
     if (p.frames) (void)p.frames->capture(*board.display, ticks);
+    if (p.updates) {
+      runner.upload_new_poster();
+      runner.prepare_incoming(now);
+      const double now_s = static_cast<double>(now - start_ns) * 1e-9;
+      while (const std::filesystem::path* bundle = board.checks->bundle_due(now_s)) p.updates->deliver(*bundle);
+    }
     ++ticks;
   }
   board.notifier->stopping();

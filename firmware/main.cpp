@@ -3,8 +3,10 @@
 //   guide-appliance --board board/sim/board.toml [--content DIR] [--scenario S]
 //                   [--frames-out DIR] [--frame-every N] [--report R.json] [--duration SECONDS] [--fast]
 //                   [--update-data DIR [--update-key PUB]... [--update-inbox DIR] [--update-usb]
-//                    [--update-url URL [--update-ca PEM]] [--update-allow-rollback]]
-//   guide-appliance --update-status --update-data DIR     which slot and version run, the last attempt
+//                    [--update-url URL [--update-ca PEM] [--update-interval S]] [--update-allow-rollback]]
+//   guide-appliance --update-status (--update-data DIR | --board BOARD.toml)   which slot and version run,
+//                                                                               the last attempt
+// The --update-* flags override board.toml's [update] table.
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -26,8 +28,9 @@ void usage() {
                "                       [--frames-out DIR] [--frame-every N] [--report REPORT.json]\n"
                "                       [--duration SECONDS] [--fast]\n"
                "                       [--update-data DIR [--update-key PUB]... [--update-inbox DIR] [--update-usb]\n"
-               "                        [--update-url URL [--update-ca PEM]] [--update-allow-rollback]]\n"
-               "       guide-appliance --update-status --update-data DIR\n"
+               "                        [--update-url URL [--update-ca PEM] [--update-interval S]]\n"
+               "                        [--update-allow-rollback]]   (over board.toml's [update])\n"
+               "       guide-appliance --update-status (--update-data DIR | --board BOARD.toml)\n"
                "       guide-appliance --list-outputs   (the DRM cards, connectors and modes the box sees)\n");
 }
 
@@ -53,7 +56,16 @@ bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
     else if (a == "--update-inbox" && (v = value("--update-inbox"))) o.update.inbox = v;
     else if (a == "--update-url" && (v = value("--update-url"))) o.update.channel_url = v;
     else if (a == "--update-ca" && (v = value("--update-ca"))) o.update.pinned_ca = v;
-    else if (a == "--board" && (v = value("--board"))) o.board = v;
+    else if (a == "--update-interval" && (v = value("--update-interval"))) {
+      char* end = nullptr;
+      const long s = std::strtol(v, &end, 10);
+      if (*end || s < 1 || s > 7 * 24 * 3600) {
+        std::fprintf(stderr,
+                     "guide-appliance: --update-interval: \"%s\" is not a whole number of seconds in [1, 604800]\n", v);
+        return false;
+      }
+      o.update.http_interval_s = static_cast<std::uint32_t>(s);
+    } else if (a == "--board" && (v = value("--board"))) o.board = v;
     else if (a == "--content" && (v = value("--content"))) o.content = v;
     else if (a == "--scenario" && (v = value("--scenario"))) o.scenario = v;
     else if (a == "--frames-out" && (v = value("--frames-out"))) o.frames_out = v;
@@ -94,8 +106,17 @@ int main(int argc, char** argv) {
   kiosk::firmware::ApplianceOptions options;
   if (!parse(argc, argv, options)) return 2;
   if (g_update_status) {
-    if (options.update.data_dir.empty()) return usage(), 2;
-    auto text = kiosk::firmware::update_status_text(options.update.data_dir);
+    std::filesystem::path data_dir = options.update.data_dir;
+    if (data_dir.empty()) {  // board.toml's [update] data_dir
+      auto board = kiosk::firmware::load_board_config(options.board);
+      if (!board) {
+        std::fprintf(stderr, "guide-appliance: %s\n", board.error().message.c_str());
+        return 1;
+      }
+      data_dir = board->update.data_dir;
+    }
+    if (data_dir.empty()) return usage(), 2;
+    auto text = kiosk::firmware::update_status_text(data_dir);
     if (!text) {
       std::fprintf(stderr, "guide-appliance: %s\n", text.error().message.c_str());
       return 1;

@@ -18,6 +18,10 @@ class BoardChecks {
   virtual void tracked(double /*now_s*/, const VisitorSnapshot& /*visitor*/) {}
   // The tracked position against the truth, where the board knows it.
   virtual TrackingTruth tracking_truth() const { return {}; }
+  // Content bundles the board delivers (the sim: a scenario's [[event]] bundle = ...): the next
+  // one due by now_s, each once, or null. Called between ticks, never inside one.
+  virtual const std::filesystem::path* bundle_due(double /*now_s*/) { return nullptr; }
+  virtual bool delivers_bundles() const { return false; }
   // After the run: what the board recorded goes into `dir` (the sim: voice.wav).
   virtual Status save_recordings(const std::filesystem::path& /*dir*/) { return {}; }
 };

@@ -40,6 +40,12 @@ class SimBoardChecks final : public BoardChecks {
 
   TrackingTruth tracking_truth() const override { return truth_stats_; }
 
+  const std::filesystem::path* bundle_due(double now_s) override {
+    if (next_bundle_ >= scenario_->bundles.size() || scenario_->bundles[next_bundle_].at_s > now_s) return nullptr;
+    return &scenario_->bundles[next_bundle_++].bundle;
+  }
+  bool delivers_bundles() const override { return !scenario_->bundles.empty(); }
+
   Status save_recordings(const std::filesystem::path& dir) override {
     if (!speaker_ || dir.empty()) return {};
     return speaker_->save((dir / "voice.wav").string());
@@ -50,6 +56,7 @@ class SimBoardChecks final : public BoardChecks {
   hal::sim::SimAudioSink* speaker_;
   const hal::sim::Person* truth_ = nullptr;
   TrackingTruth truth_stats_;
+  std::size_t next_bundle_ = 0;  // scenario_->bundles delivered so far
 };
 
 std::vector<std::string> line_names(const BoardConfig& config) {

@@ -15,23 +15,36 @@ StateTimings timings_of(const BoardConfig& b) {
 
 }  // namespace
 
-Result<std::unique_ptr<Guide>> Guide::create(const Content& content, const BoardConfig& board,
+Result<std::unique_ptr<Guide>> Guide::create(std::unique_ptr<Content>&& content, const BoardConfig& board,
                                              GuideObserver& observer) {
+  auto roles = line_roles(board, content->map.view());
+  if (!roles) return roles.error();
   planner::PlayerSettings settings;
   settings.variant = variant_of(board.variant);
-  auto player = planner::GuidePlayer::create(content.motion, settings);
+  auto player = planner::GuidePlayer::create(content->motion, settings);
   if (!player) return player.error();
-  return std::unique_ptr<Guide>(new Guide(content, board, observer, std::move(*player)));
+  return std::unique_ptr<Guide>(new Guide(std::move(content), board, observer, std::move(*roles), std::move(*player)));
 }
 
-Guide::Guide(const Content& content, const BoardConfig& board, GuideObserver& observer,
+Guide::Guide(std::unique_ptr<Content> content, const BoardConfig& board, GuideObserver& observer, LineRoles roles,
              std::unique_ptr<planner::GuidePlayer> player)
-    : content_(&content),
+    : content_(std::move(content)),
       observer_(&observer),
-      machine_(timings_of(board), static_cast<int>(content.routes.size())),
+      buttons_(board, roles),
+      lamps_(board, roles),
+      machine_(timings_of(board), static_cast<int>(content_->routes.size())),
       player_(std::move(player)),
-      scene_(content),
-      voice_(content) {}
+      scene_(*content_),
+      voice_(*content_) {}
+
+bool Guide::pose_finite() const {
+  const planner::TickOutput& out = player_->output();
+  for (const auto& p : out.model_positions_m)
+    if (!p.allFinite()) return false;
+  for (const auto& q : out.model_rotations)
+    if (!q.coeffs().allFinite()) return false;
+  return out.fingertip_world_m.allFinite();
+}
 
 Eigen::Vector3f Guide::visitor_or_default(const VisitorSnapshot& visitor) const {
   return visitor.present ? visitor.position_world() : default_visitor_;

@@ -1,7 +1,9 @@
 // The Guide: the behaviour of the kiosk over visits, independent of the board it runs on. It
 // owns the state machine (what the guide is doing), the player (the motion: planner, pose,
 // IK, gaze), the voice (the leg sentences on the speaker) and the scene (what the projector
-// shows), over one Content. The destination being explained is held once, by the state
+// shows), over one Content, which it owns with everything derived from it (the button roles:
+// the panel and the lamps). A hot swap of content replaces the whole Guide with one pointer
+// exchange (guide_build.hpp). The destination being explained is held once, by the state
 // machine; the others read it from there. What happens is told to a GuideObserver.
 //
 // A tick calls the stages in order (each is timed by the loop): decide (state), plan
@@ -14,10 +16,12 @@
 
 #include "core/result.hpp"
 #include "firmware/board/board_config.hpp"
+#include "firmware/guide/button_panel.hpp"
 #include "firmware/guide/content.hpp"
 #include "firmware/guide/guide_scene.hpp"
 #include "firmware/guide/guide_state_machine.hpp"
 #include "firmware/guide/guide_voice.hpp"
+#include "firmware/guide/lamps.hpp"
 #include "firmware/report/guide_observer.hpp"
 #include "firmware/workers/visitor_snapshot.hpp"
 #include "hal/audio.hpp"
@@ -29,7 +33,9 @@ namespace kiosk::firmware {
 
 class Guide {
  public:
-  static Result<std::unique_ptr<Guide>> create(const Content& content, const BoardConfig& board,
+  // Refused when the board's lines give no way to choose on this content's map (line_roles);
+  // `content` is taken over only on success.
+  static Result<std::unique_ptr<Guide>> create(std::unique_ptr<Content>&& content, const BoardConfig& board,
                                                GuideObserver& observer);
 
   // State: the machine's step on this tick's inputs, and its actions carried out (the motion
@@ -46,18 +52,27 @@ class Guide {
   // Every overlay at once, drawn once before the counted ticks (shader warm-up).
   render::RenderFrame warm_up_frame(bool show_poster, render::CharacterPose& pose);
 
+  const Content& content() const { return *content_; }
+  ButtonPanel& buttons() { return buttons_; }
+  Lamps& lamps() { return lamps_; }
+  const Lamps& lamps() const { return lamps_; }
   const GuideStateMachine& machine() const { return machine_; }
+  // What the player drew last is finite (a pose from broken motion is not): the health check
+  // of frames rendered on newly swapped content.
+  bool pose_finite() const;
   GuideVoice& voice() { return voice_; }
   const GuideScene& scene() const { return scene_; }
 
  private:
-  Guide(const Content& content, const BoardConfig& board, GuideObserver& observer,
+  Guide(std::unique_ptr<Content> content, const BoardConfig& board, GuideObserver& observer, LineRoles roles,
         std::unique_ptr<planner::GuidePlayer> player);
   Eigen::Vector3f visitor_or_default(const VisitorSnapshot& visitor) const;
   void note_trace_progress();
 
-  const Content* content_;
+  std::unique_ptr<const Content> content_;
   GuideObserver* observer_;
+  ButtonPanel buttons_;
+  Lamps lamps_;
   GuideStateMachine machine_;
   std::unique_ptr<planner::GuidePlayer> player_;
   GuideScene scene_;

@@ -13,6 +13,10 @@ GuideVoice::~GuideVoice() {
 
 void GuideVoice::start_synthesis(voice::VoiceSettings settings) {
   worker_ = std::thread([this, settings] {
+    struct Settle {
+      std::atomic<bool>& flag;
+      ~Settle() { flag.store(true, std::memory_order_release); }
+    } settle{settled_};
     auto synth = voice::VoiceSynth::create(settings);
     if (!synth) {
       std::fprintf(stderr, "guide-appliance: voice: %s (the guide explains silently)\n", synth.error().message.c_str());

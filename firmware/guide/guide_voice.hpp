@@ -28,6 +28,8 @@ class GuideVoice {
   // Starts synthesising every route's sentences on a worker thread.
   void start_synthesis(voice::VoiceSettings settings);
   bool ready() const { return ready_.load(std::memory_order_acquire); }
+  // The synthesis thread has ended: ready, or failed (the guide explains silently).
+  bool settled() const { return settled_.load(std::memory_order_acquire); }
 
   // A route begins: nothing of it has been said yet.
   void begin_route();
@@ -47,6 +49,7 @@ class GuideVoice {
   const Content* content_;
   std::vector<voice::UtteranceSet> sets_;  // by destination; written by the worker before ready_
   std::atomic<bool> ready_{false};
+  std::atomic<bool> settled_{false};
   std::thread worker_;
   const voice::Utterance* sentence_ = nullptr;  // being (or last) spoken, of the current route
   int queued_leg_ = -1;                         // the last leg whose sentence was queued

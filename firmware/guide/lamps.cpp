@@ -1,5 +1,7 @@
 #include "firmware/guide/lamps.hpp"
 
+#include <algorithm>
+
 namespace kiosk::firmware {
 
 bool button_acts(GuideState state, bool speech_wanted, int line, const LineRoles& r) {
@@ -23,6 +25,12 @@ Lamps::Lamps(const BoardConfig& board, const LineRoles& roles) : roles_(roles) {
     input_line_of_.push_back(o.name == "listening" ? kListening : board.line_index(o.name.substr(10)));
   use_.resize(input_line_of_.size());
   on_since_ns_.assign(input_line_of_.size(), -1);
+}
+
+void Lamps::carry_over(const Lamps& old) {
+  if (old.use_.size() != use_.size()) return;
+  std::copy(old.use_.begin(), old.use_.end(), use_.begin());
+  std::copy(old.on_since_ns_.begin(), old.on_since_ns_.end(), on_since_ns_.begin());
 }
 
 LampUse Lamps::use(std::size_t output, std::int64_t now_ns) const {

@@ -30,6 +30,9 @@ class Lamps {
   // Drives every lamp for this tick; the first failure (a lost chip) is returned, the others
   // keep being driven. No allocation.
   Status update(hal::OutputLines& outputs, GuideState state, bool speech_wanted, bool listening, std::int64_t now_ns);
+  // A hot swap: the lamps' history so far comes from the Guide being replaced (same board, so
+  // the same outputs: copies into storage of the same size, no allocation).
+  void carry_over(const Lamps& old);
   // Per output line, up to now_ns.
   LampUse use(std::size_t output, std::int64_t now_ns) const;
 

@@ -20,6 +20,13 @@ nlohmann::json stages_json(const RunReport& r) {
   return stages;
 }
 
+// A destination's id on the content running at the end; a visit from before a content swap may
+// name an index that map does not have.
+std::string destination_id(const map::MapView& map, int d) {
+  if (d < 0 || static_cast<std::size_t>(d) >= map.destinations().size()) return "#" + std::to_string(d);
+  return std::string(map.text(map.destinations()[static_cast<std::size_t>(d)].id));
+}
+
 }  // namespace
 
 Status write_report_json(const RunReport& r, const std::filesystem::path& file, const Content& content) {
@@ -47,13 +54,12 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
                       {"fingertip_mean_mm", t.mean_mm()},
                       {"fingertip_max_mm", t.distance_max_mm}});
     }
-    j["visits"].push_back(
-        {{"destination", std::string(map.text(map.destinations()[static_cast<std::size_t>(v.destination)].id))},
-         {"legs_total", v.legs_total},
-         {"legs_explained", v.legs_explained},
-         {"completed", v.completed},
-         {"start_tick", v.start_tick},
-         {"legs", legs}});
+    j["visits"].push_back({{"destination", destination_id(map, v.destination)},
+                           {"legs_total", v.legs_total},
+                           {"legs_explained", v.legs_explained},
+                           {"completed", v.completed},
+                           {"start_tick", v.start_tick},
+                           {"legs", legs}});
   }
   j["tracking"] = {{"frames", r.tracking_frames}, {"max_us", r.tracking_max_us}};
   nlohmann::json lamps = nlohmann::json::array();
@@ -68,13 +74,23 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
   j["voice"] = {{"ready", r.voice_ready}, {"sentences_spoken", r.sentences_spoken}};
   nlohmann::json heard = nlohmann::json::array();
   for (const auto& e : r.speech_events)
-    heard.push_back(
-        {{"tick", e.tick},
-         {"destination", e.destination >= 0 ? nlohmann::json(std::string(map.text(
-                                                  map.destinations()[static_cast<std::size_t>(e.destination)].id)))
-                                            : nlohmann::json(nullptr)},
-         {"confidence", e.confidence}});
+    heard.push_back({{"tick", e.tick},
+                     {"destination", e.destination >= 0 ? nlohmann::json(destination_id(map, e.destination))
+                                                        : nlohmann::json(nullptr)},
+                     {"confidence", e.confidence}});
   j["speech"] = {{"ready", r.speech_ready}, {"error", r.speech_error}, {"heard", heard}};
+  nlohmann::json swaps = nlohmann::json::array();
+  for (const ContentSwapEntry& e : r.content_swaps)
+    swaps.push_back({{"tick", e.tick},
+                     {"version", e.version},
+                     {"slot", e.slot},
+                     {"after_attract_s", e.after_attract_s},
+                     {"ready_to_swap_s", e.ready_to_swap_s},
+                     {"build_s", e.build_s},
+                     {"health", e.health}});
+  j["content_swaps"] = swaps;
+  if (!r.content_update_json.empty())
+    j["content_update"] = nlohmann::json::parse(r.content_update_json, nullptr, false);
   j["wall_s"] = r.wall_s;
   return write_file_atomic(file.string(), j.dump(2) + "\n");
 }

@@ -60,6 +60,17 @@ struct LampEntry {
   double on_s = 0;
 };
 
+// One hot swap, as the report keeps it.
+struct ContentSwapEntry {
+  std::uint64_t tick = 0;      // the first tick on the new content
+  std::uint64_t version = 0;   // the content version now running
+  std::string slot;            // "a", "b", "factory"
+  double after_attract_s = 0;  // from the attract state's first tick to the swap (clock time)
+  double ready_to_swap_s = 0;  // from the build being ready to the swap (clock time, incl. text preparation)
+  double build_s = 0;          // the loader's wall time (map, validate, plan, Guide, voice, grammar)
+  std::string health;          // "passed", or why it failed (then rolled back)
+};
+
 struct RunReport {
   double first_frame_ms = 0;
   std::vector<std::pair<std::string, double>> boot_ms;  // phase -> ms since process start
@@ -81,6 +92,8 @@ struct RunReport {
   std::uint64_t watchdog_pings = 0;
   double wall_s = 0;
   std::string board, device;
+  std::vector<ContentSwapEntry> content_swaps;  // hot swaps of content (firmware/update)
+  std::string content_update_json;              // the slots' state at the end (empty: updates off)
 };
 
 }  // namespace kiosk::firmware

@@ -3,9 +3,10 @@
 // is a template parameter, so this stays free of the rest of firmware/.
 //
 //   agent thread:  offer(choice)            new content was installed into a slot
-//   loader thread: start_content_run() (counts the trial run), Loader(dir) (maps, validates and
-//                  plans everything), then publishes it; a loader failure rolls back with the
-//                  reason recorded
+//   loader thread: start_content_run() (counts the trial run), Loader(choice) (maps, validates
+//                  and plans everything), then publishes it; a loader failure rolls back with the
+//                  reason recorded; a loader that returns null (no error) leaves the content
+//                  installed to run from the next boot
 //   tick thread:   take_ready()             at the attract state only; an atomic exchange: no
 //                  lock, no allocation
 //                  retire(old)              the old content is freed on the loader thread
@@ -31,7 +32,7 @@ namespace kiosk::update {
 template <class Content>
 class ContentSwap {
  public:
-  using Loader = std::function<Result<std::unique_ptr<Content>>(const std::filesystem::path& dir)>;
+  using Loader = std::function<Result<std::unique_ptr<Content>>(const ContentChoice& choice)>;
   // Called on the loader thread with one line for the log/status (never on the tick thread).
   using Reporter = std::function<void(const std::string&)>;
 
@@ -96,24 +97,29 @@ class ContentSwap {
     auto choice = start_content_run(config_);
     if (!choice) return report_("content swap: " + choice.error().message);
     if (!choice->note.empty()) report_("content swap: " + choice->note);
-    auto loaded = loader_(choice->dir);
+    auto loaded = loader_(*choice);
     if (!loaded) {
       auto back = roll_back(config_, "new content failed to load: " + loaded.error().message);
       report_(back ? back->note : "content swap: " + loaded.error().message + "; " + back.error().message);
       if (back) offered_ = true;  // bring the previous slot back too
       return;
     }
+    if (!*loaded)
+      return report_("content swap: v" + std::to_string(choice->version) + " in slot " + slot_name(choice->slot) +
+                     " cannot replace the running content without a restart; it runs from the next boot");
     delete ready_.exchange(loaded->release(), std::memory_order_acq_rel);  // an untaken older one goes
     report_("content swap: v" + std::to_string(choice->version) + " from slot " + slot_name(choice->slot) +
             " loaded; switching at the next attract state");
   }
 
+  // Until stopped; a health result given just before the stop is still recorded.
   void run() {
     std::unique_lock lock(mutex_);
-    while (!stop_) {
-      wake_.wait_for(lock, std::chrono::milliseconds(100));
+    for (bool last = false; !last;) {
+      if (!stop_) wake_.wait_for(lock, std::chrono::milliseconds(100));
+      last = stop_;
       delete retired_.exchange(nullptr, std::memory_order_acq_rel);
-      if (offered_) {
+      if (offered_ && !last) {
         offered_ = false;
         busy_ = true;
         lock.unlock();

@@ -39,6 +39,7 @@ class UpdateAgent {
   UpdateAgent(UpdateConfig config, AgentOptions options);
 
   Status start();
+  const AgentOptions& options() const { return options_; }
   // One round over the sources at time now_ms (any monotonic milliseconds); none while the
   // running content is on trial.
   std::vector<AgentEvent> poll(std::uint64_t now_ms);

@@ -6,6 +6,10 @@ namespace kiosk::firmware {
 
 void SpeechService::start(const map::MapView& map, hal::AudioSource& microphone, const hal::Clock& clock) {
   boot_ = std::thread([this, &map, &microphone, &clock] {
+    struct Settle {
+      std::atomic<bool>& flag;
+      ~Settle() { flag.store(true, std::memory_order_release); }
+    } settle{settled_};
     auto recognizer = speech::Recognizer::create({}, speech::destination_speech(map));
     if (!recognizer) {
       error_ = recognizer.error().message;

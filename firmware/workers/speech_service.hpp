@@ -27,6 +27,8 @@ class SpeechService {
   // The tick's side: the worker, or null until it is ready.
   SpeechWorker* worker() { return ready_.load(std::memory_order_acquire) ? worker_.get() : nullptr; }
   bool ready() const { return ready_.load(std::memory_order_acquire); }
+  // The recogniser's thread has finished (ready, or failed): nothing uses the map given to start().
+  bool settled() const { return settled_.load(std::memory_order_acquire); }
   // Why speech is off (the recogniser could not be made), empty otherwise. After stop().
   const std::string& error() const { return error_; }
   void stop();
@@ -35,6 +37,7 @@ class SpeechService {
   std::thread boot_;
   std::unique_ptr<SpeechWorker> worker_;
   std::atomic<bool> ready_{false};
+  std::atomic<bool> settled_{false};
   std::string error_;
 };
 

@@ -36,7 +36,10 @@ SpeechWorker::SpeechWorker(std::unique_ptr<Recognizer> recognizer, hal::AudioSou
       config_(config),
       buffer_(config.read_samples) {}
 
-SpeechWorker::~SpeechWorker() { stop(); }
+SpeechWorker::~SpeechWorker() {
+  stop();
+  delete next_recognizer_.exchange(nullptr);
+}
 
 Status SpeechWorker::start() {
   if (thread_.joinable()) return make_error("speech worker: already started");
@@ -66,6 +69,11 @@ void SpeechWorker::handle(const RecognitionResult& r) { publish(to_event(r)); }
 void SpeechWorker::run() {
   bool was_speech = false;
   while (!stop_.load(std::memory_order_relaxed)) {
+    if (Recognizer* next = next_recognizer_.exchange(nullptr, std::memory_order_acq_rel)) {
+      recognizer_.reset(next);  // the old content's grammar goes, on this thread
+      listening_.store(false, std::memory_order_relaxed);
+      was_speech = false;
+    }
     const std::int64_t now = clock_.now_ns();
     std::int64_t first_ns = now;
     auto n = source_.read(now, now + config_.read_timeout_ns, buffer_, &first_ns);

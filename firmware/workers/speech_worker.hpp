@@ -68,6 +68,12 @@ class SpeechWorker {
   void set_always_listening(bool enabled) { always_listening_.store(enabled, std::memory_order_relaxed); }
   void set_presence(bool present) { presence_.store(present, std::memory_order_relaxed); }
   std::optional<SpeechEvent> poll() { return events_.pop(); }
+  // A hot swap of content: the worker adopts `next` (the new map's grammar) before its next
+  // read and frees the old one on its own thread. Returns a replacement given earlier and not
+  // adopted yet (the caller frees it off the tick). An atomic exchange.
+  std::unique_ptr<Recognizer> replace_recognizer(std::unique_ptr<Recognizer> next) {
+    return std::unique_ptr<Recognizer>(next_recognizer_.exchange(next.release(), std::memory_order_acq_rel));
+  }
   bool listening() const { return listening_.load(std::memory_order_relaxed); }
   // Events lost because the tick thread did not poll for a long time.
   std::uint32_t dropped_events() const { return dropped_.load(std::memory_order_relaxed); }
@@ -79,6 +85,7 @@ class SpeechWorker {
   void publish(const SpeechEvent& e);
 
   std::unique_ptr<Recognizer> recognizer_;
+  std::atomic<Recognizer*> next_recognizer_{nullptr};  // replace_recognizer()'s, until adopted
   hal::AudioSource& source_;
   const hal::Clock& clock_;
   SpeechWorkerConfig config_;

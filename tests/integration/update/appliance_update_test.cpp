@@ -1,7 +1,7 @@
-// The update agent in guide-appliance on the sim board: a bundle dropped into the inbox while
-// the guide runs is installed into the inactive slot; the next boot runs it on trial, its first
-// frames pass the health check and mark it good; --update-status says so; a slot damaged on
-// disk is not run: the box boots the fallback and records why.
+// Content updates at boot in guide-appliance on the sim board: content installed into a slot
+// runs on trial at the next boot, its first frames pass the health check and mark it good;
+// --update-status says so; a slot damaged on disk is not run: the box boots the fallback and
+// records why.
 #include <fstream>
 
 #include "update_fixture.hpp"
@@ -24,20 +24,21 @@ class ApplianceUpdate : public UpdateFixture {
   }
 };
 
-TEST_F(ApplianceUpdate, AnInboxBundleRunsFromTheNextBootAndPassesItsHealthCheck) {
+// Installed while the box was off (or by a run that ended before its swap): the next boot runs
+// it on trial and its first frames mark it good. (A bundle arriving while the guide runs is
+// swapped in at the next attract state: hot_swap_test.cpp.)
+TEST_F(ApplianceUpdate, InstalledContentRunsFromTheNextBootAndPassesItsHealthCheck) {
   fs::create_directories(dir_ / "inbox");
   // min-firmware: the appliance is the project's version (0.1.0)
-  fs::copy_file(bundle({.version = 1, .min_firmware = "0.1"}), dir_ / "inbox/content.bundle");
-  std::string out;
-  ASSERT_EQ(run_appliance(&out), 0) << out;
-  EXPECT_NE(out.find("installed v1 into slot a"), std::string::npos) << out;
-  EXPECT_FALSE(fs::exists(dir_ / "inbox/content.bundle"));
+  auto installed = install_bundle(config_, bundle({.version = 1, .min_firmware = "0.1"}), "test");
+  ASSERT_TRUE(installed) << installed.error().message;
   SlotState s = state();
   EXPECT_EQ(s.active, Slot::a);
   EXPECT_EQ(s.active_version, 1u);
   EXPECT_TRUE(s.trial);
   EXPECT_EQ(s.boot_attempts, 0u);
 
+  std::string out;
   ASSERT_EQ(run_appliance(&out), 0) << out;  // the next boot: v1 on trial, then healthy
   s = state();
   EXPECT_EQ(s.active_version, 1u);

@@ -37,7 +37,8 @@ class Swap : public UpdateFixture {
   std::mutex reports_mutex_;
 
   ContentSwap<FakeContent>::Loader loader() {
-    return [this](const fs::path& dir) -> Result<std::unique_ptr<FakeContent>> {
+    return [this](const ContentChoice& choice) -> Result<std::unique_ptr<FakeContent>> {
+      const fs::path& dir = choice.dir;
       if (fail_loads_) return make_error(dir.string() + ": frames did not render");
       auto facts = check_content_dir(dir);
       if (!facts) return facts.error();

@@ -2,5 +2,5 @@
 # board config reader and the stage timer (firmware/).
 kiosk_add_test(firmware_test
   SOURCES state_machine_test.cpp tick_loop_test.cpp board_config_test.cpp stage_timer_test.cpp
-          board_gpio_v4l2_config_test.cpp
+          board_gpio_v4l2_config_test.cpp board_update_config_test.cpp
   LIBS kiosk_firmware)
