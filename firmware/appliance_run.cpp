@@ -1,6 +1,7 @@
 // The loop: one tick per period, stage by stage, each timed; the first frame is presented
 // before the loop and READY goes to systemd after it. The tick moves data between the Board's
 // interfaces, the workers and the Guide; it knows no backend.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -53,7 +54,7 @@ class TickRunner {
 
 // Frames a swapped content must render (finite pose, render and present succeed) to pass.
 constexpr int kHealthTicks = 15;
-constexpr std::size_t kStringsPerGap = 4;
+constexpr std::int64_t kPrepareBudgetNs = 3'000'000;
 
 void TickRunner::prepare_incoming(std::int64_t now_ns) {
   if (auto built = p_.updates->take_ready()) {  // a newer one replaces one still waiting
@@ -63,9 +64,14 @@ void TickRunner::prepare_incoming(std::int64_t now_ns) {
     p_.incoming_ready_ns = now_ns;
   }
   if (!p_.incoming) return;
+  // A string whose glyphs are in the atlas already costs only its shaping; new glyphs are
+  // rasterised. At most kPrepareBudgetNs of each gap (real time), at least one string.
   const std::vector<std::string>& strings = p_.incoming->strings;
-  for (std::size_t n = 0; n < kStringsPerGap && p_.incoming_prepared < strings.size(); ++n)
+  const std::int64_t until = real_now_ns() + kPrepareBudgetNs;
+  while (p_.incoming_prepared < strings.size()) {
     p_.renderer->prepare_text(strings[p_.incoming_prepared++]);
+    if (real_now_ns() > until) break;
+  }
 }
 
 void TickRunner::upload_new_poster() {
@@ -89,7 +95,10 @@ void TickRunner::swap_content(std::int64_t now_ns) {
     next->recognizer = w->replace_recognizer(std::move(next->recognizer));
   if (next->poster) p_.poster_next = std::move(next->poster);  // uploaded after this tick
   else p_.poster_uploaded = false;                             // the new content has none
-  p_.updates->swapped(*next, tick_, static_cast<double>(now_ns - attract_since_ns_) * 1e-9,
+  // From the moment a swap could start (attract began with the build there, or the build came
+  // during attract) to this tick; and from the build's arrival.
+  const std::int64_t could_since_ns = std::max(attract_since_ns_, p_.incoming_ready_ns);
+  p_.updates->swapped(*next, tick_, static_cast<double>(now_ns - could_since_ns) * 1e-9,
                       static_cast<double>(now_ns - p_.incoming_ready_ns) * 1e-9);
   p_.updates->retire(std::move(p_.incoming));
   health_ticks_left_ = kHealthTicks;

@@ -154,8 +154,8 @@ void ApplianceUpdates::handle_swap_news() {
         note_.tick, note_.version, note_.slot.data(), note_.after_attract_s, note_.ready_to_swap_s, note_.build_s, ""};
     char line[256];
     std::snprintf(line, sizeof line,
-                  "content swap: v%llu from slot %s runs from tick %llu, %.3f s after attract began (built in %.2f s "
-                  "off the tick, taken %.3f s after it was ready)",
+                  "content swap: v%llu from slot %s runs from tick %llu, %.3f s after it could (attract with the "
+                  "build there; built in %.2f s off the tick, arrived %.3f s before the swap)",
                   static_cast<unsigned long long>(e.version), e.slot.c_str(), static_cast<unsigned long long>(e.tick),
                   e.after_attract_s, e.build_s, e.ready_to_swap_s);
     {

@@ -62,11 +62,13 @@ struct LampEntry {
 
 // One hot swap, as the report keeps it.
 struct ContentSwapEntry {
-  std::uint64_t tick = 0;      // the first tick on the new content
-  std::uint64_t version = 0;   // the content version now running
-  std::string slot;            // "a", "b", "factory"
-  double after_attract_s = 0;  // from the attract state's first tick to the swap (clock time)
-  double ready_to_swap_s = 0;  // from the build being ready to the swap (clock time, incl. text preparation)
+  std::uint64_t tick = 0;     // the first tick on the new content
+  std::uint64_t version = 0;  // the content version now running
+  std::string slot;           // "a", "b", "factory"
+  // From when the swap could begin (the attract state's first tick, or the build's arrival
+  // when that came later) to the swap: the strings' preparation and the wait for the next tick.
+  double after_attract_s = 0;  // clock time
+  double ready_to_swap_s = 0;  // from the build's arrival to the swap (the visit's end waited for)
   double build_s = 0;          // the loader's wall time (map, validate, plan, Guide, voice, grammar)
   std::string health;          // "passed", or why it failed (then rolled back)
 };

@@ -79,7 +79,8 @@ class HotSwap : public UpdateFixture {
     EXPECT_EQ(s.active_version, 1u);
     EXPECT_FALSE(s.trial) << format_state(s);
     std::printf(
-        "[ hot swap ] swap %.3f s after attract began, built in %.2f s off the tick, taken %.3f s after "
+        "[ hot swap ] swap %.3f s after it could (attract, build there), built in %.2f s off the tick, taken %.3f s "
+        "after "
         "ready (sim clock)\n",
         swap["after_attract_s"].get<double>(), swap["build_s"].get<double>(), swap["ready_to_swap_s"].get<double>());
   }
