@@ -71,6 +71,19 @@ struct DisplayReport {
   double first_shown_ms = -1;  // process start -> the first frame on screen; -1: none
 };
 
+// One hot swap, as the report keeps it.
+struct ContentSwapEntry {
+  std::uint64_t tick = 0;     // the first tick on the new content
+  std::uint64_t version = 0;  // the content version now running
+  std::string slot;           // "a", "b", "factory"
+  // From when the swap could begin (the attract state's first tick, or the build's arrival
+  // when that came later) to the swap: the strings' preparation and the wait for the next tick.
+  double after_attract_s = 0;  // clock time
+  double ready_to_swap_s = 0;  // from the build's arrival to the swap (the visit's end waited for)
+  double build_s = 0;          // the loader's wall time (map, validate, plan, Guide, voice, grammar)
+  std::string health;          // "passed", or why it failed (then rolled back)
+};
+
 struct RunReport {
   double first_frame_ms = 0;
   std::vector<std::pair<std::string, double>> boot_ms;  // phase -> ms since process start
@@ -93,6 +106,8 @@ struct RunReport {
   DisplayReport display;
   double wall_s = 0;
   std::string board, device;
+  std::vector<ContentSwapEntry> content_swaps;  // hot swaps of content (firmware/update)
+  std::string content_update_json;              // the slots' state at the end (empty: updates off)
 };
 
 }  // namespace kiosk::firmware
