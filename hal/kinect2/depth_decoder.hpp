@@ -4,8 +4,10 @@
 // whose frequencies disagree (a threshold that tightens with amplitude), convert the ray range
 // to depth along the optical axis with the emitter-offset correction, clip to the valid range.
 // Optional: a joint bilateral filter of the phasors (3x3) and an edge-aware filter of the
-// depth that removes flying pixels at object edges. create() computes every per-pixel table;
-// decode() allocates nothing.
+// depth that removes flying pixels at object edges. create() computes every per-pixel table
+// (P0 phasors, rays, emitter terms); decode() allocates nothing and works row by row in plain
+// float loops without branches that the compiler vectorises (the code-table lookups and the
+// confidence threshold's table are the only scalar passes).
 //
 // Row conventions: output row y (0 = top) reads stored row stored_row(y); the device's P0
 // table row y is used for output row y (libfreenect2 flips the tables and flips its output,
@@ -78,27 +80,29 @@ class DepthDecoder {
 
  private:
   DepthDecoder() = default;
-  void phasors_row(const RawFrame& frame, int y, float* a, float* b, float* amp) const;
+  void unpack_row(const RawFrame& frame, int y, float* m) const;
+  void phasors_row(const float* m, std::size_t pixel0, float* a, float* b, float* amp, std::size_t stride) const;
+  void depth_row(const float* a, const float* b, const float* amp, std::size_t stride, std::size_t pixel0,
+                 const float* edge_flag);
   void bilateral();
-  float depth_of(const float* a, const float* b, const float* amp, float s, float e) const;
-  void depth_row(const float* a, const float* b, const float* amp, std::size_t stride, const float* s, const float* e,
-                 float* z_out, float* amp_mean_out) const;
   void edge_filter();
   DecodeStats finish(std::span<std::uint16_t> depth_mm) const;
 
   DecoderSettings settings_;
   tracking::DepthIntrinsics intrinsics_;
   std::array<float, 2048> code_value_{};
-  std::array<std::uint16_t, kWidth> column_word_{};
-  std::array<std::uint8_t, kWidth> column_shift_{};
-  std::vector<float> p0_cos_, p0_sin_;  // [k * kPixels + i]
+  // e^{-i p0'} per frequency, scaled by the frequency's amplitude factor: [k * kPixels + i].
+  std::vector<float> p0_cos_, p0_sin_;
   std::vector<float> ray_scale_;        // sqrt(xu^2 + yu^2 + 1)
   std::vector<float> emitter_term_mm_;  // 22.5 * xu: the 45 mm emitter-lens baseline
-  // Phasor planes (a, b, amplitude) for 3 frequencies, and their filtered copy.
+  // Phasor planes (a, b, amplitude) for 3 frequencies, and their filtered copy (bilateral only).
   std::vector<float> a_, b_, amp_, fa_, fb_;
-  std::vector<std::uint8_t> edge_flag_;  // bilateral's max-edge test failed
+  std::vector<float> edge_flag_;  // 1: bilateral's max-edge test failed
   std::vector<float> depth_f_, amp_mean_, depth_in_, unit_a_, unit_b_;
-  std::vector<float> row_a_, row_b_, row_amp_;  // one row's phasors: [k * kWidth + x]
+  // One row's scratch: the nine measurements [s * kWidth + x], its phasors [k * kWidth + x],
+  // the unwrapping's per-pixel results.
+  std::vector<float> row_m_, row_a_, row_b_, row_amp_;
+  std::vector<float> row_z_, row_disagreement_, row_amax_;
   DisagreementThreshold threshold_;
 };
 

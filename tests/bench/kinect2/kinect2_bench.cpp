@@ -29,6 +29,21 @@ const Encoded& encoded() {
   return e;
 }
 
+// A fixed scalar workload (4 M dependent xorshift steps) to divide the others by: the machine
+// is shared, so a ratio to this in the same run says more than a time.
+void BM_BaselineLoop(benchmark::State& state) {
+  for (auto _ : state) {
+    std::uint64_t v = 88172645463325252ull;
+    for (int i = 0; i < 4'000'000; ++i) {
+      v ^= v << 13;
+      v ^= v >> 7;
+      v ^= v << 17;
+    }
+    benchmark::DoNotOptimize(v);
+  }
+}
+BENCHMARK(BM_BaselineLoop)->Unit(benchmark::kMillisecond);
+
 void decode(benchmark::State& state, bool filters) {
   DecoderSettings s;
   s.bilateral_filter = s.edge_filter = filters;
