@@ -1,7 +1,7 @@
 // The depth endpoint's isochronous transfers (EP 0x84): a pool kept in flight at all times
 // (an endpoint with none queued loses its slot), each packet handed to a sink in libusb's
-// event thread with its status, resubmitted at once. The default pool, 128 transfers x 8
-// packets x 33 792 B (~35 MB), covers 128 ms of microframes: enough to ride out a 100 ms stall
+// event thread with its status, resubmitted at once. The default pool, 24 transfers x 64
+// packets x 33 792 B (~52 MB), covers 192 ms of microframes: enough to ride out a 100 ms stall
 // of the event thread. On a real box usbfs must allow it: usbcore.usbfs_memory_mb=256
 // (board/ README); a refused submit says so.
 #pragma once
@@ -20,9 +20,13 @@
 
 namespace kiosk::hal::kinect2 {
 
+// 24 transfers x 64 packets (8 ms each): 192 ms in flight, a 100 ms stall is ridden out with
+// room for a loaded host, and an eighth of the completions, resubmissions and wake-ups of
+// 128 x 8 (under umockdev each is a round trip through its ioctl thread: 1 ms transfers could
+// not be kept queued on a loaded machine). usbfs allows up to 128 packets per transfer.
 struct IsoPoolSettings {
-  int transfers = 128;
-  int packets_per_transfer = 8;
+  int transfers = 24;
+  int packets_per_transfer = 64;
   int packet_bytes = 33792;
 };
 

@@ -48,15 +48,62 @@ Status Kinect2DepthSource::connect() {
   {
     std::lock_guard lock(mutex_);
     fresh_ = false;
+    decoded_fresh_ = false;
     last_frame_time_ = std::chrono::steady_clock::now();
   }
   have_anchor_ = false;
+  if (settings_.decode_thread) start_decode_worker();
   if (auto s = iso_->start(); !s) {
     disconnect(s.error().message);
     return s;
   }
   connected_ = true;
   return {};
+}
+
+// The depth worker: the decoded buffers are sized once per connection (before streaming), so
+// the loop allocates nothing.
+void Kinect2DepthSource::start_decode_worker() {
+  for (Decoded* d : {&decoded_work_, &decoded_ready_frame_, &decoded_taken_}) d->depth_mm.assign(kPixels, 0);
+  {
+    std::lock_guard lock(mutex_);
+    stop_worker_ = false;
+  }
+  worker_ = std::thread([this] { decode_worker(); });
+}
+
+void Kinect2DepthSource::stop_decode_worker() {
+  if (!worker_.joinable()) return;
+  {
+    std::lock_guard lock(mutex_);
+    stop_worker_ = true;
+  }
+  frame_ready_.notify_all();
+  worker_.join();
+}
+
+void Kinect2DepthSource::decode_worker() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    frame_ready_.wait(lock, [this] { return fresh_ || stop_worker_; });
+    if (stop_worker_) return;
+    std::swap(ready_, decoding_);
+    fresh_ = false;
+    lock.unlock();
+    const std::int64_t cpu0 = thread_cpu_ns();
+    decoder_->decode(decoding_, decoded_work_.depth_mm);
+    decoded_work_.device_timestamp = decoding_.device_timestamp;
+    decode_cpu_ns_ += thread_cpu_ns() - cpu0;
+    ++frames_decoded_;
+    lock.lock();
+    std::swap(decoded_work_, decoded_ready_frame_);
+    if (decoded_fresh_) {
+      ++dropped_busy_;
+      ++dropped_unread_;
+    }
+    decoded_fresh_ = true;
+    decoded_ready_.notify_one();
+  }
 }
 
 // Teardown in the order libusb needs: transfers back (or given up on after an unplug), the
@@ -78,10 +125,13 @@ void Kinect2DepthSource::disconnect(const std::string& why) {
   sensor_.reset();
   if (iso_) iso_->stop_events();
   iso_.reset();
+  stop_decode_worker();  // after the event thread: nothing hands it frames any more
   context_.reset();
   if (connected_) ++disconnects_;
   connected_ = false;
   gone_reason_ = why;
+  std::lock_guard lock(mutex_);
+  problem_ = why;
 }
 
 void Kinect2DepthSource::on_packet(std::span<const std::uint8_t> data, bool ok) {
@@ -134,12 +184,37 @@ Result<bool> Kinect2DepthSource::read_frame(std::int64_t now_ns, std::int64_t de
         ++reconnects_;
       } else {
         gone_reason_ = s.error().message;
+        std::lock_guard lock(mutex_);
+        problem_ = gone_reason_;
       }
     }
     if (!connected_)
       return make_error("kinect2" + (info_.serial.empty() ? std::string() : " " + info_.serial) + ": sensor gone (" +
                         gone_reason_ + "); retrying every " + std::to_string(settings_.reconnect_interval_ms) + " ms");
   }
+  if (out.depth_mm.size() != kPixels)
+    return make_error("kinect2: read_frame into an image not allocated with intrinsics()");
+  return settings_.decode_thread ? take_decoded(now_ns, deadline_ns, out) : decode_inline(now_ns, deadline_ns, out);
+}
+
+Result<bool> Kinect2DepthSource::take_decoded(std::int64_t now_ns, std::int64_t deadline_ns,
+                                              tracking::DepthImage& out) {
+  {
+    std::unique_lock lock(mutex_);
+    const auto wait = std::chrono::nanoseconds(std::max<std::int64_t>(0, deadline_ns - now_ns));
+    if (!decoded_ready_.wait_for(lock, wait, [this] { return decoded_fresh_; })) return false;
+    std::swap(decoded_ready_frame_, decoded_taken_);
+    decoded_fresh_ = false;
+  }
+  std::copy(decoded_taken_.depth_mm.begin(), decoded_taken_.depth_mm.end(), out.depth_mm.begin());
+  out.intrinsics = intrinsics_;
+  out.sequence = ++frames_read_;
+  out.timestamp_ns = timestamp_of(decoded_taken_.device_timestamp, now_ns);
+  return true;
+}
+
+Result<bool> Kinect2DepthSource::decode_inline(std::int64_t now_ns, std::int64_t deadline_ns,
+                                               tracking::DepthImage& out) {
   {
     std::unique_lock lock(mutex_);
     const auto wait = std::chrono::nanoseconds(std::max<std::int64_t>(0, deadline_ns - now_ns));
@@ -147,18 +222,23 @@ Result<bool> Kinect2DepthSource::read_frame(std::int64_t now_ns, std::int64_t de
     std::swap(ready_, decoding_);
     fresh_ = false;
   }
-  if (out.depth_mm.size() != kPixels)
-    return make_error("kinect2: read_frame into an image not allocated with intrinsics()");
   const std::int64_t cpu0 = thread_cpu_ns();
   decoder_->decode(decoding_, out.depth_mm);
   decode_cpu_ns_ += thread_cpu_ns() - cpu0;
+  ++frames_decoded_;
   out.intrinsics = intrinsics_;
-  out.sequence = ++frames_decoded_;
+  out.sequence = ++frames_read_;
   out.timestamp_ns = timestamp_of(decoding_.device_timestamp, now_ns);
   return true;
 }
 
-bool Kinect2DepthSource::connected() const { return connected_; }
+bool Kinect2DepthSource::connected() const { return connected_.load(std::memory_order_relaxed); }
+
+std::string Kinect2DepthSource::problem() const {
+  if (connected()) return {};
+  std::lock_guard lock(mutex_);
+  return problem_;
+}
 
 void Kinect2DepthSource::stall_event_thread_once(std::chrono::milliseconds ms) {
   if (iso_) iso_->stall_events_once(ms);
@@ -177,15 +257,16 @@ Kinect2Stats Kinect2DepthSource::stats() const {
     s.iso.packets_bad_status += c.packets_bad_status;
     s.event_callback_cpu_ns += iso_->callback_cpu_ns();
   }
-  s.frames_decoded = frames_decoded_;
+  s.frames_decoded = frames_decoded_.load();
   {
     std::lock_guard lock(mutex_);
     s.frames_dropped_busy = dropped_busy_;
+    s.frames_dropped_unread = dropped_unread_;
   }
   s.disconnects = disconnects_;
   s.reconnects = reconnects_;
   s.command_retries = retries_before_ + (sensor_ ? sensor_->command_retries() : 0);
-  s.decode_cpu_ns = decode_cpu_ns_;
+  s.decode_cpu_ns = decode_cpu_ns_.load();
   s.connected = connected_;
   s.last_error = gone_reason_;
   return s;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "core/result.hpp"
 #include "tracking/depth_image.hpp"
@@ -20,6 +21,11 @@ class DepthSource {
   // (at most until deadline_ns, then returns false); the sim renders the scene at now_ns.
   // Returns true when a frame was written.
   virtual Result<bool> read_frame(std::int64_t now_ns, std::int64_t deadline_ns, tracking::DepthImage& out) = 0;
+  // Whether the sensor is there now (a backend that can lose it says so; the others always
+  // are). Cheap, allocation-free, callable from any thread (the tick reads it).
+  virtual bool connected() const { return true; }
+  // While not connected: why, in words (for the report); may allocate, read on changes only.
+  virtual std::string problem() const { return {}; }
 };
 
 }  // namespace kiosk::hal

@@ -112,10 +112,14 @@ TEST(Kinect2Faults, PerPacketIsoErrorsSpoilTheirSubImage) {
 
 TEST(Kinect2Faults, StalledEndpointForAWhileThenTheStreamResumes) {
   emulator::Faults f;
-  f.iso_urb_status = [](std::uint64_t urb) { return urb >= 300 && urb < 500 ? -EPIPE : 0; };  // 200 ms
+  // 300..500 ms into the stream (200 ms), in transfers of the default pool's length.
+  const std::uint64_t ms_per_urb = static_cast<std::uint64_t>(IsoPoolSettings{}.packets_per_transfer) / 8;
+  f.iso_urb_status = [ms_per_urb](std::uint64_t urb) {
+    return urb * ms_per_urb >= 300 && urb * ms_per_urb < 500 ? -EPIPE : 0;
+  };
   const FaultRun r = run_with(f, 30);
   EXPECT_EQ(r.frames, 30);
-  EXPECT_GE(r.stats.iso.transfers_failed, 150u);
+  EXPECT_GE(r.stats.iso.transfers_failed, 150u / ms_per_urb);
   EXPECT_EQ(r.stats.disconnects, 0u);
   EXPECT_LE(r.last.median_error_mm, 5.0);
 }

@@ -33,6 +33,7 @@ TEST(Kinect2Stream, ShallowPoolLosesFramesInTheSameStall) {
   auto kinect = test::make_kinect(strict());
   Kinect2Settings s;
   s.pool.transfers = 16;  // 16 ms in flight
+  s.pool.packets_per_transfer = 8;
   auto source = Kinect2DepthSource::open(s);
   ASSERT_TRUE(source) << source.error().message;
   tracking::DepthImage image;
