@@ -8,6 +8,7 @@
 #include "firmware/appliance_parts.hpp"
 #include "firmware/appliance_steps.hpp"
 #include "firmware/loop/alloc_counter.hpp"
+#include "firmware/report/depth_sensor_watch.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 
 namespace kiosk::firmware {
@@ -126,6 +127,18 @@ Status get_ready_for_visitors(ApplianceParts& p, TickRunner& runner) {
   return runner.warm_up();
 }
 
+// The depth sensor lost or back (read each tick, allocation-free; the rest only on a change):
+// the report counts it, STATUS= says it while it lasts, stderr logs it.
+void watch_depth(ApplianceParts& p, DepthSensorWatch& watch, std::int64_t now_ns) {
+  const double now_s = static_cast<double>(now_ns - p.start_ns) * 1e-9;
+  DepthOutages& outages = p.report.depth_outages;
+  if (!watch.observe(*p.board.depth, now_s, outages)) return;
+  const std::string usual = p.updates ? p.updates->status_line() : std::string("guide on the wall");
+  p.board.notifier->status(depth_status_line(watch, outages, usual));
+  if (watch.down()) std::fprintf(stderr, "guide-appliance: depth sensor lost: %s\n", outages.last_error.c_str());
+  else std::fprintf(stderr, "guide-appliance: depth sensor back after %.1f s down in all\n", outages.total_s);
+}
+
 void finish_report(ApplianceParts& p, std::uint64_t ticks, double wall_s) {
   RunReport& r = p.report;
   r.ticks = ticks;
@@ -173,6 +186,7 @@ Result<RunReport> Appliance::run() {
     board.notifier->status(p.updates->status_line());
   }
   std::uint64_t ticks = 1;
+  DepthSensorWatch depth_watch;
   const std::int64_t ping_every_ns = board.notifier->watchdog_interval_us() * 500;  // half the interval
   std::int64_t last_ping_ns = 0;
   p.loop->start();
@@ -189,9 +203,12 @@ Result<RunReport> Appliance::run() {
         ++p.report.watchdog_pings;
       }
     }
+    watch_depth(p, depth_watch, now);
     if (p.frames) (void)p.frames->capture(*board.display, ticks);
     ++ticks;
   }
+  depth_watch.finish(*board.depth, static_cast<double>(board.clock->now_ns() - start_ns) * 1e-9,
+                     p.report.depth_outages);
   board.notifier->stopping();
   p.visitor->stop();
   p.speech.stop();

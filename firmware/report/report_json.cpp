@@ -56,6 +56,10 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
          {"legs", legs}});
   }
   j["tracking"] = {{"frames", r.tracking_frames}, {"max_us", r.tracking_max_us}};
+  j["depth_sensor"] = {{"outages", r.depth_outages.count},
+                       {"outage_s", r.depth_outages.total_s},
+                       {"last_error", r.depth_outages.last_error},
+                       {"connected", r.depth_outages.connected}};
   nlohmann::json lamps = nlohmann::json::array();
   for (const LampEntry& l : r.lamps)
     lamps.push_back({{"name", l.name}, {"switched_on", l.switched_on}, {"on_s", l.on_s}});

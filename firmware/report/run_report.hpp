@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "firmware/guide/guide_state_machine.hpp"
+#include "firmware/report/depth_outages.hpp"
 #include "firmware/loop/stage_timer.hpp"
 
 namespace kiosk::firmware {
@@ -77,6 +78,7 @@ struct RunReport {
   bool voice_ready = false, speech_ready = false;
   std::string speech_error;
   std::uint64_t tracking_frames = 0;
+  DepthOutages depth_outages;
   std::vector<LampEntry> lamps;
   std::uint64_t watchdog_pings = 0;
   double wall_s = 0;

@@ -9,7 +9,8 @@ target_link_libraries(kiosk_kinect2_emulator PUBLIC kiosk_hal_kinect2_core PkgCo
 target_include_directories(kiosk_kinect2_emulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 kiosk_add_test(kinect2_integration_test
-  SOURCES kinect2_device_test.cpp kinect2_stream_test.cpp kinect2_fault_test.cpp kinect2_preload.cpp
+  SOURCES kinect2_device_test.cpp kinect2_stream_test.cpp kinect2_fault_test.cpp kinect2_outage_test.cpp
+          kinect2_preload.cpp
   LIBS kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim
   LABELS integration)
 

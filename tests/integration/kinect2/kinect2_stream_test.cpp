@@ -58,7 +58,8 @@ TEST(Kinect2Stream, SlowReaderGetsTheNewestFrameAndDropsAreCounted) {
   tracking::DepthImage image;
   image.allocate((*source)->intrinsics());
   ASSERT_EQ(test::read_frames(**source, 2, std::chrono::seconds(3), image), 2);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // 600 ms: 18 frames at 30 fps, still >= 5 when a loaded machine's emulator manages ~13 fps.
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
   ASSERT_EQ(test::read_frames(**source, 1, std::chrono::seconds(1), image), 1);
   EXPECT_GE((*source)->stats().frames_dropped_busy, 5u);
 }
