@@ -9,6 +9,7 @@
 #include <umockdev.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <deque>
@@ -105,6 +106,14 @@ struct EmulatedKinect::State {
   std::vector<std::uint16_t> depth, encoded_depth;
   RawFrame encoded;
   bool have_encoded = false;
+  // options.scene_thread: the newest finished frame (guarded by scene_mutex, not mutex, so that
+  // encoding never holds up the ioctl handler) and the sequence the stream is at.
+  std::thread scene_worker;
+  std::mutex scene_mutex;
+  RawFrame scene_latest;
+  std::atomic<std::uint32_t> stream_sequence{0};
+  std::atomic<bool> stop_scene{false};
+  void run_scene_thread();
   std::vector<CommandSeen> commands;
   std::vector<ControlSeen> controls;
   std::vector<std::pair<int, int>> alts;
@@ -332,6 +341,13 @@ void EmulatedKinect::State::make_writer() {
   depth.assign(kPixels, 0);
   writer = std::make_unique<IsoStreamWriter>([this](std::uint32_t sequence, RawFrame& frame) {
     ++counters.frames_started;
+    stream_sequence.store(sequence);
+    if (options.scene_thread) {
+      std::lock_guard frame_lock(scene_mutex);
+      std::memcpy(frame.bytes.data(), scene_latest.bytes.data(), frame.bytes.size());
+      if (faults.sub_image_plan) writer->set_plan(faults.sub_image_plan(sequence));
+      return;
+    }
     scene(sequence, sequence / 30.0, depth);
     if (depth != encoded_depth || !have_encoded) encoder->encode(depth, encoded);  // static scenes: once
     encoded_depth = depth;
@@ -453,11 +469,40 @@ EmulatedKinect::EmulatedKinect(DeviceOptions options, Scene scene)
   state_->encoder->encode(state_->depth, state_->encoded);
   state_->encoded_depth = state_->depth;
   state_->have_encoded = true;
+  if (options_.scene_thread) {
+    state_->scene_latest = state_->encoded;
+    state_->scene_worker = std::thread([s = state_.get()] { s->run_scene_thread(); });
+  }
   state_->testbed = umockdev_testbed_new();
   add_device();
 }
 
+// Render and encode the scene for the stream's current frame, 30 times a second at most (less
+// when a frame takes longer), publishing each finished frame.
+void EmulatedKinect::State::run_scene_thread() {
+  if (kinect2_emulator_thread_started) kinect2_emulator_thread_started();
+  std::vector<std::uint16_t> image(kPixels, 0), last = encoded_depth;
+  RawFrame work;
+  auto next = std::chrono::steady_clock::now();
+  while (!stop_scene.load()) {
+    const std::uint32_t sequence = stream_sequence.load();
+    scene(sequence, sequence / 30.0, image);
+    if (image != last) {
+      encoder->encode(image, work);
+      std::lock_guard lock(scene_mutex);
+      std::swap(scene_latest, work);
+      last = image;
+    }
+    next += std::chrono::microseconds(33'333);
+    const auto now = std::chrono::steady_clock::now();
+    if (next < now) next = now;
+    std::this_thread::sleep_until(next);
+  }
+}
+
 EmulatedKinect::~EmulatedKinect() {
+  state_->stop_scene = true;
+  if (state_->scene_worker.joinable()) state_->scene_worker.join();
   remove_device();
   g_object_unref(state_->testbed);
 }

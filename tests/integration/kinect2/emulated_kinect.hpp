@@ -38,6 +38,12 @@ struct DeviceOptions {
   int ready_after_polls = 2;        // READ_STATUS(0x90000) bit 0 from this poll on
   bool paced = true;                // iso URBs complete at real microframe time (never earlier)
   bool strict_bus_timing = false;   // microframes with no URB queued are lost (timing tests)
+  // A scene that moves (the appliance's visit): render + encode on the emulator's own thread,
+  // at most 30 times a second, and each new frame carries the newest finished image, as a real
+  // sensor's imaging runs beside its USB side. Otherwise the scene is rendered and encoded when
+  // a frame starts, inside the ioctl handler (exact per-frame content; only cheap for scenes
+  // that do not change, which are encoded once).
+  bool scene_thread = false;
 };
 
 // Per-packet fault: may change the length (shorten, empty), the bytes, or the iso status

@@ -36,10 +36,13 @@ std::string kinect2_board(const std::filesystem::path& dir) {
   return path.string();
 }
 
-// Disabled: on this machine the visit goes greet -> select -> farewell (the visitor is lost in
-// select before the scripted press; the decoder keeps up with ~11 fps, not 30), so the test
-// fails; it stays here, run with --gtest_also_run_disabled_tests, until the decoder is fast
-// enough (issue 17). Run it by hand after changing the driver.
+// Disabled until it has passed on this branch: the visit went greet -> select -> farewell (the
+// visitor lost in select at ~11 fps). Its causes are addressed: decoding takes ~5 ms on the
+// driver's own thread, transfers are 8 ms (1 ms ones were an ioctl round trip each under
+// umockdev), and the moving scene is rendered + encoded on the emulator's thread
+// (scene_thread) instead of inside its ioctl handler; kiosk_firmware did not finish building on
+// the loaded machine before the deadline, so it has not run yet. Run it with
+// --gtest_also_run_disabled_tests and drop DISABLED_ when it passes.
 TEST(Kinect2Appliance, DISABLED_MainVisitWithDepthFromTheEmulatedKinect) {
   const auto dir = std::filesystem::path(KIOSK_BUILD_DIR) / "test-out" / "kinect2-appliance";
   std::filesystem::remove_all(dir);
@@ -47,6 +50,7 @@ TEST(Kinect2Appliance, DISABLED_MainVisitWithDepthFromTheEmulatedKinect) {
   auto scenario = hal::sim::load_scenario(kScenario);
   ASSERT_TRUE(scenario) << scenario.error().message;
   emulator::DeviceOptions o;
+  o.scene_thread = true;  // the visitor moves: render + encode beside the USB side, as a sensor does
   const tracking::DepthIntrinsics in = test::intrinsics_of(o.tables);
   // board/sim/board.toml's mount.
   auto sim = hal::sim::SimDepthSource::create(*scenario, in,
