@@ -90,10 +90,25 @@ std::int64_t process_cpu_ns() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-// 300 frames from the emulated sensor at 30 fps, read and decoded as the depth worker does.
-void BM_DriverAt30Fps(benchmark::State& state) {
+// The emulated sensor: the static scene (encoded once), or people walking (options.scene_thread:
+// rendered + encoded on the emulator's thread as the appliance test does).
+std::unique_ptr<emulator::EmulatedKinect> make_sensor(bool moving) {
+  if (!moving) return test::make_kinect();
+  emulator::DeviceOptions o;
+  o.scene_thread = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  return std::make_unique<emulator::EmulatedKinect>(
+      o, [tables = o.tables, t0](std::uint32_t, double, std::vector<std::uint16_t>& depth) {
+        depth = test::room_with_people(tables,
+                                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      });
+}
+
+// 300 frames from the emulated sensor at 30 fps, read as the tracking worker does (decoded on
+// the driver's depth worker).
+void driver_at_30_fps(benchmark::State& state, bool moving) {
   for (auto _ : state) {
-    auto kinect = test::make_kinect();
+    auto kinect = make_sensor(moving);
     auto source = Kinect2DepthSource::open({});
     if (!source) {
       state.SkipWithError(source.error().message.c_str());
@@ -123,6 +138,9 @@ void BM_DriverAt30Fps(benchmark::State& state) {
     state.counters["frames_dropped_busy"] = static_cast<double>(after.frames_dropped_busy - before.frames_dropped_busy);
   }
 }
+void BM_DriverAt30Fps(benchmark::State& state) { driver_at_30_fps(state, false); }
+void BM_DriverAt30FpsMovingScene(benchmark::State& state) { driver_at_30_fps(state, true); }
 BENCHMARK(BM_DriverAt30Fps)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_DriverAt30FpsMovingScene)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
