@@ -36,13 +36,13 @@ std::string kinect2_board(const std::filesystem::path& dir) {
   return path.string();
 }
 
-// Disabled until it has passed on this branch: the visit went greet -> select -> farewell (the
-// visitor lost in select at ~11 fps). Its causes are addressed: decoding takes ~5 ms on the
-// driver's own thread, transfers are 8 ms (1 ms ones were an ioctl round trip each under
-// umockdev), and the moving scene is rendered + encoded on the emulator's thread
-// (scene_thread) instead of inside its ioctl handler; kiosk_firmware did not finish building on
-// the loaded machine before the deadline, so it has not run yet. Run it with
-// --gtest_also_run_disabled_tests and drop DISABLED_ when it passes.
+// Disabled: the visit goes greet -> select -> farewell (the visitor is lost in select before
+// the scripted press). The frame rate was thought to be the cause and is fixed (decoding ~5 ms
+// on the driver's own thread, 8 ms transfers, the moving scene rendered + encoded on the
+// emulator's thread: scene_thread), yet run again on 2026-12-21 (load ~6) it still fails the
+// same way with frames flowing (> 300 tracked, no sensor error): the cause lies elsewhere (next:
+// compare the tracker's visitor on this depth with the sim sensor's, e.g. a kinect2-probe
+// replay of a recording). Run it with --gtest_also_run_disabled_tests.
 TEST(Kinect2Appliance, DISABLED_MainVisitWithDepthFromTheEmulatedKinect) {
   const auto dir = std::filesystem::path(KIOSK_BUILD_DIR) / "test-out" / "kinect2-appliance";
   std::filesystem::remove_all(dir);
