@@ -10,6 +10,7 @@
 #include "firmware/appliance_steps.hpp"
 #include "firmware/loop/alloc_counter.hpp"
 #include "firmware/loop/ready_gate.hpp"
+#include "firmware/report/depth_sensor_watch.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 
 namespace kiosk::firmware {
@@ -235,6 +236,18 @@ void report_display(ApplianceParts& p) {
   if (s.first_shown_ns >= 0) d.first_shown_ms = static_cast<double>(s.first_shown_ns - p.process_start_ns) * 1e-6;
 }
 
+// The depth sensor lost or back (read each tick, allocation-free; the rest only on a change):
+// the report counts it, STATUS= says it while it lasts, stderr logs it.
+void watch_depth(ApplianceParts& p, DepthSensorWatch& watch, std::int64_t now_ns) {
+  const double now_s = static_cast<double>(now_ns - p.start_ns) * 1e-9;
+  DepthOutages& outages = p.report.depth_outages;
+  if (!watch.observe(*p.board.depth, now_s, outages)) return;
+  const std::string usual = p.updates ? p.updates->status_line() : std::string("guide on the wall");
+  p.board.notifier->status(depth_status_line(watch, outages, usual));
+  if (watch.down()) std::fprintf(stderr, "guide-appliance: depth sensor lost: %s\n", outages.last_error.c_str());
+  else std::fprintf(stderr, "guide-appliance: depth sensor back after %.1f s down in all\n", outages.total_s);
+}
+
 void finish_report(ApplianceParts& p, std::uint64_t ticks, double wall_s) {
   RunReport& r = p.report;
   r.ticks = ticks;
@@ -302,6 +315,7 @@ Result<RunReport> Appliance::run() {
   p.report.boot_ms.emplace_back("ready_for_visitors", static_cast<double>(real_now_ns() - p.process_start_ns) * 1e-6);
   start_updates(p);
   std::uint64_t ticks = 1;
+  DepthSensorWatch depth_watch;
   const std::int64_t ping_every_ns = board.notifier->watchdog_interval_us() * 500;  // half the interval
   std::int64_t last_ping_ns = 0;
   p.loop->start();
@@ -319,6 +333,7 @@ Result<RunReport> Appliance::run() {
       }
     }
     notify_ready_once_shown(p, ready);
+    watch_depth(p, depth_watch, now);
     if (p.frames) (void)p.frames->capture(*board.display, ticks);
     if (p.updates) {
       runner.upload_new_poster();
@@ -328,6 +343,8 @@ Result<RunReport> Appliance::run() {
     }
     ++ticks;
   }
+  depth_watch.finish(*board.depth, static_cast<double>(board.clock->now_ns() - start_ns) * 1e-9,
+                     p.report.depth_outages);
   board.notifier->stopping();
   p.visitor->stop();
   p.speech.stop();

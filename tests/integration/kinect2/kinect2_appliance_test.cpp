@@ -36,10 +36,13 @@ std::string kinect2_board(const std::filesystem::path& dir) {
   return path.string();
 }
 
-// Disabled: on this machine the visit goes greet -> select -> farewell (the visitor is lost in
-// select before the scripted press; the decoder keeps up with ~11 fps, not 30), so the test
-// fails; it stays here, run with --gtest_also_run_disabled_tests, until the decoder is fast
-// enough (issue 17). Run it by hand after changing the driver.
+// Disabled: the visit goes greet -> select -> farewell (the visitor is lost in select before
+// the scripted press). The frame rate was thought to be the cause and is fixed (decoding ~5 ms
+// on the driver's own thread, 8 ms transfers, the moving scene rendered + encoded on the
+// emulator's thread: scene_thread), yet run again on 2026-12-21 (load ~6) it still fails the
+// same way with frames flowing (> 300 tracked, no sensor error): the cause lies elsewhere (next:
+// compare the tracker's visitor on this depth with the sim sensor's, e.g. a kinect2-probe
+// replay of a recording). Run it with --gtest_also_run_disabled_tests.
 TEST(Kinect2Appliance, DISABLED_MainVisitWithDepthFromTheEmulatedKinect) {
   const auto dir = std::filesystem::path(KIOSK_BUILD_DIR) / "test-out" / "kinect2-appliance";
   std::filesystem::remove_all(dir);
@@ -47,6 +50,7 @@ TEST(Kinect2Appliance, DISABLED_MainVisitWithDepthFromTheEmulatedKinect) {
   auto scenario = hal::sim::load_scenario(kScenario);
   ASSERT_TRUE(scenario) << scenario.error().message;
   emulator::DeviceOptions o;
+  o.scene_thread = true;  // the visitor moves: render + encode beside the USB side, as a sensor does
   const tracking::DepthIntrinsics in = test::intrinsics_of(o.tables);
   // board/sim/board.toml's mount.
   auto sim = hal::sim::SimDepthSource::create(*scenario, in,
