@@ -304,24 +304,29 @@ Result<RunReport> Appliance::run() {
   if (!board.clock->simulated()) p.visitor->start_worker(*board.clock);
   else if (Status s = p.visitor->run_once(start_ns); !s) return s.error();
 
-  // The first frame, then READY: the service is up when the guide is on the wall (a frame on
-  // screen: after this tick, or after a later one while the output is away).
+  // The first frame, then what visitors need (poster, prepared text, speech), then READY: the
+  // service is up when the guide is on the wall (a frame on screen: after this tick, or after a
+  // later one while the output is away) and the loop runs. From READY on systemd expects a
+  // watchdog ping every half interval, which only the loop sends: READY before the preparation
+  // would let a slow boot (a loaded machine: seconds) miss the watchdog.
   if (Status s = runner.tick(start_ns); !s) return s.error();
   p.report.first_frame_ms = static_cast<double>(real_now_ns() - p.process_start_ns) * 1e-6;
   p.report.boot_ms.emplace_back("first_frame", p.report.first_frame_ms);
-  ReadyGate ready;
-  notify_ready_once_shown(p, ready);
   if (Status s = get_ready_for_visitors(p, runner); !s) return s.error();
   p.report.boot_ms.emplace_back("ready_for_visitors", static_cast<double>(real_now_ns() - p.process_start_ns) * 1e-6);
+  ReadyGate ready;
+  notify_ready_once_shown(p, ready);
   start_updates(p);
   std::uint64_t ticks = 1;
   DepthSensorWatch depth_watch;
   const std::int64_t ping_every_ns = board.notifier->watchdog_interval_us() * 500;  // half the interval
   std::int64_t last_ping_ns = 0;
   p.loop->start();
+  // --duration counts the loop's time, not the boot's.
+  const std::int64_t loop_start_ns = board.clock->now_ns();
   while (!g_stop.load(std::memory_order_relaxed)) {
     const std::int64_t now = p.loop->wait_next();
-    if (p.duration_ns > 0 && now - start_ns >= p.duration_ns) break;
+    if (p.duration_ns > 0 && now - loop_start_ns >= p.duration_ns) break;
     if (board.clock->simulated()) (void)p.visitor->run_once(now);
     {
       alloc_counter::CountedScope counted;

@@ -13,11 +13,14 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
+#include "core/number_text.hpp"
 #include "firmware/update/content_run.hpp"
 #include "firmware/update/installer.hpp"
 #include "firmware/update/slot_manifest.hpp"
@@ -107,8 +110,25 @@ kiosk::Result<UpdateConfig> config_from(const Args& a, bool needs_keys) {
   return c;
 }
 
+// An optional whole number of milliseconds (or seconds) from the command line: strict (no
+// "abc" as 0, no "-1" as 2^64-1); `ok` turns false with the error printed.
+template <class T>
+void optional_number(const Args& a, const char* flag, T& out, bool& ok) {
+  if (a.one(flag).empty() || !ok) return;
+  if constexpr (std::is_floating_point_v<T>) {
+    auto v = kiosk::parse_real(flag, a.one(flag), 0.0);
+    if (v) out = *v;
+    else ok = (fail(v.error().message), false);
+  } else {
+    auto v = kiosk::parse_unsigned(flag, a.one(flag), std::numeric_limits<T>::max());
+    if (v) out = static_cast<T>(*v);
+    else ok = (fail(v.error().message), false);
+  }
+}
+
 int watch(const UpdateConfig& c, const Args& a) {
   AgentOptions o;
+  bool ok = true;
   o.inbox = a.one("--inbox");
   o.usb = a.flag("--usb");
   if (!a.one("--mountinfo").empty()) o.mountinfo = a.one("--mountinfo");
@@ -118,15 +138,17 @@ int watch(const UpdateConfig& c, const Args& a) {
     p.url = a.one("--url");
     p.work_dir = c.data_dir / "download";
     p.pinned_ca_file = a.one("--ca");
-    if (!a.one("--backoff-initial-ms").empty()) p.backoff_initial_ms = std::stoul(a.one("--backoff-initial-ms"));
-    if (!a.one("--backoff-max-ms").empty()) p.backoff_max_ms = std::stoul(a.one("--backoff-max-ms"));
+    optional_number(a, "--backoff-initial-ms", p.backoff_initial_ms, ok);
+    optional_number(a, "--backoff-max-ms", p.backoff_max_ms, ok);
     p.stall_timeout_s = 5;
     o.http = p;
-    if (!a.one("--http-interval-ms").empty()) o.http_interval_ms = std::stoul(a.one("--http-interval-ms"));
+    optional_number(a, "--http-interval-ms", o.http_interval_ms, ok);
   }
+  double timeout_s = 0;
+  optional_number(a, "--timeout-s", timeout_s, ok);
+  if (!ok) return 2;
   UpdateAgent agent(c, o);
   if (kiosk::Status s = agent.start(); !s) return fail(s.error().message);
-  const double timeout_s = a.one("--timeout-s").empty() ? 0 : std::stod(a.one("--timeout-s"));
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   const auto elapsed_ms = [&] {

@@ -41,7 +41,7 @@ std::string status_json(const SlotState& s) {
                        {"source", s.last.source},
                        {"time", s.last.time},
                        {"message", s.last.message}};
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";  // a reason may hold any bytes
 }
 
 std::string status_line(const SlotState& s) {
