@@ -19,10 +19,10 @@ kiosk_add_test(kinect2_timing_test
   LIBS kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim
   LABELS slow)
 
-# Its own binary: it replaces the global operator new.
+# Its own binary: it links the counting operator new.
 kiosk_add_test(kinect2_allocation_test
-  SOURCES kinect2_allocation_test.cpp counting_new.cpp kinect2_preload.cpp
-  LIBS kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim
+  SOURCES kinect2_allocation_test.cpp kinect2_preload.cpp
+  LIBS kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim kiosk_alloc_counter
   LABELS integration)
 
 # kinect2-probe: a synthetic recording replayed (decode + track offline), as text and JSON.

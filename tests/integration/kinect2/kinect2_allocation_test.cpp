@@ -1,4 +1,5 @@
-// No allocation per frame after the stream starts: operator new is counted process-wide while
+// No allocation per frame after the stream starts: operator new (the project's counting one,
+// firmware/loop/alloc_counter) is counted process-wide while
 // the driver streams and the reader decodes 30 frames (libusb's event thread with the packet
 // callbacks and frame hand-over, the reader's wait + decode; the emulator's threads are not counted).
 #include <gtest/gtest.h>
@@ -8,10 +9,10 @@
 #include <new>
 
 #include "emulator_fixture.hpp"
+#include "firmware/loop/alloc_counter.hpp"
 
-// counting_new.cpp: the global operator new of this binary.
-extern std::atomic<bool> g_counting;
-extern std::atomic<std::uint64_t> g_allocations;
+// The emulated device's threads are the test's, not the driver's: the counter leaves them out.
+extern "C" void kinect2_emulator_thread_started() { kiosk::firmware::alloc_counter::exclude_this_thread(); }
 
 namespace kiosk::hal::kinect2 {
 namespace {
@@ -23,8 +24,10 @@ TEST(Kinect2Allocation, NoneWhileStreaming) {
   tracking::DepthImage image;
   image.allocate((*source)->intrinsics());
   ASSERT_EQ(test::read_frames(**source, 5, std::chrono::seconds(5), image), 5);
-  g_allocations = 0;
-  g_counting = true;
+  namespace counter = firmware::alloc_counter;
+  ASSERT_TRUE(counter::installed());
+  const auto before = counter::count();
+  counter::count_all_threads(true);
   int got = 0;
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   while (got < 30 && std::chrono::steady_clock::now() < until) {
@@ -32,9 +35,9 @@ TEST(Kinect2Allocation, NoneWhileStreaming) {
     auto r = (*source)->read_frame(now, now + 200'000'000, image);
     if (r && *r) ++got;
   }
-  g_counting = false;
+  counter::count_all_threads(false);
   EXPECT_EQ(got, 30);
-  EXPECT_EQ(g_allocations.load(), 0u);
+  EXPECT_EQ(counter::count() - before, 0u);
 }
 
 }  // namespace
