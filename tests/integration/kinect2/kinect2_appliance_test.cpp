@@ -42,7 +42,12 @@ std::string kinect2_board(const std::filesystem::path& dir) {
 // emulator's thread: scene_thread), yet run again on 2026-12-21 (load ~6) it still fails the
 // same way with frames flowing (> 300 tracked, no sensor error): the cause lies elsewhere (next:
 // compare the tracker's visitor on this depth with the sim sensor's, e.g. a kinect2-probe
-// replay of a recording). Run it with --gtest_also_run_disabled_tests.
+// replay of a recording). Run it with --gtest_also_run_disabled_tests. Run at 18:40 (load ~3,
+// a CI build beside it): greet at tick 2 (the emulator's scene clock starts before boot, so the
+// visitor is already there), select at tick 59, farewell at tick 426 — the scripted presses at
+// 8.0–10.2 s never moved the list: the presses, not the depth, are lost in this real-time run
+// (next: the report's overruns/skipped periods and whether the sim lines' edges survive skipped
+// ticks; the scene clock should start with the appliance's start_ns).
 TEST(Kinect2Appliance, DISABLED_MainVisitWithDepthFromTheEmulatedKinect) {
   const auto dir = std::filesystem::path(KIOSK_BUILD_DIR) / "test-out" / "kinect2-appliance";
   std::filesystem::remove_all(dir);
@@ -72,7 +77,10 @@ TEST(Kinect2Appliance, DISABLED_MainVisitWithDepthFromTheEmulatedKinect) {
   auto report = (*appliance)->run();
   ASSERT_TRUE(report) << report.error().message;
   std::vector<std::string> states;
-  for (const auto& s : report->states) states.emplace_back(firmware::state_name(s.state));
+  for (const auto& s : report->states) {
+    states.emplace_back(firmware::state_name(s.state));
+    std::printf("state %s at tick %llu\n", states.back().c_str(), static_cast<unsigned long long>(s.tick));
+  }
   EXPECT_EQ(states, (std::vector<std::string>{"greet", "select", "explain", "farewell", "attract"}));
   ASSERT_EQ(report->visits.size(), 1u);
   EXPECT_TRUE(report->visits[0].completed);
