@@ -9,6 +9,7 @@
 
 #include "blob/strings.hpp"
 #include "blob/writer.hpp"
+#include "mapc/off_network.hpp"
 
 namespace kiosk::mapsrc {
 namespace {
@@ -291,8 +292,11 @@ std::vector<bool> reachable_destinations(const MapSource& s, const std::vector<S
 }
 
 std::string metres(double m) {
-  if (!std::isfinite(m)) return "more than 500 m";
-  char text[32];
+  char text[48];
+  if (!std::isfinite(m)) {
+    std::snprintf(text, sizeof text, "more than %.0f m", kOffNetworkSearchM);
+    return text;
+  }
   std::snprintf(text, sizeof text, "%.0f m", m);
   return text;
 }

@@ -10,6 +10,10 @@
 
 namespace kiosk::mapsrc {
 
+// How far the OSM importer measures a place's distance exactly; beyond it the distance is
+// "more than" this (mapc's refusal says so).
+inline constexpr double kOffNetworkSearchM = 500.0;
+
 // The network's segments in a uniform grid, for distance queries near each destination.
 class NetworkIndex {
  public:

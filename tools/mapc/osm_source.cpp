@@ -175,9 +175,6 @@ void build_network(const Collector& c, const osmium::Box& box, const Projection&
   s.weights[std::uint32_t(map::PathKind::road)] = o.road_weight;
 }
 
-// Places farther than this from the kept network get "more than" in mapc's refusal.
-constexpr double kOffNetworkSearchM = 500.0;
-
 void add_destinations(const Collector& c, const osmium::Box& box, const Projection& proj, MapSource& s) {
   const NetworkIndex network(s, 25.0);
   std::unordered_map<std::string, int> used;
