@@ -1,8 +1,9 @@
 // bvhinfo FILE [--scale S] [--frame N] [--json]
 //
 // Prints what the capture import makes of a BVH file: joints and parents, channels, frames,
-// rate, duration, how non-root translations were read, and with --frame the world position in
-// metres of every joint and end site at that frame (forward kinematics of the imported clip).
+// rate, duration, how non-root translations were read, and with --frame the world position of
+// every joint and end site at that frame (forward kinematics of the imported clip), in the file's
+// own units times --scale (a file in centimetres needs --scale 0.01 to print metres).
 // A file that does not import: exit 1 and one line "FILE:LINE: what" on stderr.
 #include <charconv>
 #include <cstdio>
