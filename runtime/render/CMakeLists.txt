@@ -15,6 +15,6 @@ add_library(kiosk_render
   poster.cpp
   renderer.cpp)
 target_link_libraries(kiosk_render
-  PUBLIC kiosk_skeleton kiosk_core Eigen3::Eigen PkgConfig::RENDER_GLES
+  PUBLIC kiosk_skeleton kiosk_core Eigen3::Eigen glm::glm PkgConfig::RENDER_GLES
   PRIVATE PkgConfig::RENDER_TEXT kiosk_options)
 kiosk_add_all_subdirectories()

@@ -1,13 +1,15 @@
 #include "render/character_renderer.hpp"
 
 #include <cstddef>
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
 #include <string>
 
 #include "render/character_shaders.hpp"
 
 namespace kiosk::render {
 namespace {
-constexpr float kIdentity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+const glm::mat4 kIdentity(1.0f);
 }  // namespace
 
 Status CharacterRenderer::init_pass(Pass& pass, const char* name, const char* fragment_source) {
@@ -58,12 +60,12 @@ Status CharacterRenderer::init(const MannequinMesh& mesh) {
   body_index_count_ = mouth_.joint >= 0 ? static_cast<GLsizei>(mouth_.first_index) : index_count_;
 
   glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.create());
-  glBufferData(GL_UNIFORM_BUFFER, kMaxSkinJoints * 16 * sizeof(float), nullptr, GL_DYNAMIC_DRAW);
+  glBufferData(GL_UNIFORM_BUFFER, kMaxSkinJoints * sizeof(glm::mat4), nullptr, GL_DYNAMIC_DRAW);
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
   rest_positions_ = mesh.rest_positions_model;
   rest_rotations_inverse_.clear();
   for (const auto& q : mesh.rest_rotations_model) rest_rotations_inverse_.push_back(q.conjugate());
-  skin_scratch_.assign(rest_positions_.size() * 16, 0.0f);
+  skin_palette_.assign(rest_positions_.size(), glm::mat4(1.0f));
   return check_gl("character: mesh upload");
 }
 
@@ -72,46 +74,36 @@ Status CharacterRenderer::init(const MannequinMesh& mesh) {
 void CharacterRenderer::upload_skin(const CharacterPose& pose) {
   for (std::size_t j = 0; j < rest_positions_.size(); ++j) {
     const Eigen::Matrix3f r = (pose.joint_rotations_world[j] * rest_rotations_inverse_[j]).toRotationMatrix();
-    const Eigen::Vector3f t = pose.joint_positions_world[j] - r * rest_positions_[j];
-    float* m = &skin_scratch_[j * 16];
-    for (int c = 0; c < 3; ++c) {
-      for (int row = 0; row < 3; ++row) m[c * 4 + row] = r(row, c);
-      m[c * 4 + 3] = 0.0f;
-    }
-    m[12] = t.x();
-    m[13] = t.y();
-    m[14] = t.z();
-    m[15] = 1.0f;
+    skin_palette_[j] = rigid_matrix(r, pose.joint_positions_world[j] - r * rest_positions_[j]);
   }
   glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.id());
-  glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(skin_scratch_.size() * sizeof(float)),
-                  skin_scratch_.data());
+  glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(skin_palette_.size() * sizeof(glm::mat4)),
+                  skin_palette_.data());
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_.id());
 }
 
 // The body, then the mouth with its opening applied before skinning.
-void CharacterRenderer::draw_fill(const CharacterPose& pose, const std::array<float, 16>& wall_to_clip,
+void CharacterRenderer::draw_fill(const CharacterPose& pose, const glm::mat4& wall_to_clip,
                                   const CharacterStyle& style) {
   glUseProgram(fill_.program.id());
-  glUniformMatrix4fv(fill_.u_wall_to_clip, 1, GL_FALSE, wall_to_clip.data());
+  glUniformMatrix4fv(fill_.u_wall_to_clip, 1, GL_FALSE, glm::value_ptr(wall_to_clip));
   glUniform1f(fill_.u_outline_m, 0.0f);
-  glUniform3fv(u_rim_rgb_, 1, style.rim_rgb);
+  glUniform3fv(u_rim_rgb_, 1, glm::value_ptr(style.rim_rgb));
   glUniform1f(u_rim_strength_, style.rim_strength);
   glUniform1f(u_shadow_level_, style.shadow_level);
-  const Eigen::Vector3f light =
-      Eigen::Vector3f(style.light_dir_world[0], style.light_dir_world[1], style.light_dir_world[2]).normalized();
-  glUniform3fv(u_light_dir_, 1, light.data());
+  const glm::vec3 light = glm::normalize(style.light_dir_world);
+  glUniform3fv(u_light_dir_, 1, glm::value_ptr(light));
   glCullFace(GL_BACK);
-  glUniformMatrix4fv(fill_.u_model_pre, 1, GL_FALSE, kIdentity);
+  glUniformMatrix4fv(fill_.u_model_pre, 1, GL_FALSE, glm::value_ptr(kIdentity));
   glDrawElements(GL_TRIANGLES, body_index_count_, GL_UNSIGNED_INT, nullptr);
   if (body_index_count_ == index_count_) return;
-  const Eigen::Matrix4f mouth = mouth_matrix(mouth_, pose.mouth_open);
-  glUniformMatrix4fv(fill_.u_model_pre, 1, GL_FALSE, mouth.data());
+  const glm::mat4 mouth = mouth_matrix(mouth_, pose.mouth_open);
+  glUniformMatrix4fv(fill_.u_model_pre, 1, GL_FALSE, glm::value_ptr(mouth));
   glDrawElements(GL_TRIANGLES, index_count_ - body_index_count_, GL_UNSIGNED_INT,
                  reinterpret_cast<const void*>(std::size_t{mouth_.first_index} * sizeof(std::uint32_t)));
 }
 
-Status CharacterRenderer::draw(const CharacterPose& pose, const std::array<float, 16>& wall_to_clip, bool mirrored,
+Status CharacterRenderer::draw(const CharacterPose& pose, const glm::mat4& wall_to_clip, bool mirrored,
                                const CharacterStyle& style) {
   if (pose.joint_positions_world.size() != rest_positions_.size() ||
       pose.joint_rotations_world.size() != rest_positions_.size())
@@ -129,10 +121,10 @@ Status CharacterRenderer::draw(const CharacterPose& pose, const std::array<float
   draw_fill(pose, wall_to_clip, style);
   if (style.outline_width_m > 0) {
     glUseProgram(outline_.program.id());
-    glUniformMatrix4fv(outline_.u_wall_to_clip, 1, GL_FALSE, wall_to_clip.data());
-    glUniformMatrix4fv(outline_.u_model_pre, 1, GL_FALSE, kIdentity);
+    glUniformMatrix4fv(outline_.u_wall_to_clip, 1, GL_FALSE, glm::value_ptr(wall_to_clip));
+    glUniformMatrix4fv(outline_.u_model_pre, 1, GL_FALSE, glm::value_ptr(kIdentity));
     glUniform1f(outline_.u_outline_m, style.outline_width_m);
-    glUniform3fv(u_outline_rgb_, 1, style.outline_rgb);
+    glUniform3fv(u_outline_rgb_, 1, glm::value_ptr(style.outline_rgb));
     glCullFace(GL_FRONT);
     glDrawElements(GL_TRIANGLES, body_index_count_, GL_UNSIGNED_INT, nullptr);  // the mouth has none
   }

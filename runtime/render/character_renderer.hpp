@@ -14,6 +14,7 @@
 
 #include "core/result.hpp"
 #include "render/gl_util.hpp"
+#include "render/gpu_types.hpp"
 #include "render/mannequin_mesh.hpp"
 
 namespace kiosk::render {
@@ -28,11 +29,11 @@ struct CharacterPose {
 
 struct CharacterStyle {
   float outline_width_m = 0.009f;  // 0 draws no outline
-  float outline_rgb[3] = {0.06f, 0.08f, 0.16f};
-  float rim_rgb[3] = {1.0f, 0.97f, 0.85f};
+  glm::vec3 outline_rgb{0.06f, 0.08f, 0.16f};
+  glm::vec3 rim_rgb{1.0f, 0.97f, 0.85f};
   float rim_strength = 0.55f;
   float shadow_level = 0.45f;  // brightness of the side facing away from the light
-  float light_dir_world[3] = {-0.45f, 0.65f, 0.62f};
+  glm::vec3 light_dir_world{-0.45f, 0.65f, 0.62f};
 };
 
 class CharacterRenderer {
@@ -42,8 +43,7 @@ class CharacterRenderer {
 
   // Draws with depth test into the bound framebuffer. `pose` must have one transform per joint
   // of the skeleton the mesh was built from. No allocation.
-  Status draw(const CharacterPose& pose, const std::array<float, 16>& wall_to_clip, bool mirrored,
-              const CharacterStyle& style);
+  Status draw(const CharacterPose& pose, const glm::mat4& wall_to_clip, bool mirrored, const CharacterStyle& style);
 
   int joint_count() const { return static_cast<int>(rest_positions_.size()); }
 
@@ -54,7 +54,7 @@ class CharacterRenderer {
     GlProgram program;
     GLint u_wall_to_clip = -1, u_outline_m = -1, u_model_pre = -1;
   };
-  void draw_fill(const CharacterPose& pose, const std::array<float, 16>& wall_to_clip, const CharacterStyle& style);
+  void draw_fill(const CharacterPose& pose, const glm::mat4& wall_to_clip, const CharacterStyle& style);
   Status init_pass(Pass& pass, const char* name, const char* fragment_source);
 
   Pass fill_, outline_;
@@ -67,7 +67,7 @@ class CharacterRenderer {
   GLint u_rim_rgb_ = -1, u_rim_strength_ = -1, u_shadow_level_ = -1, u_light_dir_ = -1;
   std::vector<Eigen::Vector3f> rest_positions_;
   std::vector<Eigen::Quaternionf> rest_rotations_inverse_;
-  std::vector<float> skin_scratch_;  // 16 floats per joint, sized once
+  std::vector<glm::mat4> skin_palette_;  // the Joints block, one matrix per joint, sized once
 };
 
 }  // namespace kiosk::render

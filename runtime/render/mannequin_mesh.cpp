@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <glm/matrix.hpp>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -282,14 +283,13 @@ Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinO
   return mesh;
 }
 
-Eigen::Matrix4f mouth_matrix(const MannequinMouth& mouth, float openness) {
+glm::mat4 mouth_matrix(const MannequinMouth& mouth, float openness) {
   const float open = std::clamp(openness, 0.0f, 1.0f);
   const float height = mouth.closed_fraction + (1.0f - mouth.closed_fraction) * open;
-  const Eigen::Vector3f& u = mouth.up_model;
-  const Eigen::Matrix3f scale = Eigen::Matrix3f::Identity() + (height - 1.0f) * u * u.transpose();
-  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
-  m.topLeftCorner<3, 3>() = scale;
-  m.topRightCorner<3, 1>() = mouth.upper_lip_model - scale * mouth.upper_lip_model;
+  const glm::vec3 u = to_glm(mouth.up_model), lip = to_glm(mouth.upper_lip_model);
+  const glm::mat3 scale = glm::mat3(1.0f) + (height - 1.0f) * glm::outerProduct(u, u);
+  glm::mat4 m(scale);
+  m[3] = glm::vec4(lip - scale * lip, 1.0f);
   return m;
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/result.hpp"
+#include "render/gpu_types.hpp"
 #include "skeleton/skeleton.hpp"
 
 namespace kiosk::render {
@@ -75,6 +76,6 @@ Result<MannequinMesh> build_mannequin(const Skeleton& skeleton, const MannequinO
 // The model-space transform of the mouth's vertices for an openness in 0..1 (clamped): a scale
 // along the head's up axis about the upper lip, from closed_fraction (0) to 1 (wide open).
 // Column-major, applied before skinning.
-Eigen::Matrix4f mouth_matrix(const MannequinMouth& mouth, float openness);
+glm::mat4 mouth_matrix(const MannequinMouth& mouth, float openness);
 
 }  // namespace kiosk::render

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <glm/gtc/type_ptr.hpp>
 
 namespace kiosk::render {
 namespace {
@@ -178,7 +179,7 @@ Status OverlayBatch::upload() {
   return check_gl("overlays: upload");
 }
 
-Status OverlayBatch::draw(std::size_t first, std::size_t count, const std::array<float, 16>& wall_to_clip, GLuint atlas,
+Status OverlayBatch::draw(std::size_t first, std::size_t count, const glm::mat4& wall_to_clip, GLuint atlas,
                           GLuint poster) {
   if (count == 0) return {};
   glDisable(GL_DEPTH_TEST);
@@ -195,7 +196,7 @@ Status OverlayBatch::draw(std::size_t first, std::size_t count, const std::array
     const Program& p = programs_[run.family];
     if (bound != run.family) {
       glUseProgram(p.program.id());
-      glUniformMatrix4fv(p.u_wall_to_clip, 1, GL_FALSE, wall_to_clip.data());
+      glUniformMatrix4fv(p.u_wall_to_clip, 1, GL_FALSE, glm::value_ptr(wall_to_clip));
       if (run.family == kGlyphs || run.family == kImage) {
         glBindTexture(GL_TEXTURE_2D, run.family == kGlyphs ? atlas : poster);
         glUniform1i(p.u_texture, 0);

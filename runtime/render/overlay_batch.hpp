@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/result.hpp"
+#include "render/gpu_types.hpp"
 #include "render/gl_util.hpp"
 
 namespace kiosk::render {
@@ -56,7 +57,7 @@ class OverlayBatch {
 
   // Uploads the stream once per frame, then draws [first, first + count) with blending.
   Status upload();
-  Status draw(std::size_t first, std::size_t count, const std::array<float, 16>& wall_to_clip, GLuint atlas_texture,
+  Status draw(std::size_t first, std::size_t count, const glm::mat4& wall_to_clip, GLuint atlas_texture,
               GLuint poster_texture);
 
  private:

@@ -60,7 +60,7 @@ Eigen::Vector2d Homography::to_wall(const Eigen::Vector2d& px) const {
   return (wall_to_px.inverse() * px.homogeneous()).hnormalized();
 }
 
-std::array<float, 16> Homography::wall_to_clip(int width_px, int height_px, float depth_scale) const {
+glm::mat4 Homography::wall_to_clip(int width_px, int height_px, float depth_scale) const {
   Eigen::Matrix3d to_ndc;
   to_ndc << 2.0 / width_px, 0, -1, 0, -2.0 / height_px, 1, 0, 0, 1;
   const Eigen::Matrix3d h = to_ndc * wall_to_px;
@@ -74,9 +74,9 @@ std::array<float, 16> Homography::wall_to_clip(int width_px, int height_px, floa
   m(3, 0) = h(2, 0);
   m(3, 1) = h(2, 1);
   m(3, 3) = h(2, 2);
-  std::array<float, 16> out;
+  glm::mat4 out;
   for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) out[c * 4 + r] = static_cast<float>(m(r, c));
+    for (int r = 0; r < 4; ++r) out[c][r] = static_cast<float>(m(r, c));
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <array>
 
 #include "core/result.hpp"
+#include "render/gpu_types.hpp"
 
 namespace kiosk::render {
 
@@ -35,9 +36,9 @@ struct Homography {
 
   Eigen::Vector2d to_px(const Eigen::Vector2d& wall_m) const;
   Eigen::Vector2d to_wall(const Eigen::Vector2d& px) const;
-  // Column-major 4x4 for the vertex shaders: world (x, y, z, 1) -> clip space of a viewport of
+  // The 4x4 for the vertex shaders: world (x, y, z, 1) -> clip space of a viewport of
   // width x height pixels. Depth: z_ndc = -depth_scale * z / w (nearer the viewer is smaller).
-  std::array<float, 16> wall_to_clip(int width_px, int height_px, float depth_scale = 0.25f) const;
+  glm::mat4 wall_to_clip(int width_px, int height_px, float depth_scale = 0.25f) const;
   // True when the warp mirrors the image (front faces then wind clockwise on screen).
   bool mirrored() const;
 };

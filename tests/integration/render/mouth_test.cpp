@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <glm/mat4x4.hpp>
 #include <cstdio>
 
 #include "human_figure.hpp"
@@ -42,16 +44,23 @@ TEST(Mouth, OpensByScalingItsHeightAboutTheUpperLip) {
   m.upper_lip_model = Eigen::Vector3f(0, 1.6f, 0.09f);
   m.closed_fraction = 0.2f;
   const Eigen::Vector3f lip(0, 1.6f, 0.09f), chin(0, 1.57f, 0.09f), corner(0.02f, 1.585f, 0.09f);
-  auto apply = [](const Eigen::Matrix4f& t, const Eigen::Vector3f& p) {
-    return Eigen::Vector3f((t * p.homogeneous()).head<3>());
+  auto apply = [](const glm::mat4& t, const Eigen::Vector3f& p) {
+    const glm::vec4 q = t * glm::vec4(p.x(), p.y(), p.z(), 1.0f);
+    return Eigen::Vector3f(q.x, q.y, q.z);
   };
-  EXPECT_TRUE(mouth_matrix(m, 1.0f).isIdentity(1e-6f));
-  const Eigen::Matrix4f closed = mouth_matrix(m, 0.0f);
+  auto same = [](const glm::mat4& a, const glm::mat4& b) {
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        if (std::abs(a[c][r] - b[c][r]) > 1e-6f) return false;
+    return true;
+  };
+  EXPECT_TRUE(same(mouth_matrix(m, 1.0f), glm::mat4(1.0f)));
+  const glm::mat4 closed = mouth_matrix(m, 0.0f);
   EXPECT_TRUE(apply(closed, lip).isApprox(lip));
   EXPECT_NEAR(apply(closed, chin).y(), 1.6f - 0.2f * 0.03f, 1e-6f);
-  EXPECT_NEAR(apply(closed, corner).x(), 0.02f, 1e-6f);                // as wide as ever
-  EXPECT_TRUE(mouth_matrix(m, 7.0f).isApprox(mouth_matrix(m, 1.0f)));  // clamped
-  EXPECT_TRUE(mouth_matrix(m, -1.0f).isApprox(closed));
+  EXPECT_NEAR(apply(closed, corner).x(), 0.02f, 1e-6f);             // as wide as ever
+  EXPECT_TRUE(same(mouth_matrix(m, 7.0f), mouth_matrix(m, 1.0f)));  // clamped
+  EXPECT_TRUE(same(mouth_matrix(m, -1.0f), closed));
 }
 
 // Dark pixels (all channels below 90) in a box around the head.

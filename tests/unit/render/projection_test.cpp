@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
 #include <limits>
@@ -39,7 +40,7 @@ TEST(Homography, ClipMatrixAgreesWithPixelMapping) {
   auto h = solve_board_homography(BoardGeometry{}, keystoned());
   ASSERT_TRUE(h);
   const auto m = h->wall_to_clip(1920, 1080);
-  const Eigen::Map<const Eigen::Matrix4f> clip(m.data());
+  const Eigen::Map<const Eigen::Matrix4f> clip(glm::value_ptr(m));  // both column-major
   for (const Eigen::Vector3f& p : {Eigen::Vector3f(0.2f, 1.0f, 0.3f), Eigen::Vector3f(1.1f, 1.7f, 0.0f)}) {
     const Eigen::Vector4f c = clip * p.homogeneous();
     const Eigen::Vector2d px((c.x() / c.w() + 1) * 960.0, (1 - c.y() / c.w()) * 540.0);
@@ -51,7 +52,7 @@ TEST(Homography, NearerTheViewerIsSmallerDepth) {
   auto h = solve_board_homography(BoardGeometry{}, keystoned());
   ASSERT_TRUE(h);
   const auto m = h->wall_to_clip(1920, 1080);
-  const Eigen::Map<const Eigen::Matrix4f> clip(m.data());
+  const Eigen::Map<const Eigen::Matrix4f> clip(glm::value_ptr(m));  // both column-major
   const Eigen::Vector4f wall = clip * Eigen::Vector4f(0.5f, 1.2f, 0.0f, 1);
   const Eigen::Vector4f near = clip * Eigen::Vector4f(0.5f, 1.2f, 0.5f, 1);
   EXPECT_LT(near.z() / near.w(), wall.z() / wall.w());
