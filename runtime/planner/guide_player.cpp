@@ -63,7 +63,7 @@ GuidePlayer::GuidePlayer(const motion::MotionDatabase& db, PlayerSettings settin
       rng_(settings.seed) {
   std::size_t n = static_cast<std::size_t>(db.joint_count());
   local_.assign(n, Eigen::Quaternionf::Identity());
-  last_local_ = scratch_ = captured_local_ = local_;
+  last_local_ = scratch_ = captured_local_ = last_captured_local_ = corrected_local_ = last_corrected_local_ = local_;
   model_rotations_ = local_;
   last_angular_velocity_.assign(n, Eigen::Vector3f::Zero());
   dest_angular_velocity_ = last_angular_velocity_;
@@ -243,9 +243,12 @@ void GuidePlayer::correct_fingertip(const TimelineEntry& entry) {
   CorrectionGoal goal = corrector_.update(settings_.variant, entry, leg, world_to_board(captured), dt_s_);
   out_.target_world_m = board_to_world(goal.target_uvn);
   out_.correction_weight = goal.weight;
+  ik_goal_valid_ = false;
   if (settings_.variant == Variant::kNoCorrection) return;
   ArmIkJob job = arm_job(out_.target_world_m, goal.weight);
   job.run();
+  ik_goal_world_ = job.goal_m;
+  ik_goal_valid_ = goal.weight > 0;
 }
 
 ArmIkJob GuidePlayer::arm_job(const Eigen::Vector3f& target_world, float weight) {
@@ -283,6 +286,8 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   correct_fingertip(entry);
   forward_kinematics();
   turn_head(entry, visitor_world, jump);
+  std::copy(local_.begin(), local_.end(), corrected_local_.begin());
+  if (!jump && have_previous_) blend_correction_steps();
   // Blending comes last, over the corrected pose: whatever jumps at a transition (the frame,
   // and the IK's answer for the new frame) starts from where the output was.
   if (jump) {
@@ -292,8 +297,11 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   inertializer_.apply(dt_s_, root_, local_);
   forward_kinematics();
   if (inertializer_.active() && gaze_.keep_head_in_range(local_, model_rotations_)) forward_kinematics();
+  reaim_carried_arm();
   keep_arm_out_of_wall();
   remember_output();
+  std::copy(captured_local_.begin(), captured_local_.end(), last_captured_local_.begin());
+  std::copy(corrected_local_.begin(), corrected_local_.end(), last_corrected_local_.begin());
 
   previous_frame_ = entry.frame;
   have_previous_ = true;
@@ -306,6 +314,38 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   out_.model_positions_m = model_positions_;
   out_.model_rotations = model_rotations_;
   out_.fingertip_world_m = model_positions_[arm_.fingertip];
+}
+
+// Playing on (no jump), the corrected pose (IK, gaze) should turn each joint about as the
+// capture does; what the corrections add beyond max_added_speed_rad_s in one tick is a jump of
+// theirs (an IK switching solutions near a straight arm): it goes into the blend's offset, so
+// the output carries on from where it was and settles on the new solution as after a jump.
+void GuidePlayer::blend_correction_steps() {
+  const float limit = settings_.max_added_speed_rad_s * dt_s_;
+  if (!(limit > 0)) return;
+  const auto& end_site = db_->skeleton().is_end_site;
+  for (std::size_t j = 0; j < local_.size(); ++j) {
+    if (end_site[j]) continue;
+    Eigen::Quaternionf step = corrected_local_[j] * last_corrected_local_[j].conjugate();
+    float corrected_step = quat_to_rotation_vector(step).norm();
+    float captured_step = quat_to_rotation_vector(captured_local_[j] * last_captured_local_[j].conjugate()).norm();
+    if (corrected_step - captured_step <= limit) continue;
+    inertializer_.carry_step(static_cast<int>(j), step);
+    for (int k = 0; k < arm_.count; ++k)
+      if (arm_.joints[k] == static_cast<int>(j))
+        reaim_ticks_left_ = static_cast<int>(std::lround(settings_.carried_reaim_s / dt_s_));
+  }
+}
+
+// The carried offset holds the arm near where it was, off the IK's new answer; from there the
+// IK reaches the tick's goal again, staying on that side (an IK from near a pose ends near it).
+void GuidePlayer::reaim_carried_arm() {
+  if (reaim_ticks_left_ <= 0) return;
+  --reaim_ticks_left_;
+  if (!ik_goal_valid_) return;
+  ArmIkJob job = arm_job(ik_goal_world_, 1.0f);
+  job.run();
+  forward_kinematics();
 }
 
 // Velocities of the output, for the next blend's source.

@@ -42,6 +42,13 @@ struct PlayerSettings {
   // A joint with a large offset at a jump decays more slowly (Inertializer::set_speed_limit).
   float blend_max_speed_rad_s = 3.0f;
   float max_halflife_s = 0.3f;
+  // Between jumps, a joint that the tick's corrections (arm IK, gaze, the head's range) turn
+  // this much faster than the captured motion turns it has jumped: the step is blended like a
+  // transition (an IK near a straight arm can switch solutions from one tick to the next).
+  float max_added_speed_rad_s = 4.5f;
+  // While an arm's step so carried decays, the arm is aimed again from the blended pose at the
+  // tick's IK goal, for this long: the fingertip stays on the leg while the arm moves over.
+  float carried_reaim_s = 0.5f;
   float visitor_eye_height_m = 1.55f;  // where the guide looks when it looks at the visitor
   std::size_t timeline_capacity = 64 * 2 * 30 * 30;
   std::uint64_t seed = 1;  // the idle walk's choices
@@ -114,6 +121,8 @@ class GuidePlayer {
   void forward_kinematics();
   void remember_output();
   void keep_arm_out_of_wall();
+  void blend_correction_steps();
+  void reaim_carried_arm();
   ArmIkJob arm_job(const Eigen::Vector3f& target_world, float weight);
   Eigen::Vector3f board_to_world(const Eigen::Vector3f& uvn) const;
   Eigen::Vector3f world_to_board(const Eigen::Vector3f& world) const;
@@ -138,6 +147,9 @@ class GuidePlayer {
   std::size_t cursor_ = 0;
   bool explaining_ = false;
   bool have_previous_ = false;
+  Eigen::Vector3f ik_goal_world_ = Eigen::Vector3f::Zero();  // this tick's arm IK goal
+  bool ik_goal_valid_ = false;
+  int reaim_ticks_left_ = 0;
   std::uint32_t previous_frame_ = 0;
   Eigen::Vector3f visitor_world_ = Eigen::Vector3f::Zero();
 
@@ -145,7 +157,8 @@ class GuidePlayer {
   Eigen::Vector3f root_ = Eigen::Vector3f::Zero();
   Eigen::Vector3f last_root_ = Eigen::Vector3f::Zero();
   Eigen::Vector3f last_root_velocity_ = Eigen::Vector3f::Zero();
-  std::vector<Eigen::Quaternionf> local_, last_local_, scratch_, captured_local_;
+  std::vector<Eigen::Quaternionf> local_, last_local_, scratch_, captured_local_, last_captured_local_,
+      corrected_local_, last_corrected_local_;
   std::vector<Eigen::Vector3f> last_angular_velocity_, dest_angular_velocity_;
   std::vector<Eigen::Vector3f> model_positions_;
   std::vector<Eigen::Quaternionf> model_rotations_;

@@ -50,6 +50,16 @@ void Inertializer::begin(const PoseState& source, const PoseState& destination) 
   active_ = true;
 }
 
+void Inertializer::carry_step(int joint, const Eigen::Quaternionf& step) {
+  std::size_t j = static_cast<std::size_t>(joint);
+  // The output offset·pose_now equals the old offset·pose_before once the offset is
+  // offset·step⁻¹ (pose_before = step⁻¹·pose_now).
+  rotation_offsets_[j] = quat_to_rotation_vector(rotation_vector_to_quat(rotation_offsets_[j]) * step.conjugate());
+  joint_halflives_s_[j] =
+      speed_limited_[j] ? std::max(joint_halflives_s_[j], joint_halflife(rotation_offsets_[j])) : halflife_s_;
+  active_ = true;
+}
+
 void Inertializer::apply(float dt_s, Eigen::Vector3f& root_position, std::span<Eigen::Quaternionf> rotations) {
   if (!active_) return;
   decay_critical(root_offset_, root_velocity_offset_, halflife_s_, dt_s);

@@ -47,6 +47,13 @@ class Inertializer {
   // frame. Offsets accumulate with any transition still decaying.
   void begin(const PoseState& source, const PoseState& destination);
 
+  // Between jumps, before apply(): joint `joint`'s pose (what the offsets are added to) stepped
+  // by `step` (pose_now · pose_before⁻¹, in its parent frame) where the motion did not (an IK
+  // that switched solutions); the step goes into the joint's offset, so the output carries on
+  // from where it was and decays to the new pose as after a transition. The joint's
+  // angular-velocity offset is kept.
+  void carry_step(int joint, const Eigen::Quaternionf& step);
+
   bool active() const { return active_; }
   // Advances the offsets by dt and adds them to the destination's pose, in place.
   void apply(float dt_s, Eigen::Vector3f& root_position, std::span<Eigen::Quaternionf> rotations);

@@ -73,5 +73,34 @@ TEST(Inertializer, ALargeOffsetDecaysNoFasterThanTheSpeedLimitUnlessItsJointKeep
   EXPECT_GT(fastest[1], 6.0f) << "the joint that keeps the 0.08 s halflife";
 }
 
+// A step of the pose between jumps (an IK that switched solutions) carried into the offset:
+// the output stays where it was on that tick, then settles on the new pose without a jump.
+TEST(Inertializer, CarriedStepKeepsTheOutputAndDecaysToTheNewPose) {
+  Inertializer in;
+  in.reset(1);
+  in.set_halflife(0.08f);
+  const float dt = 1.0f / 30;
+  Eigen::Quaternionf before(Eigen::AngleAxisf(0.2f, Eigen::Vector3f::UnitX()));
+  Eigen::Quaternionf after = Eigen::Quaternionf(Eigen::AngleAxisf(0.7f, Eigen::Vector3f::UnitZ())) * before;
+  in.carry_step(0, after * before.conjugate());
+  EXPECT_TRUE(in.active());
+  Eigen::Vector3f root = Eigen::Vector3f::Zero();
+  std::vector<Eigen::Quaternionf> out{after};
+  in.apply(0.0f, root, out);
+  EXPECT_TRUE(out[0].isApprox(before, 1e-5f)) << "the tick of the step shows the pose before it";
+  Eigen::Quaternionf last = out[0];
+  float fastest = 0;
+  for (int tick = 0; tick < 30; ++tick) {
+    out = {after};
+    in.apply(dt, root, out);
+    fastest = std::max(fastest, Eigen::AngleAxisf(out[0] * last.conjugate()).angle() / dt);
+    last = out[0];
+  }
+  EXPECT_LT(Eigen::AngleAxisf(out[0] * after.conjugate()).angle(), 0.01f) << "settled on the new pose";
+  // A 0.7 rad offset decaying at a 0.08 s halflife peaks near 2·ln2/e · 0.7 / 0.08 = 4.5 rad/s,
+  // where the step itself would have been 21 rad/s in one tick.
+  EXPECT_LT(fastest, 5.0f);
+}
+
 }  // namespace
 }  // namespace kiosk::planner
