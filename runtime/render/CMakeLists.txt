@@ -2,10 +2,13 @@
 # pattern, poster). Takes a current context; links GLESv2 only, never EGL.
 pkg_check_modules(RENDER_GLES REQUIRED IMPORTED_TARGET glesv2)
 pkg_check_modules(RENDER_TEXT REQUIRED IMPORTED_TARGET freetype2 harfbuzz)
+# The body's parts and thicknesses, without GL: the renderer's mannequin and runtime/eval's
+# render-free projection of the body read the same numbers.
+add_library(kiosk_body_parts body_parts.cpp)
+target_link_libraries(kiosk_body_parts PUBLIC kiosk_skeleton)
 add_library(kiosk_render
   gl_util.cpp
   projection.cpp
-  body_parts.cpp
   mannequin_mesh.cpp
   character_renderer.cpp
   overlay_batch.cpp
@@ -15,6 +18,6 @@ add_library(kiosk_render
   poster.cpp
   renderer.cpp)
 target_link_libraries(kiosk_render
-  PUBLIC kiosk_skeleton kiosk_core Eigen3::Eigen PkgConfig::RENDER_GLES
+  PUBLIC kiosk_body_parts kiosk_skeleton kiosk_core Eigen3::Eigen PkgConfig::RENDER_GLES
   PRIVATE PkgConfig::RENDER_TEXT kiosk_options)
 kiosk_add_all_subdirectories()

@@ -21,6 +21,7 @@
 #include "planner/guide_player.hpp"
 #include "planner/route_explanation.hpp"
 #include "scenarios.hpp"
+#include "view_metrics.hpp"
 
 namespace {
 
@@ -30,12 +31,13 @@ struct Args {
   std::string motion, map, json, variant = "all";
   int routes = 20, visitors = 3;
   std::uint64_t seed = 1;
+  double added_speed = planner::PlayerSettings{}.max_added_speed_rad_s;
 };
 
 int usage(const std::string& why) {
   std::fprintf(stderr,
                "evaluate: %s\nusage: evaluate --motion M --map P [--routes N] [--visitors K] [--seed S] "
-               "[--variant full|no-correction|ik-only|all] [--json out.json]\n",
+               "[--variant full|no-correction|ik-only|all] [--max-added-speed RAD_S] [--json out.json]\n",
                why.c_str());
   return 2;
 }
@@ -60,6 +62,7 @@ Status parse(int argc, char** argv, Args& a) {
     else if (k == "--variant") a.variant = v;
     else if (k == "--routes") s = parse_into(k, v, a.routes, 1, 100000);
     else if (k == "--visitors") s = parse_into(k, v, a.visitors, 1, 1000);
+    else if (k == "--max-added-speed") s = parse_into(k, v, a.added_speed, 0.0, 1000.0);
     else if (k == "--seed") {
       auto seed = parse_unsigned(k, v);
       if (seed) a.seed = *seed;
@@ -85,8 +88,8 @@ double thread_cpu_s() {
 }
 
 // One route for one visitor: play it to the end (or 90 s), then a second of idle.
-void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, const planner::RouteExplanation& route,
-              const Eigen::Vector3f& visitor) {
+void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, evaluate::ViewMetrics& view,
+              const planner::RouteExplanation& route, const Eigen::Vector3f& visitor) {
   auto t0 = std::chrono::steady_clock::now();
   double cpu0 = thread_cpu_s();
   if (!player.start_route(route.segments.segments, visitor)) return;
@@ -94,6 +97,8 @@ void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, c
   player.tick(visitor);
   metrics.begin_route(player, route);
   metrics.add_tick(player);
+  view.begin_route(route, visitor);
+  view.add_tick(player);
   for (int tick = 0; tick < 90 * 30 && player.explaining(); ++tick) {
     std::size_t planned = player.planned_legs();
     auto t = std::chrono::steady_clock::now();
@@ -102,23 +107,45 @@ void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, c
     if (player.planned_legs() > planned) metrics.add_plan_seconds(seconds_since(t), thread_cpu_s() - cpu);
     player.tick(visitor);
     metrics.add_tick(player);
+    view.add_tick(player);
   }
+  view.end_route();
   for (int tick = 0; tick < 30; ++tick) {
     player.tick(visitor);
     metrics.add_tick(player);
   }
 }
 
+// After the routes (so that their numbers do not change): the guide greets each visitor, 3 s
+// of the "greet" state from where it stands, then idles again.
+Status run_greetings(planner::GuidePlayer& player, evaluate::ViewMetrics& view,
+                     const std::vector<Eigen::Vector3f>& visitors) {
+  std::string idle(player.set_state());
+  for (const auto& visitor : visitors) {
+    if (Status s = player.play_state("greet"); !s) return s;
+    for (int tick = 0; tick < 3 * 30; ++tick) {
+      player.tick(visitor);
+      if (player.current_state() == "greet") view.add_greet_tick(player, visitor);
+    }
+    if (Status s = player.play_state(idle); !s) return s;
+    for (int tick = 0; tick < 30; ++tick) player.tick(visitor);
+  }
+  return {};
+}
+
 // The README's table: one line per variant.
 void print_table(const nlohmann::json& report) {
-  std::printf("%-14s %10s %8s %9s %10s %6s %7s %10s %9s\n", "variant", "tip med mm", "p95 mm", "over-ext", "travel m",
-              "wall", "limits", "speed x", "slide cm");
+  std::printf("%-14s %10s %8s %9s %10s %6s %7s %10s %9s %15s %7s %8s\n", "variant", "tip med mm", "p95 mm", "over-ext",
+              "travel m", "wall", "limits", "speed x", "slide cm", "occluded med/95", "facing", "on board");
   for (const auto& [name, v] : report["variants"].items())
-    std::printf("%-14s %10.1f %8.1f %9.3f %10.2f %6d %7d %10.2f %9.2f\n", name.c_str(),
+    std::printf("%-14s %10.1f %8.1f %9.3f %10.2f %6d %7d %10.2f %9.2f %7.3f/%-7.3f %7.3f %8.3f\n", name.c_str(),
                 v["fingertip_error_mm"]["median"].get<double>(), v["fingertip_error_mm"]["p95"].get<double>(),
                 v["overextended_share"].get<double>(), v["root_travel_far_m"].get<double>(),
                 v["wall_penetrations"].get<int>(), v["joint_limit_violations"].get<int>(),
-                v["transition_speed_ratio"].get<double>(), v["foot_slide_max_cm"].get<double>());
+                v["transition_speed_ratio"].get<double>(), v["foot_slide_max_cm"].get<double>(),
+                v["view"]["route_occluded_share"]["median"].get<double>(),
+                v["view"]["route_occluded_share"]["p95"].get<double>(),
+                v["view"]["facing_visitor_share"]["all"].get<double>(), v["view"]["body_on_board_share"].get<double>());
 }
 
 }  // namespace
@@ -149,12 +176,20 @@ int main(int argc, char** argv) {
     planner::PlayerSettings settings;
     settings.variant = variant;
     settings.seed = args.seed;
+    settings.max_added_speed_rad_s = static_cast<float>(args.added_speed);
     auto player = planner::GuidePlayer::create(*db, settings);
     if (!player) return fail(player.error().message);
     evaluate::VariantMetrics metrics(*db, (*player)->arm());
+    auto view = evaluate::ViewMetrics::make(*db, (*player)->arm(), settings.visitor_eye_height_m);
+    if (!view) return fail(view.error().message);
     for (const auto& c : *routes)
-      for (const auto& visitor : visitors) run_case(**player, metrics, c.route, visitor);
+      for (const auto& visitor : visitors) run_case(**player, metrics, *view, c.route, visitor);
+    auto greet = db->find_state("greet");
+    bool greets = greet && !greet->graph_frames.empty();
+    if (greets)
+      if (Status s = run_greetings(**player, *view, visitors); !s) return fail(s.error().message);
     report["variants"][name] = metrics.report(captured_p99);
+    report["variants"][name]["view"] = view->report();
   }
   if (args.json.empty()) {
     std::cout << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";

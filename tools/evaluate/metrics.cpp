@@ -125,26 +125,36 @@ void VariantMetrics::add_pointing(const planner::GuidePlayer& player) {
 
 void VariantMetrics::add_speed(const planner::TickOutput& out) {
   double peak = 0;
+  int peak_joint = -1;
   if (have_last_)
-    for (int j = 0; j < db_->joint_count(); ++j)
-      if (!db_->skeleton().is_end_site[j])
-        peak = std::max(
-            peak, double(planner::quat_to_rotation_vector(out.local_rotations[j] * last_local_[j].conjugate()).norm()) *
-                      db_->fps());
+    for (int j = 0; j < db_->joint_count(); ++j) {
+      if (db_->skeleton().is_end_site[j]) continue;
+      double speed =
+          double(planner::quat_to_rotation_vector(out.local_rotations[j] * last_local_[j].conjugate()).norm()) *
+          db_->fps();
+      if (speed > peak) peak = speed, peak_joint = j;
+    }
   std::copy(out.local_rotations.begin(), out.local_rotations.end(), last_local_.begin());
   if (have_last_) tick_peaks_.push_back(peak);
-  have_last_ = true;
   if (out.jumped) {
-    if (ticks_since_jump_ <= kTransitionWindow) transition_peaks_.push_back(current_peak_);
+    if (ticks_since_jump_ <= kTransitionWindow) finish_transition();
     ticks_since_jump_ = 0;
-    current_peak_ = 0;
+    current_ = {0, -1, 0, out.leg, last_frame_, out.frame, out.phase};
   }
+  have_last_ = true;
+  last_frame_ = out.frame;
   if (ticks_since_jump_ <= kTransitionWindow) {
-    current_peak_ = std::max(current_peak_, peak);
-    if (ticks_since_jump_ == kTransitionWindow) transition_peaks_.push_back(current_peak_);
+    if (peak > current_.peak_rad_s) {
+      current_.peak_rad_s = peak;
+      current_.joint = peak_joint;
+      current_.tick = ticks_since_jump_;
+    }
+    if (ticks_since_jump_ == kTransitionWindow) finish_transition();
   }
   ++ticks_since_jump_;
 }
+
+void VariantMetrics::finish_transition() { transitions_.push_back(current_); }
 
 void VariantMetrics::add_feet(const planner::TickOutput& out) {
   for (std::size_t i = 0; i < feet_.size(); ++i) {
@@ -199,11 +209,45 @@ void VariantMetrics::add_tick(const planner::GuidePlayer& player) {
   }
 }
 
+// Where the fast transitions are: the share of them faster than the data's p99, by the joint
+// that peaked, and the fastest few with their frames (what to look at when the ratio rises).
+nlohmann::json VariantMetrics::transitions_above(double captured_p99) const {
+  static constexpr const char* kPhase[] = {"idle", "approach", "trace"};
+  nlohmann::json by_joint = nlohmann::json::object(), worst = nlohmann::json::array();
+  std::vector<const TransitionPeak*> fast;
+  for (const TransitionPeak& t : transitions_)
+    if (t.peak_rad_s > captured_p99 && t.joint >= 0) fast.push_back(&t);
+  std::sort(fast.begin(), fast.end(), [](auto* a, auto* b) { return a->peak_rad_s > b->peak_rad_s; });
+  for (const TransitionPeak* t : fast) {
+    auto& n = by_joint[db_->skeleton().names[t->joint]];
+    n = n.is_null() ? 1 : n.get<int>() + 1;
+  }
+  for (std::size_t i = 0; i < std::min<std::size_t>(fast.size(), 12); ++i) {
+    const TransitionPeak& t = *fast[i];
+    auto state_name = [&](std::uint32_t f) {
+      std::uint32_t s = db_->frame_states()[f];
+      return s < db_->state_count() ? std::string(db_->state(s).name) : std::string("none");
+    };
+    worst.push_back({{"rad_s", t.peak_rad_s},
+                     {"joint", db_->skeleton().names[t.joint]},
+                     {"tick", t.tick},
+                     {"phase", kPhase[static_cast<int>(t.phase)]},
+                     {"leg", t.leg},
+                     {"from", t.from_frame},
+                     {"to", t.to_frame},
+                     {"from_state", state_name(t.from_frame)},
+                     {"to_state", state_name(t.to_frame)}});
+  }
+  return {{"count", fast.size()}, {"by_joint", by_joint}, {"fastest", worst}};
+}
+
 nlohmann::json VariantMetrics::report(double captured_p99) const {
   Percentiles err = percentiles(fingertip_error_mm_);
   Percentiles plan = percentiles(plan_ms_);
   Percentiles plan_cpu = percentiles(plan_cpu_ms_);
-  Percentiles peaks = percentiles(transition_peaks_);
+  std::vector<double> transition_peaks;
+  for (const TransitionPeak& t : transitions_) transition_peaks.push_back(t.peak_rad_s);
+  Percentiles peaks = percentiles(transition_peaks);
   // Every tick's window, jump or not (weight ramps and gaze turns between jumps count here).
   std::vector<double> windows;
   for (std::size_t i = 0; i + kTransitionWindow < tick_peaks_.size(); ++i)
@@ -228,7 +272,8 @@ nlohmann::json VariantMetrics::report(double captured_p99) const {
       {"plan_cpu_ms", {{"p50", plan_cpu.median}, {"p99", plan_cpu.p99}}},
       {"pointing_ticks", pointing_ticks_},
       {"touching_share", pointing_ticks_ ? double(touching_ticks_) / double(pointing_ticks_) : 0.0},
-      {"transitions", transition_peaks_.size()},
+      {"transitions", transitions_.size()},
+      {"transitions_above_captured_p99", transitions_above(captured_p99)},
       {"far_legs", root_travel_far_m_.size()},
   };
 }

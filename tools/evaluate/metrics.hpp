@@ -52,16 +52,27 @@ class VariantMetrics {
   planner::ArmChain arm_;
   std::vector<int> feet_;
   int head_ = -1, chest_ = 0;
-  std::vector<double> reach_ratio_, fingertip_error_mm_, plan_ms_, plan_cpu_ms_, transition_peaks_, root_travel_far_m_;
+  std::vector<double> reach_ratio_, fingertip_error_mm_, plan_ms_, plan_cpu_ms_, root_travel_far_m_;
   std::vector<double> tick_peaks_;  // peak joint speed of every tick
   std::size_t pointing_ticks_ = 0, touching_ticks_ = 0, overextended_ticks_ = 0;
   std::size_t wall_penetrations_ = 0, limit_elbow_ = 0, limit_wrist_ = 0, limit_neck_ = 0;
   double foot_slide_max_m_ = 0;
-  // Speed at transitions: the peak over the ticks after each jump.
+  // Speed at transitions: the peak over the ticks after each jump, and where it was (which
+  // joint, how many ticks after the jump, between which frames in which phase).
+  struct TransitionPeak {
+    double peak_rad_s = 0;
+    int joint = -1, tick = 0, leg = -1;
+    std::uint32_t from_frame = 0, to_frame = 0;
+    planner::Phase phase = planner::Phase::kIdle;
+  };
+  void finish_transition();
+  nlohmann::json transitions_above(double captured_p99) const;
+  std::vector<TransitionPeak> transitions_;
+  TransitionPeak current_;
+  std::uint32_t last_frame_ = 0;
   std::vector<Eigen::Quaternionf> last_local_;
   bool have_last_ = false;
   int ticks_since_jump_ = 1 << 20;
-  double current_peak_ = 0;
   // Feet: where each foot was planted, and whether it is.
   std::vector<Eigen::Vector3f> plant_position_, last_foot_;
   std::vector<bool> planted_;
