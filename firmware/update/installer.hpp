@@ -4,7 +4,8 @@
 // the runtime's readers (every route planned), write the slot manifest, then switch by writing
 // the state file (temp, fsync, rename, folder fsync). Until that rename the running content and
 // the state are untouched; a kill at any point leaves the old content or the new, never a mix.
-// Memory stays bounded whatever the bundle's size (a 1 MiB stream buffer; the check maps blobs).
+// Memory stays bounded whatever the bundle's size: a 1 MiB stream buffer, and the check reads the
+// mapped blobs through a ResidentWindow (pages handed back every 256 KiB): ~14 MB peak.
 #pragma once
 
 #include <cstdint>

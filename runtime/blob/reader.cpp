@@ -105,7 +105,7 @@ void check_padding(std::span<const std::byte> bytes, std::uint64_t table_end, co
 
 }  // namespace
 
-BlobReport inspect(std::span<const std::byte> bytes, const std::string& name) {
+BlobReport inspect(std::span<const std::byte> bytes, const std::string& name, ResidentWindow* window) {
   BlobReport report;
   if (!check_header(bytes, name, report)) return report;
   report.header_ok = true;
@@ -119,17 +119,17 @@ BlobReport inspect(std::span<const std::byte> bytes, const std::string& name) {
   check_padding(bytes, table_end, name, report.sections, report.problems);
   for (SectionReport& s : report.sections) {
     if (!s.in_bounds) continue;
-    s.hash_ok = hash_bytes(bytes.subspan(s.entry.offset, s.entry.size)) == s.entry.hash;
+    s.hash_ok = hash_bytes(bytes.subspan(s.entry.offset, s.entry.size), window) == s.entry.hash;
     if (!s.hash_ok) report.problems.push_back(section_prefix(name, s.entry.tag) + "hash mismatch");
   }
   return report;
 }
 
-Result<BlobView> BlobView::open(std::span<const std::byte> bytes, const std::string& name,
-                                std::uint32_t expected_kind) {
+Result<BlobView> BlobView::open(std::span<const std::byte> bytes, const std::string& name, std::uint32_t expected_kind,
+                                ResidentWindow* window) {
   if (reinterpret_cast<std::uintptr_t>(bytes.data()) % alignof(std::uint64_t) != 0)
     return make_error(name + ": blob is not 8-byte aligned in memory");
-  BlobReport report = inspect(bytes, name);
+  BlobReport report = inspect(bytes, name, window);
   if (!report.problems.empty()) return make_error(report.problems.front());
   if (expected_kind != 0 && report.header.kind != expected_kind)
     return make_error(name + ": header: kind '" + fourcc_text(report.header.kind) + "', expected '" +

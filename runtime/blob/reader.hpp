@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "blob/format.hpp"
+#include "core/resident_window.hpp"
 #include "core/result.hpp"
 
 namespace kiosk::blob {
@@ -31,17 +32,18 @@ struct BlobReport {
 };
 
 // Never fails: every problem found is in the report. `name` (usually the file path) prefixes
-// each problem.
-BlobReport inspect(std::span<const std::byte> bytes, const std::string& name);
+// each problem. With a `window`, the section hashes report what they read to it (the installer's
+// bounded residency); the checks are the same.
+BlobReport inspect(std::span<const std::byte> bytes, const std::string& name, ResidentWindow* window = nullptr);
 
 class BlobView {
  public:
   BlobView() = default;
 
   // Validates size, magic, versions, header hash, table bounds, alignment, overlaps and every
-  // section hash. expected_kind 0 accepts any kind.
+  // section hash. expected_kind 0 accepts any kind. `window`: see inspect().
   static Result<BlobView> open(std::span<const std::byte> bytes, const std::string& name,
-                               std::uint32_t expected_kind = 0);
+                               std::uint32_t expected_kind = 0, ResidentWindow* window = nullptr);
 
   const BlobHeader& header() const { return *header_; }
   const std::string& name() const { return name_; }

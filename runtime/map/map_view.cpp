@@ -20,8 +20,8 @@ Status take_array(const blob::BlobView& view, std::uint32_t tag, std::span<const
 
 }  // namespace
 
-Result<MapView> MapView::open(std::span<const std::byte> bytes, const std::string& name) {
-  auto blob = blob::BlobView::open(bytes, name, kMapKind);
+Result<MapView> MapView::open(std::span<const std::byte> bytes, const std::string& name, ResidentWindow* window) {
+  auto blob = blob::BlobView::open(bytes, name, kMapKind, window);
   if (!blob) return blob.error();
   MapView map;
   map.view_ = std::move(*blob);
@@ -47,7 +47,7 @@ Result<MapView> MapView::open(std::span<const std::byte> bytes, const std::strin
   if (s = take_array(v, kTagRegistration, map.marks_, false); !s) return s.error();
 
   if (s = map.validate_board(); !s) return s.error();
-  if (s = map.validate_graph(); !s) return s.error();
+  if (s = map.validate_graph(window); !s) return s.error();
   if (s = map.validate_destinations(); !s) return s.error();
   return map;
 }
@@ -81,7 +81,7 @@ Status MapView::validate_board() const {
   return {};
 }
 
-Status MapView::validate_graph() {
+Status MapView::validate_graph(ResidentWindow* window) {
   const auto node_count = nodes_.size();
   for (std::size_t i = 0; i < node_count; ++i) {
     const auto& n = nodes_[i];
@@ -90,6 +90,7 @@ Status MapView::validate_graph() {
     if (n.landmark != kNone && n.landmark >= destinations_.size())
       return view_.section_error(
           kTagNodes, "node " + std::to_string(i) + ": landmark " + std::to_string(n.landmark) + " out of range");
+    advance(window, sizeof(NodeRecord));
   }
   if (edge_offsets_.size() != node_count + 1)
     return view_.section_error(kTagEdgeOffsets, "expected node count + 1 offsets");
@@ -98,6 +99,7 @@ Status MapView::validate_graph() {
   for (std::size_t i = 0; i < node_count; ++i)
     if (edge_offsets_[i] > edge_offsets_[i + 1])
       return view_.section_error(kTagEdgeOffsets, "offsets decrease at node " + std::to_string(i));
+  advance(window, edge_offsets_.size_bytes());
   float min_ratio = 1.0f;
   bool any = false;
   for (std::size_t i = 0; i < edges_.size(); ++i) {
@@ -113,6 +115,7 @@ Status MapView::validate_graph() {
       if (!any || ratio < min_ratio) min_ratio = ratio;
       any = true;
     }
+    advance(window, sizeof(EdgeRecord));
   }
   min_cost_per_m_ = any ? min_ratio : 1.0f;
   return {};

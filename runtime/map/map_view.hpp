@@ -12,6 +12,7 @@
 
 #include "blob/reader.hpp"
 #include "core/file_io.hpp"
+#include "core/resident_window.hpp"
 #include "core/result.hpp"
 #include "map/map_format.hpp"
 
@@ -27,8 +28,10 @@ class MapView {
  public:
   MapView() = default;
 
-  // `name` (usually the file path) prefixes every error: "map.blob: section EDGE: ...".
-  static Result<MapView> open(std::span<const std::byte> bytes, const std::string& name);
+  // `name` (usually the file path) prefixes every error: "map.blob: section EDGE: ...". With a
+  // `window` (the installer's bounded residency), the checks report what they read to it.
+  static Result<MapView> open(std::span<const std::byte> bytes, const std::string& name,
+                              ResidentWindow* window = nullptr);
 
   const BoardRecord& board() const { return *board_; }
   std::span<const NodeRecord> nodes() const { return nodes_; }
@@ -58,7 +61,7 @@ class MapView {
 
  private:
   Status validate_board() const;
-  Status validate_graph();
+  Status validate_graph(ResidentWindow* window);
   Status validate_destinations() const;
   bool string_ok(std::uint32_t offset) const;
 

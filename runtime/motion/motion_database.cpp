@@ -12,17 +12,20 @@ namespace kiosk::motion {
 
 static_assert(std::endian::native == std::endian::little, "motion.blob is read in place: little-endian only");
 
-Result<MotionDatabase> MotionDatabase::open(std::span<const std::byte> bytes, const std::string& name) {
-  auto view = blob::BlobView::open(bytes, name, kMotionKind);
+Result<MotionDatabase> MotionDatabase::open(std::span<const std::byte> bytes, const std::string& name,
+                                            ResidentWindow* window) {
+  auto view = blob::BlobView::open(bytes, name, kMotionKind, window);
   if (!view) return view.error();
   MotionDatabase db;
   db.view_ = std::move(*view);
+  db.open_window_ = window;
   for (Status (MotionDatabase::*step)() :
        {&MotionDatabase::read_sections, &MotionDatabase::validate_skeleton, &MotionDatabase::validate_quantisation,
         &MotionDatabase::validate_features, &MotionDatabase::validate_takes, &MotionDatabase::validate_states,
         &MotionDatabase::validate_graph}) {
     if (Status s = (db.*step)(); !s) return s.error();
   }
+  db.open_window_ = nullptr;
   return db;
 }
 

@@ -18,6 +18,7 @@
 
 #include "blob/reader.hpp"
 #include "core/file_io.hpp"
+#include "core/resident_window.hpp"
 #include "core/result.hpp"
 #include "motion/motion_format.hpp"
 #include "skeleton/skeleton.hpp"
@@ -54,8 +55,11 @@ class MotionDatabase {
  public:
   MotionDatabase() = default;
 
-  // `bytes` must outlive the database (and be at least 8-byte aligned, as a mapping is).
-  static Result<MotionDatabase> open(std::span<const std::byte> bytes, const std::string& name);
+  // `bytes` must outlive the database (and be at least 8-byte aligned, as a mapping is). With a
+  // `window` (the installer's bounded residency), every check reports what it read to it; the
+  // checks are the same with or without.
+  static Result<MotionDatabase> open(std::span<const std::byte> bytes, const std::string& name,
+                                     ResidentWindow* window = nullptr);
   // Maps the file and keeps the mapping.
   static Result<MotionDatabase> open_file(const std::string& path);
 
@@ -119,6 +123,7 @@ class MotionDatabase {
   Status validate_graph();
 
   MappedFile file_;
+  ResidentWindow* open_window_ = nullptr;  // only while open() validates
   blob::BlobView view_;
   const MotionHeader* header_ = nullptr;
   std::span<const char> strings_;

@@ -19,6 +19,9 @@ bool finite3(const Float3& p) { return std::isfinite(p.x) && std::isfinite(p.y) 
 // An RMS joint distance per joint above this is no pose match at all: a threshold (and so a
 // transition) beyond it is what a broken compiler writes, and its cost would swamp every other.
 constexpr float kMaxThresholdM = 10.0f;
+// What validate_features() reads of each frame (root, facing, fingertip, visitor root, state),
+// reported to the open window.
+constexpr std::size_t kFeatureBytesPerFrame = 3 * sizeof(Float3) + sizeof(float) + 1;
 // A blend longer than ten seconds at 30 fps is no blend (mgc writes its window, 5-30 frames).
 constexpr std::uint32_t kMaxBlendFrames = 300;
 
@@ -173,12 +176,14 @@ Status MotionDatabase::validate_features() {
     if (!finite3(visitor_root_world_m_[f])) return view_.section_error(kTagVisitorRoot, at(f) + "not finite");
     if (frame_states_[f] >= header_->state_count)
       return view_.section_error(kTagFrameState, at(f) + "state " + std::to_string(frame_states_[f]) + " out of range");
+    advance(open_window_, kFeatureBytesPerFrame);
   }
   for (std::size_t f = 0; f < n; ++f) {
     if ((frame_flags_[f] & kFrameHasNext) &&
         (f + 1 >= n || frame_states_[f + 1] != frame_states_[f] || !(frame_flags_[f + 1] & kFrameInGraph) ||
          !(frame_flags_[f] & kFrameInGraph)))
       return view_.section_error(kTagFrameFlags, at(f) + "has-next flag without a next frame in the same graph");
+    advance(open_window_, 2);
   }
   return {};
 }
@@ -229,11 +234,13 @@ Status MotionDatabase::validate_states() {
                                                        " is not an ascending in-graph frame of state " +
                                                        std::string(*name));
       previous = f;
+      advance(open_window_, sizeof(std::uint32_t) + 2);
     }
   }
   if (nodes_total != state_nodes_.size()) return view_.section_error(kTagStateNodes, "records not owned by any state");
   std::uint64_t in_graph = 0;
   for (std::uint8_t flags : frame_flags_) in_graph += (flags & kFrameInGraph) ? 1 : 0;
+  advance(open_window_, frame_flags_.size());
   if (in_graph != nodes_total) return view_.section_error(kTagFrameFlags, "in-graph flags disagree with SNOD");
   return {};
 }
@@ -250,6 +257,7 @@ Status MotionDatabase::validate_graph() {
       const TransitionAlignment& a = alignments_[k];
       if (!std::isfinite(a.yaw_rad) || !std::isfinite(a.offset_m[0]) || !std::isfinite(a.offset_m[1]))
         return view_.section_error(kTagGraphAlignment, at(k) + "not finite");
+      advance(open_window_, sizeof(TransitionAlignment));
     }
   }
   for (std::size_t f = 0; f < n; ++f) {
@@ -275,7 +283,9 @@ Status MotionDatabase::validate_graph() {
                                                        " frames (1.." + std::to_string(kMaxBlendFrames) + ")");
       if ((t.flags & ~std::uint16_t{kTransitionAligned}) != 0)
         return view_.section_error(kTagGraphEdges, at(k) + "unknown flag bits");
+      advance(open_window_, sizeof(TransitionRecord) + 2);
     }
+    advance(open_window_, sizeof(std::uint32_t) + 2);
   }
   return {};
 }

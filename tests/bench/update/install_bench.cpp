@@ -1,20 +1,25 @@
 // Verify + install of a 64 MB bundle: signature, streamed BLAKE2b of every blob while writing
 // it into the slot, fsync, the runtime's validation of the blobs (every route planned), slot
-// manifest, switch. The 64 MB is the default motion.blob with a 62 MB section no reader knows
-// (skipped by the motion reader, but hashed by the container and by the bundle).
+// manifest, switch. The big bundles carry the default motion.blob grown by a section no reader
+// knows (skipped by the motion reader, but hashed by the container and by the bundle).
 //   BM_VerifyInstall/warm   the bundle in the page cache
 //   BM_VerifyInstall/cold   the bundle's pages dropped first (posix_fadvise DONTNEED)
-//   BM_InstallerMemoryPeak  kiosk-update install as a child: its VmHWM (all resident pages,
-//                           the mapped blobs under validation included) and the largest
-//                           RssAnon seen while it ran (sampled every 0.5 ms)
+//   BM_InstallerMemoryPeak/N  `kiosk-update install` of an N MB bundle as a child: peak_hwm_MB
+//                           is its VmHWM (every resident page, the blobs' mapped pages under
+//                           validation included), sampled every 0.2 ms until it exits;
+//                           maxrss_MB is wait4's ru_maxrss, an upper bound that also counts
+//                           the forked copy of this process before the exec.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <cstring>
+#include <map>
 #include <thread>
 
 #include "blob/reader.hpp"
@@ -49,8 +54,20 @@ std::string padded_motion(std::uint64_t total_bytes) {
   std::mt19937_64 rng(7);
   for (auto& b : pad) b = static_cast<std::byte>(rng());
   w.add_section(blob::fourcc("PADX"), pad, pad.size());
-  const std::string out = (kDir / "motion-64mb.blob").string();
+  const std::string out = (kDir / ("motion-" + std::to_string(total_bytes >> 20) + "mb.blob")).string();
   (void)w.write_file(out);
+  return out;
+}
+
+std::string make_bundle(const KeyPair& keys, std::uint64_t megabytes) {
+  BundleSpec spec;
+  spec.content_version = 1;
+  const std::string motion = padded_motion(megabytes << 20);
+  spec.blobs = {{BlobKind::motion, motion}, {BlobKind::map, (kContent / "map.blob").string()}};
+  spec.key = keys.secret_key;
+  const std::string out = (kDir / ("content-" + std::to_string(megabytes) + "mb.bundle")).string();
+  (void)write_bundle(spec, out);
+  fs::remove(motion);
   return out;
 }
 
@@ -62,12 +79,7 @@ const Setup& setup() {
       std::error_code ec;
       fs::remove_all(kDir, ec);
     });
-    BundleSpec spec;
-    spec.content_version = 1;
-    spec.blobs = {{BlobKind::motion, padded_motion(64ull << 20)}, {BlobKind::map, (kContent / "map.blob").string()}};
-    spec.key = s.keys.secret_key;
-    s.bundle = (kDir / "content-64mb.bundle").string();
-    (void)write_bundle(spec, s.bundle);
+    s.bundle = make_bundle(s.keys, 64);
     s.size = fs::file_size(s.bundle);
     std::ofstream(kDir / "bundle.pub") << public_key_text(s.keys.public_key);
     return s;
@@ -106,39 +118,33 @@ void BM_VerifyInstall(benchmark::State& state) {
 }
 BENCHMARK(BM_VerifyInstall)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 
-// VmHWM and RssAnon of `pid` once it runs kiosk-update (before exec it is a copy of this
-// process, whose pages must not count; VmHWM belongs to the new image after exec).
-struct Sample {
-  long hwm_kb = 0, anon_kb = 0;
-};
-Sample sample(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+long status_kb(const std::string& status_path, const char* field) {
+  std::ifstream status(status_path);
   std::string line;
-  Sample s;
-  bool ours = false;
-  while (std::getline(status, line)) {
-    if (line.rfind("Name:", 0) == 0) ours = line.find("kiosk-update") != std::string::npos;
-    if (line.rfind("VmHWM:", 0) == 0) s.hwm_kb = std::atol(line.c_str() + 6);
-    if (line.rfind("RssAnon:", 0) == 0) s.anon_kb = std::atol(line.c_str() + 8);
-  }
-  return ours ? s : Sample{};
+  while (std::getline(status, line))
+    if (line.rfind(field, 0) == 0) return std::atol(line.c_str() + std::strlen(field));
+  return -1;
+}
+
+// VmHWM of `pid` once it runs kiosk-update (before the exec it is a copy of this process).
+long installer_hwm_kb(pid_t pid) {
+  const std::string path = "/proc/" + std::to_string(pid) + "/status";
+  std::ifstream status(path);
+  std::string name;
+  std::getline(status, name);
+  return name.find("kiosk-update") == std::string::npos ? 0 : status_kb(path, "VmHWM:");
 }
 
 void BM_InstallerMemoryPeak(benchmark::State& state) {
   const Setup& s = setup();
-  const std::string bundle = state.range(0) == 64 ? s.bundle : [&] {
-    BundleSpec spec;
-    spec.content_version = 1;
-    spec.blobs = {{BlobKind::motion, (kContent / "motion.blob").string()},
-                  {BlobKind::map, (kContent / "map.blob").string()}};
-    spec.key = s.keys.secret_key;
-    const std::string out = (kDir / "content-small.bundle").string();
-    (void)write_bundle(spec, out);
-    return out;
-  }();
-  long max_rss_kb = 0, max_anon_kb = 0;
+  const auto megabytes = static_cast<std::uint64_t>(state.range(0));
+  static std::map<std::uint64_t, std::string> bundles{{64, s.bundle}};
+  if (!bundles.count(megabytes)) bundles[megabytes] = make_bundle(s.keys, megabytes);
+  const std::string& bundle = bundles[megabytes];
+  long hwm_kb = 0, maxrss_kb = 0, bench_rss_kb = 0;
   for (auto _ : state) {
     const std::string data = (kDir / "peak").string();
+    bench_rss_kb = std::max(bench_rss_kb, status_kb("/proc/self/status", "VmRSS:"));
     const pid_t pid = ::fork();
     if (pid == 0) {
       ::execl((std::string(KIOSK_BIN_DIR) + "/kiosk-update").c_str(), "kiosk-update", "install", bundle.c_str(),
@@ -146,19 +152,28 @@ void BM_InstallerMemoryPeak(benchmark::State& state) {
       ::_exit(127);
     }
     int status = 0;
-    while (::waitpid(pid, &status, WNOHANG) == 0) {
-      const Sample s = sample(pid);
-      max_rss_kb = std::max(max_rss_kb, s.hwm_kb);
-      max_anon_kb = std::max(max_anon_kb, s.anon_kb);
-      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    rusage usage{};
+    // Sampled until it exits: the peak is during validation, milliseconds before the end
+    // (manifest, state file, fsyncs), so the last samples hold it.
+    while (::wait4(pid, &status, WNOHANG, &usage) == 0) {
+      hwm_kb = std::max(hwm_kb, installer_hwm_kb(pid));
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) state.SkipWithError("kiosk-update install failed");
+    maxrss_kb = std::max(maxrss_kb, usage.ru_maxrss);
     fs::remove_all(data);
   }
   state.counters["bundle_MB"] = static_cast<double>(fs::file_size(bundle)) / (1 << 20);
-  state.counters["peak_rss_MB"] = static_cast<double>(max_rss_kb) / 1024;
-  state.counters["peak_anon_MB"] = static_cast<double>(max_anon_kb) / 1024;
+  state.counters["peak_hwm_MB"] = static_cast<double>(hwm_kb) / 1024;
+  state.counters["maxrss_MB"] = static_cast<double>(maxrss_kb) / 1024;
+  state.counters["bench_rss_MB"] = static_cast<double>(bench_rss_kb) / 1024;
 }
-BENCHMARK(BM_InstallerMemoryPeak)->Arg(2)->Arg(64)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_InstallerMemoryPeak)
+    ->Arg(16)
+    ->Arg(64)
+    ->Arg(256)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

@@ -1,1 +1,1 @@
-kiosk_add_test(blob_test SOURCES blob_test.cpp LIBS kiosk_blob)
+kiosk_add_test(blob_test SOURCES blob_test.cpp resident_window_test.cpp LIBS kiosk_blob)
