@@ -1,5 +1,6 @@
 #include "firmware/update/update_status.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 namespace kiosk::update {
@@ -49,6 +50,14 @@ std::string status_line(const SlotState& s) {
                   (s.trial ? ", trial" : "") + ")";
   if (s.last.outcome != Outcome::none)
     t += "; last update: " + std::string(outcome_name(s.last.outcome)) + " v" + std::to_string(s.last.version);
+  // A refusal or a rollback says why (an operator reading `systemctl status` needs the cause),
+  // on one line: a newline would start another assignment in the notify datagram. The
+  // notifier cuts a line too long for one datagram.
+  if ((s.last.outcome == Outcome::refused || s.last.outcome == Outcome::rolled_back) && !s.last.message.empty()) {
+    std::string why = s.last.message;
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    t += ": " + why;
+  }
   return t;
 }
 

@@ -12,6 +12,8 @@ namespace kiosk::update {
 
 std::string status_text(const SlotState& state);
 std::string status_json(const SlotState& state);
+// One line for systemd STATUS=: slot, version, the last attempt (and why, for a refusal or a
+// rollback).
 std::string status_line(const SlotState& state);
 
 }  // namespace kiosk::update

@@ -56,5 +56,17 @@ TEST(SlotState, StatusSaysSlotVersionTrialAndLastAttempt) {
   EXPECT_EQ(status_line(sample()), "content v9 (slot b, trial); last update: installed v9");
 }
 
+TEST(SlotState, StatusLineSaysWhyARollbackOrRefusalHappened) {
+  SlotState s = sample();
+  s.active = Slot::a;
+  s.active_version = 8;
+  s.trial = false;
+  s.last = {"2026-12-21T13:41:00Z", "health", Outcome::rolled_back, 9, "rolled back from slot b (v9): pose not finite"};
+  EXPECT_EQ(status_line(s),
+            "content v8 (slot a); last update: rolled-back v9: rolled back from slot b (v9): pose not finite");
+  s.last = {"2026-12-21T13:42:00Z", "inbox:x", Outcome::refused, 10, "x: downgrade\nrefused"};
+  EXPECT_EQ(status_line(s), "content v8 (slot a); last update: refused v10: x: downgrade refused");  // one line
+}
+
 }  // namespace
 }  // namespace kiosk::update
