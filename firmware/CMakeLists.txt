@@ -19,12 +19,17 @@ target_include_directories(kiosk_workers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_workers PUBLIC kiosk_hal kiosk_tracking kiosk_speech kiosk_map kiosk_core Threads::Threads
   PRIVATE kiosk_options)
 
+# service/: the appliance as a service — the event log (journal through libsystemd, or stderr),
+# STATUS=, the blobs' versions, --check-config, the system paths.
+pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 add_library(kiosk_firmware
   board/board_open.cpp board/board_sim.cpp board/board_alsa.cpp board/board_gpio.cpp board/board_v4l2.cpp board/board_kms.cpp board/board_kinect2.cpp
   guide/content.cpp guide/guide.cpp guide/button_panel.cpp guide/guide_state_machine.cpp guide/guide_scene.cpp
   guide/guide_voice.cpp guide/lamps.cpp guide/guide_build.cpp
   report/report_recorder.cpp report/report_json.cpp report/frame_recorder.cpp
   loop/tick_loop.cpp loop/stage_timer.cpp
+  service/content_versions.cpp service/log_catalog.cpp service/log_sink.cpp service/event_logger.cpp
+  service/log_observer.cpp service/service_status.cpp
   appliance_boot.cpp appliance_run.cpp appliance_update.cpp)
 target_include_directories(kiosk_firmware PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_firmware
@@ -32,7 +37,7 @@ target_link_libraries(kiosk_firmware
          kiosk_image_io kiosk_tracking kiosk_input kiosk_config kiosk_hal
          kiosk_clock kiosk_systemd_notify kiosk_hal_sim kiosk_display_offscreen kiosk_hal_display_kms kiosk_audio_alsa
          kiosk_hal_gpio kiosk_hal_v4l2 kiosk_hal_kinect2 kiosk_update Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json kiosk_options)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIBSYSTEMD kiosk_options)
 target_compile_definitions(kiosk_firmware PRIVATE KIOSK_FIRMWARE_VERSION="${PROJECT_VERSION}")
 add_library(kiosk_alloc_counter OBJECT loop/alloc_counter.cpp)
 # Linked by programs and tests (LIBS kiosk_alloc_counter): its objects go into the executable.

@@ -14,6 +14,7 @@
 #include "firmware/appliance_update.hpp"
 #include "firmware/guide/content.hpp"
 #include "firmware/report/run_report.hpp"
+#include "firmware/service/log_sink.hpp"
 
 namespace kiosk::firmware {
 
@@ -27,6 +28,7 @@ struct ApplianceOptions {
   std::optional<double> duration_s;  // default: the scenario's, or forever without one
   bool fast = false;                 // simulated clock, ticks back to back
   ApplianceUpdateOptions update;     // A/B content slots and the update agent (off by default)
+  std::shared_ptr<LogSink> log_sink;  // where the event log goes; null: default_log_sink()
 };
 
 // Set from a signal handler (SIGTERM, SIGINT): the loop ends after the current tick.

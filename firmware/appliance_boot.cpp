@@ -5,6 +5,7 @@
 
 #include "firmware/appliance_parts.hpp"
 #include "firmware/appliance_steps.hpp"
+#include "firmware/service/content_versions.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 #include "render/image_io/png_image.hpp"
 
@@ -49,9 +50,10 @@ Status make_runtime(ApplianceParts& p) {
   auto feed = VisitorFeed::create(*p.board.depth, tracker_settings(p.board.config));
   if (!feed) return feed.error();
   p.visitor = std::move(*feed);
-  auto guide = Guide::create(std::move(p.boot_content), p.board.config, p.recorder);
+  auto guide = Guide::create(std::move(p.boot_content), p.board.config, *p.observer);
   if (!guide) return guide.error();
   p.guide = std::move(*guide);
+  p.log_observer->set_destination_names(&p.guide->content().names_en);
   const double period_us = 1e6 / p.board.config.fps;
   // Budgets per stage (µs): the whole tick must fit in budget_share of the period.
   std::array<double, kStageCount> budgets{500, 200, 200, 200, 4000, 1500, 2000, period_us * 0.6, 5000};
@@ -83,6 +85,22 @@ std::int64_t duration_ns(const ApplianceOptions& options, const Board& board) {
   return s ? static_cast<std::int64_t>(*s * 1e9) : 0;
 }
 
+// The event log's thread and the Guide's one observer (the report's recorder and the log).
+void start_event_log(ApplianceParts& p, const ApplianceOptions& options) {
+  std::shared_ptr<LogSink> sink = options.log_sink;
+  if (!sink) sink = default_log_sink();
+  p.logger = std::make_unique<EventLogger>(std::move(sink));
+  p.log_observer = std::make_unique<LogObserver>(*p.logger, 1.0 / p.board.config.fps);
+  p.observer = std::make_unique<ObserverTee>(p.recorder, *p.log_observer);
+}
+
+void log_boot(ApplianceParts& p, const Content& booted) {
+  LogEvent e;
+  e.kind = LogKind::kBoot;
+  e.set_text(content_versions_text(booted) + " (board " + p.board.config.name + ")");
+  p.logger->post_from_any_thread(e);
+}
+
 }  // namespace
 
 // After the first frame: decoding the printed map's image (a 17-megapixel PNG for the default
@@ -112,6 +130,7 @@ Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& optio
   if (!board) return board.error();
   p.board.config = std::move(*board);
   p.options.update = merged_update_options(p.board.config.update, options.update);
+  start_event_log(p, options);
   if (!p.options.update.data_dir.empty()) {
     auto updates = ApplianceUpdates::open(p.options.update, options.content);
     if (!updates) return updates.error();
@@ -126,6 +145,9 @@ Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& optio
   phase.done("config_and_content");
   const BoardOptions board_options{options.fast, options.scenario};
   open_clock_and_notifier(p.board, board_options);
+  p.status = std::make_unique<ServiceStatus>(*p.board.notifier);
+  p.status->set_content(content_versions_short(booted));
+  log_boot(p, booted);
   // Sensors, tracking and the planner are made on a second thread while this one brings up
   // the display and the renderer (GL stays on this thread): the two halves take about as long.
   Status side_status;

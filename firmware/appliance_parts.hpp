@@ -16,6 +16,9 @@
 #include "firmware/loop/tick_loop.hpp"
 #include "firmware/report/frame_recorder.hpp"
 #include "firmware/report/report_recorder.hpp"
+#include "firmware/service/event_logger.hpp"
+#include "firmware/service/log_observer.hpp"
+#include "firmware/service/service_status.hpp"
 #include "firmware/workers/speech_service.hpp"
 #include "firmware/workers/visitor_feed.hpp"
 #include "render/image_io/png_image.hpp"
@@ -33,6 +36,7 @@ struct ApplianceParts {
     if (visitor) visitor->stop();
     if (poster_loader.joinable()) poster_loader.join();
     speech.stop();
+    if (logger) logger->stop();  // what was posted is written
   }
 
   ApplianceOptions options;
@@ -43,7 +47,13 @@ struct ApplianceParts {
   Board board;
   std::unique_ptr<ApplianceUpdates> updates;  // with --update-data: the slots and the agent
   RunReport report;
-  ReportRecorder recorder;  // the Guide's observer, into `report`
+  ReportRecorder recorder;  // the Guide's events into `report`
+  // The event log (service/): its thread, the Guide's events as log lines, and the one observer
+  // the Guide is given: the report's recorder and the log together.
+  std::unique_ptr<EventLogger> logger;
+  std::unique_ptr<LogObserver> log_observer;
+  std::unique_ptr<ObserverTee> observer;
+  std::unique_ptr<ServiceStatus> status;  // STATUS=, from the notifier's opening on
   // The Guide owns the content and what derives from it (button panel, lamps); a hot swap
   // replaces it in one place (TickRunner::swap_content). Until make_runtime, the booted content.
   std::unique_ptr<Content> boot_content;

@@ -4,13 +4,17 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <string_view>
+#include <utility>
 
 #include "firmware/appliance_parts.hpp"
 #include "firmware/appliance_steps.hpp"
 #include "firmware/loop/alloc_counter.hpp"
 #include "firmware/loop/ready_gate.hpp"
 #include "firmware/report/depth_sensor_watch.hpp"
+#include "firmware/service/content_versions.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 
 namespace kiosk::firmware {
@@ -35,6 +39,9 @@ class TickRunner {
   void prepare_incoming(std::int64_t now_ns);
   // Between ticks, after a swap: the new content's printed map goes to the GPU.
   void upload_new_poster();
+  // True once after the tick that swapped content in (its versions then go to STATUS=).
+  bool take_swapped() { return std::exchange(swapped_, false); }
+  bool visitor_present() const { return present_; }  // the last tick's (buttons' sensor or tracking)
 
  private:
   Guide& guide() { return *p_.guide; }
@@ -52,6 +59,8 @@ class TickRunner {
   bool listening_ = false;             // the recogniser is told to listen this tick
   std::int64_t attract_since_ns_ = 0;  // clock time of the current attract state's first tick
   int health_ticks_left_ = 0;          // > 0: frames on swapped content still to check
+  bool swapped_ = false;
+  bool present_ = false;
 };
 
 // Frames a swapped content must render (finite pose, render and present succeed) to pass.
@@ -104,6 +113,8 @@ void TickRunner::swap_content(std::int64_t now_ns) {
                       static_cast<double>(now_ns - p_.incoming_ready_ns) * 1e-9);
   p_.updates->retire(std::move(p_.incoming));
   health_ticks_left_ = kHealthTicks;
+  p_.log_observer->set_destination_names(&guide().content().names_en);
+  swapped_ = true;
   for (const planner::RouteExplanation& route : guide().content().routes)
     if (route.segments.segments.empty()) {
       p_.updates->swap_health(SwapHealth::route_unplanned);
@@ -127,12 +138,18 @@ void TickRunner::check_health(Status frame) {
   }
 }
 
-// The lamps for the state just decided; a lost chip is said once (the backend retries).
+// The lamps for the state just decided; a lost chip is said once (the backend retries), to
+// the event log (a copy into its queue).
 void TickRunner::light(std::int64_t now_ns) {
   if (!board_.outputs) return;
   const GuideStateMachine& m = guide().machine();
-  if (Status s = guide().lamps().update(*board_.outputs, m.state(), m.wants_speech(), listening_, now_ns); !s)
-    std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
+  if (Status s = guide().lamps().update(*board_.outputs, m.state(), m.wants_speech(), listening_, now_ns); !s) {
+    LogEvent e;
+    e.kind = LogKind::kBackendError;
+    e.tick = tick_;
+    e.set_text(s.error().message);
+    p_.logger->post(e);
+  }
 }
 
 // Speech hand-off: tell the worker when to listen, take what it heard.
@@ -151,7 +168,7 @@ void TickRunner::hear(StateInputs& in) {
     const bool heard = e->kind == SpeechEvent::Kind::heard;
     if (heard) in.heard_destination = e->destination;
     if (heard || e->kind == SpeechEvent::Kind::rejected)
-      p_.recorder.request_decided(tick_, heard ? e->destination : -1, e->confidence);
+      p_.observer->request_decided(tick_, heard ? e->destination : -1, e->confidence);
   }
 }
 
@@ -178,6 +195,7 @@ Status TickRunner::tick(std::int64_t now_ns) {
   board_.checks->tracked(in.now_s, visitor_);
   in.present = guide.buttons().presence() || visitor_.present;
   in.passer_by = !in.present && visitor_.people_seen > 0;
+  present_ = in.present;
   t.end(Stage::kTracking);
   hear(in);
   t.end(Stage::kSpeech);
@@ -218,10 +236,15 @@ Status get_ready_for_visitors(ApplianceParts& p, TickRunner& runner) {
   return runner.warm_up();
 }
 
-// READY=1 once the display has a frame on screen (ReadyGate), with the time in boot_ms.
+// READY=1 once the display has a frame on screen (ReadyGate), with the time in boot_ms and
+// the status line; STATUS= follows every change from then on.
 void notify_ready_once_shown(ApplianceParts& p, ReadyGate& gate) {
-  if (gate.ready() || !gate.poll(*p.board.display, *p.board.notifier, "guide on the wall, attract")) return;
+  if (gate.ready() || !gate.poll(*p.board.display, *p.board.notifier, p.status->line())) return;
+  p.status->start();
   p.report.boot_ms.emplace_back("ready", static_cast<double>(real_now_ns() - p.process_start_ns) * 1e-6);
+  LogEvent e;
+  e.kind = LogKind::kReady;
+  p.logger->post(e);
 }
 
 void report_display(ApplianceParts& p) {
@@ -237,15 +260,94 @@ void report_display(ApplianceParts& p) {
 }
 
 // The depth sensor lost or back (read each tick, allocation-free; the rest only on a change):
-// the report counts it, STATUS= says it while it lasts, stderr logs it.
-void watch_depth(ApplianceParts& p, DepthSensorWatch& watch, std::int64_t now_ns) {
+// the report counts it, STATUS= says it while it lasts, the event log says when.
+void watch_depth(ApplianceParts& p, DepthSensorWatch& watch, std::int64_t now_ns, std::uint64_t tick) {
   const double now_s = static_cast<double>(now_ns - p.start_ns) * 1e-9;
   DepthOutages& outages = p.report.depth_outages;
   if (!watch.observe(*p.board.depth, now_s, outages)) return;
-  const std::string usual = p.updates ? p.updates->status_line() : std::string("guide on the wall");
-  p.board.notifier->status(depth_status_line(watch, outages, usual));
-  if (watch.down()) std::fprintf(stderr, "guide-appliance: depth sensor lost: %s\n", outages.last_error.c_str());
-  else std::fprintf(stderr, "guide-appliance: depth sensor back after %.1f s down in all\n", outages.total_s);
+  p.status->set_depth(!watch.down(), outages.last_error);
+  LogEvent e;
+  e.tick = tick;
+  e.kind = watch.down() ? LogKind::kDepthLost : LogKind::kDepthBack;
+  e.set_text(outages.last_error);
+  e.value = outages.total_s;
+  p.logger->post(e);
+}
+
+// After each tick, outside the counted part: the guide's state for STATUS= (sent on a change),
+// overruns (at most one line per kOverrunLogEvery) and the display's outages, to the event log.
+class ServiceWatch {
+ public:
+  static constexpr std::int64_t kOverrunLogEveryNs = 10'000'000'000;
+
+  void after_tick(ApplianceParts& p, TickRunner& runner, std::uint64_t tick, std::int64_t now_ns) {
+    const GuideStateMachine& m = p.guide->machine();
+    const int destination = m.destination() >= 0 ? m.destination() : m.confirming();
+    if (runner.take_swapped()) p.status->set_content(content_versions_short(p.guide->content()));
+    p.status->observe({m.state(), destination, runner.visitor_present()}, [&p](int d) -> std::string_view {
+      const auto& names = p.guide->content().names_en;
+      return static_cast<std::size_t>(d) < names.size() ? std::string_view(names[static_cast<std::size_t>(d)]) : "";
+    });
+    overruns(p, tick, now_ns);
+    display(p, tick);
+  }
+  // At the end: overruns not yet said.
+  void finish(ApplianceParts& p, std::uint64_t tick) { say_overruns(p, tick); }
+
+ private:
+  void overruns(ApplianceParts& p, std::uint64_t tick, std::int64_t now_ns) {
+    if (p.loop->overruns() == overruns_said_ || now_ns - last_overrun_log_ns_ < kOverrunLogEveryNs) return;
+    last_overrun_log_ns_ = now_ns;
+    say_overruns(p, tick);
+  }
+  void say_overruns(ApplianceParts& p, std::uint64_t tick) {
+    const std::uint64_t all = p.loop->overruns();
+    if (all == overruns_said_) return;
+    LogEvent e;
+    e.kind = LogKind::kOverrun;
+    e.tick = tick;
+    e.a = static_cast<std::int64_t>(all - overruns_said_);
+    e.b = static_cast<std::int64_t>(all);
+    overruns_said_ = all;
+    p.logger->post(e);
+  }
+  void display(ApplianceParts& p, std::uint64_t tick) {
+    const hal::DisplayStats s = p.board.display->presentation_stats();
+    LogEvent e;
+    e.tick = tick;
+    if (s.outages > outages_seen_) {
+      outages_seen_ = s.outages;
+      display_down_ = true;
+      e.kind = LogKind::kDisplayLost;
+      e.a = static_cast<std::int64_t>(s.outages);
+      p.logger->post(e);
+    } else if (display_down_ && s.on_screen) {
+      display_down_ = false;
+      e.kind = LogKind::kDisplayBack;
+      e.value = static_cast<double>(s.outage_ns) * 1e-9;
+      p.logger->post(e);
+    }
+  }
+
+  std::uint64_t overruns_said_ = 0;
+  std::int64_t last_overrun_log_ns_ = INT64_MIN / 2;
+  std::uint64_t outages_seen_ = 0;
+  bool display_down_ = false;
+};
+
+void log_end(ApplianceParts& p, std::uint64_t ticks) {
+  LogEvent e;
+  if (!p.speech.error().empty()) {
+    e.kind = LogKind::kBackendError;
+    e.set_text("speech: " + p.speech.error());
+    p.logger->post(e);
+  }
+  e = {};
+  e.kind = LogKind::kStopping;
+  e.tick = ticks;
+  e.a = static_cast<std::int64_t>(ticks);
+  e.b = static_cast<std::int64_t>(p.report.visits.size());
+  p.logger->post(e);
 }
 
 void finish_report(ApplianceParts& p, std::uint64_t ticks, double wall_s) {
@@ -254,6 +356,7 @@ void finish_report(ApplianceParts& p, std::uint64_t ticks, double wall_s) {
   r.overruns = p.loop->overruns();
   r.skipped_periods = p.loop->skipped_periods();
   r.heap_allocations_in_ticks = alloc_counter::count();
+  r.log_events_dropped = p.logger->dropped();
   for (std::size_t s = 0; s < kStageCount; ++s) r.stages[s] = p.timer->summary(static_cast<Stage>(s));
   r.tracking_max_us = p.visitor->max_track_us();
   r.tracking_frames = p.visitor->frames();
@@ -285,11 +388,17 @@ void start_updates(ApplianceParts& p) {
   build.poster = p.board.config.show_poster;
   p.updates->enable_hot_swap(
       [&p, build](const update::ContentChoice& choice) {
-        return build_guide(choice.dir, p.board.config, p.recorder, build);
+        return build_guide(choice.dir, p.board.config, *p.observer, build);
       },
-      [&p](const std::string& line) { p.board.notifier->status(line); });
+      [&p](const std::string& line) { p.status->set_update(line); },
+      [&p](const std::string& line, bool failed) {
+        LogEvent e;
+        e.kind = failed ? LogKind::kUpdateFailed : LogKind::kUpdate;
+        e.set_text(line);
+        p.logger->post_from_any_thread(e);
+      });
   p.updates->start_agent();  // then bundles are looked for
-  p.board.notifier->status(p.updates->status_line());
+  p.status->set_update(p.updates->status_line());
 }
 
 }  // namespace
@@ -319,6 +428,7 @@ Result<RunReport> Appliance::run() {
   start_updates(p);
   std::uint64_t ticks = 1;
   DepthSensorWatch depth_watch;
+  ServiceWatch service_watch;
   const std::int64_t ping_every_ns = board.notifier->watchdog_interval_us() * 500;  // half the interval
   std::int64_t last_ping_ns = 0;
   p.loop->start();
@@ -338,7 +448,8 @@ Result<RunReport> Appliance::run() {
       }
     }
     notify_ready_once_shown(p, ready);
-    watch_depth(p, depth_watch, now);
+    watch_depth(p, depth_watch, now, ticks);
+    service_watch.after_tick(p, runner, ticks, now);
     if (p.frames) (void)p.frames->capture(*board.display, ticks);
     if (p.updates) {
       runner.upload_new_poster();
@@ -350,6 +461,8 @@ Result<RunReport> Appliance::run() {
   }
   depth_watch.finish(*board.depth, static_cast<double>(board.clock->now_ns() - start_ns) * 1e-9,
                      p.report.depth_outages);
+  service_watch.finish(p, ticks);
+  log_end(p, ticks);
   board.notifier->stopping();
   p.visitor->stop();
   p.speech.stop();

@@ -68,16 +68,18 @@ ApplianceUpdates::~ApplianceUpdates() {
   mark_booted_content_good();  // a short run (tests, --duration) still records a passed check
 }
 
-void ApplianceUpdates::say(const std::string& line) {
-  std::fprintf(stderr, "guide-appliance: %s\n", line.c_str());
+void ApplianceUpdates::say(const std::string& line, bool failed) {
   std::lock_guard lock(mutex_);
+  if (log_sink_) log_sink_(line, failed);
+  else std::fprintf(stderr, "guide-appliance: %s\n", line.c_str());
   if (status_sink_) status_sink_(status_line());
 }
 
-void ApplianceUpdates::enable_hot_swap(Builder build, StatusSink status) {
+void ApplianceUpdates::enable_hot_swap(Builder build, StatusSink status, LogLine log) {
   {
     std::lock_guard lock(mutex_);
     status_sink_ = std::move(status);
+    log_sink_ = std::move(log);
   }
   swap_ = std::make_unique<update::ContentSwap<GuideBuild>>(
       config_,
@@ -111,7 +113,8 @@ void ApplianceUpdates::deliver_pending() {
     std::filesystem::copy_file(bundle, part, std::filesystem::copy_options::overwrite_existing, ec);
     if (!ec) std::filesystem::rename(part, inbox / bundle.filename(), ec);
     say(ec ? "update: could not deliver " + bundle.string() + " to " + inbox.string() + ": " + ec.message()
-           : "update: " + bundle.filename().string() + " arrived in the inbox");
+           : "update: " + bundle.filename().string() + " arrived in the inbox",
+        static_cast<bool>(ec));
   }
 }
 
@@ -223,7 +226,7 @@ void ApplianceUpdates::run_agent() {
     handle_swap_news();
     deliver_pending();
     for (const update::AgentEvent& e : agent_.poll(now)) {
-      say("update from " + e.source + ": " + e.message);
+      say("update from " + e.source + ": " + e.message, !e.installed);
       if (e.installed && swap_) swap_->offer();  // built off the tick, taken at the next attract
     }
     std::this_thread::sleep_for(milliseconds(100));

@@ -74,8 +74,10 @@ class ApplianceUpdates {
   using Builder = std::function<Result<std::unique_ptr<GuideBuild>>(const update::ContentChoice&)>;
   using StatusSink = std::function<void(const std::string&)>;  // systemd STATUS= (any thread)
   // Before start_agent(): content installed from now on is built by `build` on the loader thread
-  // and offered to the tick; without it, installed content runs from the next boot.
-  void enable_hot_swap(Builder build, StatusSink status);
+  // and offered to the tick; without it, installed content runs from the next boot. What the
+  // agent and the swap do goes to `log` (the event log) when given, to stderr otherwise.
+  using LogLine = std::function<void(const std::string& line, bool failed)>;
+  void enable_hot_swap(Builder build, StatusSink status, LogLine log = {});
   // A bundle the sim board delivers (a scenario's [[event]]): copied into the inbox by the
   // agent thread (as a hidden .part file, then renamed). Not on the tick thread.
   void deliver(const std::filesystem::path& bundle);
@@ -100,7 +102,7 @@ class ApplianceUpdates {
   void mark_booted_content_good();
   void handle_swap_news();
   void deliver_pending();
-  void say(const std::string& line);
+  void say(const std::string& line, bool failed = false);
 
   update::UpdateConfig config_;
   update::UpdateAgent agent_;
@@ -111,7 +113,8 @@ class ApplianceUpdates {
 
   std::unique_ptr<update::ContentSwap<GuideBuild>> swap_;
   StatusSink status_sink_;
-  mutable std::mutex mutex_;  // swaps_, deliveries_, status_sink_ calls
+  LogLine log_sink_;
+  mutable std::mutex mutex_;  // swaps_, deliveries_, status_sink_ and log_sink_ calls
   std::vector<ContentSwapEntry> swaps_;
   std::vector<std::filesystem::path> deliveries_;
   // Written by the tick thread before swap_seq_ is bumped; read by the agent after.

@@ -5,6 +5,7 @@
 
 #include "firmware/report/report_json.hpp"
 #include "core/file_io.hpp"
+#include "firmware/service/content_versions.hpp"
 
 namespace kiosk::firmware {
 namespace {
@@ -27,6 +28,15 @@ std::string destination_id(const map::MapView& map, int d) {
   return std::string(map.text(map.destinations()[static_cast<std::size_t>(d)].id));
 }
 
+// The blobs running at the end: content version and build id each.
+nlohmann::json content_json(const Content& content) {
+  auto blob = [](const blob::BlobHeader& h) {
+    const BlobIdentity id = blob_identity(h);
+    return nlohmann::json{{"content_version", id.content_version}, {"build_id", id.build_id}};
+  };
+  return {{"motion", blob(content.motion.blob_header())}, {"map", blob(content.map.view().header())}};
+}
+
 }  // namespace
 
 Status write_report_json(const RunReport& r, const std::filesystem::path& file, const Content& content) {
@@ -34,6 +44,8 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
   nlohmann::json j;
   j["board"] = r.board;
   j["device"] = r.device;
+  j["content"] = content_json(content);
+  j["log_events_dropped"] = r.log_events_dropped;
   j["first_frame_ms"] = r.first_frame_ms;
   j["boot_ms"] = nlohmann::json::object();
   for (const auto& [phase, ms] : r.boot_ms) j["boot_ms"][phase] = ms;

@@ -92,6 +92,7 @@ struct RunReport {
   std::uint64_t overruns = 0;
   std::uint64_t skipped_periods = 0;
   std::uint64_t heap_allocations_in_ticks = 0;
+  std::uint64_t log_events_dropped = 0;  // the event log's queue was full (service/event_logger.hpp)
   std::vector<StateEntry> states;
   std::array<StageSummary, kStageCount> stages{};
   std::vector<Visit> visits;
