@@ -15,12 +15,13 @@
 #include "firmware/guide/content.hpp"
 #include "firmware/report/run_report.hpp"
 #include "firmware/service/log_sink.hpp"
+#include "firmware/service/system_paths.hpp"
 
 namespace kiosk::firmware {
 
 struct ApplianceOptions {
-  std::filesystem::path board = "board/sim/board.toml";
-  std::filesystem::path content = "build/data";
+  std::filesystem::path board = kSystemBoardFile;         // service/system_paths.hpp
+  std::filesystem::path content = default_content_dir();  // beside the program, else /usr/share/...
   std::filesystem::path scenario;    // the sim board's script (required by sim backends)
   std::filesystem::path frames_out;  // PNG frames (and voice.wav) go here when set
   int frame_every = 1;               // every Nth tick is written

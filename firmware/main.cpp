@@ -16,6 +16,8 @@
 #include "core/number_text.hpp"
 #include "firmware/appliance.hpp"
 #include "firmware/report/report_json.hpp"
+#include "firmware/service/check_config.hpp"
+#include "firmware/service/version_text.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 #include "hal/display_kms/kms_display.hpp"
 
@@ -33,10 +35,15 @@ void usage() {
                "                        [--update-url URL [--update-ca PEM] [--update-interval S]]\n"
                "                        [--update-allow-rollback]]   (over board.toml's [update])\n"
                "       guide-appliance --update-status (--update-data DIR | --board BOARD.toml)\n"
-               "       guide-appliance --list-outputs   (the DRM cards, connectors and modes the box sees)\n");
+               "       guide-appliance --list-outputs   (the DRM cards, connectors and modes the box sees)\n"
+               "       guide-appliance --check-config BOARD.toml [--content DIR]   (board and content checked, no device opened)\n"
+               "       guide-appliance --version [--content DIR]\n"
+               "Defaults: --board /etc/guide-kiosk/board.toml, --content <program>/../share/guide-kiosk/content\n");
 }
 
 bool g_update_status = false;
+bool g_check_config = false;
+bool g_version = false;
 
 bool strict(const kiosk::Status& s) {
   if (!s) std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
@@ -56,6 +63,8 @@ bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
     const char* v = nullptr;
     if (a == "--fast") o.fast = true;
     else if (a == "--update-status") g_update_status = true;
+    else if (a == "--version") g_version = true;
+    else if (a == "--check-config" && (v = value("--check-config"))) g_check_config = true, o.board = v;
     else if (a == "--update-usb") o.update.usb = true;
     else if (a == "--update-allow-rollback") o.update.allow_rollback_bundles = true;
     else if (a == "--update-data" && (v = value("--update-data"))) o.update.data_dir = v;
@@ -110,6 +119,8 @@ int main(int argc, char** argv) {
   }
   kiosk::firmware::ApplianceOptions options;
   if (!parse(argc, argv, options)) return 2;
+  if (g_version) return std::fputs(kiosk::firmware::version_text(options.content).c_str(), stdout), 0;
+  if (g_check_config) return kiosk::firmware::run_check_config(options.board, options.content);
   if (g_update_status) {
     std::filesystem::path data_dir = options.update.data_dir;
     if (data_dir.empty()) {  // board.toml's [update] data_dir

@@ -1,4 +1,5 @@
 #include "firmware/board/board_config.hpp"
+#include "firmware/service/system_paths.hpp"
 
 #include <cmath>
 
@@ -166,8 +167,7 @@ void read_update(TomlReader& r, BoardConfig& c) {
   for (const std::string& k : r.strings("update.keys")) u.keys.push_back(board_relative(src, k));
   u.allow_rollback = r.boolean("update.allow_rollback", u.allow_rollback);
   const bool sources = !u.inbox.empty() || u.usb || !u.url.empty();
-  if (r.ok() && sources && u.data_dir.empty())
-    r.fail(nullptr, "update.data_dir", "missing (bundles need slots to be installed into)");
+  if (sources && u.data_dir.empty()) u.data_dir = kSystemUpdateDataDir;  // the documented system path
 }
 
 }  // namespace

@@ -46,8 +46,12 @@ std::string destination(const LogEvent& e) {
 void describe(const LogEvent& e, LogRecord& r) {
   auto field = [&r](std::string key, std::string value) { r.fields.emplace_back(std::move(key), std::move(value)); };
   switch (e.kind) {
-    case LogKind::kBoot: r.message = "booted on content " + std::string(e.text); break;
-    case LogKind::kReady: r.message = "guide on the wall, ready for visitors"; break;
+    case LogKind::kBoot:
+      r.message = "booted on content " + std::string(e.text);
+      break;
+    case LogKind::kReady:
+      r.message = "guide on the wall, ready for visitors";
+      break;
     case LogKind::kStateEntered: {
       const std::string state(state_name(static_cast<GuideState>(e.a)));
       r.message = "state " + state;
@@ -81,15 +85,25 @@ void describe(const LogEvent& e, LogRecord& r) {
       r.message = std::to_string(e.a) + " ticks overran their period (" + std::to_string(e.b) + " in all)";
       field("KIOSK_OVERRUNS", std::to_string(e.b));
       break;
-    case LogKind::kDepthLost: r.message = "depth sensor lost: " + std::string(e.text) + "; guide on buttons only"; break;
-    case LogKind::kDepthBack: r.message = "depth sensor back, " + number(e.value, "%.1f") + " s down in all"; break;
-    case LogKind::kDisplayLost: r.message = "display output lost (outage " + std::to_string(e.a) + ")"; break;
+    case LogKind::kDepthLost:
+      r.message = "depth sensor lost: " + std::string(e.text) + "; guide on buttons only";
+      break;
+    case LogKind::kDepthBack:
+      r.message = "depth sensor back, " + number(e.value, "%.1f") + " s down in all";
+      break;
+    case LogKind::kDisplayLost:
+      r.message = "display output lost (outage " + std::to_string(e.a) + ")";
+      break;
     case LogKind::kDisplayBack:
       r.message = "display output back, " + number(e.value, "%.1f") + " s without one in all";
       break;
     case LogKind::kUpdate:
-    case LogKind::kUpdateFailed: r.message = std::string(e.text); break;
-    case LogKind::kBackendError: r.message = std::string(e.text); break;
+    case LogKind::kUpdateFailed:
+      r.message = std::string(e.text);
+      break;
+    case LogKind::kBackendError:
+      r.message = std::string(e.text);
+      break;
     case LogKind::kEventsDropped:
       r.message = std::to_string(e.a) + " log events dropped (queue full)";
       field("KIOSK_DROPPED", std::to_string(e.a));
@@ -97,7 +111,8 @@ void describe(const LogEvent& e, LogRecord& r) {
     case LogKind::kStopping:
       r.message = "stopping after " + std::to_string(e.a) + " ticks, " + std::to_string(e.b) + " visits";
       break;
-    case LogKind::kCount: break;
+    case LogKind::kCount:
+      break;
   }
 }
 

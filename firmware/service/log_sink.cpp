@@ -22,8 +22,7 @@ std::vector<std::string> journal_fields(const LogRecord& r, std::string_view ide
 void JournalSink::write(const LogRecord& record) {
   const std::vector<std::string> fields = journal_fields(record, "guide-appliance");
   std::vector<iovec> iov(fields.size());
-  for (std::size_t i = 0; i < fields.size(); ++i)
-    iov[i] = {const_cast<char*>(fields[i].data()), fields[i].size()};
+  for (std::size_t i = 0; i < fields.size(); ++i) iov[i] = {const_cast<char*>(fields[i].data()), fields[i].size()};
   // The journal gone (restarted, not running): the line goes to stderr, which systemd also reads.
   if (sd_journal_sendv(iov.data(), static_cast<int>(iov.size())) < 0)
     std::fputs(StderrSink::line(record, StderrSink::Style::kPriorityPrefix).c_str(), stderr);

@@ -13,6 +13,6 @@ target_include_directories(kiosk_mapsrc PUBLIC ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(kiosk_mapsrc
   PUBLIC kiosk_map kiosk_blob kiosk_core
   PRIVATE kiosk_config nlohmann_json::nlohmann_json PkgConfig::CAIRO
-          EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB Threads::Threads kiosk_options)
+          EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB Threads::Threads PkgConfig::XXHASH kiosk_options)
 
 kiosk_add_program(mapc SOURCES main.cpp LIBS kiosk_mapsrc)

@@ -10,6 +10,7 @@
 #include "blob/strings.hpp"
 #include "blob/writer.hpp"
 #include "mapc/off_network.hpp"
+#include "xxhash.h"
 
 namespace kiosk::mapsrc {
 namespace {
@@ -321,6 +322,26 @@ Error unreachable_error(const MapSource& s, const CompileOptions& options, const
 
 }  // namespace
 
+namespace {
+
+// map.blob's build id, as motion.blob has one: derived from what was compiled, the XXH3-128 of
+// the blob written with a zero id (every section, its padding and the content version). The
+// same inputs and options give the same id; any change to them gives another.
+Status seal_build_id(blob::BlobWriter& w) {
+  auto unsealed = w.finish();
+  if (!unsealed) return unsealed.error();
+  const XXH128_hash_t h = XXH3_128bits(unsealed->data(), unsealed->size());
+  std::array<std::uint8_t, 16> id{};
+  for (int i = 0; i < 8; ++i) {
+    id[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(h.low64 >> (8 * i));
+    id[static_cast<std::size_t>(8 + i)] = static_cast<std::uint8_t>(h.high64 >> (8 * i));
+  }
+  w.set_build_id(std::span<const std::uint8_t, 16>(id));
+  return {};
+}
+
+}  // namespace
+
 Result<CompiledMap> compile_map(const MapSource& s, const CompileOptions& options) {
   if (auto st = check_source(s); !st) return st.error();
   auto edges = unique_edges(s);
@@ -362,6 +383,7 @@ Result<CompiledMap> compile_map(const MapSource& s, const CompileOptions& option
   w.add_array(map::kTagRegistration, out.marks);
   const auto& str = sec.strings.bytes();
   w.add_section(map::kTagStrings, std::as_bytes(std::span<const char>(str)), str.size());
+  if (Status s_id = seal_build_id(w); !s_id) return s_id.error();
   auto bytes = w.finish();
   if (!bytes) return bytes.error();
   out.blob = std::move(*bytes);

@@ -6,3 +6,6 @@ kiosk_add_test(firmware_test
           board_gpio_v4l2_config_test.cpp ready_gate_test.cpp board_update_config_test.cpp
   LIBS kiosk_firmware)
 kiosk_add_test(alloc_counter_test SOURCES alloc_counter_test.cpp LIBS kiosk_alloc_counter Threads::Threads)
+# The appliance as a service (firmware/service/): the event log's records, sinks, queue and the
+# Guide's events as lines (posting counted by the counting operator new), STATUS= on a change.
+kiosk_add_test(service_log_test SOURCES service_log_test.cpp $<TARGET_OBJECTS:kiosk_alloc_counter> LIBS kiosk_firmware)

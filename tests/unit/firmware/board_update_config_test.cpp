@@ -43,6 +43,12 @@ TEST(BoardUpdateConfig, AbsentMeansUpdatesOff) {
   EXPECT_FALSE(c->update.usb);
 }
 
+TEST(BoardUpdateConfig, SourcesWithoutADataDirUseTheSystemPath) {
+  auto c = parse_board_config("[board]\nname = \"box\"\n[update]\ninbox = \"/inbox\"\n", "board.toml");
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->update.data_dir, "/var/lib/guide-kiosk");
+}
+
 TEST(BoardUpdateConfig, BadKeysAndValuesAreRefusedNamingTheKey) {
   EXPECT_EQ(error_of("data_dir = \"/data\"\ninterval = 5\n"),
             "/etc/kiosk/board.toml:5: update.interval: unknown key (no such setting here: a typo?)");
@@ -52,7 +58,6 @@ TEST(BoardUpdateConfig, BadKeysAndValuesAreRefusedNamingTheKey) {
             "/etc/kiosk/board.toml:5: update.keys: must be an array of strings");
   EXPECT_NE(error_of("data_dir = \"/data\"\nurl = \"ftp://x/y\"\n").find("update.url: must start with http://"),
             std::string::npos);
-  EXPECT_NE(error_of("inbox = \"/inbox\"\n").find("update.data_dir: missing"), std::string::npos);
   EXPECT_NE(error_of("data_dir = \"/data\"\ninterval_s = 0\n").find("update.interval_s: must be"), std::string::npos);
   EXPECT_EQ(error_of("data_dir = \"/data\"\nusb = \"yes\"\n"),
             "/etc/kiosk/board.toml:5: update.usb: must be true or false");

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "map/map_view.hpp"
 #include "mapc/compile.hpp"
 
 namespace kiosk::mapsrc {
@@ -50,6 +51,28 @@ TEST(MapToml, GoodSourceParsesAndCompiles) {
   ASSERT_EQ(src->destinations.size(), 1u);
   EXPECT_EQ(src->destinations[0].aliases, std::vector<std::string>{"auditorium"});
   EXPECT_EQ(error_of(kGood), "(ok)");
+}
+
+// map.blob's build id is derived from what was compiled: never zero, the same for the same
+// source and options, another for another source or content version.
+TEST(MapToml, BuildIdIsDerivedFromTheInputs) {
+  auto id_of = [](const std::string& text, std::uint64_t version) {
+    auto src = parse_map_toml(text, "good.toml");
+    EXPECT_TRUE(src.ok());
+    CompileOptions options;
+    options.content_version = version;
+    auto compiled = compile_map(*src, options);
+    EXPECT_TRUE(compiled.ok()) << compiled.error().message;
+    auto view = map::MapView::open(compiled->blob, "good.blob");
+    EXPECT_TRUE(view.ok()) << view.error().message;
+    const auto& id = view->header().build_id;
+    return std::vector<std::uint8_t>(std::begin(id), std::end(id));
+  };
+  const auto id = id_of(kGood, 1);
+  EXPECT_NE(id, std::vector<std::uint8_t>(16, 0));
+  EXPECT_EQ(id_of(kGood, 1), id);
+  EXPECT_NE(id_of(kGood, 2), id);
+  EXPECT_NE(id_of(replace(kGood, "c = [50, 50]", "c = [50, 60]"), 1), id);
 }
 
 TEST(MapToml, SyntaxErrorNamesFileAndLine) {
