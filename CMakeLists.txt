@@ -48,3 +48,4 @@ add_subdirectory(tools)
 add_subdirectory(firmware)
 add_subdirectory(data)
 add_subdirectory(tests)
+add_subdirectory(board)  # cmake --install: programs, default content, boards, the systemd unit

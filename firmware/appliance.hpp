@@ -20,7 +20,7 @@
 namespace kiosk::firmware {
 
 struct ApplianceOptions {
-  std::filesystem::path board = kSystemBoardFile;         // service/system_paths.hpp
+  std::filesystem::path board = default_board_file();     // service/system_paths.hpp
   std::filesystem::path content = default_content_dir();  // beside the program, else /usr/share/...
   std::filesystem::path scenario;    // the sim board's script (required by sim backends)
   std::filesystem::path frames_out;  // PNG frames (and voice.wav) go here when set

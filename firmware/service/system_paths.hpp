@@ -1,6 +1,7 @@
 // Where an installed appliance finds its files when the command line names none (never
 // relative to the working directory):
-//   board:        /etc/guide-kiosk/board.toml               (the installer's copy, edited per box)
+//   board:        <program>/../etc/guide-kiosk/board.toml, else /etc/guide-kiosk/board.toml
+//                 (the installer's copy, edited per box)
 //   content:      <program>/../share/guide-kiosk/content     (/usr/share/guide-kiosk/content for a
 //                 program in /usr/bin; `cmake --install` puts the built blobs there; relocatable,
 //                 so an install under any prefix or DESTDIR finds its own)
@@ -16,6 +17,9 @@ inline constexpr const char* kSystemBoardFile = "/etc/guide-kiosk/board.toml";
 inline constexpr const char* kSystemContentDir = "/usr/share/guide-kiosk/content";
 inline constexpr const char* kSystemUpdateDataDir = "/var/lib/guide-kiosk";
 
+// The board beside the running program (<exe dir>/../etc/guide-kiosk/board.toml: an install
+// under a prefix), else kSystemBoardFile.
+std::filesystem::path default_board_file();
 // The content beside the running program (<exe dir>/../share/guide-kiosk/content), else
 // kSystemContentDir.
 std::filesystem::path default_content_dir();

@@ -5,7 +5,7 @@
 # shipped scenarios (leaving mid-explanation, a new choice, nobody choosing, two people).
 kiosk_add_test(appliance_test
   SOURCES appliance_visit_test.cpp appliance_notify_test.cpp appliance_errors_test.cpp appliance_speech_test.cpp
-          appliance_alsa_test.cpp appliance_scenarios_test.cpp
+          appliance_alsa_test.cpp appliance_scenarios_test.cpp appliance_service_test.cpp
   LIBS kiosk_core nlohmann_json::nlohmann_json
   LABELS integration)
 if(TARGET appliance_test)
