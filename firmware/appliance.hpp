@@ -20,8 +20,9 @@
 namespace kiosk::firmware {
 
 struct ApplianceOptions {
-  std::filesystem::path board = default_board_file();     // service/system_paths.hpp
-  std::filesystem::path content = default_content_dir();  // beside the program, else /usr/share/...
+  // Not given: beside the program, else the system paths (service/system_paths.hpp).
+  std::filesystem::path board = default_board_file();
+  std::filesystem::path content = default_content_dir();
   std::filesystem::path scenario;    // the sim board's script (required by sim backends)
   std::filesystem::path frames_out;  // PNG frames (and voice.wav) go here when set
   int frame_every = 1;               // every Nth tick is written
@@ -29,7 +30,8 @@ struct ApplianceOptions {
   std::optional<double> duration_s;  // default: the scenario's, or forever without one
   bool fast = false;                 // simulated clock, ticks back to back
   ApplianceUpdateOptions update;     // A/B content slots and the update agent (off by default)
-  std::shared_ptr<LogSink> log_sink;  // where the event log goes; null: default_log_sink()
+  // Where the event log goes; null: default_log_sink() (the journal under systemd, else stderr).
+  std::shared_ptr<LogSink> log_sink;
 };
 
 // Set from a signal handler (SIGTERM, SIGINT): the loop ends after the current tick.

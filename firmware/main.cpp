@@ -36,9 +36,11 @@ void usage() {
                "                        [--update-allow-rollback]]   (over board.toml's [update])\n"
                "       guide-appliance --update-status (--update-data DIR | --board BOARD.toml)\n"
                "       guide-appliance --list-outputs   (the DRM cards, connectors and modes the box sees)\n"
-               "       guide-appliance --check-config BOARD.toml [--content DIR]   (board and content checked, no device opened)\n"
+               "       guide-appliance --check-config BOARD.toml [--content DIR]   (board and content checked, no "
+               "device opened)\n"
                "       guide-appliance --version [--content DIR]\n"
-               "Defaults: --board <program>/../etc/guide-kiosk/board.toml or /etc/guide-kiosk/board.toml,\n          --content <program>/../share/guide-kiosk/content or /usr/share/guide-kiosk/content\n");
+               "Defaults: --board <program>/../etc/guide-kiosk/board.toml or /etc/guide-kiosk/board.toml,\n          "
+               "--content <program>/../share/guide-kiosk/content or /usr/share/guide-kiosk/content\n");
 }
 
 bool g_update_status = false;

@@ -78,10 +78,10 @@ class ApplianceEventLog : public ::testing::Test {
     ASSERT_EQ(stat(err.c_str(), &st), 0);
     journal_ = !std::filesystem::exists("/run/systemd/journal/socket");
     const std::string stream = std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
-    const ApplianceRun run = run_command("JOURNAL_STREAM=" + stream + " " + kAppliance + " --board " + kSimBoard +
-                                         " --content " + kContent + " --scenario " + kScenarios +
-                                         "/library-by-buttons.toml --fast --report " + (dir / "report.json").string() +
-                                         " 2>>" + err);
+    const ApplianceRun run =
+        run_command("JOURNAL_STREAM=" + stream + " " + kAppliance + " --board " + kSimBoard + " --content " + kContent +
+                    " --scenario " + kScenarios + "/library-by-buttons.toml --fast --report " +
+                    (dir / "report.json").string() + " 2>>" + err);
     exit_code_ = run.exit_code;
     *log_ = slurp(err);
     *report_ = read_json(dir / "report.json");
@@ -114,7 +114,8 @@ TEST_F(ApplianceEventLog, TheVisitIsLoggedOnceWithItsLegsAndDuration) {
   for (const char* state : {"greet", "select", "explain", "farewell", "attract"})
     EXPECT_GE(count(std::string("<6>guide-appliance: state ") + state + "\n"), 1) << state << "\n" << *log_;
   EXPECT_EQ(count("<6>guide-appliance: visit: explaining the way to "), 1) << *log_;
-  const std::regex ended(R"(<6>guide-appliance: visit ended: .+ \([0-9]+\), ([0-9]+) of ([0-9]+) legs explained, completed, ([0-9.]+) s)");
+  const std::regex ended(
+      R"(<6>guide-appliance: visit ended: .+ \([0-9]+\), ([0-9]+) of ([0-9]+) legs explained, completed, ([0-9.]+) s)");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(*log_, m, ended)) << *log_;
   EXPECT_EQ(m[1], m[2]);
