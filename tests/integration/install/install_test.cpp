@@ -12,13 +12,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CommandRun {
   int exit_code = -1;
   std::string output;
 };
 
-Run run(const std::string& command) {
-  Run r;
+CommandRun run(const std::string& command) {
+  CommandRun r;
   FILE* pipe = popen(("cd / && " + command + " 2>&1").c_str(), "r");
   if (!pipe) return r;
   char buffer[4096];
@@ -48,15 +48,15 @@ void expect_installed(const fs::path& root) {
 
 TEST(Install, APrefixGetsEverythingAndTheProgramFindsItsOwnBoardAndContent) {
   const fs::path prefix = scratch("prefix");
-  const Run install = run(kInstall + " --prefix " + prefix.string());
+  const CommandRun install = run(kInstall + " --prefix " + prefix.string());
   ASSERT_EQ(install.exit_code, 0) << install.output;
   expect_installed(prefix);
   const std::string app = (prefix / "bin/guide-appliance").string();
-  const Run check = run(app + " --check-config " + (prefix / "etc/guide-kiosk/board.toml").string());
+  const CommandRun check = run(app + " --check-config " + (prefix / "etc/guide-kiosk/board.toml").string());
   EXPECT_EQ(check.exit_code, 0) << check.output;
   EXPECT_NE(check.output.find((prefix / "share/guide-kiosk/content").string()), std::string::npos) << check.output;
   // No --board at all: the board beside the program.
-  const Run version = run(app + " --version");
+  const CommandRun version = run(app + " --version");
   EXPECT_EQ(version.exit_code, 0) << version.output;
   EXPECT_NE(version.output.find("map.blob v"), std::string::npos) << version.output;
   std::ifstream unit(prefix / "lib/systemd/system/guide-kiosk.service");
@@ -69,11 +69,11 @@ TEST(Install, APrefixGetsEverythingAndTheProgramFindsItsOwnBoardAndContent) {
 
 TEST(Install, DestdirIsHonoured) {
   const fs::path destdir = scratch("destdir");
-  const Run install = run("DESTDIR=" + destdir.string() + " " + kInstall + " --prefix /opt/guide-kiosk");
+  const CommandRun install = run("DESTDIR=" + destdir.string() + " " + kInstall + " --prefix /opt/guide-kiosk");
   ASSERT_EQ(install.exit_code, 0) << install.output;
   const fs::path root = destdir / "opt/guide-kiosk";
   expect_installed(root);
-  const Run check = run((root / "bin/guide-appliance").string() + " --check-config " +
+  const CommandRun check = run((root / "bin/guide-appliance").string() + " --check-config " +
                         (root / "etc/guide-kiosk/board.toml").string());
   EXPECT_EQ(check.exit_code, 0) << check.output;
   fs::remove_all(destdir);
