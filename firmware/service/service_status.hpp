@@ -30,7 +30,7 @@ class ServiceStatus {
   void observe(const GuideStatus& g, DestinationName&& name) {
     {
       std::lock_guard lock(mutex_);
-      if (g == guide_ && started_) return;
+      if (g == guide_) return;
       guide_ = g;
       destination_name_ = g.destination >= 0 ? std::string(name(g.destination)) : std::string();
     }
