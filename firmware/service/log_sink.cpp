@@ -7,6 +7,11 @@
 #include <cstdlib>
 
 namespace kiosk::firmware {
+namespace {
+
+constexpr const char* kJournalSocket = "/run/systemd/journal/socket";  // sd-journal's native protocol
+
+}  // namespace
 
 std::vector<std::string> journal_fields(const LogRecord& r, std::string_view identifier) {
   std::vector<std::string> f;
@@ -23,9 +28,13 @@ void JournalSink::write(const LogRecord& record) {
   const std::vector<std::string> fields = journal_fields(record, "guide-appliance");
   std::vector<iovec> iov(fields.size());
   for (std::size_t i = 0; i < fields.size(); ++i) iov[i] = {const_cast<char*>(fields[i].data()), fields[i].size()};
-  // The journal gone (restarted, not running): the line goes to stderr, which systemd also reads.
-  if (sd_journal_sendv(iov.data(), static_cast<int>(iov.size())) < 0)
+  // The journal not there (not running, restarting): sd_journal_sendv drops the entry and says
+  // nothing (ENOENT is no error to it), so the socket is looked for first; then the line goes to
+  // stderr with its priority prefix, which systemd's stream reader turns back into PRIORITY=.
+  if (access(kJournalSocket, F_OK) != 0 || sd_journal_sendv(iov.data(), static_cast<int>(iov.size())) < 0) {
     std::fputs(StderrSink::line(record, StderrSink::Style::kPriorityPrefix).c_str(), stderr);
+    std::fflush(stderr);
+  }
 }
 
 std::string StderrSink::line(const LogRecord& record, Style style) {

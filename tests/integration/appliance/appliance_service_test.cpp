@@ -79,9 +79,9 @@ class ApplianceEventLog : public ::testing::Test {
     journal_ = !std::filesystem::exists("/run/systemd/journal/socket");
     const std::string stream = std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
     const ApplianceRun run =
-        run_command("JOURNAL_STREAM=" + stream + " " + kAppliance + " --board " + kSimBoard + " --content " + kContent +
-                    " --scenario " + kScenarios + "/library-by-buttons.toml --fast --report " +
-                    (dir / "report.json").string() + " 2>>" + err);
+        run_command("{ JOURNAL_STREAM=" + stream + " " + kAppliance + " --board " + kSimBoard + " --content " +
+                    kContent + " --scenario " + kScenarios + "/library-by-buttons.toml --fast --report " +
+                    (dir / "report.json").string() + " 2>>" + err + "; }");
     exit_code_ = run.exit_code;
     *log_ = slurp(err);
     *report_ = read_json(dir / "report.json");
