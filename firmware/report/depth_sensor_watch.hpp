@@ -1,8 +1,9 @@
-// DepthSensorWatch: the depth sensor going away and coming back, as the report and systemd's
-// STATUS= see it. The loop calls observe() once per tick (outside the counted part of it): it
-// reads the backend's connected() only, allocation-free; on a change it fills the report's
-// outage record (count, seconds down, the backend's last error) and says so, so that the caller
-// sends the new status line. Backends that cannot lose their sensor are always connected.
+// DepthSensorWatch: the depth sensor going away and coming back, as the report, systemd's
+// STATUS= and the event log see it. The loop calls observe() once per tick (outside the
+// counted part of it): it reads the backend's connected() only, allocation-free; on a change
+// it fills the report's outage record (count, seconds down, the backend's last error) and says
+// so, so that the caller updates STATUS= and logs it. Backends that cannot lose their sensor
+// are always connected.
 #pragma once
 
 #include <string>
@@ -42,7 +43,8 @@ class DepthSensorWatch {
   double down_since_s_ = 0;
 };
 
-// The STATUS= line while the sensor is down; `otherwise` (the usual line) once it is back.
+// A status line while the sensor is down; `otherwise` (the usual line) once it is back. The
+// appliance's STATUS= itself is composed by service/service_status.hpp (ServiceStatus::set_depth).
 inline std::string depth_status_line(const DepthSensorWatch& watch, const DepthOutages& outages,
                                      const std::string& otherwise) {
   if (!watch.down()) return otherwise;
