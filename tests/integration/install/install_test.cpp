@@ -74,7 +74,7 @@ TEST(Install, DestdirIsHonoured) {
   const fs::path root = destdir / "opt/guide-kiosk";
   expect_installed(root);
   const CommandRun check = run((root / "bin/guide-appliance").string() + " --check-config " +
-                        (root / "etc/guide-kiosk/board.toml").string());
+                               (root / "etc/guide-kiosk/board.toml").string());
   EXPECT_EQ(check.exit_code, 0) << check.output;
   fs::remove_all(destdir);
 }
