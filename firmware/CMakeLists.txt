@@ -33,7 +33,7 @@ add_library(kiosk_firmware
   appliance_boot.cpp appliance_run.cpp appliance_update.cpp)
 target_include_directories(kiosk_firmware PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_firmware
-  PUBLIC kiosk_board_config kiosk_workers kiosk_planner kiosk_voice kiosk_speech kiosk_map kiosk_motion kiosk_render
+  PUBLIC kiosk_board_config kiosk_workers kiosk_eval kiosk_planner kiosk_voice kiosk_speech kiosk_map kiosk_motion kiosk_render
          kiosk_image_io kiosk_tracking kiosk_input kiosk_config kiosk_hal
          kiosk_clock kiosk_systemd_notify kiosk_hal_sim kiosk_display_offscreen kiosk_hal_display_kms kiosk_audio_alsa
          kiosk_hal_gpio kiosk_hal_v4l2 kiosk_hal_kinect2 kiosk_update Threads::Threads

@@ -23,11 +23,14 @@ Result<std::unique_ptr<Guide>> Guide::create(std::unique_ptr<Content>&& content,
   settings.variant = variant_of(board.variant);
   auto player = planner::GuidePlayer::create(content->motion, settings);
   if (!player) return player.error();
-  return std::unique_ptr<Guide>(new Guide(std::move(content), board, observer, std::move(*roles), std::move(*player)));
+  auto view = eval::PlayerView::make(content->motion, **player, settings.visitor_eye_height_m);
+  if (!view) return view.error();
+  return std::unique_ptr<Guide>(
+      new Guide(std::move(content), board, observer, std::move(*roles), std::move(*player), std::move(*view)));
 }
 
 Guide::Guide(std::unique_ptr<Content> content, const BoardConfig& board, GuideObserver& observer, LineRoles roles,
-             std::unique_ptr<planner::GuidePlayer> player)
+             std::unique_ptr<planner::GuidePlayer> player, eval::PlayerView view)
     : content_(std::move(content)),
       observer_(&observer),
       buttons_(board, roles),
@@ -35,7 +38,8 @@ Guide::Guide(std::unique_ptr<Content> content, const BoardConfig& board, GuideOb
       machine_(timings_of(board), static_cast<int>(content_->routes.size())),
       player_(std::move(player)),
       scene_(*content_),
-      voice_(*content_) {}
+      voice_(*content_),
+      view_(std::move(view)) {}
 
 bool Guide::pose_finite() const {
   const planner::TickOutput& out = player_->output();
@@ -85,6 +89,19 @@ void Guide::plan(std::uint64_t tick, const VisitorSnapshot& visitor) {
 void Guide::pose(const VisitorSnapshot& visitor) {
   player_->tick(visitor_or_default(visitor));
   note_trace_progress();
+  note_how_it_looks(visitor);
+}
+
+// What the visitor sees of the guide: the leg hidden by its body, the torso over the board,
+// turned to them or not while it talks between legs and greets.
+void Guide::note_how_it_looks(const VisitorSnapshot& visitor) {
+  const int dest = machine_.destination();
+  const planner::RouteExplanation* route =
+      player_->explaining() && dest >= 0 ? &content_->routes[static_cast<std::size_t>(dest)] : nullptr;
+  const bool greeting = machine_.state() == GuideState::kGreet;
+  if (route == nullptr && !greeting) return;
+  const eval::ViewTick t = view_.measure(player_->output(), route, greeting, visitor_or_default(visitor));
+  if (t.explaining || t.talking) observer_->guide_seen(t);
 }
 
 // While a leg is traced: how far the trace has got, and how far the fingertip is from the leg.

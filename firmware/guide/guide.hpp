@@ -22,6 +22,7 @@
 #include "firmware/guide/guide_state_machine.hpp"
 #include "firmware/guide/guide_voice.hpp"
 #include "firmware/guide/lamps.hpp"
+#include "eval/player_view.hpp"
 #include "firmware/report/guide_observer.hpp"
 #include "firmware/workers/visitor_snapshot.hpp"
 #include "hal/audio.hpp"
@@ -65,9 +66,10 @@ class Guide {
 
  private:
   Guide(std::unique_ptr<Content> content, const BoardConfig& board, GuideObserver& observer, LineRoles roles,
-        std::unique_ptr<planner::GuidePlayer> player);
+        std::unique_ptr<planner::GuidePlayer> player, eval::PlayerView view);
   Eigen::Vector3f visitor_or_default(const VisitorSnapshot& visitor) const;
   void note_trace_progress();
+  void note_how_it_looks(const VisitorSnapshot& visitor);
 
   std::unique_ptr<const Content> content_;
   GuideObserver* observer_;
@@ -77,6 +79,7 @@ class Guide {
   std::unique_ptr<planner::GuidePlayer> player_;
   GuideScene scene_;
   GuideVoice voice_;
+  eval::PlayerView view_;                  // issue 22's measures of the pose, for the report
   const StateActions* actions_ = nullptr;  // this tick's, from decide()
   bool was_explaining_ = false;
   planner::TraceProgress trace_;  // of the route being explained

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "eval/player_view.hpp"
 #include "firmware/guide/guide_state_machine.hpp"
 
 namespace kiosk::firmware {
@@ -17,6 +18,8 @@ class GuideObserver {
   // A tick of tracing `leg` with the fingertip this far from it.
   virtual void leg_traced(int leg, double fingertip_mm) = 0;
   virtual void route_completed() = 0;
+  // A tick on which the guide explained, talked to the visitor or greeted, as they saw it.
+  virtual void guide_seen(const eval::ViewTick& /*tick*/) {}
   // A request heard (destination) or rejected (-1).
   virtual void request_decided(std::uint64_t tick, int destination, float confidence) = 0;
 };

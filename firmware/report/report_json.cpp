@@ -73,6 +73,15 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
                            {"start_tick", v.start_tick},
                            {"legs", legs}});
   }
+  const ViewStats& view = r.view;
+  j["view"] = {{"route_occluded_share",
+                {{"mean", view.trace_ticks ? view.occluded_sum / static_cast<double>(view.trace_ticks) : 0.0},
+                 {"median", view.occluded_quantile(0.5)},
+                 {"p95", view.occluded_quantile(0.95)},
+                 {"ticks", view.trace_ticks}}},
+               {"facing_visitor_share", ViewStats::share(view.facing_ticks, view.talk_ticks)},
+               {"talk_ticks", view.talk_ticks},
+               {"body_on_board_share", ViewStats::share(view.on_board_ticks, view.explain_ticks)}};
   j["tracking"] = {{"frames", r.tracking_frames}, {"max_us", r.tracking_max_us}};
   j["depth_sensor"] = {{"outages", r.depth_outages.count},
                        {"outage_s", r.depth_outages.total_s},

@@ -16,6 +16,7 @@ class ReportRecorder final : public GuideObserver {
   void route_started(std::uint64_t tick, int destination, int legs) override;
   void leg_traced(int leg, double fingertip_mm) override;
   void route_completed() override;
+  void guide_seen(const eval::ViewTick& tick) override { report_->view.add(tick); }
   void request_decided(std::uint64_t tick, int destination, float confidence) override;
 
  private:

@@ -12,6 +12,7 @@
 
 #include "firmware/guide/guide_state_machine.hpp"
 #include "firmware/report/depth_outages.hpp"
+#include "firmware/report/view_stats.hpp"
 #include "firmware/loop/stage_timer.hpp"
 
 namespace kiosk::firmware {
@@ -96,6 +97,7 @@ struct RunReport {
   std::vector<StateEntry> states;
   std::array<StageSummary, kStageCount> stages{};
   std::vector<Visit> visits;
+  ViewStats view;  // how the guide looked to the visitor (issue 22)
   double tracking_max_us = 0;
   TrackingTruth tracking_truth;
   std::vector<SpeechEntry> speech_events;

@@ -59,6 +59,10 @@ class ObserverTee final : public GuideObserver {
     a_->route_completed();
     b_->route_completed();
   }
+  void guide_seen(const eval::ViewTick& tick) override {
+    a_->guide_seen(tick);
+    b_->guide_seen(tick);
+  }
   void request_decided(std::uint64_t tick, int destination, float confidence) override {
     a_->request_decided(tick, destination, confidence);
     b_->request_decided(tick, destination, confidence);

@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
     auto player = planner::GuidePlayer::create(*db, settings);
     if (!player) return fail(player.error().message);
     evaluate::VariantMetrics metrics(*db, (*player)->arm());
-    auto view = evaluate::ViewMetrics::make(*db, (*player)->arm(), settings.visitor_eye_height_m);
+    auto view = evaluate::ViewMetrics::make(*db, **player, settings.visitor_eye_height_m);
     if (!view) return fail(view.error().message);
     for (const auto& c : *routes)
       for (const auto& visitor : visitors) run_case(**player, metrics, *view, c.route, visitor);

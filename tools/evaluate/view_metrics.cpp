@@ -1,18 +1,14 @@
 #include "view_metrics.hpp"
 
-#include <array>
-
 #include "metrics.hpp"
 
 namespace kiosk::evaluate {
 
-Result<ViewMetrics> ViewMetrics::make(const motion::MotionDatabase& db, const planner::ArmChain& arm,
+Result<ViewMetrics> ViewMetrics::make(const motion::MotionDatabase& db, const planner::GuidePlayer& player,
                                       float visitor_eye_height_m) {
-  const motion::BoardSize& b = db.board();
-  Eigen::Vector2f lo(0, b.lower_edge_m), hi(b.width_m, b.lower_edge_m + b.height_m);
-  auto view = eval::GuideView::make(db.skeleton(), arm.joints[arm.shoulder_index + 1], lo, hi);
-  if (!view) return make_error(db.name() + ": " + view.error().message);
-  return ViewMetrics(std::move(*view), visitor_eye_height_m);
+  auto view = eval::PlayerView::make(db, player, visitor_eye_height_m);
+  if (!view) return view.error();
+  return ViewMetrics(std::move(*view));
 }
 
 void ViewMetrics::begin_route(const planner::RouteExplanation& route, const Eigen::Vector3f& visitor) {
@@ -22,24 +18,23 @@ void ViewMetrics::begin_route(const planner::RouteExplanation& route, const Eige
   route_ticks_ = 0;
 }
 
+void ViewMetrics::count_talk(const eval::ViewTick& t, std::size_t& ticks, std::size_t& facing) {
+  if (!t.talking) return;
+  ++ticks;
+  if (t.facing) ++facing;
+  chest_deg_.push_back(t.chest_deg);
+  head_deg_.push_back(t.head_deg);
+}
+
 void ViewMetrics::add_tick(const planner::GuidePlayer& player) {
-  const planner::TickOutput& out = player.output();
-  if (route_ == nullptr || out.leg < 0) return;  // not explaining
-  view_.set_pose(out.model_positions_m, out.model_rotations);
+  const eval::ViewTick t = view_.measure(player.output(), route_, false, visitor_);
+  if (!t.explaining) return;
   ++explain_ticks_;
-  if (view_.body_on_board()) ++on_board_ticks_;
-  if (out.phase == planner::Phase::kApproach && out.leg >= 1) {
-    // Between legs: the guide turns to the visitor and says the next leg.
-    ++talk_ticks_;
-    if (faces(visitor_)) ++talk_facing_;
-  }
-  std::size_t leg = static_cast<std::size_t>(out.leg);
-  if (out.phase != planner::Phase::kTrace || leg + 1 >= route_->polyline.size()) return;
-  std::array<Eigen::Vector3f, 2> markers{route_->here_world, route_->to_marker_world};
-  std::span<const Eigen::Vector3f> drawn(route_->polyline.data() + leg, 2);
-  double share = view_.route_occluded_share(drawn, markers);
-  occluded_ticks_.push_back(share);
-  route_sum_ += share;
+  if (t.on_board) ++on_board_ticks_;
+  count_talk(t, talk_ticks_, talk_facing_);
+  if (!t.tracing) return;
+  occluded_ticks_.push_back(t.occluded_share);
+  route_sum_ += t.occluded_share;
   ++route_ticks_;
 }
 
@@ -49,16 +44,7 @@ void ViewMetrics::end_route() {
 }
 
 void ViewMetrics::add_greet_tick(const planner::GuidePlayer& player, const Eigen::Vector3f& visitor) {
-  const planner::TickOutput& out = player.output();
-  view_.set_pose(out.model_positions_m, out.model_rotations);
-  ++greet_ticks_;
-  if (faces(visitor)) ++greet_facing_;
-}
-
-bool ViewMetrics::faces(const Eigen::Vector3f& visitor) {
-  chest_deg_.push_back(view_.chest_angle_deg(head_of(visitor)));
-  head_deg_.push_back(view_.head_angle_deg(head_of(visitor)));
-  return view_.faces(head_of(visitor));
+  count_talk(view_.measure(player.output(), nullptr, true, visitor), greet_ticks_, greet_facing_);
 }
 
 nlohmann::json ViewMetrics::report() const {

@@ -1,5 +1,5 @@
-// Issue 22's measures of how the guide looks to the visitor, per variant, from the tick values
-// of runtime/eval's GuideView (the appliance's report uses the same function):
+// Issue 22's measures of how the guide looks to the visitor, per variant, from the ticks of
+// runtime/eval's PlayerView (the appliance's report measures with the same class):
 // route_occluded_share (trace ticks; median and p95 over routes of each route's mean, and over
 // ticks), facing_visitor_share (ticks of talking between legs, and of greeting), and
 // body_on_board_share (explain ticks).
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/result.hpp"
-#include "eval/guide_view.hpp"
+#include "eval/player_view.hpp"
 #include "motion/motion_database.hpp"
 #include "planner/guide_player.hpp"
 #include "planner/route_explanation.hpp"
@@ -19,7 +19,7 @@ namespace kiosk::evaluate {
 
 class ViewMetrics {
  public:
-  static Result<ViewMetrics> make(const motion::MotionDatabase& db, const planner::ArmChain& arm,
+  static Result<ViewMetrics> make(const motion::MotionDatabase& db, const planner::GuidePlayer& player,
                                   float visitor_eye_height_m);
 
   // `route` must outlive the route's ticks; `visitor` is where the visitor stands (floor).
@@ -31,12 +31,10 @@ class ViewMetrics {
   nlohmann::json report() const;
 
  private:
-  explicit ViewMetrics(eval::GuideView view, float eye_height_m) : view_(std::move(view)), eye_m_(eye_height_m) {}
-  Eigen::Vector3f head_of(const Eigen::Vector3f& visitor) const { return {visitor.x(), eye_m_, visitor.z()}; }
-  bool faces(const Eigen::Vector3f& visitor);  // also records the two angles
+  explicit ViewMetrics(eval::PlayerView view) : view_(std::move(view)) {}
+  void count_talk(const eval::ViewTick& t, std::size_t& ticks, std::size_t& facing);
 
-  eval::GuideView view_;
-  float eye_m_;
+  eval::PlayerView view_;
   const planner::RouteExplanation* route_ = nullptr;
   Eigen::Vector3f visitor_ = Eigen::Vector3f::Zero();
   std::vector<double> occluded_ticks_, occluded_routes_, chest_deg_, head_deg_;
