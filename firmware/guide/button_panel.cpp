@@ -43,11 +43,23 @@ Result<LineRoles> line_roles(const BoardConfig& board, const map::MapView& map) 
 ButtonPanel::ButtonPanel(const BoardConfig& board, LineRoles roles)
     : roles_(std::move(roles)), debouncer_(std::make_unique<input::Debouncer>(debounce_times_ns(board))) {}
 
+// Each raw edge goes to the debouncer only after the debouncer was asked what was confirmed by
+// that edge's time: a level that lasted the debounce time before the next edge is a change
+// even when both edges come in one read. The debouncer keeps only the newest raw level, so a
+// late tick (an overrun: 200 ms apart on a loaded machine) handed a whole press, down and up
+// again, would otherwise see the line back where it was and lose the press.
 void ButtonPanel::read(hal::InputLines& lines, std::int64_t now_ns, StateInputs& in) {
   auto raw = lines.poll(now_ns, raw_edges_);
   if (raw)
-    for (std::size_t i = 0; i < *raw; ++i) debouncer_->push(raw_edges_[i]);
-  const std::size_t n = debouncer_->poll(now_ns, clean_edges_);
+    for (std::size_t i = 0; i < *raw; ++i) {
+      take_confirmed(raw_edges_[i].timestamp_ns, in);
+      debouncer_->push(raw_edges_[i]);
+    }
+  take_confirmed(now_ns, in);
+}
+
+void ButtonPanel::take_confirmed(std::int64_t by_ns, StateInputs& in) {
+  const std::size_t n = debouncer_->poll(by_ns, clean_edges_);
   const LineRoles& r = roles_;
   for (std::size_t i = 0; i < n; ++i) {
     const hal::LineEvent& e = clean_edges_[i];

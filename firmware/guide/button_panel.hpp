@@ -36,6 +36,9 @@ class ButtonPanel {
   bool talk_held() const { return talk_held_; }
 
  private:
+  // The debounced changes confirmed by by_ns, into `in` and the kept levels.
+  void take_confirmed(std::int64_t by_ns, StateInputs& in);
+
   LineRoles roles_;
   std::unique_ptr<input::Debouncer> debouncer_;
   std::array<hal::LineEvent, 64> raw_edges_{};
