@@ -6,7 +6,9 @@
 // allocated during boot; the tick allocates nothing (counted, see loop/alloc_counter.hpp).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -27,6 +29,10 @@ struct ApplianceOptions {
   std::optional<double> duration_s;  // default: the scenario's, or forever without one
   bool fast = false;                 // simulated clock, ticks back to back
   ApplianceUpdateOptions update;     // A/B content slots and the update agent (off by default)
+  // Told the visit's t = 0 (start_ns on the board's clock: the loop's first period, after the
+  // first frame and the preparation; the scenario's origin) once, as the loop begins: a test that
+  // scripts a device beside the appliance (an emulated sensor) starts its scene there.
+  std::function<void(std::int64_t start_ns)> on_loop_start;
 };
 
 // Set from a signal handler (SIGTERM, SIGINT): the loop ends after the current tick.

@@ -321,9 +321,16 @@ Result<RunReport> Appliance::run() {
   DepthSensorWatch depth_watch;
   const std::int64_t ping_every_ns = board.notifier->watchdog_interval_us() * 500;  // half the interval
   std::int64_t last_ping_ns = 0;
+  // The visit's t = 0 (StateInputs::now_s, the script of a scripted board, bundles, --duration)
+  // is the loop's first period, when the guide is ready for visitors: on a real clock the first
+  // frame and the preparation after it take seconds (a loaded machine: more), and a script
+  // counted from before them ran that far ahead of the loop (its presses all came at once while
+  // the guide was still greeting). --fast: the same instant.
+  p.start_ns = board.clock->now_ns();
+  const std::int64_t loop_start_ns = p.start_ns;
+  board.checks->script_starts(loop_start_ns);
+  if (p.options.on_loop_start) p.options.on_loop_start(loop_start_ns);
   p.loop->start();
-  // --duration counts the loop's time, not the boot's.
-  const std::int64_t loop_start_ns = board.clock->now_ns();
   while (!g_stop.load(std::memory_order_relaxed)) {
     const std::int64_t now = p.loop->wait_next();
     if (p.duration_ns > 0 && now - loop_start_ns >= p.duration_ns) break;
@@ -343,12 +350,12 @@ Result<RunReport> Appliance::run() {
     if (p.updates) {
       runner.upload_new_poster();
       runner.prepare_incoming(now);
-      const double now_s = static_cast<double>(now - start_ns) * 1e-9;
+      const double now_s = static_cast<double>(now - loop_start_ns) * 1e-9;
       while (const std::filesystem::path* bundle = board.checks->bundle_due(now_s)) p.updates->deliver(*bundle);
     }
     ++ticks;
   }
-  depth_watch.finish(*board.depth, static_cast<double>(board.clock->now_ns() - start_ns) * 1e-9,
+  depth_watch.finish(*board.depth, static_cast<double>(board.clock->now_ns() - loop_start_ns) * 1e-9,
                      p.report.depth_outages);
   board.notifier->stopping();
   p.visitor->stop();

@@ -3,6 +3,7 @@
 // scripted visitor really stands and records the speaker into a WAV beside the frames.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 
 #include "core/result.hpp"
@@ -14,6 +15,9 @@ namespace kiosk::firmware {
 class BoardChecks {
  public:
   virtual ~BoardChecks() = default;
+  // The loop's t = 0 on the board's clock (its first period, the guide ready), once: a
+  // scripted board plays its script from there (the sim: every backend's scenario time).
+  virtual void script_starts(std::int64_t /*start_ns*/) {}
   // Each tick's tracked visitor at now_s (seconds since the loop began).
   virtual void tracked(double /*now_s*/, const VisitorSnapshot& /*visitor*/) {}
   // The tracked position against the truth, where the board knows it.
