@@ -52,7 +52,12 @@ class TickRunner {
   bool listening_ = false;             // the recogniser is told to listen this tick
   std::int64_t attract_since_ns_ = 0;  // clock time of the current attract state's first tick
   int health_ticks_left_ = 0;          // > 0: frames on swapped content still to check
+  std::uint64_t skipped_seen_ = 0;     // the loop's skipped periods the motion has caught up on
 };
+
+// An overrun's skipped periods are played by the motion in the next tick, up to this many (a
+// stall of seconds is not replayed: each costs a pose stage).
+constexpr std::uint64_t kMaxCatchUpPeriods = 8;
 
 // Frames a swapped content must render (finite pose, render and present succeed) to pass.
 constexpr int kHealthTicks = 15;
@@ -188,7 +193,9 @@ Status TickRunner::tick(std::int64_t now_ns) {
   t.end(Stage::kState);
   guide.plan(tick_, visitor_);
   t.end(Stage::kPlanner);
-  guide.pose(visitor_);
+  const std::uint64_t skipped = p_.loop->skipped_periods();
+  guide.pose(visitor_, std::min(skipped - skipped_seen_, kMaxCatchUpPeriods));
+  skipped_seen_ = skipped;
   t.end(Stage::kPose);
   guide.speak(board_.speaker.get(), now_ns);
   t.end(Stage::kVoice);

@@ -82,7 +82,12 @@ void Guide::plan(std::uint64_t tick, const VisitorSnapshot& visitor) {
   player_->plan_ahead();
 }
 
-void Guide::pose(const VisitorSnapshot& visitor) {
+void Guide::pose(const VisitorSnapshot& visitor, std::uint64_t skipped_periods) {
+  for (std::uint64_t i = 0; i < skipped_periods; ++i) {
+    player_->plan_ahead();
+    player_->tick(visitor_or_default(visitor));
+    note_trace_progress();
+  }
   player_->tick(visitor_or_default(visitor));
   note_trace_progress();
 }

@@ -43,8 +43,10 @@ class Guide {
   void decide(std::uint64_t tick, StateInputs& in, hal::AudioSink* speaker, std::int64_t now_ns);
   // Planner: a route chosen this tick plans its first leg; then one leg ahead.
   void plan(std::uint64_t tick, const VisitorSnapshot& visitor);
-  // Pose: the player's tick (decode, blend, IK, gaze toward the visitor).
-  void pose(const VisitorSnapshot& visitor);
+  // Pose: the player's tick (decode, blend, IK, gaze toward the visitor); first one more for
+  // each period the loop skipped since the last tick (an overrun), so that the motion keeps to
+  // the clock as the voice does, instead of slowing down with the frame rate.
+  void pose(const VisitorSnapshot& visitor, std::uint64_t skipped_periods = 0);
   // Voice: the sentence of a leg the guide has just started on goes to the speaker.
   void speak(hal::AudioSink* speaker, std::int64_t now_ns);
   // What the projector shows this tick. `pose` is storage the frame points into.
