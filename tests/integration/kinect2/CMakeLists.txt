@@ -30,7 +30,7 @@ add_test(NAME kinect2_probe_replay_test
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/probe_replay_test.sh $<TARGET_FILE:kinect2-probe>)
 set_tests_properties(kinect2_probe_replay_test PROPERTIES LABELS integration)
 
-# The appliance's main visit with its depth from the emulated Kinect (real time, ~40 s).
+# The appliance's main visit with its depth from the emulated Kinect (real time, ~45 s at load ~12).
 kiosk_add_test(kinect2_appliance_test
   SOURCES kinect2_appliance_test.cpp kinect2_preload.cpp $<TARGET_OBJECTS:kiosk_alloc_counter>
   LIBS kiosk_firmware kiosk_hal_kinect2 kiosk_kinect2_emulator kiosk_hal_sim

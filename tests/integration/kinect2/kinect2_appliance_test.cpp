@@ -6,7 +6,11 @@
 // with the sim sensor: greet, select, explain, farewell, attract; the visit completes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <fstream>
+#include <limits>
+#include <memory>
 #include <sstream>
 
 #include "emulator_fixture.hpp"
@@ -36,19 +40,11 @@ std::string kinect2_board(const std::filesystem::path& dir) {
   return path.string();
 }
 
-// Disabled: the visit goes greet -> select -> farewell (the visitor is lost in select before
-// the scripted press). The frame rate was thought to be the cause and is fixed (decoding ~5 ms
-// on the driver's own thread, 8 ms transfers, the moving scene rendered + encoded on the
-// emulator's thread: scene_thread), yet run again on 2026-12-21 (load ~6) it still fails the
-// same way with frames flowing (> 300 tracked, no sensor error): the cause lies elsewhere (next:
-// compare the tracker's visitor on this depth with the sim sensor's, e.g. a kinect2-probe
-// replay of a recording). Run it with --gtest_also_run_disabled_tests. Run at 18:40 (load ~3,
-// a CI build beside it): greet at tick 2 (the emulator's scene clock starts before boot, so the
-// visitor is already there), select at tick 59, farewell at tick 426 — the scripted presses at
-// 8.0–10.2 s never moved the list: the presses, not the depth, are lost in this real-time run
-// (next: the report's overruns/skipped periods and whether the sim lines' edges survive skipped
-// ticks; the scene clock should start with the appliance's start_ns).
-TEST(Kinect2Appliance, DISABLED_MainVisitWithDepthFromTheEmulatedKinect) {
+// The scenario's t = 0 is the appliance's loop start (its start_ns, on CLOCK_MONOTONIC): the
+// sim board's lines play the presses from there, and the emulator's scene follows the same
+// origin (an empty room until the loop starts), so the visitor walks up as scripted while the
+// depth frames stream in real time.
+TEST(Kinect2Appliance, MainVisitWithDepthFromTheEmulatedKinect) {
   const auto dir = std::filesystem::path(KIOSK_BUILD_DIR) / "test-out" / "kinect2-appliance";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -62,16 +58,20 @@ TEST(Kinect2Appliance, DISABLED_MainVisitWithDepthFromTheEmulatedKinect) {
                                               tracking::sensor_pose_from_mount({0.6f, 2.2f, 0.05f}, 35.0f, 0.0f));
   ASSERT_TRUE(sim) << sim.error().message;
   std::shared_ptr<hal::sim::SimDepthSource> camera = std::move(*sim);
-  const auto t0 = std::chrono::steady_clock::now();
-  emulator::EmulatedKinect kinect(o, [camera, t0](std::uint32_t sequence, double, std::vector<std::uint16_t>& depth) {
-    // The scenario's clock is the appliance's: seconds since boot began.
-    const double t_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    camera->render(t_s, sequence, depth);
-  });
+  // The loop's start_ns, once the appliance tells it (until then: before the script, no one there).
+  constexpr std::int64_t kNotStarted = std::numeric_limits<std::int64_t>::min();
+  auto loop_start_ns = std::make_shared<std::atomic<std::int64_t>>(kNotStarted);
+  emulator::EmulatedKinect kinect(
+      o, [camera, loop_start_ns](std::uint32_t sequence, double, std::vector<std::uint16_t>& depth) {
+        const std::int64_t origin = loop_start_ns->load();
+        const double t_s = origin == kNotStarted ? -1.0 : static_cast<double>(test::mono_ns() - origin) * 1e-9;
+        camera->render(t_s, sequence, depth);
+      });
   firmware::ApplianceOptions options;
   options.board = kinect2_board(dir);
   options.content = std::string(KIOSK_BUILD_DIR) + "/data";
   options.scenario = kScenario;
+  options.on_loop_start = [loop_start_ns](std::int64_t start_ns) { loop_start_ns->store(start_ns); };
   auto appliance = firmware::Appliance::boot(options, test::mono_ns());
   ASSERT_TRUE(appliance) << appliance.error().message;
   auto report = (*appliance)->run();
@@ -84,7 +84,25 @@ TEST(Kinect2Appliance, DISABLED_MainVisitWithDepthFromTheEmulatedKinect) {
   EXPECT_EQ(states, (std::vector<std::string>{"greet", "select", "explain", "farewell", "attract"}));
   ASSERT_EQ(report->visits.size(), 1u);
   EXPECT_TRUE(report->visits[0].completed);
+  const firmware::Visit& visit = report->visits[0];
+  const auto& map = (*appliance)->content().map.view();
+  ASSERT_GE(visit.destination, 0) << "a destination chosen with the buttons";
+  EXPECT_EQ(map.text(map.destinations()[static_cast<std::size_t>(visit.destination)].id), "library")
+      << "three debounced presses of down from the top of the list";
+  EXPECT_EQ(visit.legs_explained, visit.legs_total);
   EXPECT_GT(report->tracking_frames, 300u) << "depth frames tracked from the emulated sensor";
+  // The visitor where the script puts them, seen in the Kinect's frames (ticks while they have
+  // stood for half a second). The mean, not the maximum: on a loaded machine the first ticks
+  // after the visitor stops still see a frame from their last steps (latency, not an error).
+  const firmware::TrackingTruth& truth = report->tracking_truth;
+  std::printf("tracked: %d samples, mean %.1f cm, max %.1f cm; overruns %llu, skipped periods %llu\n", truth.samples,
+              truth.samples ? truth.error_sum_cm / truth.samples : 0.0, truth.error_max_cm,
+              static_cast<unsigned long long>(report->overruns),
+              static_cast<unsigned long long>(report->skipped_periods));
+  EXPECT_GE(truth.samples, 100);
+  EXPECT_LE(truth.error_sum_cm / std::max(truth.samples, 1), 8.0);
+  EXPECT_EQ(report->depth_outages.count, 0u) << report->depth_outages.last_error;
+  EXPECT_TRUE(report->depth_outages.connected);
 }
 
 }  // namespace
