@@ -6,7 +6,9 @@
 // allocated during boot; the tick allocates nothing (counted, see loop/alloc_counter.hpp).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -32,6 +34,10 @@ struct ApplianceOptions {
   ApplianceUpdateOptions update;     // A/B content slots and the update agent (off by default)
   // Where the event log goes; null: default_log_sink() (the journal under systemd, else stderr).
   std::shared_ptr<LogSink> log_sink;
+  // Told the visit's t = 0 (start_ns on the board's clock: the loop's first period, after the
+  // first frame and the preparation; the scenario's origin) once, as the loop begins: a test that
+  // scripts a device beside the appliance (an emulated sensor) starts its scene there.
+  std::function<void(std::int64_t start_ns)> on_loop_start;
 };
 
 // Set from a signal handler (SIGTERM, SIGINT): the loop ends after the current tick.

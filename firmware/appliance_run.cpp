@@ -61,7 +61,12 @@ class TickRunner {
   int health_ticks_left_ = 0;          // > 0: frames on swapped content still to check
   bool swapped_ = false;
   bool present_ = false;
+  std::uint64_t skipped_seen_ = 0;     // the loop's skipped periods the motion has caught up on
 };
+
+// An overrun's skipped periods are played by the motion in the next tick, up to this many (a
+// stall of seconds is not replayed: each costs a pose stage).
+constexpr std::uint64_t kMaxCatchUpPeriods = 8;
 
 // Frames a swapped content must render (finite pose, render and present succeed) to pass.
 constexpr int kHealthTicks = 15;
@@ -206,7 +211,9 @@ Status TickRunner::tick(std::int64_t now_ns) {
   t.end(Stage::kState);
   guide.plan(tick_, visitor_);
   t.end(Stage::kPlanner);
-  guide.pose(visitor_);
+  const std::uint64_t skipped = p_.loop->skipped_periods();
+  guide.pose(visitor_, std::min(skipped - skipped_seen_, kMaxCatchUpPeriods));
+  skipped_seen_ = skipped;
   t.end(Stage::kPose);
   guide.speak(board_.speaker.get(), now_ns);
   t.end(Stage::kVoice);
@@ -431,9 +438,16 @@ Result<RunReport> Appliance::run() {
   ServiceWatch service_watch;
   const std::int64_t ping_every_ns = board.notifier->watchdog_interval_us() * 500;  // half the interval
   std::int64_t last_ping_ns = 0;
+  // The visit's t = 0 (StateInputs::now_s, the script of a scripted board, bundles, --duration)
+  // is the loop's first period, when the guide is ready for visitors: on a real clock the first
+  // frame and the preparation after it take seconds (a loaded machine: more), and a script
+  // counted from before them ran that far ahead of the loop (its presses all came at once while
+  // the guide was still greeting). --fast: the same instant.
+  p.start_ns = board.clock->now_ns();
+  const std::int64_t loop_start_ns = p.start_ns;
+  board.checks->script_starts(loop_start_ns);
+  if (p.options.on_loop_start) p.options.on_loop_start(loop_start_ns);
   p.loop->start();
-  // --duration counts the loop's time, not the boot's.
-  const std::int64_t loop_start_ns = board.clock->now_ns();
   while (!g_stop.load(std::memory_order_relaxed)) {
     const std::int64_t now = p.loop->wait_next();
     if (p.duration_ns > 0 && now - loop_start_ns >= p.duration_ns) break;
@@ -454,12 +468,12 @@ Result<RunReport> Appliance::run() {
     if (p.updates) {
       runner.upload_new_poster();
       runner.prepare_incoming(now);
-      const double now_s = static_cast<double>(now - start_ns) * 1e-9;
+      const double now_s = static_cast<double>(now - loop_start_ns) * 1e-9;
       while (const std::filesystem::path* bundle = board.checks->bundle_due(now_s)) p.updates->deliver(*bundle);
     }
     ++ticks;
   }
-  depth_watch.finish(*board.depth, static_cast<double>(board.clock->now_ns() - start_ns) * 1e-9,
+  depth_watch.finish(*board.depth, static_cast<double>(board.clock->now_ns() - loop_start_ns) * 1e-9,
                      p.report.depth_outages);
   service_watch.finish(p, ticks);
   log_end(p, ticks);
