@@ -6,7 +6,7 @@ if(NOT KIOSK_FUZZ)
     OUTPUT ${map_out}/map.blob ${map_out}/poster.png ${map_out}/map-report.json
     COMMAND ${CMAKE_COMMAND} -E make_directory ${map_out}
     COMMAND mapc ${CMAKE_CURRENT_SOURCE_DIR}/campus/map.toml -o ${map_out}/map.blob
-            --poster ${map_out}/poster.png --dpi 100 --report ${map_out}/map-report.json
+            --poster ${map_out}/poster.png --dpi 100 --json ${map_out}/map-report.json
     DEPENDS mapc ${CMAKE_CURRENT_SOURCE_DIR}/campus/map.toml
     COMMENT "mapc: default campus map -> data/map.blob, data/poster.png"
     VERBATIM)

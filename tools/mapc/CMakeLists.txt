@@ -15,4 +15,4 @@ target_link_libraries(kiosk_mapsrc
   PRIVATE kiosk_config nlohmann_json::nlohmann_json PkgConfig::CAIRO
           EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB Threads::Threads kiosk_options)
 
-kiosk_add_program(mapc SOURCES main.cpp LIBS kiosk_mapsrc)
+kiosk_add_program(mapc SOURCES main.cpp LIBS kiosk_mapsrc kiosk_cli)

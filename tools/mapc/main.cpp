@@ -2,11 +2,15 @@
 // optionally the wall poster (PNG/PDF) and a JSON report. See README.md.
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
+#include "cli/cli.hpp"
+#include "cli/output.hpp"
 #include "core/file_io.hpp"
 #include "core/number_text.hpp"
 #include "mapc/compile.hpp"
@@ -19,118 +23,101 @@ namespace {
 using namespace kiosk;
 using namespace kiosk::mapsrc;
 
-constexpr const char* kUsage =
-    "usage: mapc SOURCE -o map.blob [--poster poster.png|poster.pdf] [--dpi N] [--report r.json]\n"
-    "            [--drop-unreachable] [--max-off-network M] [--content-version N]\n"
-    "  OpenStreetMap input only: [--board WxH] [--lower-edge M] [--rotation DEG] [--margin M]\n"
-    "            [--steps-weight W] [--road-weight W] [--here LAT,LON]\n"
-    "SOURCE: map.toml (schema: data/maps/README.md) or .osm / .osm.bz2 / .osm.gz / .pbf\n";
-
 struct Args {
-  std::string source, out, poster, report;
+  std::string source, out, poster;
+  std::optional<std::string> report;  // --json [FILE]: "" is stdout
   double dpi = 150.0;
   CompileOptions compile;
   OsmOptions osm;
 };
 
-// Strict numbers (runtime/core/number_text.hpp): "1e3x", "abc" and "-1" where a count is
-// meant are refused instead of read partly or wrapped.
-bool parse_number(std::string_view flag, const char* text, double& out, std::string& why) {
-  auto v = parse_real(flag, text, std::numeric_limits<double>::lowest());
-  if (!v) return why = v.error().message, false;
-  out = *v;
-  return true;
-}
-
-bool parse_pair(std::string_view flag, const char* text, char sep, double& a, double& b, std::string& why) {
-  const std::string t(text);
+// "WxH" or "LAT,LON": two strict numbers around `sep` (runtime/core/number_text.hpp).
+Status parse_pair(const std::string& flag, const std::string& t, char sep, double& a, double& b) {
   const auto at = t.find(sep);
-  if (at == std::string::npos) return why = std::string(flag) + ": '" + t + "' has no '" + sep + "'", false;
-  return parse_number(flag, t.substr(0, at).c_str(), a, why) && parse_number(flag, t.substr(at + 1).c_str(), b, why);
+  if (at == std::string::npos) return make_error(flag + ": '" + t + "' has no '" + sep + "'");
+  const double lowest = std::numeric_limits<double>::lowest();
+  if (Status s = parse_into(flag, t.substr(0, at), a, lowest); !s) return s;
+  return parse_into(flag, t.substr(at + 1), b, lowest);
 }
 
-bool parse_version(const char* text, std::uint64_t& out, std::string& why) {
-  auto v = parse_unsigned("--content-version", text);
-  if (!v) return why = v.error().message, false;
-  out = *v;
-  return true;
+// A number above 0 ("0" and "-1" refused).
+cli::Take positive(const std::string& flag, double& out) {
+  return [flag, &out](const std::string& v) -> Status {
+    if (Status s = parse_into(flag, v, out, 0.0); !s) return s;
+    return out > 0 ? Status{} : make_error(flag + ": '" + v + "' must be above 0");
+  };
 }
 
-Result<Args> parse_args(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    const char* v = nullptr;
-    double x = 0, y = 0;
-    bool ok = true;
-    std::string why;
-    if (arg == "-o" || arg == "--output") ok = (v = value()) && (a.out = v, true);
-    else if (arg == "--poster") ok = (v = value()) && (a.poster = v, true);
-    else if (arg == "--report") ok = (v = value()) && (a.report = v, true);
-    else if (arg == "--dpi") ok = (v = value()) && parse_number(arg, v, a.dpi, why);
-    else if (arg == "--drop-unreachable") a.compile.drop_unreachable = true;
-    else if (arg == "--max-off-network")
-      ok = (v = value()) && parse_number(arg, v, a.compile.max_off_network_m, why) && a.compile.max_off_network_m >= 0;
-    else if (arg == "--content-version") ok = (v = value()) && parse_version(v, a.compile.content_version, why);
-    else if (arg == "--board")
-      ok = (v = value()) && parse_pair(arg, v, 'x', a.osm.board.width_m, a.osm.board.height_m, why);
-    else if (arg == "--lower-edge") ok = (v = value()) && parse_number(arg, v, a.osm.board.lower_edge_m, why);
-    else if (arg == "--rotation") ok = (v = value()) && parse_number(arg, v, a.osm.placement.rotation_deg, why);
-    else if (arg == "--margin") ok = (v = value()) && parse_number(arg, v, a.osm.placement.margin_m, why);
-    else if (arg == "--steps-weight")
-      ok = (v = value()) && parse_number(arg, v, a.osm.steps_weight, why) && a.osm.steps_weight > 0;
-    else if (arg == "--road-weight")
-      ok = (v = value()) && parse_number(arg, v, a.osm.road_weight, why) && a.osm.road_weight > 0;
-    else if (arg == "--here")
-      ok = (v = value()) && parse_pair(arg, v, ',', x, y, why) && (a.osm.here = OsmOptions::LatLon{x, y}, true);
-    else if (arg == "-h" || arg == "--help") return make_error("");
-    else if (!arg.empty() && arg[0] == '-') return make_error("mapc: unknown option " + std::string(arg));
-    else if (a.source.empty()) a.source = arg;
-    else return make_error("mapc: more than one SOURCE");
-    if (!ok) return make_error("mapc: " + (why.empty() ? std::string(arg) + ": missing value" : why));
-  }
-  if (a.source.empty() || a.out.empty()) return make_error("mapc: need SOURCE and -o map.blob");
-  return a;
+void declare(cli::Parser& cli, Args& a) {
+  const double lowest = std::numeric_limits<double>::lowest();
+  cli.positional("SOURCE", a.source, "map.toml (schema: data/maps/README.md) or .osm / .osm.bz2 / .osm.gz / .pbf");
+  cli.option("-o,--out", a.out, "map.blob", "the map blob to write").required();
+  cli.alias("--output", "--out");
+  cli.option("--poster", a.poster, "FILE", "also the wall poster, .png or .pdf");
+  cli.option("--dpi", a.dpi, "N", "the poster's resolution (default 150)", 1.0, 2400.0);
+  cli.optional_value("--json", a.report, "FILE", "the compile report as JSON, to FILE or stdout");
+  cli.alias("--report", "--json");
+  cli.flag("--drop-unreachable", a.compile.drop_unreachable,
+           "drop destinations the kept network cannot reach (else they are refused)");
+  cli.option("--max-off-network", a.compile.max_off_network_m, "M",
+             "how far (ground m) a destination may lie from a walkable way", 0.0);
+  cli.option("--content-version", a.compile.content_version, "N", "the blob's content version (anti-downgrade)",
+             std::uint64_t{0});
+  cli.option("--board", "WxH", "OSM: the board's size in metres", [&a](const std::string& v) {
+    return parse_pair("--board", v, 'x', a.osm.board.width_m, a.osm.board.height_m);
+  });
+  cli.option("--lower-edge", a.osm.board.lower_edge_m, "M", "OSM: the board's lower edge above the floor", lowest);
+  cli.option("--rotation", a.osm.placement.rotation_deg, "DEG", "OSM: the map's rotation on the board", lowest);
+  cli.option("--margin", a.osm.placement.margin_m, "M", "OSM: the margin around the map on the board", lowest);
+  cli.option("--steps-weight", "W", "OSM: cost factor of steps", positive("--steps-weight", a.osm.steps_weight));
+  cli.option("--road-weight", "W", "OSM: cost factor of roads", positive("--road-weight", a.osm.road_weight));
+  cli.option("--here", "LAT,LON", "OSM: where the kiosk stands", [&a](const std::string& v) -> Status {
+    double lat = 0, lon = 0;
+    if (Status s = parse_pair("--here", v, ',', lat, lon); !s) return s;
+    a.osm.here = OsmOptions::LatLon{lat, lon};
+    return {};
+  });
 }
 
 // Every output is checked before the work and all are replaced together after it: a bad
 // --poster or --report path fails the run before anything, and no failure leaves a new blob
 // beside an old poster.
-int run(const Args& a) {
-  for (const std::string* path : {&a.out, &a.report, &a.poster})
-    if (auto s = path->empty() ? Status{} : check_output_path(*path); !s)
-      return std::fprintf(stderr, "mapc: %s\n", s.error().message.c_str()), 1;
+int run(const Args& a, const cli::Parser& cli) {
+  const bool report_to_file = a.report && !cli::is_stdout(*a.report);
+  for (const std::string* path : {&a.out, &a.poster})
+    if (auto s = path->empty() ? Status{} : check_output_path(*path); !s) return cli.fail(s.error().message);
+  if (a.report)
+    if (auto s = cli::check_output(*a.report); !s) return cli.fail(s.error().message);
   auto source = load_source(a.source, a.osm);
-  if (!source) return std::fprintf(stderr, "mapc: %s\n", source.error().message.c_str()), 1;
+  if (!source) return cli.fail(source.error().message);
   auto compiled = compile_map(*source, a.compile);
-  if (!compiled) return std::fprintf(stderr, "mapc: %s\n", compiled.error().message.c_str()), 1;
+  if (!compiled) return cli.fail(compiled.error().message);
   StagedOutputs outputs;
   Status staged = outputs.stage(a.out, compiled->blob);
-  if (staged && !a.report.empty()) staged = outputs.stage(a.report, report_json(compiled->report));
+  if (staged && report_to_file) staged = outputs.stage(*a.report, report_json(compiled->report));
   if (staged && !a.poster.empty()) {
     auto poster = render_poster(*source, *compiled, {a.poster, a.dpi});
     staged = poster ? outputs.stage(a.poster, std::span<const std::byte>(*poster)) : Status{poster.error()};
   }
   if (staged) staged = outputs.commit();
-  if (!staged) return std::fprintf(stderr, "mapc: %s\n", staged.error().message.c_str()), 1;
+  if (!staged) return cli.fail(staged.error().message);
   const auto& r = compiled->report;
-  std::printf(
-      "mapc: %s: %zu nodes, %zu edges, %zu destinations (%zu unreachable dropped), "
-      "1 board m = %.1f m -> %s (%zu bytes)\n",
-      a.source.c_str(), r.nodes, r.edges, r.destinations.size() - r.unreachable.size(), r.unreachable.size(),
-      r.ground_m_per_board_m, a.out.c_str(), compiled->blob.size());
+  if (a.report && !report_to_file)  // the report on stdout: the summary goes to stderr
+    if (Status s = cli::write_output(*a.report, report_json(compiled->report)); !s) return cli.fail(s.error().message);
+  std::fprintf(a.report && !report_to_file ? stderr : stdout,
+               "mapc: %s: %zu nodes, %zu edges, %zu destinations (%zu unreachable dropped), "
+               "1 board m = %.1f m -> %s (%zu bytes)\n",
+               a.source.c_str(), r.nodes, r.edges, r.destinations.size() - r.unreachable.size(), r.unreachable.size(),
+               r.ground_m_per_board_m, a.out.c_str(), compiled->blob.size());
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  auto args = parse_args(argc, argv);
-  if (!args) {
-    if (!args.error().message.empty()) std::fprintf(stderr, "%s\n", args.error().message.c_str());
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
-  return run(*args);
+  Args args;
+  cli::Parser cli("mapc", "the map compiler: SOURCE (map.toml or OpenStreetMap) -> map.blob, poster, report");
+  declare(cli, args);
+  if (auto exit = cli.parse(argc, argv)) return *exit;
+  return run(args, cli);
 }

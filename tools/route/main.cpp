@@ -1,12 +1,17 @@
 // route: finds a route on a map blob and prints its legs (text, or --json).
-//   route MAP.blob FROM TO [--json]      FROM may be "here"; FROM/TO: id, name (en/ja), alias
+//   route --map MAP.blob [--from A] --to B [--json [FILE]]   FROM: "here" (default); A, B: id,
+//                                                            name (en/ja), alias
+// The older form `route MAP.blob FROM TO` still works.
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli.hpp"
+#include "cli/output.hpp"
 #include "map/destination_lookup.hpp"
 #include "map/legs.hpp"
 #include "map/map_view.hpp"
@@ -16,7 +21,11 @@ namespace {
 
 using namespace kiosk::map;
 
-constexpr const char* kUsage = "usage: route MAP.blob FROM TO [--json]   (FROM may be \"here\")\n";
+struct Args {
+  std::string map, from = "here", to;
+  std::optional<std::string> json;
+  std::vector<std::string> old_form;  // MAP.blob FROM TO
+};
 
 nlohmann::ordered_json point(const WorldPoint& p) { return {p.x_m, p.y_m, p.z_m}; }
 
@@ -25,8 +34,8 @@ std::string name_of(const MapView& map, std::uint32_t dest) {
   return std::string(map.text(map.destinations()[dest].name_en));
 }
 
-void print_json(const MapView& map, const Route& route, const std::vector<Leg>& legs, std::uint32_t from,
-                std::uint32_t to) {
+std::string route_json(const MapView& map, const Route& route, const std::vector<Leg>& legs, std::uint32_t from,
+                       std::uint32_t to) {
   nlohmann::ordered_json j;
   j["from"] = from == kNone ? "here" : std::string(map.text(map.destinations()[from].id));
   j["to"] = std::string(map.text(map.destinations()[to].id));
@@ -46,7 +55,7 @@ void print_json(const MapView& map, const Route& route, const std::vector<Leg>& 
     leg["text_ja"] = l.text_ja;
     j["legs"].push_back(std::move(leg));
   }
-  std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 void print_text(const MapView& map, const Route& route, const std::vector<Leg>& legs, std::uint32_t from,
@@ -66,29 +75,39 @@ void print_text(const MapView& map, const Route& route, const std::vector<Leg>& 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> pos;
-  bool json = false;
-  for (int i = 1; i < argc; ++i) {
-    if (std::string_view(argv[i]) == "--json") json = true;
-    else pos.emplace_back(argv[i]);
+  Args a;
+  kiosk::cli::Parser cli("route", "finds a route on a map blob and prints its legs");
+  cli.option("--map", a.map, "MAP.blob", "the map");
+  cli.option("--from", a.from, "A", "where the route starts: \"here\" (default), a destination id, name or alias");
+  cli.option("--to", a.to, "B", "the destination: id, English or Japanese name, or alias");
+  cli.optional_value("--json", a.json, "FILE", "the route as JSON, to FILE or stdout, instead of the text");
+  cli.positionals("MAP.blob FROM TO", a.old_form, "the older form of --map, --from and --to");
+  if (auto exit = cli.parse(argc, argv)) return *exit;
+  if (!a.old_form.empty()) {
+    if (a.old_form.size() != 3 || cli.given("--map") || cli.given("--from") || cli.given("--to"))
+      return cli.usage_error("give --map, --from and --to (or the older MAP.blob FROM TO)");
+    a.map = a.old_form[0], a.from = a.old_form[1], a.to = a.old_form[2];
   }
-  if (pos.size() != 3) return std::fputs(kUsage, stderr), 2;
-  auto file = MapFile::open(pos[0]);
-  if (!file) return std::fprintf(stderr, "route: %s\n", file.error().message.c_str()), 1;
+  if (a.map.empty() || a.to.empty()) return cli.usage_error("--map and --to are required");
+  if (a.json)
+    if (auto s = kiosk::cli::check_output(*a.json); !s) return cli.fail(s.error().message);
+  auto file = MapFile::open(a.map);
+  if (!file) return cli.fail(file.error().message);
   const MapView& map = file->view();
 
   std::uint32_t from = kNone;
-  if (pos[1] != "here") {
-    auto f = find_destination(map, pos[1]);
-    if (!f) return std::fprintf(stderr, "route: %s: no destination '%s'\n", pos[0].c_str(), pos[1].c_str()), 1;
+  if (a.from != "here") {
+    auto f = find_destination(map, a.from);
+    if (!f) return cli.fail(a.map + ": no destination '" + a.from + "'");
     from = *f;
   }
-  auto to = find_destination(map, pos[2]);
-  if (!to) return std::fprintf(stderr, "route: %s: no destination '%s'\n", pos[0].c_str(), pos[2].c_str()), 1;
+  auto to = find_destination(map, a.to);
+  if (!to) return cli.fail(a.map + ": no destination '" + a.to + "'");
 
   kiosk::planner::RouteExplanation route;
-  if (auto s = kiosk::planner::explain_route(map, from, *to, route); !s)
-    return std::fprintf(stderr, "route: %s\n", s.error().message.c_str()), 1;
-  json ? print_json(map, route.path, route.legs, from, *to) : print_text(map, route.path, route.legs, from, *to);
+  if (auto s = kiosk::planner::explain_route(map, from, *to, route); !s) return cli.fail(s.error().message);
+  if (!a.json) return print_text(map, route.path, route.legs, from, *to), 0;
+  if (auto s = kiosk::cli::write_output(*a.json, route_json(map, route.path, route.legs, from, *to)); !s)
+    return cli.fail(s.error().message);
   return 0;
 }
