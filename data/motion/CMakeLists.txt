@@ -19,7 +19,7 @@ set(KIOSK_MOTION_BLOB ${CMAKE_BINARY_DIR}/data/motion.blob CACHE INTERNAL "defau
 set(KIOSK_MOTION_REPORT ${CMAKE_BINARY_DIR}/data/motion-report.json CACHE INTERNAL "default motion report")
 add_custom_command(
   OUTPUT ${KIOSK_MOTION_BLOB} ${KIOSK_MOTION_REPORT}
-  COMMAND mgc ${KIOSK_CAPTURE_DIR}/dataset.toml -o ${KIOSK_MOTION_BLOB} --report ${KIOSK_MOTION_REPORT}
+  COMMAND mgc ${KIOSK_CAPTURE_DIR}/dataset.toml -o ${KIOSK_MOTION_BLOB} --json ${KIOSK_MOTION_REPORT}
   DEPENDS mgc ${KIOSK_CAPTURE_DIR}/dataset.toml
   COMMENT "mgc: compiling the default capture set into ${KIOSK_MOTION_BLOB}"
   VERBATIM)

@@ -133,12 +133,20 @@ Result<Compiled> compile(const MotionSet& set, const CompileOptions& options) {
   if (!weights) return weights.error();
   const std::vector<Eigen::Vector3f> positions = world_joint_positions(set);
   Compiled out;
-  for (int s = 0; s < static_cast<int>(set.state_names.size()); ++s) {
+  const auto step = [&](const std::string& text) {
+    if (options.on_step) options.on_step(text);
+  };
+  const int states = static_cast<int>(set.state_names.size());
+  for (int s = 0; s < states; ++s) {
+    step("state " + set.state_names[static_cast<std::size_t>(s)] + " (" + std::to_string(s + 1) + "/" +
+         std::to_string(states) + ")");
     auto state = compile_state(set, positions, *weights, s, options);
     if (!state) return state.error();
     out.states.push_back(std::move(*state));
   }
+  step("quantising");
   out.packed = quantise(set, options.quantise);
+  step("writing the blob");
   LayoutInputs in{set, positions, facing_yaw(set, positions), out.states, out.packed, options};
   auto blob = lay_out_blob(in);
   if (!blob) return blob.error();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -24,6 +25,9 @@ struct CompileOptions {
   std::map<std::string, double> joint_weights;  // joint name -> weight (others 1; 0 excludes)
   std::uint64_t content_version = 1;
   std::string metadata_note;  // e.g. the dataset file, kept in META
+  // Told each step of the work ("state explain (2/4)", "quantising", "writing"): mgc's
+  // progress line on a terminal. May be empty.
+  std::function<void(const std::string& step)> on_step;
 };
 
 struct StateResult {

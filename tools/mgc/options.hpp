@@ -1,10 +1,10 @@
 // mgc's command line -> CompileOptions (separate from main so tests can check it).
 #pragma once
 
+#include <optional>
 #include <string>
-#include <vector>
 
-#include "core/result.hpp"
+#include "cli/cli.hpp"
 #include "mgc/compile.hpp"
 
 namespace kiosk::mgc {
@@ -12,16 +12,12 @@ namespace kiosk::mgc {
 struct CommandLine {
   std::string dataset;
   std::string output;
-  std::string report;
+  std::optional<std::string> report;  // --json [FILE]: "" (or "-") is stdout
   CompileOptions compile;
 };
 
-inline constexpr const char* kUsage =
-    "usage: mgc DATASET.toml -o motion.blob [--report report.json] [--threads N]\n"
-    "           [--window K] [--min-jump FRAMES] [--threshold-m METRES | --threshold-quantile Q]\n"
-    "           [--align-2d] [--joint-weight NAME=W]... [--max-fingertip-error-mm MM]\n"
-    "           [--content-version V]\n";
-
-Result<CommandLine> parse_command_line(const std::vector<std::string>& args);
+// Declares mgc's options on `cli` (the shared parser: strict numbers with their ranges; a wrapped,
+// negative or partly read number used to be taken: --content-version -1 became 2^64-1).
+void declare_options(cli::Parser& cli, CommandLine& c);
 
 }  // namespace kiosk::mgc

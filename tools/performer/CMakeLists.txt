@@ -11,4 +11,4 @@ target_link_libraries(kiosk_performer
   PUBLIC kiosk_dataset kiosk_capture kiosk_skeleton kiosk_core nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::CAIRO Threads::Threads kiosk_options)
 
-kiosk_add_program(performer SOURCES main.cpp LIBS kiosk_performer)
+kiosk_add_program(performer SOURCES main.cpp LIBS kiosk_performer kiosk_cli)

@@ -116,6 +116,7 @@ Result<SessionSummary> write_session_into(const SessionOptions& o) {
   std::mutex mu;
   std::string first_error;
   std::atomic<int> next{0};
+  int done = 0;
   auto worker = [&] {
     for (int i = next++; i < o.takes; i = next++) {
       const TakePlan plan = plan_take(body, board, requests[static_cast<std::size_t>(i)]);
@@ -127,6 +128,7 @@ Result<SessionSummary> write_session_into(const SessionOptions& o) {
       summary.explain_frames_planned += std::lround(requests[static_cast<std::size_t>(i)].explain_s * o.fps);
       summary.far_reaches += plan.far_reaches;
       summary.far_reaches_with_step += plan.far_reaches_with_step;
+      if (o.on_take) o.on_take(++done, o.takes);
     }
   };
   std::vector<std::thread> pool;

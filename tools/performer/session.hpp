@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct SessionOptions {
   double fps = 30;
   int explain_frames_total = 12450;  // scaled with takes / 15
   int threads = 2;
+  // Told after each take is written (from the worker threads, one at a time): performer's
+  // progress line on a terminal. May be empty.
+  std::function<void(int done, int total)> on_take;
 };
 
 struct SessionSummary {
