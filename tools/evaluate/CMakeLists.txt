@@ -1,3 +1,3 @@
 # evaluate: the paper's three variants compared in numbers on a motion blob and a map.
 kiosk_add_program(evaluate SOURCES main.cpp metrics.cpp scenarios.cpp
-  LIBS kiosk_planner kiosk_map kiosk_motion nlohmann_json::nlohmann_json)
+  LIBS kiosk_cli kiosk_planner kiosk_map kiosk_motion nlohmann_json::nlohmann_json)

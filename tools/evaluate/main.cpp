@@ -3,16 +3,22 @@
 // fingertip follows the route, how the body copes (over-extension, joint limits, the wall,
 // root travel toward far targets, transition speed, foot slide) and how long planning takes.
 //
-//   evaluate --motion M --map P [--routes N] [--visitors K] [--seed S] [--variant V|all] [--json out.json]
+//   evaluate --motion M --map P [--routes N] [--visitors K] [--seed S] [--variant V|all] [--json [FILE]]
+// Without --json a table, one line per variant; --json: the report as JSON on stdout, or in FILE
+// (and the table on stdout).
 #include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli/cli.hpp"
+#include "cli/output.hpp"
+#include "cli/progress.hpp"
 #include "core/file_io.hpp"
 #include "core/number_text.hpp"
 #include "map/map_view.hpp"
@@ -27,50 +33,22 @@ namespace {
 using namespace kiosk;
 
 struct Args {
-  std::string motion, map, json, variant = "all";
+  std::string motion, map, variant = "all";
+  std::optional<std::string> json;  // --json [FILE]: "" is stdout
   int routes = 20, visitors = 3;
   std::uint64_t seed = 1;
 };
 
-int usage(const std::string& why) {
-  std::fprintf(stderr,
-               "evaluate: %s\nusage: evaluate --motion M --map P [--routes N] [--visitors K] [--seed S] "
-               "[--variant full|no-correction|ik-only|all] [--json out.json]\n",
-               why.c_str());
-  return 2;
-}
-
-// A failure of the run itself (a file missing or refused): exit 1, not the usage's 2.
-int fail(const std::string& why) {
-  std::fprintf(stderr, "evaluate: %s\n", why.c_str());
-  return 1;
-}
-
 // Numbers are parsed strictly (runtime/core/number_text.hpp): "1e3" routes or seed "abc" used
 // to become 1 and 0; an unknown variant used to run none and exit 0.
-Status parse(int argc, char** argv, Args& a) {
-  for (int i = 1; i < argc; i += 2) {
-    std::string k = argv[i];
-    if (i + 1 >= argc) return make_error(k + " needs a value");
-    std::string v = argv[i + 1];
-    Status s;
-    if (k == "--motion") a.motion = v;
-    else if (k == "--map") a.map = v;
-    else if (k == "--json") a.json = v;
-    else if (k == "--variant") a.variant = v;
-    else if (k == "--routes") s = parse_into(k, v, a.routes, 1, 100000);
-    else if (k == "--visitors") s = parse_into(k, v, a.visitors, 1, 1000);
-    else if (k == "--seed") {
-      auto seed = parse_unsigned(k, v);
-      if (seed) a.seed = *seed;
-      else s = seed.error();
-    } else return make_error("unknown option " + k);
-    if (!s) return s;
-  }
-  if (a.motion.empty() || a.map.empty()) return make_error("--motion and --map are required");
-  if (a.variant != "all" && !planner::parse_variant(a.variant))
-    return make_error("--variant " + a.variant + ": not full, no-correction, ik-only or all");
-  return {};
+void declare(cli::Parser& cli, Args& a) {
+  cli.option("--motion", a.motion, "M", "the motion blob").required();
+  cli.option("--map", a.map, "P", "the map blob").required();
+  cli.option("--routes", a.routes, "N", "routes between random destinations (default 20)", 1, 100000);
+  cli.option("--visitors", a.visitors, "K", "visitor positions per route (default 3)", 1, 1000);
+  cli.option("--seed", a.seed, "S", "random seed (default 1)", std::uint64_t{0});
+  cli.choice("--variant", a.variant, {"full", "no-correction", "ik-only", "all"}, "which variants (default all)");
+  cli.optional_value("--json", a.json, "FILE", "the report as JSON, to FILE (and the table) or stdout");
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -125,9 +103,12 @@ void print_table(const nlohmann::json& report) {
 
 int main(int argc, char** argv) {
   Args args;
-  if (Status s = parse(argc, argv, args); !s) return usage(s.error().message);
-  if (!args.json.empty())
-    if (Status s = check_output_path(args.json); !s) return fail(s.error().message);
+  cli::Parser cli("evaluate", "the paper's comparison (Fig. 2-4) in numbers, per variant");
+  declare(cli, args);
+  if (auto exit = cli.parse(argc, argv)) return *exit;
+  const auto fail = [&cli](const std::string& why) { return cli.fail(why); };
+  if (args.json)
+    if (Status s = cli::check_output(*args.json); !s) return fail(s.error().message);
   auto db = motion::MotionDatabase::open_file(args.motion);
   if (!db) return fail(db.error().message);
   auto map = map::MapFile::open(args.map);
@@ -143,6 +124,9 @@ int main(int argc, char** argv) {
                            {"seed", args.seed},
                            {"captured_speed_p99_rad_s", captured_p99},
                            {"variants", nlohmann::json::object()}};
+  const int variant_count = args.variant == "all" ? 3 : 1;
+  cli::Progress progress("evaluate");
+  int variants_done = 0;
   for (auto variant : {planner::Variant::kFull, planner::Variant::kNoCorrection, planner::Variant::kIkOnly}) {
     std::string name(planner::variant_name(variant));
     if (args.variant != "all" && args.variant != name) continue;
@@ -152,18 +136,21 @@ int main(int argc, char** argv) {
     auto player = planner::GuidePlayer::create(*db, settings);
     if (!player) return fail(player.error().message);
     evaluate::VariantMetrics metrics(*db, (*player)->arm());
+    const long cases = static_cast<long>(routes->size() * visitors.size()), first = cases * variants_done;
+    long done = 0;
     for (const auto& c : *routes)
-      for (const auto& visitor : visitors) run_case(**player, metrics, c.route, visitor);
+      for (const auto& visitor : visitors) {
+        run_case(**player, metrics, c.route, visitor);
+        progress.update(first + ++done, cases * variant_count);
+      }
     report["variants"][name] = metrics.report(captured_p99);
+    ++variants_done;
   }
-  if (args.json.empty()) {
-    std::cout << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-    return 0;
-  }
-  if (Status s =
-          write_file_atomic(args.json, report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-      !s)
-    return fail(s.error().message);
-  print_table(report);
+  progress.finish();
+  if (args.json)
+    if (Status s = cli::write_output(*args.json, report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
+        !s)
+      return fail(s.error().message);
+  if (!args.json || !cli::is_stdout(*args.json)) print_table(report);
   return 0;
 }

@@ -5,4 +5,4 @@ kiosk_add_program(preview
           clip_stage.cpp bvh_preview.cpp
           route_content.cpp route_playback.cpp route_overlay.cpp route_preview.cpp voice_track.cpp
   LIBS kiosk_render kiosk_image_io kiosk_display_offscreen kiosk_capture kiosk_planner kiosk_map kiosk_motion
-       kiosk_voice kiosk_core)
+       kiosk_voice kiosk_cli kiosk_core)

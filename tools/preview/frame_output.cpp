@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "cli/progress.hpp"
 #include "core/file_io.hpp"
 #include "core/run_program.hpp"
 
@@ -77,12 +78,9 @@ Result<std::string> encode_mp4(const std::string& dir, double fps, const std::st
 }
 
 void progress(int done, int total) {
-  constexpr int kWidth = 40;
-  const int filled = total > 0 ? done * kWidth / total : kWidth;
-  std::fprintf(stderr, "\r[%.*s%*s] %d/%d", filled, "########################################", kWidth - filled, "",
-               done, total);
-  if (done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
+  static cli::Progress line("preview: frames");  // drawn only when stderr is a terminal
+  line.update(done, total);
+  if (done >= total) line.finish();
 }
 
 }  // namespace kiosk::preview

@@ -1,5 +1,5 @@
 // What the preview writes: numbered PNG frames, a contact sheet of evenly spaced frames, an
-// MP4 through ffmpeg when it is installed, and a progress bar on the terminal.
+// MP4 through ffmpeg when it is installed, and a progress line when stderr is a terminal.
 #pragma once
 
 #include <string>

@@ -8,18 +8,7 @@
 
 namespace kiosk::preview {
 
-const char* const kUsage =
-    "usage: preview --motion M --map P --from A --to B [--visitor X,Z]\n"
-    "               [--variant full|no-correction|ik-only|all] [--poster PNG]\n"
-    "               [--voice NAME|none] [--rate WPM]\n"
-    "               [--size WxH] [--every N] [--max-frames N] --out DIR\n"
-    "       preview --bvh FILE [--poster PNG] [--at X,Z] [--yaw DEG] [--scale S]\n"
-    "               [--size WxH] [--every N] [--max-frames N] --out DIR\n"
-    "  A, B: \"here\", a destination id, or its English or Japanese name or alias\n";
-
 namespace {
-
-Error bad(const std::string& why) { return make_error("preview: " + why + "\n" + kUsage); }
 
 // "all" gives the paper's order, left to right: Fig. 2 (IK only), 3 (no correction), 4 (full).
 std::optional<std::vector<planner::Variant>> parse_variants(const std::string& v) {
@@ -51,62 +40,64 @@ Status parse_size(const std::string& flag, const std::string& v, Options& a) {
   return parse_into(flag, v.substr(at + 1), a.height, 16, 8192);
 }
 
-// The options with a number, each parsed strictly with its range (negative rates, counts and
-// scales used to pass; "--every abc" became 1).
-Status numeric_option(const std::string& k, const std::string& v, Options& a, bool& route_option) {
-  if (k == "--visitor") {
-    Eigen::Vector2f xz;
-    if (Status s = parse_xz(k, v, xz); !s) return s;
-    a.visitor_xz = xz;
-    return {};
-  }
-  if (k == "--rate") return route_option = true, parse_into(k, v, a.rate_wpm, 40, 400);
-  if (k == "--at") return parse_xz(k, v, a.stage.at_xz);
-  if (k == "--yaw") {
-    double yaw = 0;
-    if (Status s = parse_into(k, v, yaw, -360.0, 360.0); !s) return s;
-    a.stage.yaw_deg = static_cast<float>(yaw);
-    return {};
-  }
-  if (k == "--scale") {
-    if (Status s = parse_into(k, v, a.stage.scale, 0.0, 1e6); !s) return s;
-    return a.stage.scale > 0 ? Status{} : make_error(k + ": '" + v + "' must be above 0");
-  }
-  if (k == "--size") return parse_size(k, v, a);
-  if (k == "--every") return parse_into(k, v, a.every, 1, 1000000);
-  if (k == "--max-frames") return parse_into(k, v, a.max_frames, 0);
-  return make_error("bad option " + k + " " + v);
+template <class F>
+cli::Take into(F f) {
+  return [f](const std::string& v) { return f(v); };
 }
 
 }  // namespace
 
-Result<Options> parse_options(int argc, char** argv) {
-  Options a;
-  bool route_option = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (i + 1 >= argc) return bad(k + " needs a value");
-    const std::string v = argv[++i];
-    if (k == "--bvh") a.bvh = v;
-    else if (k == "--poster") a.poster = v;
-    else if (k == "--out") a.out = v;
-    else if (k == "--motion") a.motion = v, route_option = true;
-    else if (k == "--map") a.map = v, route_option = true;
-    else if (k == "--from") a.from = v, route_option = true;
-    else if (k == "--to") a.to = v, route_option = true;
-    else if (k == "--variant") {
-      auto variants = parse_variants(v);
-      if (!variants) return bad("--variant " + v + ": not full, no-correction, ik-only or all");
-      a.variants = *variants, route_option = true;
-    } else if (k == "--voice") a.voice = v, route_option = true;
-    else if (Status s = numeric_option(k, v, a, route_option); !s) return bad(s.error().message);
-  }
-  if (a.out.empty()) return bad("--out is required");
+void declare_options(cli::Parser& cli, Options& a) {
+  cli.option("-o,--out", a.out, "DIR", "where the frames, contact.png and preview.mp4 go").required();
+  cli.option("--motion", a.motion, "M", "route mode: the motion blob");
+  cli.option("--map", a.map, "P", "route mode: the map blob");
+  cli.option("--from", a.from, "A", "route mode: where the route starts (default \"here\")");
+  cli.option("--to", a.to, "B", "route mode: the destination (id, English or Japanese name, alias)");
+  cli.option("--visitor", "X,Z", "route mode: where the visitor stands (default: board centre, 1.5 m out)",
+             into([&a](const std::string& v) {
+               Eigen::Vector2f xz;
+               if (Status s = parse_xz("--visitor", v, xz); !s) return s;
+               a.visitor_xz = xz;
+               return Status{};
+             }));
+  cli.option("--variant", "full|no-correction|ik-only|all", "route mode: which variants, side by side",
+             into([&a](const std::string& v) {
+               auto variants = parse_variants(v);
+               if (!variants) return Status{make_error("--variant " + v + ": not full, no-correction, ik-only or all")};
+               a.variants = *variants;
+               return Status{};
+             }));
+  cli.option("--voice", a.voice, "NAME|none", "route mode: espeak-ng voice of the legs (default en-us)");
+  cli.option("--rate", a.rate_wpm, "WPM", "route mode: speech rate (default 160)", 40, 400);
+  cli.option("--bvh", a.bvh, "FILE", "clip mode: play a raw BVH capture instead of a route");
+  cli.option("--at", "X,Z", "clip mode: where the clip stands",
+             into([&a](const std::string& v) { return parse_xz("--at", v, a.stage.at_xz); }));
+  cli.option("--yaw", "DEG", "clip mode: the clip's turn", into([&a](const std::string& v) {
+               double yaw = 0;
+               if (Status s = parse_into("--yaw", v, yaw, -360.0, 360.0); !s) return s;
+               a.stage.yaw_deg = static_cast<float>(yaw);
+               return Status{};
+             }));
+  cli.option("--scale", "S", "clip mode: file units to metres", into([&a](const std::string& v) {
+               if (Status s = parse_into("--scale", v, a.stage.scale, 0.0, 1e6); !s) return s;
+               return a.stage.scale > 0 ? Status{} : make_error("--scale: '" + v + "' must be above 0");
+             }));
+  cli.option("--poster", a.poster, "PNG", "the map poster behind the guide");
+  cli.option("--size", "WxH", "frame size (default 960x540)",
+             into([&a](const std::string& v) { return parse_size("--size", v, a); }));
+  cli.option("--every", a.every, "N", "render every N-th frame", 1, 1000000);
+  cli.option("--max-frames", a.max_frames, "N", "stop after N frames (0: all)", 0);
+  cli.note("A, B: \"here\", a destination id, or its English or Japanese name or alias.");
+}
+
+Status check_modes(const cli::Parser& cli, const Options& a) {
+  const bool route_option = cli.given("--motion") || cli.given("--map") || cli.given("--from") || cli.given("--to") ||
+                            cli.given("--variant") || cli.given("--voice") || cli.given("--rate");
   if (!a.bvh.empty() && route_option)
-    return bad("--bvh plays a clip: it takes no --motion/--map/--from/--to/--variant/--voice/--rate");
+    return make_error("--bvh plays a clip: it takes no --motion/--map/--from/--to/--variant/--voice/--rate");
   if (a.route_mode() && (a.motion.empty() || a.map.empty() || a.to.empty()))
-    return bad("--motion, --map and --to are required (or --bvh)");
-  return a;
+    return make_error("--motion, --map and --to are required (or --bvh)");
+  return {};
 }
 
 }  // namespace kiosk::preview

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "clip_stage.hpp"
+#include "cli/cli.hpp"
 #include "core/result.hpp"
 #include "planner/variant.hpp"
 
@@ -30,9 +31,10 @@ struct Options {
   bool route_mode() const { return bvh.empty(); }
 };
 
-extern const char* const kUsage;
+// Declares the preview's options on the shared parser (numbers strict, with their ranges).
+void declare_options(cli::Parser& cli, Options& options);
 
-// Errors name the option and say what is missing or wrong, followed by the usage.
-Result<Options> parse_options(int argc, char** argv);
+// After parsing: the two modes' options not mixed, a route's --motion, --map and --to given.
+Status check_modes(const cli::Parser& cli, const Options& options);
 
 }  // namespace kiosk::preview

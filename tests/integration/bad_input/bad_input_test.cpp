@@ -345,7 +345,7 @@ const std::vector<Case>& cases() {
       // evaluate's own.
       {"evaluate_bogus_variant",
        [](const Inputs&) { return "evaluate --motion " + motion() + " --map " + map() + " --variant bogus"; }, 2,
-       "--variant bogus: not full, no-correction, ik-only or all"},
+       "--variant: 'bogus' is not one of full|no-correction|ik-only|all"},
       {"evaluate_seed_not_a_number",
        [](const Inputs&) { return "evaluate --motion " + motion() + " --map " + map() + " --seed abc"; }, 2,
        "--seed: 'abc' is not a whole number"},
