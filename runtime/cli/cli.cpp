@@ -255,7 +255,9 @@ std::optional<int> Parser::parse_from(const std::vector<std::string>& args, std:
   for (std::size_t i = first; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (!only_positionals && (a == "--help" || a == "-h")) return std::fputs(usage().c_str(), out_), 0;
-    if (!only_positionals && a == "--version") return std::fputs(version_text(root_name()).c_str(), out_), 0;
+    // --version prints the version, unless a subcommand kept it as an old spelling of its own.
+    if (!only_positionals && a == "--version" && !find(a))
+      return std::fputs(version_text(root_name()).c_str(), out_), 0;
     Status s;
     if (!only_positionals && a == "--") {
       only_positionals = true;

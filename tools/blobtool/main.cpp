@@ -1,6 +1,6 @@
 // blobtool: what an operator or content author runs to look inside a blob.
 //
-//   blobtool info FILE [--json]   kind, versions, sections (tag, offset, size, count, hash ok)
+//   blobtool info FILE [--json [OUT]]   kind, versions, sections (tag, offset, size, count, hash ok)
 //   blobtool verify FILE          exit 0 when intact and the runtime's own reader for its kind
 //                                 (MotionDatabase, MapView) accepts it; otherwise one line naming
 //                                 the file, the section and the problem, and exit 1
@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli/cli.hpp"
+#include "cli/output.hpp"
 #include "blob/reader.hpp"
 #include "core/file_io.hpp"
 #include "map/map_view.hpp"
@@ -90,34 +92,36 @@ void check_contents(std::span<const std::byte> bytes, const std::string& path, B
   if (!opened) report.problems.push_back(opened.error().message);
 }
 
-int usage() {
-  std::fprintf(stderr, "usage: blobtool info FILE [--json]\n       blobtool verify FILE\n");
-  return 2;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) return usage();
-  std::string command = argv[1];
-  std::string path = argv[2];
-  bool json = argc > 3 && std::string(argv[3]) == "--json";
-  if (command != "info" && command != "verify") return usage();
+  std::string info_path, verify_path;
+  std::optional<std::string> json;
+  kiosk::cli::Parser cli("blobtool", "looks inside a blob (map.blob, motion.blob)");
+  kiosk::cli::Parser& info = cli.command("info", "kind, versions, sections (tag, offset, size, count, hash ok)");
+  info.positional("FILE", info_path, "the blob");
+  info.optional_value("--json", json, "OUT", "the report as JSON, to OUT or stdout");
+  kiosk::cli::Parser& verify =
+      cli.command("verify", "exit 0 when intact and the runtime's reader for its kind accepts it");
+  verify.positional("FILE", verify_path, "the blob");
+  if (auto exit = cli.parse(argc, argv)) return *exit;
+  const std::string path = cli.command() == "info" ? info_path : verify_path;
+  if (json)
+    if (Status s = kiosk::cli::check_output(*json); !s) return cli.fail(s.error().message);
 
   auto file = kiosk::MappedFile::open(path);
-  if (!file) {
-    std::fprintf(stderr, "%s\n", file.error().message.c_str());
-    return 1;
-  }
+  if (!file) return cli.fail(file.error().message);
   BlobReport report = kiosk::blob::inspect(file->bytes(), path);
   check_contents(file->bytes(), path, report);
-  if (command == "verify") {
+  if (cli.command() == "verify") {
     if (report.problems.empty()) return 0;
-    std::fprintf(stderr, "%s\n", report.problems.front().c_str());
-    return 1;
+    return cli.fail(report.problems.front());
   }
-  if (json)
-    std::cout << report_json(path, report).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-  else print_text(path, report);
+  if (json) {
+    const std::string text = report_json(path, report).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+    if (Status s = kiosk::cli::write_output(*json, text); !s) return cli.fail(s.error().message);
+  } else {
+    print_text(path, report);
+  }
   return report.problems.empty() ? 0 : 1;
 }

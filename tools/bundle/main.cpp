@@ -1,9 +1,10 @@
 // bundle: making and checking content bundles (runtime/update).
 //
-//   bundle keygen --out DIR                 DIR/bundle.pub, DIR/bundle.key (0600)
-//   bundle create --map M --motion M [--poster P] --version N [--min-firmware V] [--rollback]
-//                 --key SECRET -o FILE      refuses blobs that fail the runtime's validation
-//   bundle info FILE [--json]               header and manifest (signature not checked)
+//   bundle keygen -o|--out DIR              DIR/bundle.pub, DIR/bundle.key (0600)
+//   bundle create --map M --motion M [--poster P] --content-version N [--min-firmware V]
+//                 [--rollback] --key SECRET -o|--out FILE
+//                                           refuses blobs that fail the runtime's validation
+//   bundle info FILE [--json [OUT]]         header and manifest (signature not checked)
 //   bundle verify FILE --key PUBLIC...      exit 0 only when intact, signed by one of the keys,
 //                                           and its blobs pass the runtime's validation
 // Errors: "bundle: FILE: what is wrong" on stderr; exit 1 on failure, 2 on usage.
@@ -14,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli.hpp"
+#include "cli/output.hpp"
 #include "core/file_io.hpp"
 #include "update/bundle_reader.hpp"
 #include "update/bundle_writer.hpp"
@@ -25,96 +28,77 @@ namespace {
 using namespace kiosk;
 using namespace kiosk::update;
 
-constexpr const char* kUsage =
-    "usage: bundle keygen --out DIR\n"
-    "       bundle create --map MAP.blob --motion MOTION.blob [--poster POSTER.png] --version N\n"
-    "                     [--min-firmware V] [--rollback] --key SECRET -o FILE\n"
-    "       bundle info FILE [--json]\n"
-    "       bundle verify FILE --key PUBLIC [--key PUBLIC...]\n";
-
 struct Args {
-  std::string command, file;
-  std::map<std::string, std::vector<std::string>> values;
-  bool json = false, rollback = false;
-  std::string one(const std::string& k) const { return values.count(k) ? values.at(k).back() : std::string{}; }
+  std::string out, map, motion, poster, key, min_firmware = "0", file;
+  std::uint64_t content_version = 0;
+  std::vector<std::string> keys;
+  std::optional<std::string> json;  // --json [OUT]: "" is stdout
+  bool rollback = false;
 };
 
-int usage(const std::string& why) {
-  if (!why.empty()) std::fprintf(stderr, "bundle: %s\n", why.c_str());
-  std::fputs(kUsage, stderr);
-  return 2;
+void declare(cli::Parser& cli, Args& a) {
+  cli::Parser& keygen = cli.command("keygen", "a signing key pair: DIR/bundle.pub, DIR/bundle.key (mode 0600)");
+  keygen.option("-o,--out", a.out, "DIR", "where the keys go").required();
+  cli::Parser& create = cli.command("create", "a signed bundle of a map and a motion blob (and a poster)");
+  create.option("--map", a.map, "MAP.blob", "the map blob").required();
+  create.option("--motion", a.motion, "MOTION.blob", "the motion blob").required();
+  create.option("--poster", a.poster, "POSTER.png", "the wall poster");
+  create
+      .option("--content-version", a.content_version, "N", "the bundle's content version (anti-downgrade)",
+              std::uint64_t{1}, std::uint64_t{999999999999999999})
+      .required();
+  create.alias("--version", "--content-version");  // its old spelling; `bundle --version` is the program's
+  create.option("--min-firmware", a.min_firmware, "V", "the oldest firmware that may install it");
+  create.flag("--rollback", a.rollback, "a rollback bundle (installs over newer content)");
+  create.option("--key", a.key, "SECRET", "the secret key that signs it").required();
+  create.option("-o,--out", a.out, "FILE", "the bundle to write").required();
+  cli::Parser& info = cli.command("info", "header and manifest (the signature is not checked)");
+  info.positional("FILE", a.file, "the bundle");
+  info.optional_value("--json", a.json, "OUT", "as JSON, to OUT or stdout");
+  cli::Parser& verify =
+      cli.command("verify", "exit 0 only when intact, signed by one of the keys, and its blobs pass validation");
+  verify.positional("FILE", a.file, "the bundle");
+  verify.repeated("--key", a.keys, "PUBLIC", "a trusted public key").required();
 }
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "bundle: %s\n", message.c_str());
-  return 1;
-}
-
-bool parse(int argc, char** argv, Args& a, std::string& why) {
-  static const char* value_options[] = {"--out",     "--map",          "--motion", "--poster",
-                                        "--version", "--min-firmware", "--key",    "-o"};
-  a.command = argv[1];
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    bool known = false;
-    for (const char* o : value_options)
-      if (arg == o) {
-        if (i + 1 >= argc) return (why = arg + " needs a value"), false;
-        a.values[arg].push_back(argv[++i]);
-        known = true;
-      }
-    if (known) continue;
-    if (arg == "--json") a.json = true;
-    else if (arg == "--rollback") a.rollback = true;
-    else if (arg.rfind("-", 0) == 0 || !a.file.empty()) return (why = "unknown argument " + arg), false;
-    else a.file = arg;
-  }
-  return true;
-}
-
-int keygen(const Args& a) {
-  if (a.one("--out").empty()) return usage("keygen needs --out DIR");
+int keygen(const Args& a, const cli::Parser& cli) {
+  const auto fail = [&cli](const std::string& why) { return cli.fail(why); };
   if (!crypto_ready()) return fail("libsodium could not be initialised");
   const KeyPair keys = generate_key_pair();
-  if (Status s = write_key_pair(a.one("--out"), keys); !s) return fail(s.error().message);
-  std::printf("%s/bundle.pub (key id %s), %s/bundle.key (secret, mode 0600)\n", a.one("--out").c_str(),
-              key_id(keys.public_key).c_str(), a.one("--out").c_str());
+  if (Status s = write_key_pair(a.out, keys); !s) return fail(s.error().message);
+  std::printf("%s/bundle.pub (key id %s), %s/bundle.key (secret, mode 0600)\n", a.out.c_str(),
+              key_id(keys.public_key).c_str(), a.out.c_str());
   return 0;
 }
 
-int create(const Args& a) {
-  for (const char* k : {"--map", "--motion", "--version", "--key", "-o"})
-    if (a.one(k).empty()) return usage(std::string("create needs ") + k);
+int create(const Args& a, const cli::Parser& cli) {
+  const auto fail = [&cli](const std::string& why) { return cli.fail(why); };
   BundleSpec spec;
-  const std::string version = a.one("--version");
-  if (version.find_first_not_of("0123456789") != std::string::npos || version.size() > 18 || version == "0" ||
-      version[0] == '0')
-    return usage("--version must be a whole number >= 1");
-  spec.content_version = std::stoull(version);
-  auto fw = parse_firmware_version(a.one("--min-firmware").empty() ? "0" : a.one("--min-firmware"));
-  if (!fw) return usage("--min-firmware: " + fw.error().message);
+  spec.content_version = a.content_version;
+  auto fw = parse_firmware_version(a.min_firmware);
+  if (!fw) return cli.usage_error("--min-firmware: " + fw.error().message);
   spec.min_firmware = *fw;
   spec.rollback = a.rollback;
-  auto key = read_secret_key(a.one("--key"));
+  auto key = read_secret_key(a.key);
   if (!key) return fail(key.error().message);
   spec.key = *key;
-  spec.blobs = {{BlobKind::motion, a.one("--motion")}, {BlobKind::map, a.one("--map")}};
-  if (!a.one("--poster").empty()) spec.blobs.push_back({BlobKind::poster, a.one("--poster")});
-  auto motion = MappedFile::open(a.one("--motion"));
+  spec.blobs = {{BlobKind::motion, a.motion}, {BlobKind::map, a.map}};
+  if (!a.poster.empty()) spec.blobs.push_back({BlobKind::poster, a.poster});
+  auto motion = MappedFile::open(a.motion);
   if (!motion) return fail(motion.error().message);
-  auto map = MappedFile::open(a.one("--map"));
+  auto map = MappedFile::open(a.map);
   if (!map) return fail(map.error().message);
   if (auto facts = check_content(motion->bytes(), motion->path(), map->bytes(), map->path()); !facts)
     return fail(facts.error().message);
-  if (!a.one("--poster").empty()) {
-    auto poster = MappedFile::open(a.one("--poster"));
+  if (!a.poster.empty()) {
+    auto poster = MappedFile::open(a.poster);
     if (!poster) return fail(poster.error().message);
     if (Status s = check_poster(poster->bytes(), poster->path()); !s) return fail(s.error().message);
   }
-  auto written = write_bundle(spec, a.one("-o"));
+  auto written = write_bundle(spec, a.out);
   if (!written) return fail(written.error().message);
-  std::printf("%s: content v%llu, %zu blobs\n", a.one("-o").c_str(),
-              static_cast<unsigned long long>(spec.content_version), written->blobs.size());
+  std::printf("%s: content v%llu, %zu blobs\n", a.out.c_str(), static_cast<unsigned long long>(spec.content_version),
+              written->blobs.size());
   return 0;
 }
 
@@ -137,14 +121,17 @@ nlohmann::json manifest_json(const BundleReader& r) {
   return j;
 }
 
-int info(const Args& a) {
-  if (a.file.empty()) return usage("info needs a FILE");
+int info(const Args& a, const cli::Parser& cli) {
+  const auto fail = [&cli](const std::string& why) { return cli.fail(why); };
+  if (a.json)
+    if (Status s = cli::check_output(*a.json); !s) return fail(s.error().message);
   auto source = FileSource::open(a.file);
   if (!source) return fail(source.error().message);
   auto r = BundleReader::inspect(std::make_unique<FileSource>(std::move(*source)));
   if (!r) return fail(r.error().message);
   if (a.json) {
-    std::printf("%s\n", manifest_json(*r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    const std::string text = manifest_json(*r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+    if (Status s = cli::write_output(*a.json, text); !s) return fail(s.error().message);
     return 0;
   }
   const Manifest& m = r->manifest();
@@ -160,10 +147,9 @@ int info(const Args& a) {
   return 0;
 }
 
-int verify(const Args& a) {
-  if (a.file.empty()) return usage("verify needs a FILE");
-  if (!a.values.count("--key")) return usage("verify needs --key PUBLIC");
-  auto keys = read_public_keys(a.values.at("--key"));
+int verify(const Args& a, const cli::Parser& cli) {
+  const auto fail = [&cli](const std::string& why) { return cli.fail(why); };
+  auto keys = read_public_keys(a.keys);
   if (!keys) return fail(keys.error().message);
   auto r = BundleReader::open_file(a.file, *keys);
   if (!r) return fail(r.error().message);
@@ -190,17 +176,12 @@ int verify(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) return usage("");
-  if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
   Args a;
-  std::string why;
-  if (!parse(argc, argv, a, why)) return usage(why);
-  if (a.command == "keygen") return keygen(a);
-  if (a.command == "create") return create(a);
-  if (a.command == "info") return info(a);
-  if (a.command == "verify") return verify(a);
-  return usage("unknown command " + a.command);
+  cli::Parser cli("bundle", "making and checking content bundles (runtime/update)");
+  declare(cli, a);
+  if (auto exit = cli.parse(argc, argv)) return *exit;
+  if (cli.command() == "keygen") return keygen(a, cli);
+  if (cli.command() == "create") return create(a, cli);
+  if (cli.command() == "info") return info(a, cli);
+  return verify(a, cli);
 }

@@ -83,7 +83,7 @@ TEST_F(BlobtoolTest, VerifyNamesTheSectionOfAFlippedByte) {
   std::string path = write("flipped.blob", bad);
   auto r = run("verify " + path);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.output, path + ": section SKEL: hash mismatch\n");
+  EXPECT_EQ(r.output, "blobtool: " + path + ": section SKEL: hash mismatch\n");
 }
 
 TEST_F(BlobtoolTest, VerifyRefusesTruncationAndBadMagic) {

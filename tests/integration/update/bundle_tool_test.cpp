@@ -26,7 +26,8 @@ TEST_F(BundleTool, KeygenCreateInfoVerify) {
             fs::perms::owner_read | fs::perms::owner_write);
   EXPECT_EQ(bundle_tool("keygen --out " + d("k1"), &out), 1) << out;  // never overwrites
   const std::string create = "create --map " + content("map.blob") + " --motion " + content("motion.blob") +
-                             " --version 4 --min-firmware 1.2 --key " + d("k1/bundle.key") + " -o " + d("c.bundle");
+                             " --content-version 4 --min-firmware 1.2 --key " + d("k1/bundle.key") + " -o " +
+                             d("c.bundle");
   ASSERT_EQ(bundle_tool(create, &out), 0) << out;
   ASSERT_EQ(bundle_tool("info " + d("c.bundle") + " --json", &out), 0) << out;
   EXPECT_NE(out.find("\"content_version\": 4"), std::string::npos) << out;
@@ -50,16 +51,17 @@ TEST_F(BundleTool, CreateRefusesBlobsTheBoxWouldRefuse) {
   ASSERT_EQ(bundle_tool("keygen --out " + d("k"), &out), 0) << out;
   const std::string bad =
       damaged("map.blob", map::kTagEdges, edit_record<map::EdgeRecord>(0, [](auto& e) { e.to = 1u << 30; }));
-  EXPECT_EQ(bundle_tool("create --map '" + bad + "' --motion " + content("motion.blob") + " --version 2 --key " +
-                            d("k/bundle.key") + " -o " + d("x.bundle"),
+  EXPECT_EQ(bundle_tool("create --map '" + bad + "' --motion " + content("motion.blob") +
+                            " --content-version 2 --key " + d("k/bundle.key") + " -o " + d("x.bundle"),
                         &out),
             1);
   EXPECT_NE(out.find("EDGE"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir_ / "x.bundle"));
-  EXPECT_EQ(bundle_tool("create --map " + content("map.blob") + " --motion " + content("motion.blob") + " --poster " +
-                            content("map.blob") + " --version 2 --key " + d("k/bundle.key") + " -o " + d("x.bundle"),
-                        &out),
-            1);
+  EXPECT_EQ(
+      bundle_tool("create --map " + content("map.blob") + " --motion " + content("motion.blob") + " --poster " +
+                      content("map.blob") + " --content-version 2 --key " + d("k/bundle.key") + " -o " + d("x.bundle"),
+                  &out),
+      1);
   EXPECT_NE(out.find("not a PNG image"), std::string::npos) << out;
 }
 
@@ -70,7 +72,13 @@ TEST_F(BundleTool, UsageAndHelp) {
   EXPECT_EQ(bundle_tool("create --map x", &out), 2);
   EXPECT_EQ(bundle_tool("verify x.bundle", &out), 2);
   EXPECT_EQ(bundle_tool("--help", &out), 0);
-  EXPECT_NE(out.find("bundle verify FILE --key PUBLIC"), std::string::npos) << out;
+  EXPECT_NE(out.find("verify"), std::string::npos) << out;
+  EXPECT_EQ(bundle_tool("verify --help", &out), 0);
+  EXPECT_NE(out.find("usage: bundle verify --key PUBLIC FILE"), std::string::npos) << out;
+  EXPECT_EQ(bundle_tool("--version", &out), 0);
+  EXPECT_NE(out.find("content bundle 1"), std::string::npos) << out;
+  EXPECT_EQ(bundle_tool("create --version 3", &out), 2);  // the old --content-version: the others missing
+  EXPECT_NE(out.find("is required"), std::string::npos) << out;
   EXPECT_EQ(bundle_tool("info " + d("missing.bundle"), &out), 1);
   EXPECT_EQ(out.rfind("bundle: " + (dir_ / "missing.bundle").string() + ": ", 0), 0u) << out;
 }
