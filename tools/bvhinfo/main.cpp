@@ -1,4 +1,4 @@
-// bvhinfo FILE [--scale S] [--frame N] [--json]
+// bvhinfo FILE [--scale S] [--frame N] [--json [OUT]]
 //
 // Prints what the capture import makes of a BVH file: joints and parents, channels, frames,
 // rate, duration, how non-root translations were read, and with --frame the world position in
@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli.hpp"
+#include "cli/output.hpp"
 #include "capture/bvh.hpp"
 #include "core/number_text.hpp"
 
@@ -25,37 +27,27 @@ struct Args {
   std::string path;
   double scale = 1.0;
   std::optional<long> frame;
-  bool json = false;
+  std::optional<std::string> json;  // --json [OUT]: "" is stdout
 };
 
-constexpr const char* kUsage = "usage: bvhinfo FILE [--scale S] [--frame N] [--json]";
-
-std::optional<Args> parse_args(int argc, char** argv) {
-  Args args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--json") {
-      args.json = true;
-    } else if ((a == "--scale" || a == "--frame") && i + 1 < argc) {
-      const std::string v = argv[++i];
-      if (a == "--scale") {
-        auto scale = kiosk::parse_real(a, v, 0.0);
-        if (scale && !(*scale > 0)) scale = kiosk::make_error(a + ": '" + v + "' must be above 0");
-        if (!scale) return std::fprintf(stderr, "bvhinfo: %s\n", scale.error().message.c_str()), std::nullopt;
-        args.scale = *scale;
-      } else {
-        auto frame = kiosk::parse_integer(a, v, 0);
-        if (!frame) return std::fprintf(stderr, "bvhinfo: %s\n", frame.error().message.c_str()), std::nullopt;
-        args.frame = static_cast<long>(*frame);
-      }
-    } else if (!a.empty() && a[0] != '-' && args.path.empty()) {
-      args.path = a;
-    } else {
-      return std::nullopt;
-    }
-  }
-  if (args.path.empty()) return std::nullopt;
-  return args;
+void declare(kiosk::cli::Parser& cli, Args& a) {
+  cli.positional("FILE", a.path, "the BVH file");
+  cli.option("--scale", "S", "file units to metres (default 1: positions in the file's units)",
+             [&a](const std::string& v) -> kiosk::Status {
+               auto scale = kiosk::parse_real("--scale", v, 0.0);
+               if (scale && !(*scale > 0)) scale = kiosk::make_error("--scale: '" + v + "' must be above 0");
+               if (!scale) return scale.error();
+               a.scale = *scale;
+               return {};
+             });
+  cli.option("--frame", "N", "also every joint's world position at frame N",
+             [&a](const std::string& v) -> kiosk::Status {
+               auto frame = kiosk::parse_integer("--frame", v, 0);
+               if (!frame) return frame.error();
+               a.frame = static_cast<long>(*frame);
+               return {};
+             });
+  cli.optional_value("--json", a.json, "OUT", "as JSON, to OUT or stdout");
 }
 
 // Joints (ROOT/JOINT) and end sites of the skeleton, each in file order.
@@ -115,7 +107,7 @@ std::string json_list(const std::vector<T>& items, F&& item) {
 
 const char* mode_name(JointPositionMode m) { return m == JointPositionMode::kAbsolute ? "absolute" : "add_to_offset"; }
 
-void print_json(const BvhClip& bvh, const Split& sp, const std::vector<Eigen::Vector3f>* positions) {
+std::string json_text(const BvhClip& bvh, const Split& sp, const std::vector<Eigen::Vector3f>* positions) {
   const kiosk::Skeleton& s = bvh.clip.skeleton;
   auto name = [&](int i) { return json_string(s.names[static_cast<std::size_t>(i)]); };
   auto parent = [&](int i) {
@@ -139,7 +131,7 @@ void print_json(const BvhClip& bvh, const Split& sp, const std::vector<Eigen::Ve
     auto at = [&](int i) { return json_point((*positions)[static_cast<std::size_t>(i)]); };
     out += ",\"positions_m\":" + json_list(sp.joints, at) + ",\"end_site_positions_m\":" + json_list(sp.end_sites, at);
   }
-  std::cout << out << "}\n";
+  return out + "}";
 }
 
 void print_text(const BvhClip& bvh, const Split& sp, const std::vector<Eigen::Vector3f>* positions) {
@@ -168,26 +160,23 @@ void print_text(const BvhClip& bvh, const Split& sp, const std::vector<Eigen::Ve
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::optional<Args> args = parse_args(argc, argv);
-  if (!args) {
-    std::fprintf(stderr, "%s\n", kUsage);
-    return 2;
-  }
+  Args a;
+  kiosk::cli::Parser cli("bvhinfo", "what the capture import makes of a BVH file");
+  declare(cli, a);
+  if (auto exit = cli.parse(argc, argv)) return *exit;
+  const Args* args = &a;
+  if (a.json)
+    if (kiosk::Status s = kiosk::cli::check_output(*a.json); !s) return cli.fail(s.error().message);
   kiosk::capture::BvhReadOptions options;
   options.scale = args->scale;
   kiosk::Result<BvhClip> bvh = kiosk::capture::read_bvh(args->path, options);
-  if (!bvh) {
-    std::fprintf(stderr, "%s\n", bvh.error().message.c_str());
-    return 1;
-  }
+  if (!bvh) return cli.fail(bvh.error().message);
   const kiosk::Skeleton& s = bvh->clip.skeleton;
   std::vector<Eigen::Vector3f> positions;
   if (args->frame) {
-    if (*args->frame < 0 || *args->frame >= bvh->clip.frame_count()) {
-      std::fprintf(stderr, "%s: --frame %ld is out of range (0..%d)\n", args->path.c_str(), *args->frame,
-                   bvh->clip.frame_count() - 1);
-      return 1;
-    }
+    if (*args->frame < 0 || *args->frame >= bvh->clip.frame_count())
+      return cli.fail(args->path + ": --frame " + std::to_string(*args->frame) + " is out of range (0.." +
+                      std::to_string(bvh->clip.frame_count() - 1) + ")");
     positions.resize(static_cast<std::size_t>(s.joint_count()));
     std::vector<Eigen::Quaternionf> rotations(positions.size());
     kiosk::local_to_model(s, bvh->clip.pose(static_cast<int>(*args->frame)), positions, rotations);
@@ -195,7 +184,8 @@ int main(int argc, char** argv) {
   const Split sp = split(s);
   const std::vector<Eigen::Vector3f>* p = args->frame ? &positions : nullptr;
   if (args->json) {
-    print_json(*bvh, sp, p);
+    if (kiosk::Status s = kiosk::cli::write_output(*args->json, json_text(*bvh, sp, p)); !s)
+      return cli.fail(s.error().message);
   } else {
     print_text(*bvh, sp, p);
   }

@@ -1,8 +1,8 @@
 // kinect2-probe: the Kinect v2 on a desk or in the field.
 //   list                                  sensors: serial, firmware, USB speed, bus path
-//   info [--serial S] [--json]            firmware records, serial, depth intrinsics, P0 tables
+//   info [--serial S] [--json [OUT]]      firmware records, serial, depth intrinsics, P0 tables
 //   record FILE --seconds S [--serial S]  the raw iso packets and the device's tables (record_file.hpp)
-//   replay FILE [--json] [--filters on|off] [--mount X,Y,Z,PITCH,YAW]
+//   replay FILE [--json [OUT]] [--filters on|off] [--mount X,Y,Z,PITCH,YAW]
 //                                         decode + track offline: frames, drops, visitor positions
 //   synth FILE --seconds S [--flat-p0]    a recording of the synthetic sensor (forward model of
 //                                         two people in the sim board's room), for desk tests
@@ -11,65 +11,51 @@
 #include <cstdlib>
 #include <string>
 
+#include "cli/cli.hpp"
 #include "probe.hpp"
 
 namespace {
 
 using kiosk::tools::kinect2_probe::Options;
 
-constexpr const char* kUsage =
-    "usage: kinect2-probe list | info [--serial S] [--json] | record FILE --seconds S [--serial S] |\n"
-    "       replay FILE [--json] [--filters on|off] [--mount X,Y,Z,PITCH,YAW] | synth FILE --seconds S [--flat-p0]";
-
-bool parse_number(const char* text, double& out) {
-  char* end = nullptr;
-  out = std::strtod(text, &end);
-  return end != text && *end == 0;
-}
-
 bool parse_mount(const std::string& text, kiosk::tools::kinect2_probe::Mount& m) {
   return std::sscanf(text.c_str(), "%f,%f,%f,%f,%f", &m.x_m, &m.y_m, &m.z_m, &m.pitch_down_deg, &m.yaw_deg) == 5;
 }
 
-bool parse(int argc, char** argv, std::string& command, Options& o) {
-  if (argc < 2) return false;
-  command = argv[1];
-  int i = 2;
-  if (command == "record" || command == "replay" || command == "synth") {
-    if (argc < 3) return false;
-    o.file = argv[i++];
-  }
-  for (; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (a == "--json") o.json = true;
-    else if (a == "--flat-p0") o.flat_p0 = true;
-    else if (a == "--serial" && has_value) o.serial = argv[++i];
-    else if (a == "--seconds" && has_value) {
-      if (!parse_number(argv[++i], o.seconds) || o.seconds <= 0 || o.seconds > 3600) return false;
-    } else if (a == "--filters" && has_value) {
-      const std::string v = argv[++i];
-      if (v != "on" && v != "off") return false;
-      o.decoder.bilateral_filter = o.decoder.edge_filter = v == "on";
-    } else if (a == "--mount" && has_value) {
-      if (!parse_mount(argv[++i], o.mount)) return false;
-    } else {
-      return false;
-    }
-  }
-  return command == "list" || command == "info" || command == "record" || command == "replay" || command == "synth";
+void declare(kiosk::cli::Parser& cli, Options& o, std::string& filters) {
+  cli.command("list", "sensors: serial, firmware, USB speed, bus path");
+  kiosk::cli::Parser& info = cli.command("info", "firmware records, serial, depth intrinsics, P0 tables");
+  info.option("--serial", o.serial, "S", "which sensor (default: the first)");
+  info.optional_value("--json", o.json, "OUT", "as JSON, to OUT or stdout");
+  kiosk::cli::Parser& record = cli.command("record", "the raw iso packets and the device's tables into FILE");
+  record.positional("FILE", o.file, "the recording to write");
+  record.option("--seconds", o.seconds, "S", "how long to record", 0.001, 3600.0);
+  record.option("--serial", o.serial, "S", "which sensor (default: the first)");
+  kiosk::cli::Parser& replay = cli.command("replay", "decode + track a recording offline: frames, drops, visitors");
+  replay.positional("FILE", o.file, "the recording");
+  replay.optional_value("--json", o.json, "OUT", "as JSON, to OUT or stdout");
+  replay.choice("--filters", filters, {"on", "off"}, "the decoder's bilateral and edge filters (default on)");
+  replay.option("--mount", "X,Y,Z,PITCH,YAW", "the sensor's mount (m, degrees)", [&o](const std::string& v) {
+    return parse_mount(v, o.mount) ? kiosk::Status{}
+                                   : kiosk::make_error("--mount: '" + v + "' is not five numbers X,Y,Z,PITCH,YAW");
+  });
+  kiosk::cli::Parser& synth = cli.command("synth", "a recording of the synthetic sensor (two people), for desk tests");
+  synth.positional("FILE", o.file, "the recording to write");
+  synth.option("--seconds", o.seconds, "S", "how long", 0.001, 3600.0);
+  synth.flag("--flat-p0", o.flat_p0, "flat P0 phase tables");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   namespace probe = kiosk::tools::kinect2_probe;
-  std::string command;
   Options o;
-  if (!parse(argc, argv, command, o)) {
-    std::fprintf(stderr, "%s\n", kUsage);
-    return 2;
-  }
+  std::string filters = "on";
+  kiosk::cli::Parser cli("kinect2-probe", "the Kinect v2 on a desk or in the field");
+  declare(cli, o, filters);
+  if (auto exit = cli.parse(argc, argv)) return *exit;
+  if (cli.given("--filters")) o.decoder.bilateral_filter = o.decoder.edge_filter = filters == "on";
+  const std::string& command = cli.command();
   if (command == "list") return probe::list_sensors(o);
   if (command == "info") return probe::info(o);
   if (command == "record") return probe::record(o);

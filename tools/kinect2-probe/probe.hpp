@@ -1,6 +1,7 @@
 // kinect2-probe's commands (main.cpp parses the arguments).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "hal/kinect2/depth_decoder.hpp"
@@ -17,7 +18,7 @@ struct Options {
   std::string serial;
   std::string file;
   double seconds = 10.0;
-  bool json = false;
+  std::optional<std::string> json;  // --json [FILE]: "" is stdout
   bool flat_p0 = false;
   hal::kinect2::DecoderSettings decoder;
   Mount mount;

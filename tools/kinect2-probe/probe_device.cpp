@@ -11,6 +11,8 @@
 #include "hal/kinect2/usb_device.hpp"
 #include "probe.hpp"
 
+#include "cli/output.hpp"
+
 namespace kiosk::tools::kinect2_probe {
 
 using namespace hal::kinect2;
@@ -96,7 +98,7 @@ int info(const Options& o) {
   for (const FirmwareVersion& v : tables->firmware.records) records.push_back(v.text());
   j["firmware_records"] = records;
   if (o.json) {
-    std::printf("%s\n", j.dump(2).c_str());
+    if (Status s = cli::write_output(*o.json, j.dump(2)); !s) return fail(s.error().message);
   } else {
     std::printf("serial %s (USB %s), 045e:%s, %s, bus %s\n", tables->serial.c_str(), (*sensor)->info().serial.c_str(),
                 hex4((*sensor)->info().product_id).c_str(), (*sensor)->info().speed_name.c_str(),

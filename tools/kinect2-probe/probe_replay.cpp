@@ -7,6 +7,8 @@
 #include "hal/kinect2/raw_frame_encoder.hpp"
 #include "hal/kinect2/record_file.hpp"
 #include "probe.hpp"
+
+#include "cli/output.hpp"
 #include "hal/sim/sim_depth_source.hpp"
 #include "tracking/sensor_pose.hpp"
 #include "tracking/tracker.hpp"
@@ -77,7 +79,7 @@ int replay(const Options& o) {
                             {"footers_bad", c.footers_bad_magic + c.footers_bad_length + c.footers_bad_subsequence}};
   if (o.json) {
     summary["frame_list"] = frames;
-    std::printf("%s\n", summary.dump(2).c_str());
+    if (Status s = cli::write_output(*o.json, summary.dump(2)); !s) return fail(s.error().message);
     return 0;
   }
   std::printf("%s: serial %s, firmware %s, %zu packets: %llu frames, %llu dropped incomplete, %llu bad packets\n",

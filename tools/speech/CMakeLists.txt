@@ -4,4 +4,4 @@
 add_library(kiosk_speech_eval recording.cpp test_set.cpp)
 target_include_directories(kiosk_speech_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kiosk_speech_eval PUBLIC kiosk_speech kiosk_audio_alsa_mixdown kiosk_core)
-kiosk_add_program(speech_eval SOURCES speech_eval.cpp LIBS kiosk_speech_eval)
+kiosk_add_program(speech_eval SOURCES speech_eval.cpp LIBS kiosk_cli kiosk_speech_eval)

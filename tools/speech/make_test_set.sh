@@ -1,5 +1,6 @@
 #!/bin/bash
-# make_test_set.sh LISTEN MAP.blob OUT_DIR [--reduced]
+# make_test_set.sh --listen LISTEN --map MAP.blob -o|--out OUT_DIR [--reduced]
+# make_test_set.sh LISTEN MAP.blob OUT_DIR [--reduced]            (the older form, still taken)
 #
 # Writes the synthetic speech test set for the map's destinations: WAV files (16 kHz mono,
 # espeak-ng + sox) and OUT_DIR/manifest.tsv (format: tools/speech/test_set.hpp). Every
@@ -18,10 +19,53 @@
 # Generated at test time into the build folder; never committed.
 set -euo pipefail
 
-if [ $# -lt 3 ]; then echo "usage: make_test_set.sh LISTEN MAP.blob OUT_DIR [--reduced]" >&2; exit 2; fi
-LISTEN=$1 MAP=$2 OUT=$3 REDUCED=${4:-}
+# The command line follows the programs' convention (runtime/cli/README.md): --help on stdout and
+# exit 0, --version, an unknown option named and exit 2, a failure "make_test_set.sh: what", exit 1.
+ME=make_test_set.sh
+usage() {
+  cat <<'USAGE'
+usage: make_test_set.sh --listen LISTEN --map MAP.blob -o OUT_DIR [--reduced]
+writes the synthetic speech test set (WAVs + OUT_DIR/manifest.tsv) for the map's destinations
+
+options:
+  --listen LISTEN   the listen program (build/bin/listen) that gives the grammar's phrases
+  --map MAP.blob    the map (required)
+  -o, --out DIR     where the test set goes (required)
+  --reduced         only part of held/opener/contraction (for the test)
+  -h, --help        print this help and exit
+  --version         print the version and exit
+The older form `make_test_set.sh LISTEN MAP.blob OUT_DIR [--reduced]` is still taken.
+USAGE
+}
+bad() { printf '%s: %s\nTry '"'"'%s --help'"'"'.\n' "$ME" "$1" "$ME" >&2; exit 2; }
+LISTEN=listen MAP="" OUT="" REDUCED="" POSITIONAL=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -h|--help) usage; exit 0 ;;
+    --version)
+      version=$(sed -n 's/^project([a-z_]* VERSION \([0-9.]*\).*/\1/p' "$(dirname "$0")/../../CMakeLists.txt" 2>/dev/null)
+      echo "$ME ${version:-unknown}"; exit 0 ;;
+    --listen|--map|-o|--out)
+      [ $# -ge 2 ] || bad "$1 needs a value"
+      case "$1" in --listen) LISTEN=$2 ;; --map) MAP=$2 ;; *) OUT=$2 ;; esac
+      shift 2 ;;
+    --listen=*) LISTEN=${1#*=}; shift ;;
+    --map=*) MAP=${1#*=}; shift ;;
+    --out=*) OUT=${1#*=}; shift ;;
+    --reduced) REDUCED=--reduced; shift ;;
+    -?*) bad "unknown option '$1'" ;;
+    *) POSITIONAL+=("$1"); shift ;;
+  esac
+done
+if [ ${#POSITIONAL[@]} -eq 3 ] && [ -z "$MAP" ] && [ -z "$OUT" ]; then
+  LISTEN=${POSITIONAL[0]} MAP=${POSITIONAL[1]} OUT=${POSITIONAL[2]}
+elif [ ${#POSITIONAL[@]} -ne 0 ]; then
+  bad "unexpected argument '${POSITIONAL[0]}'"
+fi
+[ -n "$MAP" ] || bad "--map MAP.blob is required"
+[ -n "$OUT" ] || bad "--out OUT_DIR is required"
 for tool in espeak-ng sox soxi; do
-  command -v $tool >/dev/null || { echo "make_test_set.sh: $tool is missing (apt-get install espeak-ng sox)" >&2; exit 1; }
+  command -v $tool >/dev/null || { echo "$ME: $tool is missing (apt-get install espeak-ng sox)" >&2; exit 1; }
 done
 mkdir -p "$OUT/wav"
 JOBS=$OUT/jobs.tsv
@@ -142,9 +186,19 @@ make_one() {
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$file" "$expected" "$split" "$voice" "$speed" "$noise" "$end" "$text" \
     > "$out.line"
 }
-export -f make_one
-export OUT
-tr '\n' '\0' < "$JOBS" | xargs -0 -P 2 -I{} bash -c 'make_one "$1"' _ {}
+# Progress on stderr only when it is a terminal (as the programs' runtime/cli/progress.hpp):
+# the recordings done so far, counted by their finished manifest lines.
+progress() {
+  [ "$PROGRESS" = 1 ] || return 0
+  printf '\r%s: %d/%d recordings\033[K' "$ME" "$(find "$OUT/wav" -name '*.line' | wc -l)" "$TOTAL" >&2
+}
+PROGRESS=0
+[ -t 2 ] && PROGRESS=1
+TOTAL=$(wc -l < "$JOBS")
+export -f make_one progress
+export OUT ME PROGRESS TOTAL
+tr '\n' '\0' < "$JOBS" | xargs -0 -P 2 -I{} bash -c 'make_one "$1" && progress' _ {}
+[ "$PROGRESS" = 1 ] && echo >&2
 { echo "# file	expected	split	voice	speed_wpm	noise	speech_end_s	text"
   cut -f1 "$JOBS" | while read -r f; do cat "$OUT/$f.line"; rm -f "$OUT/$f.line"; done; } > "$OUT/manifest.tsv"
 echo "make_test_set.sh: $(( $(wc -l < "$OUT/manifest.tsv") - 1 )) recordings in $OUT"

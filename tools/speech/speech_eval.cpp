@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "cli/cli.hpp"
+#include "core/file_io.hpp"
 #include "core/number_text.hpp"
 #include "map/map_view.hpp"
 #include "speech/destination_speech.hpp"
@@ -34,54 +36,46 @@ bool parse_garbage(std::string_view v, GarbageKind& out) {
   return true;
 }
 
-// Strict numbers (runtime/core/number_text.hpp); a refused one is said on stderr.
-bool numeric(std::string_view k, const std::string& v, Args& a) {
-  kiosk::Status s;
-  int whole = 0;
-  double real = 0;
-  auto ms = [&](std::int32_t& out) {
-    if ((s = kiosk::parse_into(k, v, whole, 0, 60000))) out = whole;
+// A yes|no option into a bool of the config.
+kiosk::cli::Take yes_no(std::string flag, bool& out) {
+  return [flag, &out](const std::string& v) -> kiosk::Status {
+    if (v != "yes" && v != "no") return kiosk::make_error(flag + ": '" + v + "' is not yes or no");
+    out = v == "yes";
+    return {};
   };
-  if (k == "--every") {
-    if ((s = kiosk::parse_into(k, v, whole, 1, 1000000))) a.every = static_cast<std::size_t>(whole);
-  } else if (k == "--garbage-weight") {
-    if ((s = kiosk::parse_into(k, v, real, 0.0, 1.0))) a.config.grammar.garbage_weight = real;
-  } else if (k == "--max-garbage-share") {
-    if ((s = kiosk::parse_into(k, v, real, 0.0, 1.0))) a.config.rejection.max_garbage_share = static_cast<float>(real);
-  } else if (k == "--min-speech-ms") ms(a.config.rejection.min_speech_ms);
-  else if (k == "--min-destination-ms") ms(a.config.rejection.min_destination_ms);
-  else if (k == "--hangover-ms") ms(a.config.vad_hangover_ms);
-  else return false;
-  if (!s) std::fprintf(stderr, "speech_eval: %s\n", s.error().message.c_str());
-  return s.ok();
 }
 
-bool is_numeric(std::string_view k) {
-  return k == "--every" || k == "--garbage-weight" || k == "--max-garbage-share" || k == "--min-speech-ms" ||
-         k == "--min-destination-ms" || k == "--hangover-ms";
-}
-
-bool parse(int argc, char** argv, Args& a) {
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string_view k = argv[i];
-    const std::string v = argv[i + 1];
-    if (k == "--map") a.map = v;
-    else if (k == "--manifest") a.manifest = v;
-    else if (k == "--split") a.split = v;
-    else if (k == "--tsv") a.tsv = v;
-    else if (is_numeric(k)) {
-      if (!numeric(k, v, a)) return false;
-    } else if (k == "--garbage") {
-      if (!parse_garbage(v, a.config.grammar.garbage)) return false;
-    } else if (k == "--vowel-variants") a.config.grammar.vowel_variants = v == "yes";
-    else if (k == "--openers") a.config.grammar.openers = v == "yes";
-    else if (k == "--slot-garbage") a.config.grammar.garbage_in_destination_slot = v == "yes";
-    else if (k == "--ps" && v.find('=') != std::string::npos)  // --ps -beam=1e-60
-      a.config.decoder_options.insert(a.config.decoder_options.end(),
-                                      {v.substr(0, v.find('=')), v.substr(v.find('=') + 1)});
-    else return false;
-  }
-  return argc % 2 == 1 && !a.map.empty() && !a.manifest.empty();
+// Strict numbers (runtime/core/number_text.hpp) with their ranges.
+void declare(kiosk::cli::Parser& cli, Args& a) {
+  RecognizerConfig& c = a.config;
+  cli.option("--map", a.map, "MAP.blob", "the map whose destinations are listened for").required();
+  cli.option("--manifest", a.manifest, "manifest.tsv", "the test set (make_test_set.sh)").required();
+  cli.option("--split", a.split, "tune|held", "only this split (default: all)");
+  cli.option("--every", a.every, "N", "use every N-th recording (quick tuning runs)", std::size_t{1},
+             std::size_t{1000000});
+  cli.option("--tsv", a.tsv, "OUT", "one line per recording, for tuning");
+  cli.option("--garbage", "none|words|phones|both", "the garbage model", [&c](const std::string& v) {
+    return parse_garbage(v, c.grammar.garbage)
+               ? kiosk::Status{}
+               : kiosk::make_error("--garbage: '" + v + "' is not none, words, phones or both");
+  });
+  cli.option("--garbage-weight", c.grammar.garbage_weight, "W", "garbage path weight", 0.0, 1.0);
+  cli.option("--min-speech-ms", c.rejection.min_speech_ms, "N", "rejection: shortest speech", 0, 60000);
+  cli.option("--min-destination-ms", c.rejection.min_destination_ms, "N", "rejection: shortest destination", 0, 60000);
+  cli.option("--max-garbage-share", c.rejection.max_garbage_share, "F", "rejection: most garbage", 0.0f, 1.0f);
+  cli.option("--slot-garbage", "yes|no", "garbage inside the destination slot",
+             yes_no("--slot-garbage", c.grammar.garbage_in_destination_slot));
+  cli.option("--vowel-variants", "yes|no", "long/short vowel variants",
+             yes_no("--vowel-variants", c.grammar.vowel_variants));
+  cli.option("--openers", "yes|no", "opening phrases (\"where is\")", yes_no("--openers", c.grammar.openers));
+  cli.option("--hangover-ms", c.vad_hangover_ms, "N", "voice activity hangover", 0, 60000);
+  cli.repeated("--ps", "-NAME=VALUE", "any pocketsphinx option, e.g. --ps -topn=8",
+               [&c](const std::string& v) -> kiosk::Status {
+                 const auto eq = v.find('=');
+                 if (eq == std::string::npos) return kiosk::make_error("--ps: '" + v + "' is not -NAME=VALUE");
+                 c.decoder_options.insert(c.decoder_options.end(), {v.substr(0, eq), v.substr(eq + 1)});
+                 return {};
+               });
 }
 
 void write_tsv(const std::string& path, std::span<const Outcome> outcomes, std::span<const DestinationSpeech> dests) {
@@ -101,19 +95,23 @@ void write_tsv(const std::string& path, std::span<const Outcome> outcomes, std::
 
 int main(int argc, char** argv) {
   Args a;
-  if (!parse(argc, argv, a)) return std::fputs("usage: see the header of tools/speech/speech_eval.cpp\n", stderr), 2;
+  kiosk::cli::Parser cli("speech_eval", "scores the recognizer on the synthetic test set");
+  declare(cli, a);
+  if (auto exit = cli.parse(argc, argv)) return *exit;
+  if (!a.tsv.empty())
+    if (kiosk::Status s = kiosk::check_output_path(a.tsv); !s) return cli.fail(s.error().message);
   auto map = kiosk::map::MapFile::open(a.map);
-  if (!map) return std::fprintf(stderr, "speech_eval: %s\n", map.error().message.c_str()), 1;
+  if (!map) return cli.fail(map.error().message);
   const std::vector<DestinationSpeech> dests = destination_speech(map->view());
   auto items = read_manifest(a.manifest, a.split);
-  if (!items) return std::fprintf(stderr, "speech_eval: %s\n", items.error().message.c_str()), 1;
+  if (!items) return cli.fail(items.error().message);
   std::vector<TestItem> picked;
   for (std::size_t i = 0; i < items->size(); i += a.every) picked.push_back((*items)[i]);
   *items = std::move(picked);
   auto recognizer = Recognizer::create(a.config, dests);
-  if (!recognizer) return std::fprintf(stderr, "speech_eval: %s\n", recognizer.error().message.c_str()), 1;
+  if (!recognizer) return cli.fail(recognizer.error().message);
   auto outcomes = run_items(**recognizer, dests, *items);
-  if (!outcomes) return std::fprintf(stderr, "speech_eval: %s\n", outcomes.error().message.c_str()), 1;
+  if (!outcomes) return cli.fail(outcomes.error().message);
   if (!a.tsv.empty()) write_tsv(a.tsv, *outcomes, dests);
   const Score s = score(*outcomes);
   std::printf(

@@ -54,7 +54,7 @@ Result<std::string> ensure_test_set(const std::string& script, const std::string
   if (fs::exists(manifest, ec) && fs::last_write_time(manifest, ec) >= fs::last_write_time(script, ec) && !ec)
     return manifest;
   fs::remove_all(folder, ec);
-  std::vector<std::string> argv = {script, listen, map, folder};
+  std::vector<std::string> argv = {script, "--listen", listen, "--map", map, "--out", folder};
   if (reduced) argv.emplace_back("--reduced");
   if (Status s = run_program(argv); !s) return s.error();  // no shell: any path is one argument
   return manifest;

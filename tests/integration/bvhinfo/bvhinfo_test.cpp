@@ -89,7 +89,7 @@ TEST(Bvhinfo, MalformedFileGivesOneLineAndNonZeroExit) {
   const Outcome r = run(path);
   std::filesystem::remove(path);
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_EQ(r.out, path + ":5: unknown channel 'Qrotation'\n");
+  EXPECT_EQ(r.out, "bvhinfo: " + path + ":5: unknown channel 'Qrotation'\n");
 }
 
 TEST(Bvhinfo, FrameOutOfRangeIsAnError) {
@@ -99,10 +99,12 @@ TEST(Bvhinfo, FrameOutOfRangeIsAnError) {
   EXPECT_NE(r.out.find("out of range"), std::string::npos) << r.out;
 }
 
-TEST(Bvhinfo, BadArgumentsPrintUsage) {
+TEST(Bvhinfo, BadArgumentsAreNamed) {
   const Outcome r = run("--frobnicate");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.out.find("usage: bvhinfo"), std::string::npos);
+  EXPECT_NE(r.out.find("bvhinfo: unknown option '--frobnicate'"), std::string::npos) << r.out;
+  EXPECT_EQ(run("--help").exit_code, 0);
+  EXPECT_NE(run("--help").out.find("usage: bvhinfo"), std::string::npos);
 }
 
 }  // namespace
