@@ -38,4 +38,4 @@ add_library(kiosk_alloc_counter OBJECT loop/alloc_counter.cpp)
 # Linked by programs and tests (LIBS kiosk_alloc_counter): its objects go into the executable.
 target_include_directories(kiosk_alloc_counter PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_alloc_counter PRIVATE kiosk_options)
-kiosk_add_program(guide-appliance SOURCES main.cpp $<TARGET_OBJECTS:kiosk_alloc_counter> LIBS kiosk_firmware)
+kiosk_add_program(guide-appliance SOURCES main.cpp $<TARGET_OBJECTS:kiosk_alloc_counter> LIBS kiosk_firmware kiosk_cli)

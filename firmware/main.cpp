@@ -1,17 +1,23 @@
 // guide-appliance: the kiosk program. Boots straight into the guide and runs visits.
 //
 //   guide-appliance --board board/sim/board.toml [--content DIR] [--scenario S]
-//                   [--frames-out DIR] [--frame-every N] [--report R.json] [--duration SECONDS] [--fast]
+//                   [--frames-out DIR] [--frame-every N] [--json [FILE]] [--seconds S] [--fast]
 //                   [--update-data DIR [--update-key PUB]... [--update-inbox DIR] [--update-usb]
 //                    [--update-url URL [--update-ca PEM] [--update-interval S]] [--update-allow-rollback]]
 //   guide-appliance --update-status (--update-data DIR | --board BOARD.toml)   which slot and version run,
 //                                                                               the last attempt
-// The --update-* flags override board.toml's [update] table.
+//   guide-appliance --list-outputs   the DRM cards, connectors and modes the box sees
+// The --update-* flags override board.toml's [update] table. --report and --duration are the
+// older spellings of --json and --seconds.
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <optional>
 #include <string>
 
+#include "cli/cli.hpp"
+#include "cli/output.hpp"
 #include "core/file_io.hpp"
 #include "core/number_text.hpp"
 #include "firmware/appliance.hpp"
@@ -24,74 +30,74 @@ namespace {
 // As early as a program can note the time: the origin of first_frame_ms.
 const std::int64_t g_process_start_ns = kiosk::hal::MonotonicClock().now_ns();
 
-void usage() {
-  std::fprintf(stderr,
-               "usage: guide-appliance --board BOARD.toml [--content DIR] [--scenario SCENARIO.toml]\n"
-               "                       [--frames-out DIR] [--frame-every N] [--report REPORT.json]\n"
-               "                       [--duration SECONDS] [--fast]\n"
-               "                       [--update-data DIR [--update-key PUB]... [--update-inbox DIR] [--update-usb]\n"
-               "                        [--update-url URL [--update-ca PEM] [--update-interval S]]\n"
-               "                        [--update-allow-rollback]]   (over board.toml's [update])\n"
-               "       guide-appliance --update-status (--update-data DIR | --board BOARD.toml)\n"
-               "       guide-appliance --list-outputs   (the DRM cards, connectors and modes the box sees)\n");
+// The modes besides the run itself, each a flag that answers and exits.
+struct Modes {
+  bool update_status = false;
+  bool list_outputs = false;
+};
+
+kiosk::cli::Take path_into(std::filesystem::path& out) {
+  return [&out](const std::string& v) { return out = v, kiosk::Status{}; };
 }
 
-bool g_update_status = false;
-
-bool strict(const kiosk::Status& s) {
-  if (!s) std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
-  return s.ok();
+void declare(kiosk::cli::Parser& cli, kiosk::firmware::ApplianceOptions& o, std::optional<std::string>& json,
+             Modes& modes) {
+  cli.option("--board", "BOARD.toml", "the board: backends, geometry, calibration (default board/sim/board.toml)",
+             path_into(o.board));
+  cli.option("--content", "DIR", "the content: map.blob, motion.blob, poster (default build/data)",
+             path_into(o.content));
+  cli.option("--scenario", "SCENARIO.toml", "the sim board's script of visitors", path_into(o.scenario));
+  cli.option("--frames-out", "DIR", "write the frames as PNG (and voice.wav) here", path_into(o.frames_out));
+  cli.option("--frame-every", o.frame_every, "N", "write every N-th frame", 1, 1000000);
+  cli.optional_value("--json", json, "FILE", "the run report as JSON, to FILE or stdout, after the run");
+  cli.alias("--report", "--json");
+  cli.option("--seconds", "S", "run for S seconds (default: the scenario's, or forever)",
+             [&o](const std::string& v) -> kiosk::Status {
+               double seconds = 0;
+               if (kiosk::Status s = kiosk::parse_into("--seconds", v, seconds, 0.0, 1e9); !s) return s;
+               if (!(seconds > 0))
+                 return kiosk::make_error("--seconds: '" + v + "' is not a positive number of seconds");
+               o.duration_s = seconds;
+               return {};
+             });
+  cli.alias("--duration", "--seconds");
+  cli.flag("--fast", o.fast, "simulated clock, ticks back to back (sim boards)");
+  cli.option("--update-data", "DIR", "the A/B content slots and their state (turns updates on)",
+             path_into(o.update.data_dir));
+  cli.repeated("--update-key", "PUB", "a trusted bundle key (replaces the board's list)",
+               [&o](const std::string& v) { return o.update.keys.emplace_back(v), kiosk::Status{}; });
+  cli.option("--update-inbox", "DIR", "a folder watched for bundles", path_into(o.update.inbox));
+  cli.flag("--update-usb", o.update.usb, "bundles at the root of newly mounted filesystems");
+  cli.option("--update-url", o.update.channel_url, "URL", "the fleet channel");
+  cli.option("--update-ca", o.update.pinned_ca, "PEM", "the channel's pinned CA");
+  cli.option("--update-interval", o.update.http_interval_s, "S", "how often the channel is asked", std::uint32_t{1},
+             std::uint32_t{7 * 24 * 3600});
+  cli.flag("--update-allow-rollback", o.update.allow_rollback_bundles, "accept rollback bundles");
+  cli.flag("--update-status", modes.update_status,
+           "print which slot and version run and the last attempt (--update-data or --board), and exit");
+  cli.flag("--list-outputs", modes.list_outputs, "print the DRM cards, connectors and modes the box sees, and exit");
 }
 
-bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* name) -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "guide-appliance: %s needs a value\n", name);
-        return nullptr;
-      }
-      return argv[++i];
-    };
-    const char* v = nullptr;
-    if (a == "--fast") o.fast = true;
-    else if (a == "--update-status") g_update_status = true;
-    else if (a == "--update-usb") o.update.usb = true;
-    else if (a == "--update-allow-rollback") o.update.allow_rollback_bundles = true;
-    else if (a == "--update-data" && (v = value("--update-data"))) o.update.data_dir = v;
-    else if (a == "--update-key" && (v = value("--update-key"))) o.update.keys.emplace_back(v);
-    else if (a == "--update-inbox" && (v = value("--update-inbox"))) o.update.inbox = v;
-    else if (a == "--update-url" && (v = value("--update-url"))) o.update.channel_url = v;
-    else if (a == "--update-ca" && (v = value("--update-ca"))) o.update.pinned_ca = v;
-    else if (a == "--update-interval" && (v = value("--update-interval"))) {
-      char* end = nullptr;
-      const long s = std::strtol(v, &end, 10);
-      if (*end || s < 1 || s > 7 * 24 * 3600) {
-        std::fprintf(stderr,
-                     "guide-appliance: --update-interval: \"%s\" is not a whole number of seconds in [1, 604800]\n", v);
-        return false;
-      }
-      o.update.http_interval_s = static_cast<std::uint32_t>(s);
-    } else if (a == "--board" && (v = value("--board"))) o.board = v;
-    else if (a == "--content" && (v = value("--content"))) o.content = v;
-    else if (a == "--scenario" && (v = value("--scenario"))) o.scenario = v;
-    else if (a == "--frames-out" && (v = value("--frames-out"))) o.frames_out = v;
-    else if (a == "--report" && (v = value("--report"))) o.report = v;
-    else if (a == "--frame-every" && (v = value("--frame-every"))) {
-      if (!strict(kiosk::parse_into(a, v, o.frame_every, 1, 1000000))) return false;
-    } else if (a == "--duration" && (v = value("--duration"))) {
-      double seconds = 0;
-      if (!strict(kiosk::parse_into(a, v, seconds, 0.0, 1e9))) return false;
-      if (!(seconds > 0)) return strict(kiosk::make_error(a + ": '" + v + "' is not a positive number of seconds"));
-      o.duration_s = seconds;
-    } else {
-      if (a == "--help" || a == "-h") return usage(), false;
-      if (!v) std::fprintf(stderr, "guide-appliance: unknown or incomplete option \"%s\"\n", a.c_str());
-      usage();
-      return false;
-    }
+int list_outputs(const kiosk::cli::Parser& cli) {
+  auto outputs = kiosk::hal::list_kms_outputs();
+  if (!outputs) return cli.fail(outputs.error().message);
+  std::fputs(outputs->c_str(), stdout);
+  return 0;
+}
+
+int update_status(const kiosk::cli::Parser& cli, const kiosk::firmware::ApplianceOptions& options) {
+  std::filesystem::path data_dir = options.update.data_dir;
+  if (data_dir.empty()) {  // board.toml's [update] data_dir
+    auto board = kiosk::firmware::load_board_config(options.board);
+    if (!board) return cli.fail(board.error().message);
+    data_dir = board->update.data_dir;
   }
-  return true;
+  if (data_dir.empty())
+    return cli.usage_error("--update-status needs --update-data DIR or a board with [update] data_dir");
+  auto text = kiosk::firmware::update_status_text(data_dir);
+  if (!text) return cli.fail(text.error().message);
+  std::fputs(text->c_str(), stdout);
+  return 0;
 }
 
 void on_signal(int) { kiosk::firmware::request_stop(); }
@@ -99,62 +105,35 @@ void on_signal(int) { kiosk::firmware::request_stop(); }
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 2 && std::string(argv[1]) == "--list-outputs") {
-    auto outputs = kiosk::hal::list_kms_outputs();
-    if (!outputs) {
-      std::fprintf(stderr, "guide-appliance: %s\n", outputs.error().message.c_str());
-      return 1;
-    }
-    std::fputs(outputs->c_str(), stdout);
-    return 0;
-  }
   kiosk::firmware::ApplianceOptions options;
-  if (!parse(argc, argv, options)) return 2;
-  if (g_update_status) {
-    std::filesystem::path data_dir = options.update.data_dir;
-    if (data_dir.empty()) {  // board.toml's [update] data_dir
-      auto board = kiosk::firmware::load_board_config(options.board);
-      if (!board) {
-        std::fprintf(stderr, "guide-appliance: %s\n", board.error().message.c_str());
-        return 1;
-      }
-      data_dir = board->update.data_dir;
-    }
-    if (data_dir.empty()) return usage(), 2;
-    auto text = kiosk::firmware::update_status_text(data_dir);
-    if (!text) {
-      std::fprintf(stderr, "guide-appliance: %s\n", text.error().message.c_str());
-      return 1;
-    }
-    std::fputs(text->c_str(), stdout);
-    return 0;
-  }
+  std::optional<std::string> json;  // --json [FILE]: "" is stdout
+  Modes modes;
+  kiosk::cli::Parser cli("guide-appliance", "the kiosk program: boots straight into the guide and runs visits");
+  declare(cli, options, json, modes);
+  if (auto exit = cli.parse(argc, argv)) return *exit;
+  if (modes.list_outputs) return list_outputs(cli);
+  if (modes.update_status) return update_status(cli, options);
   // The report's path is checked before the run, not after it.
-  if (!options.report.empty())
-    if (auto s = kiosk::check_output_path(options.report); !s) {
-      std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
-      return 1;
-    }
+  if (json) {
+    if (auto s = kiosk::cli::check_output(*json); !s) return cli.fail(s.error().message);
+    if (!kiosk::cli::is_stdout(*json)) options.report = *json;
+  }
   // SIGTERM and SIGINT keep their default action while booting (loading and checking content,
   // building the planner's tables): a stop then ends the process at once, with nothing written.
   // Once booted they ask the loop to stop, so the run ends cleanly and the report is written.
   auto appliance = kiosk::firmware::Appliance::boot(options, g_process_start_ns);
-  if (!appliance) {
-    std::fprintf(stderr, "guide-appliance: %s\n", appliance.error().message.c_str());
-    return 1;
-  }
+  if (!appliance) return cli.fail(appliance.error().message);
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
   auto report = (*appliance)->run();
-  if (!report) {
-    std::fprintf(stderr, "guide-appliance: %s\n", report.error().message.c_str());
-    return 1;
+  if (!report) return cli.fail(report.error().message);
+  if (!options.report.empty()) {
+    if (auto s = kiosk::firmware::write_report_json(*report, options.report, (*appliance)->content()); !s)
+      return cli.fail(s.error().message);
+  } else if (json) {
+    if (auto s = kiosk::cli::write_output("", kiosk::firmware::report_json_text(*report, (*appliance)->content())); !s)
+      return cli.fail(s.error().message);
   }
-  if (!options.report.empty())
-    if (auto s = kiosk::firmware::write_report_json(*report, options.report, (*appliance)->content()); !s) {
-      std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
-      return 1;
-    }
   std::fprintf(
       stderr,
       "guide-appliance: %llu ticks, first frame %.1f ms, %llu overruns, %llu heap allocations in ticks, %zu visits\n",

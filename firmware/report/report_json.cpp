@@ -29,7 +29,7 @@ std::string destination_id(const map::MapView& map, int d) {
 
 }  // namespace
 
-Status write_report_json(const RunReport& r, const std::filesystem::path& file, const Content& content) {
+std::string report_json_text(const RunReport& r, const Content& content) {
   const map::MapView& map = content.map.view();
   nlohmann::json j;
   j["board"] = r.board;
@@ -104,7 +104,11 @@ Status write_report_json(const RunReport& r, const std::filesystem::path& file, 
   if (!r.content_update_json.empty())
     j["content_update"] = nlohmann::json::parse(r.content_update_json, nullptr, false);
   j["wall_s"] = r.wall_s;
-  return write_file_atomic(file.string(), j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+Status write_report_json(const RunReport& r, const std::filesystem::path& file, const Content& content) {
+  return write_file_atomic(file.string(), report_json_text(r, content));
 }
 
 }  // namespace kiosk::firmware

@@ -9,4 +9,4 @@ add_library(kiosk_update
 target_include_directories(kiosk_update PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_update PUBLIC kiosk_bundle kiosk_core Threads::Threads
   PRIVATE PkgConfig::CURL PkgConfig::SODIUM nlohmann_json::nlohmann_json kiosk_options)
-kiosk_add_program(kiosk-update SOURCES kiosk_update_main.cpp LIBS kiosk_update)
+kiosk_add_program(kiosk-update SOURCES kiosk_update_main.cpp LIBS kiosk_update kiosk_cli)
