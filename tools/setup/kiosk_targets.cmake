@@ -23,6 +23,8 @@ function(kiosk_add_program name)
   cmake_parse_arguments(P "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${P_SOURCES})
   target_link_libraries(${name} PRIVATE ${P_LIBS} kiosk_options)
+  # Every program follows the command-line convention; tests/integration/cli runs them all.
+  set_property(GLOBAL APPEND PROPERTY KIOSK_PROGRAMS ${name})
 endfunction()
 
 function(kiosk_add_test name)
