@@ -22,7 +22,7 @@ step "the appliance on the sim board: one whole visit ($SCENARIO)"
 rm -rf "$OUT/visit"
 mkdir -p "$OUT/visit"
 "$BIN/guide-appliance" --board board/sim/board.toml --content "$DATA" --scenario "$SCENARIO" --fast \
-  --frames-out "$OUT/visit/frames" --frame-every 1 --report "$OUT/visit/report.json"
+  --frames-out "$OUT/visit/frames" --frame-every 1 --json "$OUT/visit/report.json"
 python3 - "$OUT/visit/report.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))

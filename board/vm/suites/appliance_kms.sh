@@ -39,7 +39,7 @@ visit() { # name board [guide-appliance options]
   shift 2
   echo "VM-UPTIME $name-start $(uptime)"
   guide-appliance --board "$board" --content /build/data --scenario /source/board/vm/visit.toml --fast \
-    --report "/tmp/$name.json" "$@"
+    --json "/tmp/$name.json" "$@"
   rc=$?
   echo "VM-UPTIME $name-done $(uptime)"
   if [ $rc -eq 0 ]; then echo "VMTEST appliance_${name}_exit PASS"; else echo "VMTEST appliance_${name}_exit FAIL rc=$rc"; fi
@@ -50,4 +50,4 @@ hotplug 10 8 &
 visit atomic /source/board/vm/board.toml
 wait
 sed 's/^api = "auto"/api = "legacy"/' /source/board/vm/board.toml > /tmp/legacy.toml
-visit legacy /tmp/legacy.toml --duration 1
+visit legacy /tmp/legacy.toml --seconds 1

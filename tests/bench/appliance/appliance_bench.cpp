@@ -40,7 +40,7 @@ nlohmann::json run(const std::string& args) {
   std::filesystem::create_directories(dir);
   const auto report = dir / "report.json";
   std::filesystem::remove(report);
-  const std::string cmd = kAppliance + " --board " + kBoard + " --content " + kContent + " " + args + " --report " +
+  const std::string cmd = kAppliance + " --board " + kBoard + " --content " + kContent + " " + args + " --json " +
                           report.string() + " > /dev/null 2>&1";
   if (std::system(cmd.c_str()) != 0) return {};
   std::ifstream in(report);
@@ -59,7 +59,7 @@ void BM_BootToFirstFrame(benchmark::State& state) {
   double sum = 0;
   int n = 0;
   for (auto _ : state) {
-    const nlohmann::json r = run("--scenario " + scenario + " --fast --duration 0.5");
+    const nlohmann::json r = run("--scenario " + scenario + " --fast --seconds 0.5");
     if (r.is_discarded() || r.is_null()) return state.SkipWithError("guide-appliance failed");
     sum += r["first_frame_ms"].get<double>();
     ++n;
@@ -71,7 +71,7 @@ BENCHMARK(BM_BootToFirstFrame)->Iterations(5)->Unit(benchmark::kMillisecond);
 void BM_TenThousandTicks(benchmark::State& state) {
   const std::string scenario = write_scenario("eight-visits.toml", visits_scenario(8));
   for (auto _ : state) {
-    const nlohmann::json r = run("--scenario " + scenario + " --fast --duration 333.4");
+    const nlohmann::json r = run("--scenario " + scenario + " --fast --seconds 333.4");
     if (r.is_discarded() || r.is_null()) return state.SkipWithError("guide-appliance failed");
     state.counters["ticks"] = r["ticks"].get<double>();
     state.counters["visits"] = static_cast<double>(r["visits"].size());

@@ -34,12 +34,12 @@ std::string alsa_board(const std::filesystem::path& dir, const std::string& capt
 
 ApplianceRun run_visit(const std::string& board, const std::filesystem::path& dir, const std::string& more = "") {
   return run_command(kAppliance + " --board " + board + " --content " + kContent + " --scenario " + kScenarios +
-                     "/library-by-buttons.toml --fast --report " + (dir / "report.json").string() + more);
+                     "/library-by-buttons.toml --fast --json " + (dir / "report.json").string() + more);
 }
 
 TEST(ApplianceAlsa, ASoundDeviceThatIsNotThereIsNamed) {
   const auto dir = scratch_dir("alsa-missing");
-  const ApplianceRun r = run_visit(alsa_board(dir, "hw:CARD=NoSuchCard", "null"), dir, " --duration 1");
+  const ApplianceRun r = run_visit(alsa_board(dir, "hw:CARD=NoSuchCard", "null"), dir, " --seconds 1");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("board.toml: audio.capture_device: hw:CARD=NoSuchCard: snd_pcm_open (capture)"),
             std::string::npos)

@@ -15,7 +15,7 @@ std::string write(const std::filesystem::path& dir, const std::string& name, con
 
 ApplianceRun run_with(const std::string& board, const std::string& scenario, const std::string& content = kContent) {
   return run_command(kAppliance + " --board " + board + " --content " + content + " --scenario " + scenario +
-                     " --fast --duration 1");
+                     " --fast --seconds 1");
 }
 
 const std::string kScenario = kScenarios + "/library-by-buttons.toml";
@@ -70,7 +70,8 @@ TEST(ApplianceErrors, MissingContentIsNamed) {
 TEST(ApplianceErrors, UnknownOptionsAreRefused) {
   const ApplianceRun r = run_command(kAppliance + " --bored x");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("usage"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown option '--bored'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("guide-appliance --help"), std::string::npos) << r.output;
 }
 
 }  // namespace

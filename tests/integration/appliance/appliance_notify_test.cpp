@@ -75,7 +75,7 @@ TEST(ApplianceNotify, ReadyAfterTheFirstFrameThenWatchdogPingsThenStopping) {
   ASSERT_TRUE(listener.bound());
   const ApplianceRun run =
       run_command("NOTIFY_SOCKET=" + socket_path + " WATCHDOG_USEC=1000000 " + kAppliance + " --board " + kSimBoard +
-                  " --content " + kContent + " --scenario " + kScenarios + "/library-by-buttons.toml --duration 4");
+                  " --content " + kContent + " --scenario " + kScenarios + "/library-by-buttons.toml --seconds 4");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const std::vector<Message> messages = listener.stop_and_take();
@@ -101,7 +101,7 @@ TEST(ApplianceNotify, ReadyFollowsTheFirstFrameOnScreenAndTheReportCountsTheFram
   ASSERT_TRUE(listener.bound());
   const ApplianceRun run =
       run_command("NOTIFY_SOCKET=" + socket_path + " " + kAppliance + " --board " + kSimBoard + " --content " +
-                  kContent + " --scenario " + kScenarios + "/library-by-buttons.toml --fast --duration 1 --report " +
+                  kContent + " --scenario " + kScenarios + "/library-by-buttons.toml --fast --seconds 1 --json " +
                   (dir / "report.json").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -128,7 +128,7 @@ TEST(ApplianceNotify, ReadyFollowsTheFirstFrameOnScreenAndTheReportCountsTheFram
 TEST(ApplianceNotify, RunsWithoutSystemd) {
   const ApplianceRun run =
       run_command("env -u NOTIFY_SOCKET " + kAppliance + " --board " + kSimBoard + " --content " + kContent +
-                  " --scenario " + kScenarios + "/library-by-buttons.toml --fast --duration 1");
+                  " --scenario " + kScenarios + "/library-by-buttons.toml --fast --seconds 1");
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 

@@ -30,9 +30,8 @@ class Scenario : public ::testing::TestWithParam<Expected> {};
 TEST_P(Scenario, RunsAsAVisitorWouldLiveIt) {
   const Expected& e = GetParam();
   const auto dir = scratch_dir(e.scenario);
-  const auto run =
-      run_command(kAppliance + " --board " + kSimBoard + " --content " + kContent + " --scenario " + kScenarios + "/" +
-                  e.scenario + ".toml --fast --report " + (dir / "report.json").string());
+  const auto run = run_command(kAppliance + " --board " + kSimBoard + " --content " + kContent + " --scenario " +
+                               kScenarios + "/" + e.scenario + ".toml --fast --json " + (dir / "report.json").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto report = read_json(dir / "report.json");
   ASSERT_FALSE(report.is_discarded());

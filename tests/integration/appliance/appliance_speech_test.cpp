@@ -63,7 +63,7 @@ TEST(ApplianceSpeech, ASpokenRequestIsConfirmedAndExplained) {
   std::ofstream(dir / "scenario.toml") << spoken_scenario(dir);
   const ApplianceRun run =
       run_command(kAppliance + " --board " + kSimBoard + " --content " + kContent + " --scenario " +
-                  (dir / "scenario.toml").string() + " --fast --report " + (dir / "report.json").string());
+                  (dir / "scenario.toml").string() + " --fast --json " + (dir / "report.json").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json report = read_json(dir / "report.json");
   ASSERT_TRUE(report["speech"]["ready"].get<bool>()) << report["speech"].dump();

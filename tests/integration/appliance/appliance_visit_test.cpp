@@ -14,7 +14,7 @@ class LibraryVisit : public ::testing::Test {
   static void SetUpTestSuite() {
     const auto dir = scratch_dir("library-by-buttons");
     run_ = new ApplianceRun(run_command(kAppliance + " --board " + kSimBoard + " --content " + kContent +
-                                        " --scenario " + kScenarios + "/library-by-buttons.toml --fast --report " +
+                                        " --scenario " + kScenarios + "/library-by-buttons.toml --fast --json " +
                                         (dir / "report.json").string()));
     report_ = new nlohmann::json(read_json(dir / "report.json"));
   }

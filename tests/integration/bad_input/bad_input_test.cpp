@@ -201,7 +201,7 @@ struct Case {
 std::string motion() { return kData + "/motion.blob"; }
 std::string map() { return kData + "/map.blob"; }
 std::string appliance(const std::string& args) {
-  return "guide-appliance --board " + kSource + "/board/sim/board.toml --fast --duration 1 " + args;
+  return "guide-appliance --board " + kSource + "/board/sim/board.toml --fast --seconds 1 " + args;
 }
 std::string out(const Inputs& in, const std::string& name) { return in.dir + "/" + name; }
 
@@ -322,7 +322,7 @@ const std::vector<Case>& cases() {
        [](const Inputs& in) {
          put(out(in, "kept_map2.blob"), kOld);
          return "mapc " + kSource + "/data/maps/campus/map.toml -o " + out(in, "kept_map2.blob") +
-                " --report /proc/report.json";
+                " --json /proc/report.json";
        },
        1, "/proc/report.json: folder /proc is not writable",
        [](const Inputs& in) { return out(in, "kept_map2.blob"); }},
@@ -330,12 +330,12 @@ const std::vector<Case>& cases() {
        [](const Inputs& in) {
          put(out(in, "kept_motion.blob"), kOld);
          return "mgc " + kData + "/capture/dataset.toml -o " + out(in, "kept_motion.blob") +
-                " --report /proc/nowhere/report.json";
+                " --json /proc/nowhere/report.json";
        },
        1, "/proc/nowhere/report.json: folder /proc/nowhere",
        [](const Inputs& in) { return out(in, "kept_motion.blob"); }},
       {"appliance_bad_report",
-       [](const Inputs&) { return appliance("--content " + kData + " --report /proc/nowhere/report.json"); }, 1,
+       [](const Inputs&) { return appliance("--content " + kData + " --json /proc/nowhere/report.json"); }, 1,
        "/proc/nowhere/report.json: folder /proc/nowhere"},
       {"evaluate_bad_json",
        [](const Inputs&) {

@@ -49,7 +49,7 @@ std::filesystem::path scratch(const std::string& name) {
 TEST(GpioAppliance, TheMainVisitRunsOnEmulatedButtonsPresenceAndLamps) {
   const auto dir = scratch("main-visit");
   const ProgramRun r = run("--board " + kBoard + " --content " + kContent + " --scenario " + kScenario +
-                           " --fast --report " + (dir / "report.json").string());
+                           " --fast --json " + (dir / "report.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(dir / "report.json");
   const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);

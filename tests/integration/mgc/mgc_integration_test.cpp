@@ -105,8 +105,8 @@ void expect_strongly_connected(const kiosk::motion::MotionDatabase& db, std::uin
 TEST(MgcIntegration, CmuFilesGiveAStronglyConnectedGraph) {
   const fs::path d = scratch("cmu");
   write(d / "dataset.toml", cmu_dataset("RThumb_end"));
-  const Shell r = run(mgc() + " " + (d / "dataset.toml").string() + " -o " + (d / "motion.blob").string() +
-                      " --report " + (d / "report.json").string() + " --threads 2");
+  const Shell r = run(mgc() + " " + (d / "dataset.toml").string() + " -o " + (d / "motion.blob").string() + " --json " +
+                      (d / "report.json").string() + " --threads 2");
   ASSERT_EQ(r.rc, 0) << r.output;
   const auto report = nlohmann::json::parse(*kiosk::read_file_text((d / "report.json").string()));
   const auto& explain = report["states"]["explain"];
@@ -195,8 +195,8 @@ explain = "explain"
   if (takes == 0) GTEST_SKIP() << "no guide clips in " << real;
   const fs::path d = scratch("bandai");
   write(d / "dataset.toml", toml);
-  const Shell r = run(mgc() + " " + (d / "dataset.toml").string() + " -o " + (d / "motion.blob").string() +
-                      " --report " + (d / "report.json").string());
+  const Shell r = run(mgc() + " " + (d / "dataset.toml").string() + " -o " + (d / "motion.blob").string() + " --json " +
+                      (d / "report.json").string());
   ASSERT_EQ(r.rc, 0) << r.output;
   auto db = kiosk::motion::MotionDatabase::open_file((d / "motion.blob").string());
   ASSERT_TRUE(db.ok()) << db.error().message;

@@ -15,7 +15,7 @@ class ApplianceUpdate : public UpdateFixture {
     const std::string cmd =
         std::string(KIOSK_BIN_DIR) + "/guide-appliance --board " + KIOSK_SOURCE_DIR +
         "/board/sim/board.toml --scenario " + KIOSK_SOURCE_DIR + "/tests/scenarios/library-by-buttons.toml --content " +
-        default_content().string() + " --fast --duration " + std::to_string(duration_s) + " --update-data " +
+        default_content().string() + " --fast --seconds " + std::to_string(duration_s) + " --update-data " +
         config_.data_dir.string() + " --update-key " + (dir_ / "keys/bundle.pub").string() + " --update-inbox " +
         (dir_ / "inbox").string() + " >'" + (dir_ / "appliance.log").string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());

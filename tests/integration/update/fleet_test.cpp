@@ -73,7 +73,7 @@ TEST_F(Fleet, TwentyPullersSurviveAServerRestartAndAllResume) {
                                     "--http-interval-ms",
                                     "500",
                                     "--exit-after-install",
-                                    "--timeout-s",
+                                    "--seconds",
                                     "120"},
                                    dir_ / ("kiosk" + std::to_string(i) + ".log")));
   }
@@ -117,7 +117,7 @@ TEST_F(Fleet, TwentyPullersSurviveAServerRestartAndAllResume) {
   std::string out;
   ASSERT_EQ(run_tool({"mark-good", "--data", (dir_ / "kiosk0").string()}, &out), 0) << out;
   ASSERT_EQ(run_tool({"watch", "--data", (dir_ / "kiosk0").string(), "--key", (dir_ / "keys/bundle.pub").string(),
-                      "--firmware-version", "1.0", "--url", url, "--timeout-s", "1"},
+                      "--firmware-version", "1.0", "--url", url, "--seconds", "1"},
                      &out),
             0)
       << out;

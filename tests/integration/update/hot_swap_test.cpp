@@ -28,7 +28,7 @@ class HotSwap : public UpdateFixture {
                     const std::string& scenario = "library-with-update.toml") {
     const std::string cmd = std::string(KIOSK_BIN_DIR) + "/guide-appliance --board " + board + " --scenario " +
                             (dir_ / scenario).string() + " --content " + default_content().string() +
-                            " --fast --report " + (dir_ / "report.json").string() + update_flags + " >'" +
+                            " --fast --json " + (dir_ / "report.json").string() + update_flags + " >'" +
                             (dir_ / "appliance.log").string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());
     log_ = text_of(dir_ / "appliance.log");
