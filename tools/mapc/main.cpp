@@ -80,7 +80,7 @@ void declare(cli::Parser& cli, Args& a) {
 }
 
 // Every output is checked before the work and all are replaced together after it: a bad
-// --poster or --report path fails the run before anything, and no failure leaves a new blob
+// --poster or --json path fails the run before anything, and no failure leaves a new blob
 // beside an old poster.
 int run(const Args& a, const cli::Parser& cli) {
   const bool report_to_file = a.report && !cli::is_stdout(*a.report);

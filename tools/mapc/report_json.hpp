@@ -1,4 +1,4 @@
-// The compile report as JSON (mapc --report): nodes, edges, destinations [{id, name_en,
+// The compile report as JSON (mapc --json): nodes, edges, destinations [{id, name_en,
 // name_ja, reachable}], unreachable [ids], board_m [w, h], ground_m_per_board_m.
 #pragma once
 

@@ -29,8 +29,8 @@ struct TestItem {
   bool in_grammar() const { return expected != "-"; }
 };
 
-// The manifest of the test set in `folder`, made by `script` (make_test_set.sh LISTEN MAP FOLDER
-// [--reduced]) when the folder has none or has one older than the script: a set made by an
+// The manifest of the test set in `folder`, made by `script` (make_test_set.sh --listen LISTEN --map MAP
+// --out FOLDER [--reduced]) when the folder has none or has one older than the script: a set made by an
 // earlier script would lack what the script makes now. Errors name the command that failed.
 Result<std::string> ensure_test_set(const std::string& script, const std::string& listen, const std::string& map,
                                     const std::string& folder, bool reduced);
