@@ -23,7 +23,7 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/firmware/main.cpp DIRECTORY ${
   PROPERTIES COMPILE_DEFINITIONS main=guide_appliance_main)
 kiosk_add_program(appliance-on-fake-gpio
   SOURCES appliance_on_fake_gpio.cpp ${PROJECT_SOURCE_DIR}/firmware/main.cpp $<TARGET_OBJECTS:kiosk_alloc_counter>
-  LIBS kiosk_firmware kiosk_test_fake_gpiochip)
+  LIBS kiosk_firmware kiosk_cli kiosk_test_fake_gpiochip)
 kiosk_add_test(gpio_appliance_test SOURCES appliance_gpio_test.cpp LIBS nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(gpio_appliance_test appliance-on-fake-gpio default_motion default_map)
 set_tests_properties(gpio_appliance_test PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
