@@ -107,7 +107,8 @@ TEST(Campus, RouteProgramPrintsLegsAsJson) {
   const std::string bin = KIOSK_BIN_DIR;
   const auto blob = (std::filesystem::temp_directory_path() / "campus_test_cli.blob").string();
   ASSERT_EQ(std::system((bin + "/mapc " + kCampus + " -o " + blob + " > /dev/null").c_str()), 0);
-  const auto out = run(bin + "/route " + blob + " here 中央図書館 --json");
+  const auto out = run(bin + "/route --map " + blob + " --from here --to 中央図書館 --json");
+  EXPECT_EQ(run(bin + "/route " + blob + " here 中央図書館 --json"), out);  // the older form
   auto j = nlohmann::json::parse(out, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << out;
   ASSERT_TRUE(j.contains("legs"));
@@ -119,7 +120,7 @@ TEST(Campus, RouteProgramPrintsLegsAsJson) {
     EXPECT_EQ(leg["start_m"][2].get<double>(), 0.0);
   }
   EXPECT_EQ(j["legs"].back()["turn"], "arrive");
-  EXPECT_NE(std::system((bin + "/route " + blob + " here nowhere > /dev/null 2>&1").c_str()), 0);
+  EXPECT_NE(std::system((bin + "/route --map " + blob + " --to nowhere > /dev/null 2>&1").c_str()), 0);
   std::filesystem::remove(blob);
 }
 
