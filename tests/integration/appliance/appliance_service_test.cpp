@@ -80,7 +80,7 @@ class ApplianceEventLog : public ::testing::Test {
     const std::string stream = std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
     const ApplianceRun run =
         run_command("{ JOURNAL_STREAM=" + stream + " " + kAppliance + " --board " + kSimBoard + " --content " +
-                    kContent + " --scenario " + kScenarios + "/library-by-buttons.toml --fast --report " +
+                    kContent + " --scenario " + kScenarios + "/library-by-buttons.toml --fast --json " +
                     (dir / "report.json").string() + " 2>>" + err + "; }");
     exit_code_ = run.exit_code;
     *log_ = slurp(err);
