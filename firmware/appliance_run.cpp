@@ -61,7 +61,7 @@ class TickRunner {
   int health_ticks_left_ = 0;          // > 0: frames on swapped content still to check
   bool swapped_ = false;
   bool present_ = false;
-  std::uint64_t skipped_seen_ = 0;     // the loop's skipped periods the motion has caught up on
+  std::uint64_t skipped_seen_ = 0;  // the loop's skipped periods the motion has caught up on
 };
 
 // An overrun's skipped periods are played by the motion in the next tick, up to this many (a

@@ -233,7 +233,8 @@ TEST_F(HotSwap, ContentThatFailsTheHealthCheckIsRolledBackAndSaysWhy) {
   EXPECT_NE(status.find(why), std::string::npos) << status;
 
   const std::string line = notify.last_status();
-  EXPECT_EQ(line.rfind("content v1 (slot a); last update: rolled-back v2", 0), 0u) << line;
+  // The one STATUS= composer (firmware/service): state; visitor; content; sensors; update: ...
+  EXPECT_NE(line.find("; update: content v1 (slot a); last update: rolled-back v2"), std::string::npos) << line;
   EXPECT_NE(line.find(failed), std::string::npos) << line;
   std::printf("[ health ] v2 swapped at tick %llu, failed: %s; v1 back at tick %llu (health %s); STATUS=%s\n",
               bad["tick"].get<unsigned long long>(), failed.c_str(), back["tick"].get<unsigned long long>(),
