@@ -30,6 +30,7 @@ add_library(kiosk_firmware
   loop/tick_loop.cpp loop/stage_timer.cpp
   service/content_versions.cpp service/log_catalog.cpp service/log_sink.cpp service/event_logger.cpp
   service/log_observer.cpp service/service_status.cpp service/system_paths.cpp service/check_config.cpp service/version_text.cpp
+  service/self_test.cpp service/self_test_parts.cpp service/self_test_report.cpp
   appliance_boot.cpp appliance_run.cpp appliance_update.cpp)
 target_include_directories(kiosk_firmware PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_firmware

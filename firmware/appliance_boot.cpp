@@ -26,25 +26,6 @@ class BootTimer {
   std::int64_t start_ns_;
 };
 
-render::RendererConfig renderer_config(const map::BoardRecord& b, const BoardConfig& board) {
-  render::RendererConfig config;
-  config.board.lower_left_wall_m = Eigen::Vector2d(0.0, b.lower_edge_m);
-  config.board.width_m = b.width_m, config.board.height_m = b.height_m;
-  config.calibration = render::default_stage_calibration(config.board, board.display_width_px, board.display_height_px);
-  config.layout = render::default_overlay_layout(config.board);
-  return config;
-}
-
-tracking::TrackerSettings tracker_settings(const BoardConfig& b) {
-  tracking::TrackerSettings ts;
-  ts.min_blob_pixels = b.min_blob_pixels;
-  ts.presence_on_s = b.presence_on_s;
-  ts.presence_off_s = b.presence_off_s;
-  ts.zone = {static_cast<float>(b.zone_x_min_m), static_cast<float>(b.zone_x_max_m), static_cast<float>(b.zone_z_min_m),
-             static_cast<float>(b.zone_z_max_m)};
-  return ts;
-}
-
 // Tracking, the Guide and the loop's machinery (on boot's second thread).
 Status make_runtime(ApplianceParts& p) {
   auto feed = VisitorFeed::create(*p.board.depth, tracker_settings(p.board.config));
@@ -102,6 +83,25 @@ void log_boot(ApplianceParts& p, const Content& booted) {
 }
 
 }  // namespace
+
+render::RendererConfig renderer_config(const map::BoardRecord& b, const BoardConfig& board) {
+  render::RendererConfig config;
+  config.board.lower_left_wall_m = Eigen::Vector2d(0.0, b.lower_edge_m);
+  config.board.width_m = b.width_m, config.board.height_m = b.height_m;
+  config.calibration = render::default_stage_calibration(config.board, board.display_width_px, board.display_height_px);
+  config.layout = render::default_overlay_layout(config.board);
+  return config;
+}
+
+tracking::TrackerSettings tracker_settings(const BoardConfig& b) {
+  tracking::TrackerSettings ts;
+  ts.min_blob_pixels = b.min_blob_pixels;
+  ts.presence_on_s = b.presence_on_s;
+  ts.presence_off_s = b.presence_off_s;
+  ts.zone = {static_cast<float>(b.zone_x_min_m), static_cast<float>(b.zone_x_max_m), static_cast<float>(b.zone_z_min_m),
+             static_cast<float>(b.zone_z_max_m)};
+  return ts;
+}
 
 // After the first frame: decoding the printed map's image (a 17-megapixel PNG for the default
 // content, most of a core for ~0.2 s) would compete with the boot's two threads for the cores.

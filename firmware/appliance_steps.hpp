@@ -6,6 +6,10 @@
 
 namespace kiosk::firmware {
 
+// What the renderer and the tracker are made from (boot; the self-test makes its own alike).
+render::RendererConfig renderer_config(const map::BoardRecord& board, const BoardConfig& config);
+tracking::TrackerSettings tracker_settings(const BoardConfig& config);
+
 // The recogniser and its worker, published to the tick when ready.
 void start_speech(ApplianceParts& parts);
 // The printed map's image, decoded on its own thread (joined before the warm-up).

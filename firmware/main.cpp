@@ -17,6 +17,7 @@
 #include "firmware/appliance.hpp"
 #include "firmware/report/report_json.hpp"
 #include "firmware/service/check_config.hpp"
+#include "firmware/service/self_test.hpp"
 #include "firmware/service/version_text.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 #include "hal/display_kms/kms_display.hpp"
@@ -39,6 +40,8 @@ void usage() {
                "       guide-appliance --check-config BOARD.toml [--content DIR]   (board and content checked, no "
                "device opened)\n"
                "       guide-appliance --version [--content DIR]\n"
+               "       guide-appliance --self-test [--board BOARD.toml] [--content DIR] [--report REPORT.json]\n"
+               "                       (pattern, tone, microphone level, depth: a report per part)\n"
                "Defaults: --board <program>/../etc/guide-kiosk/board.toml or /etc/guide-kiosk/board.toml,\n          "
                "--content <program>/../share/guide-kiosk/content or /usr/share/guide-kiosk/content\n");
 }
@@ -46,6 +49,7 @@ void usage() {
 bool g_update_status = false;
 bool g_check_config = false;
 bool g_version = false;
+bool g_self_test = false;
 
 bool strict(const kiosk::Status& s) {
   if (!s) std::fprintf(stderr, "guide-appliance: %s\n", s.error().message.c_str());
@@ -66,6 +70,7 @@ bool parse(int argc, char** argv, kiosk::firmware::ApplianceOptions& o) {
     if (a == "--fast") o.fast = true;
     else if (a == "--update-status") g_update_status = true;
     else if (a == "--version") g_version = true;
+    else if (a == "--self-test") g_self_test = true;
     else if (a == "--check-config" && (v = value("--check-config"))) g_check_config = true, o.board = v;
     else if (a == "--update-usb") o.update.usb = true;
     else if (a == "--update-allow-rollback") o.update.allow_rollback_bundles = true;
@@ -123,6 +128,7 @@ int main(int argc, char** argv) {
   if (!parse(argc, argv, options)) return 2;
   if (g_version) return std::fputs(kiosk::firmware::version_text(options.content).c_str(), stdout), 0;
   if (g_check_config) return kiosk::firmware::run_check_config(options.board, options.content);
+  if (g_self_test) return kiosk::firmware::run_self_test(options);
   if (g_update_status) {
     std::filesystem::path data_dir = options.update.data_dir;
     if (data_dir.empty()) {  // board.toml's [update] data_dir

@@ -55,6 +55,9 @@ Status Renderer::render(const RenderFrame& frame, const RenderTarget& target) {
   batch_.clear();
   if (frame.test_pattern) {
     draw_test_pattern(batch_, *text_, config_.board, homography_, cal.width_px, cal.height_px);
+    // The frame's overlays over the pattern (a self-test's readings); an empty scene adds nothing.
+    draw_route_layer(batch_, *text_, frame.overlays, config_.layout, config_.overlay_style);
+    draw_ui_layer(batch_, *text_, frame.overlays, config_.layout, config_.overlay_style);
     if (Status s = text_->upload(); !s) return s;
     if (Status s = batch_.upload(); !s) return s;
     return batch_.draw(0, batch_.size(), wall_to_clip, text_->texture(), poster_.texture());

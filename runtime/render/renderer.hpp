@@ -5,7 +5,8 @@
 //   2. route layer: faint route, the leg revealed so far, markers, the glow at the fingertip;
 //   3. the skinned mannequin (outline, fill, soft shading, rim light);
 //   4. UI layer: destination list and subtitles (EN + JA).
-// Or, in test-pattern mode, only the calibration pattern.
+// Or, in test-pattern mode, the calibration pattern with the frame's overlays over it (route
+// layer, then UI layer: guide-appliance --self-test's readings; none when the scene is empty).
 // Frame-to-frame it does not allocate once every string it shows has been seen (prepare_text).
 #pragma once
 
@@ -46,7 +47,7 @@ struct RenderFrame {
   const CharacterPose* character = nullptr;  // null: no guide in this frame
   OverlayScene overlays;
   bool show_poster = false;
-  bool test_pattern = false;
+  bool test_pattern = false;  // the calibration pattern instead of the poster and the character
 };
 
 // The framebuffer to draw into and its size; the calibration's image is scaled to fill it.
