@@ -135,6 +135,9 @@ class SelfTest {
     return report_;
   }
 
+  // The sim speaker's recording (voice.wav) beside the frames, as the appliance saves it.
+  Status save_recordings() { return speaker_.checks->save_recordings(options_.frames_out); }
+
  private:
   static std::int64_t seconds_ns(double s) { return static_cast<std::int64_t>(s * 1e9); }
 
@@ -225,10 +228,7 @@ class SelfTest {
   }
   std::string buttons_text() const {
     if (!buttons_check_) return line_for("buttons", report_.buttons);
-    SelfTestReport now;
-    buttons_check_->finish(now);
-    std::string names;
-    for (const auto& [line, edges] : now.line_edges) names += (names.empty() ? "" : ", ") + line;
+    const std::string names = buttons_check_->changed_lines();
     return "buttons: " + (names.empty() ? std::string("press one") : names);
   }
 
@@ -247,11 +247,6 @@ class SelfTest {
     else report_.display.ok(counts);
   }
 
- public:
-  // The sim speaker's recording (voice.wav) beside the frames, as the appliance saves it.
-  Status save_recordings() { return speaker_.checks->save_recordings(options_.frames_out); }
-
- private:
   const ApplianceOptions& options_;
   const BoardOptions board_options_;
   SelfTestTimes times_;

@@ -146,6 +146,14 @@ void ButtonsCheck::step(std::int64_t now_ns) {
   }
 }
 
+std::string ButtonsCheck::changed_lines() const {
+  const auto names = lines_->names();
+  std::string out;
+  for (std::size_t i = 0; i < edges_.size(); ++i)
+    if (edges_[i]) out += (out.empty() ? "" : ", ") + names[i];
+  return out;
+}
+
 void ButtonsCheck::finish(SelfTestReport& r) const {
   const auto names = lines_->names();
   std::string changed;

@@ -92,6 +92,7 @@ class ButtonsCheck {
  public:
   explicit ButtonsCheck(hal::InputLines& lines);
   void step(std::int64_t now_ns);
+  std::string changed_lines() const;  // "select, presence": the lines with edges so far
   void finish(SelfTestReport& report) const;
 
  private:
