@@ -8,6 +8,7 @@
 //                                                                               the last attempt
 //   guide-appliance --list-outputs   the DRM cards, connectors and modes the box sees
 //   guide-appliance --check-config BOARD.toml [--content DIR]   board and content checked, no device opened
+//   guide-appliance --self-test [--board BOARD.toml] [--json FILE]   projector, speaker, microphone, depth, buttons
 //   guide-appliance --version [--content DIR]   program, formats, the content's versions and build ids
 // Without --board/--content: beside the program (../etc/guide-kiosk, ../share/guide-kiosk/content),
 // else the system paths (firmware/service/system_paths.hpp). The --update-* flags override board.toml's [update] table.
@@ -26,6 +27,7 @@
 #include "firmware/appliance.hpp"
 #include "firmware/report/report_json.hpp"
 #include "firmware/service/check_config.hpp"
+#include "firmware/service/self_test.hpp"
 #include "firmware/service/version_text.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 #include "hal/display_kms/kms_display.hpp"
@@ -40,6 +42,7 @@ struct Modes {
   bool update_status = false;
   bool list_outputs = false;
   bool version = false;
+  bool self_test = false;
   std::string check_config;  // the board to check
 };
 
@@ -89,6 +92,8 @@ void declare(kiosk::cli::Parser& cli, kiosk::firmware::ApplianceOptions& o, std:
   cli.flag("--list-outputs", modes.list_outputs, "print the DRM cards, connectors and modes the box sees, and exit");
   cli.option("--check-config", modes.check_config, "BOARD.toml",
              "check the board and its content (--content) without opening a device, and exit");
+  cli.flag("--self-test", modes.self_test,
+           "test the board's projector, speaker, microphone, depth sensor and buttons, report each (--json), exit");
   // Its own --version: also the content's blob versions and build ids (--content).
   cli.flag("--version", modes.version, "print the versions of the program, the formats and the content, and exit");
 }
@@ -135,6 +140,7 @@ int main(int argc, char** argv) {
     if (auto s = kiosk::cli::check_output(*json); !s) return cli.fail(s.error().message);
     if (!kiosk::cli::is_stdout(*json)) options.report = *json;
   }
+  if (modes.self_test) return kiosk::firmware::run_self_test(options);
   // SIGTERM and SIGINT keep their default action while booting (loading and checking content,
   // building the planner's tables): a stop then ends the process at once, with nothing written.
   // Once booted they ask the loop to stop, so the run ends cleanly and the report is written.
