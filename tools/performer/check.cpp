@@ -11,6 +11,7 @@
 #include "dataset/take.hpp"
 #include "performer/joint_limits.hpp"
 #include "performer/joint_speed.hpp"
+#include "performer/view_check.hpp"
 
 namespace kiosk::performer {
 namespace {
@@ -48,9 +49,12 @@ Result<WorldTake> to_world(const dataset::Dataset& d, int index, const dataset::
   std::vector<Eigen::Vector3f> pos(static_cast<std::size_t>(n));
   std::vector<Eigen::Quaternionf> rot(static_cast<std::size_t>(n));
   w.positions.reserve(static_cast<std::size_t>(w.frames) * n);
+  w.rotations.reserve(static_cast<std::size_t>(w.frames) * n);
+  const Eigen::Quaternionf to_world_rotation(d.board.capture_to_world_rotation().cast<float>());
   for (int f = 0; f < w.frames; ++f) {
     local_to_model(clip.skeleton, clip.pose(f), pos, rot);
     for (const auto& p : pos) w.positions.push_back(d.board.capture_to_world(p.cast<double>()).cast<float>());
+    for (const auto& q : rot) w.rotations.push_back((to_world_rotation * q).normalized());
   }
   w.states = dataset::labels_per_frame(loaded->annotation, d.state_track, d.fps, w.frames);
   const auto contact = dataset::labels_per_frame(loaded->annotation, d.contact_track, d.fps, w.frames);
@@ -198,6 +202,8 @@ Result<CheckResult> check_dataset(const std::string& path, const CheckOptions& o
   JointSpeedCheck speeds;
   long frames_total = 0;
   std::optional<capture::BvhClip> first_guide;
+  std::optional<CaptureView> view;
+  std::string view_error;
   const char* foot_roles[] = {"left_ankle", "right_ankle", "left_toe", "right_toe"};
   for (int i = 0; i < static_cast<int>(d->takes.size()); ++i) {
     auto loaded = dataset::load_take(*d, i);
@@ -217,9 +223,18 @@ Result<CheckResult> check_dataset(const std::string& path, const CheckOptions& o
       if (auto j = w->skeleton.find(d->joint_for(role)))
         foot_slide(*w, d->takes[static_cast<std::size_t>(i)].name, *j, m);
     contacts_and_reaches(*d, *w, m);
+    if (!view && view_error.empty()) {
+      auto made = CaptureView::make(*d, w->skeleton);
+      if (made) view.emplace(std::move(*made));
+      else view_error = made.error().message;
+    }
+    if (view) view->add_take(*d, *w);
     if (options.keep_takes) result.takes.push_back(std::move(*w));
   }
   result.report = report_of(*d, m, limits, speeds, frames_total);
+  // A skeleton GuideView cannot measure (not a standing figure in metres) leaves the rest of the
+  // check standing: the view section then names why.
+  result.report["view"] = view ? view->report() : nlohmann::json{{"error", view_error}};
   return result;
 }
 

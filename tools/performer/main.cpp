@@ -86,6 +86,13 @@ int run_check(const std::string& target, bool json, const std::string& sheet, co
         toml.c_str(), r["takes"].get<int>(), r["explain_frames"].get<long>(), r["foot_slide_max_cm"].get<double>(),
         r["joint_limit_violations"].get<long>(), r["fingertip_board_contact_max_cm"].get<double>(),
         r["far_target_steps"].get<int>(), r["far_targets_without_step"].get<int>());
+    const auto& v = r["view"];
+    if (v.contains("error")) std::printf("view: not measured: %s\n", v["error"].get<std::string>().c_str());
+    else
+      std::printf(
+          "view: route occluded %.3f median / %.3f p95 over takes, facing the visitor %.3f, body on board %.3f\n",
+          v["route_occluded_share"]["median"].get<double>(), v["route_occluded_share"]["p95"].get<double>(),
+          v["facing_visitor_share"]["all"].get<double>(), v["body_on_board_share"].get<double>());
   }
   return 0;
 }

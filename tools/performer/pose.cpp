@@ -189,10 +189,12 @@ void PoseSolver::solve_trunk(const TakePlan& plan, double t) {
   };
   const double w_vis = plan.gaze.visitor_weight(t);
   const Vec3 visitor = plan.visitor_root.at(t);
-  // The torso opens toward the listener while talking to them and turns toward the map while
-  // pointing; at most ~26° of the 35° trunk rotation range.
+  // The torso opens toward the listener while talking to them (also one well to the side of
+  // the opened stance: up to 69° away) and turns toward the map while pointing; at most ~26°
+  // of the 35° trunk rotation range (a larger share toward the listener turned the shoulder
+  // and wrist faster than a person's at some performer seeds).
   const double arm_out = plan.arm_blend.at(t);
-  double twist = 0.45 * w_vis * (1 - 0.85 * arm_out) * std::clamp(yaw_to(visitor), -0.9, 0.9);
+  double twist = 0.45 * w_vis * (1 - 0.85 * arm_out) * std::clamp(yaw_to(visitor), -1.2, 1.2);
   twist += 0.25 * arm_out * (1 - w_vis) * std::clamp(yaw_to(plan.arm_target.at(t)), -0.9, 0.9);
   twist = std::clamp(twist, -0.45, 0.45);
   const double breath = 0.012 * std::sin(2 * M_PI * t / plan.breath_period_s);

@@ -29,9 +29,12 @@ class Planner {
   }
 
   double open_angle() const {
-    // Open the stance more toward the room when the visitor stands to the right.
+    // Turned 32–39° to the room (was 11–31°), a little more when the visitor stands to the
+    // right; the trunk's twist turns the chest farther to the listener. Opened 40–50°, the
+    // reaches from beside the board turned the shoulder and wrist faster than a person's
+    // (up to 19 rad/s at some performer seeds).
     const Vec3 v = plan_.visitor_root.at(t_);
-    return std::clamp(0.30 + 0.25 * (v.x() - 0.6), 0.2, 0.55) + style_open_;
+    return std::clamp(0.45 + 0.15 * (v.x() - 0.6), 0.55, 0.9) + style_open_;
   }
 
   Vec3 on_board(double u, double v) const { return board_.to_world(u, v, rng_contact_offset_); }
@@ -117,7 +120,7 @@ void Planner::step_if_needed(const std::vector<Vec3>& points) {
   Vec3 mid = Vec3::Zero();
   for (const Vec3& p : points) mid += p;
   mid /= double(points.size());
-  Stance next = stance_for(body_, mid, open_angle());
+  Stance next = stance_for(body_, points, open_angle());
   retract();
   look_at(mid, 0.1);
   t_ = plan_steps(body_, stance_, next, t_, rng_, plan_) - rng_.uniform(0.2, 0.35);  // reach overlaps landing
@@ -346,7 +349,7 @@ void Planner::run() {
   plan_.breath_period_s = 60.0 / rng_.uniform(12, 18);  // 12–20 breaths a minute
   plan_.elbow_swivel = rng_.uniform(0.35, 0.7);
   // Start standing by the board, right of its centre.
-  stance_ = stance_for(body_, board_.to_world(rng_.uniform(0.5, 0.8), 0.45), open_angle());
+  stance_ = stance_for(body_, {board_.to_world(rng_.uniform(0.5, 0.8), 0.45)}, open_angle());
   for (bool left : {true, false}) {
     FootPlan& f = left ? plan_.left_foot : plan_.right_foot;
     f.start = foot_position(body_, stance_, left);

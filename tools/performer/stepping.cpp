@@ -10,8 +10,15 @@ namespace {
 constexpr double kFootHalfSpacing = 0.13;  // ankle centres about 0.26 m apart
 constexpr double kToeOut = 0.10;           // rad, each foot
 constexpr double kMaxFootStep = 0.32;      // m
-constexpr double kShoulderWallGap = 0.40;  // m from the wall to the pointing shoulder
+constexpr double kShoulderWallGap = 0.38;  // m from the wall to the pointing shoulder
 constexpr double kBehindM = 0.06;          // a target farther behind the shoulder needs a step
+// The pointing shoulder stands beside the targets: 0.22 m right of their middle and at least
+// 0.12 m right of the rightmost, so the torso and the upper arm cover the board right of what
+// is pointed at, not the point itself. Targets kNearM–kFarM left of the shoulder are in reach
+// without a step. Farther out (0.26 m right of the middle and more) the runtime's transitions
+// got faster than the capture (evaluate's speed ratio 1.2–1.5 on the default content).
+constexpr double kShoulderSideM = 0.22;
+constexpr double kNearM = 0.06, kFarM = 0.42;
 
 }  // namespace
 
@@ -29,12 +36,15 @@ Vec3 right_shoulder_at(const Body& body, const Stance& s) {
   return p;
 }
 
-Stance stance_for(const Body& body, const Vec3& q, double open_rad) {
+Stance stance_for(const Body& body, const std::vector<Vec3>& points, double open_rad) {
   // Facing along the wall to the left (−x), opened toward the room by open_rad.
   const Vec3 facing(-std::cos(open_rad), 0, std::sin(open_rad));
   Stance s;
   s.yaw = std::atan2(facing.x(), facing.z());
-  const Vec3 shoulder(q.x() + 0.18, 0, kShoulderWallGap);
+  double right = -1e9, mid = 0;
+  for (const Vec3& q : points) right = std::max(right, q.x()), mid += q.x() / double(points.size());
+  // Beside the targets: right of the rightmost, and near enough to the leftmost to reach it.
+  const Vec3 shoulder(std::max(right + kNearM + 0.06, mid + kShoulderSideM), 0, kShoulderWallGap);
   s.centre = shoulder + left_of(s.yaw) * body.shoulder_half_width_m;
   s.centre.y() = 0;
   return s;
@@ -45,7 +55,7 @@ bool stance_reaches(const Body& body, const Stance& s, const std::vector<Vec3>& 
   for (const Vec3& q : points) {
     if ((q - shoulder).norm() > reach_fraction * body.comfortable_reach_m()) return false;
     const double dx = q.x() - shoulder.x();
-    if (dx > 0.02 || dx < -0.34) return false;
+    if (dx > -kNearM || dx < -kFarM) return false;
     // Not behind the shoulder's frontal plane (the trunk turns ~15° toward the hand, no more).
     if ((q - shoulder).dot(facing_of(s.yaw)) < -kBehindM) return false;
   }

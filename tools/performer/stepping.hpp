@@ -17,10 +17,11 @@ double foot_yaw(const Stance& stance, bool left);
 // The right shoulder of an upright body standing in `stance` (no trunk twist).
 Vec3 right_shoulder_at(const Body& body, const Stance& stance);
 
-// Where to stand to point at `board_point` with the right hand: to the right of it, the right
-// shoulder a little right of the point and 0.40 m from the wall, facing along the wall
-// and opened by `open_rad` toward the room (torso opens toward the visitor).
-Stance stance_for(const Body& body, const Vec3& board_point, double open_rad);
+// Where to stand to point at `board_points` with the right hand: beside them, the right
+// shoulder 0.22 m right of their middle and at least 0.12 m right of the rightmost (the torso
+// and the upper arm right of what is pointed at) and 0.38 m from the wall, facing along the
+// wall and opened by `open_rad` toward the room.
+Stance stance_for(const Body& body, const std::vector<Vec3>& board_points, double open_rad);
 
 // True when every point is within the comfortable part of the reach (`reach_fraction` of the
 // comfortable reach) and in front of the right shoulder.

@@ -47,6 +47,26 @@ TEST_F(DefaultSet, CheckMeetsTheTargets) {
   EXPECT_TRUE(fs::file_size(dir_ + "/sheet.png") > 10000);
 }
 
+// Issue 22's view measures for the capture itself (runtime/eval's GuideView, view_check.hpp):
+// the guide stands beside what it points at, so its body hides little of the touched path and
+// markers (before the stance moved beside the board: median 0.073, p95 0.135, max 0.265 over
+// takes; now 0.044 / 0.098 / 0.105), and it greets the visitor facing them more often than not.
+TEST_F(DefaultSet, GuideStandsBesideWhatItPointsAt) {
+  ASSERT_EQ(check_.status, 0) << check_.out;
+  const auto j = nlohmann::json::parse(check_.out);
+  const auto& v = j["view"];
+  ASSERT_FALSE(v.contains("error")) << v["error"];
+  EXPECT_EQ(v["route_occluded_share"]["takes"], 15);
+  EXPECT_LE(v["route_occluded_share"]["median"].get<double>(), 0.06);
+  EXPECT_LE(v["route_occluded_share"]["p95"].get<double>(), 0.12);
+  EXPECT_LE(v["route_occluded_share"]["max"].get<double>(), 0.15);
+  EXPECT_GT(v["facing_visitor_share"]["frames"].get<int>(), 1000);
+  EXPECT_GE(v["facing_visitor_share"]["greet"].get<double>(), 0.5);
+  const double on_board = v["body_on_board_share"].get<double>();
+  EXPECT_GE(on_board, 0.0);
+  EXPECT_LE(on_board, 1.0);
+}
+
 // Human joint speeds (human-motion.md): no joint flips between frames (≤ 12 rad/s anywhere),
 // head turns with human timing (p99 ≤ 5 rad/s for head and neck), the pointing arm moves at
 // reaching speeds (p99 ≤ 6 rad/s for shoulder, elbow and wrist).

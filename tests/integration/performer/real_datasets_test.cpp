@@ -50,6 +50,11 @@ TEST(CmuDataset, PerformerCheckReportsEveryState) {
   EXPECT_EQ(j["explain_frames"], j["frames_by_state"]["locomotion"]);
   EXPECT_GT(j["stances"].get<int>(), 0);
   EXPECT_EQ(j["contact_frames"], 0);  // no wall map, no contact track
+  // The view measures run on a real skeleton too: no touches to hide, no greeting to face.
+  ASSERT_TRUE(j.contains("view"));
+  EXPECT_FALSE(j["view"].contains("error")) << j["view"]["error"];
+  EXPECT_EQ(j["view"]["route_occluded_share"]["takes"], 0);
+  EXPECT_EQ(j["view"]["facing_visitor_share"]["frames"], 0);
 }
 
 TEST(BandaiNamcoDataset, GuideClipsGoThroughTheSameCheck) {
