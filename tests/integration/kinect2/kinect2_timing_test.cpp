@@ -32,6 +32,7 @@ emulator::DeviceOptions strict() {
 struct WindowLoss {
   std::uint64_t microframes = 0;  // lost on the bus: no URB queued when they passed
   std::uint64_t frames_incomplete = 0;
+  std::uint64_t frames_never_complete = 0;  // started by the sensor, never assembled whole
   int frames_read = 0;
 };
 
@@ -40,11 +41,16 @@ WindowLoss window(emulator::EmulatedKinect& kinect, Kinect2DepthSource& source, 
                   bool stall) {
   const std::uint64_t lost_before = kinect.counters().microframes_without_urb;
   const std::uint64_t incomplete_before = source.stats().assembler.frames_incomplete;
+  const std::uint64_t started_before = kinect.counters().frames_started;
+  const std::uint64_t complete_before = source.stats().assembler.frames_complete;
   if (stall) source.stall_event_thread_once(std::chrono::milliseconds(kStallMs));
   WindowLoss w;
   w.frames_read = test::read_frames(source, kFramesPerWindow, std::chrono::seconds(3), image);
   w.microframes = kinect.counters().microframes_without_urb - lost_before;
   w.frames_incomplete = source.stats().assembler.frames_incomplete - incomplete_before;
+  const std::uint64_t started = kinect.counters().frames_started - started_before;
+  const std::uint64_t complete = source.stats().assembler.frames_complete - complete_before;
+  w.frames_never_complete = started > complete ? started - complete : 0;
   return w;
 }
 
@@ -96,18 +102,17 @@ TEST(Kinect2Stream, ShallowPoolLosesFramesInTheSameStall) {
   // are covered, so at least the rest of the stall is lost (one microframe of rounding).
   const std::uint64_t queued_mf = static_cast<std::uint64_t>(s.pool.transfers * s.pool.packets_per_transfer);
   const std::uint64_t at_least = kStallMs * kMicroframesPerMs - queued_mf - 1;
-  std::uint64_t incomplete = 0;
   for (int i = 0; i < 2; ++i) {
     const WindowLoss stalled = window(*kinect, **source, image, true);
     EXPECT_GE(stalled.microframes, at_least) << "stall " << i;
-    incomplete += stalled.frames_incomplete;
-    std::printf("shallow pool, stall %d: %llu microframes lost, %llu frames dropped incomplete\n", i,
+    std::printf("shallow pool, stall %d: %llu microframes lost, %llu frames never complete (%llu dropped cut)\n", i,
                 static_cast<unsigned long long>(stalled.microframes),
+                static_cast<unsigned long long>(stalled.frames_never_complete),
                 static_cast<unsigned long long>(stalled.frames_incomplete));
+    // More than two frame periods lost on the bus: some frame the sensor sent never arrives
+    // whole (cut, and dropped as incomplete, or lost entirely: a loss may end on a frame's edge).
+    EXPECT_GT(stalled.frames_never_complete, 0u) << "stall " << i;
   }
-  // A cut frame is dropped and counted (when its loss ends on a frame boundary, as it may, none
-  // is cut: so over both stalls, not in each).
-  EXPECT_GT(incomplete, 0u);
 }
 
 }  // namespace
