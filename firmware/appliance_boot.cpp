@@ -31,7 +31,8 @@ Status make_runtime(ApplianceParts& p) {
   auto feed = VisitorFeed::create(*p.board.depth, tracker_settings(p.board.config));
   if (!feed) return feed.error();
   p.visitor = std::move(*feed);
-  auto guide = Guide::create(std::move(p.boot_content), p.board.config, *p.observer);
+  // The route tables are built after the first frame (get_ready_for_visitors): ~80 ms off it.
+  auto guide = Guide::create(std::move(p.boot_content), p.board.config, *p.observer, true);
   if (!guide) return guide.error();
   p.guide = std::move(*guide);
   p.log_observer->set_destination_names(&p.guide->content().names_en);

@@ -235,6 +235,7 @@ Status get_ready_for_visitors(ApplianceParts& p, TickRunner& runner) {
   start_poster_loader(p);
   p.guide->voice().start_synthesis({});
   start_speech(p);
+  p.guide->prepare_routes();  // deferred by the boot: the first frame needed none of them
   if (p.frames) (void)p.frames->capture(*p.board.display, 0);
   if (p.poster_loader.joinable()) p.poster_loader.join();
   if (p.poster)

@@ -16,11 +16,12 @@ StateTimings timings_of(const BoardConfig& b) {
 }  // namespace
 
 Result<std::unique_ptr<Guide>> Guide::create(std::unique_ptr<Content>&& content, const BoardConfig& board,
-                                             GuideObserver& observer) {
+                                             GuideObserver& observer, bool defer_route_tables) {
   auto roles = line_roles(board, content->map.view());
   if (!roles) return roles.error();
   planner::PlayerSettings settings;
   settings.variant = variant_of(board.variant);
+  settings.defer_route_tables = defer_route_tables;
   auto player = planner::GuidePlayer::create(content->motion, settings);
   if (!player) return player.error();
   auto view = eval::PlayerView::make(content->motion, **player, settings.visitor_eye_height_m);

@@ -36,8 +36,12 @@ class Guide {
  public:
   // Refused when the board's lines give no way to choose on this content's map (line_roles);
   // `content` is taken over only on success.
+  // `defer_route_tables`: the planner's route tables wait for prepare_routes() (boot: the first
+  // frame, in attract, needs none of them).
   static Result<std::unique_ptr<Guide>> create(std::unique_ptr<Content>&& content, const BoardConfig& board,
-                                               GuideObserver& observer);
+                                               GuideObserver& observer, bool defer_route_tables = false);
+  // Builds what create() deferred; before the first tick that may start a route. Allocates.
+  void prepare_routes() { player_->prepare_routes(); }
 
   // State: the machine's step on this tick's inputs, and its actions carried out (the motion
   // state to play; a dropped route stops the player and the voice).

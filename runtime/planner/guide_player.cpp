@@ -56,7 +56,6 @@ std::uint32_t pick_neutral_frame(const motion::MotionDatabase& db, std::uint32_t
 GuidePlayer::GuidePlayer(const motion::MotionDatabase& db, PlayerSettings settings)
     : db_(&db),
       settings_(settings),
-      planner_(db, settings.variant, settings.plan),
       corrector_(settings.correction),
       dt_s_(1.0f / db.fps()),
       board_lower_edge_m_(db.board().lower_edge_m),
@@ -75,6 +74,7 @@ GuidePlayer::GuidePlayer(const motion::MotionDatabase& db, PlayerSettings settin
   idle_state_ = pick_idle_state(db);
   set_state_ = idle_state_;
   neutral_frame_ = pick_neutral_frame(db, idle_state_);
+  if (!settings.defer_route_tables) prepare_routes();
   for (std::uint32_t state = 0; state < db.state_count(); ++state) {
     auto frames = db.state(state).graph_frames;
     std::vector<std::uint32_t> run_starts;
@@ -106,6 +106,10 @@ Result<std::unique_ptr<GuidePlayer>> GuidePlayer::create(const motion::MotionDat
   return player;
 }
 
+void GuidePlayer::prepare_routes() {
+  if (!planner_) planner_ = std::make_unique<LegPlanner>(*db_, settings_.variant, settings_.plan);
+}
+
 Eigen::Vector3f GuidePlayer::board_to_world(const Eigen::Vector3f& uvn) const {
   return {uvn.x(), uvn.y() + board_lower_edge_m_, uvn.z()};
 }
@@ -115,19 +119,20 @@ Eigen::Vector3f GuidePlayer::world_to_board(const Eigen::Vector3f& world) const 
 }
 
 Status GuidePlayer::start_route(std::span<const BoardSegment> legs, const Eigen::Vector3f& visitor_world) {
+  if (!planner_) return make_error("planner: the route tables are not built yet (prepare_routes)");
   if (legs.empty()) return make_error("planner: the route has no legs");
   if (!visitor_world.allFinite()) return make_error("planner: the visitor position is not finite");
   std::uint32_t from = have_previous_ ? previous_frame_ : neutral_frame_;
   bool in_explain = db_->in_graph(from) && db_->frame_states()[from] == db_->explain_state()->index;
   if (settings_.variant != Variant::kIkOnly && !in_explain) from = nearest_explain_frame(from);
-  if (Status s = planner_.begin(legs, visitor_world, from, neutral_frame_); !s) return s;
+  if (Status s = planner_->begin(legs, visitor_world, from, neutral_frame_); !s) return s;
   timeline_.clear();
   cursor_ = 0;
   corrector_.reset();
   visitor_world_ = visitor_world;
   // The first entry is the frame planning starts from: a jump into explain when it differs.
   timeline_.push_back({from, 0, Phase::kApproach, 0.0f});
-  planner_.plan_next(timeline_);
+  planner_->plan_next(timeline_);
   explaining_ = true;
   return {};
 }
@@ -140,8 +145,8 @@ void GuidePlayer::stop_route() {
 
 void GuidePlayer::plan_ahead() {
   // Keep at least two seconds planned beyond the cursor.
-  if (explaining_ && !planner_.done() && timeline_.size() - cursor_ < static_cast<std::size_t>(2 * db_->fps()))
-    planner_.plan_next(timeline_);
+  if (explaining_ && !planner_->done() && timeline_.size() - cursor_ < static_cast<std::size_t>(2 * db_->fps()))
+    planner_->plan_next(timeline_);
 }
 
 Status GuidePlayer::play_state(std::string_view state_name) {
@@ -204,7 +209,7 @@ std::uint32_t GuidePlayer::state_next(std::uint32_t frame) {
 
 TimelineEntry GuidePlayer::next_entry() {
   if (explaining_ && cursor_ < timeline_.size()) return timeline_[cursor_++];
-  if (explaining_ && planner_.done()) explaining_ = false;
+  if (explaining_ && planner_->done()) explaining_ = false;
   if (explaining_) {
     // Planning fell behind (it should not): hold the last planned frame.
     TimelineEntry hold = timeline_.empty() ? TimelineEntry{} : timeline_.back();
@@ -237,7 +242,7 @@ void GuidePlayer::forward_kinematics() {
 }
 
 void GuidePlayer::correct_fingertip(const TimelineEntry& entry) {
-  const BoardSegment* leg = entry.leg >= 0 && explaining_ ? &planner_.legs()[entry.leg] : nullptr;
+  const BoardSegment* leg = entry.leg >= 0 && explaining_ ? &planner_->legs()[entry.leg] : nullptr;
   Eigen::Vector3f captured = model_positions_[arm_.fingertip];
   out_.captured_fingertip_world_m = captured;
   CorrectionGoal goal = corrector_.update(settings_.variant, entry, leg, world_to_board(captured), dt_s_);

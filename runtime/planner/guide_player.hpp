@@ -52,6 +52,9 @@ struct PlayerSettings {
   float visitor_eye_height_m = 1.55f;  // where the guide looks when it looks at the visitor
   std::size_t timeline_capacity = 64 * 2 * 30 * 30;
   std::uint64_t seed = 1;  // the idle walk's choices
+  // The leg planner's tables (pose query, graph search: most of create()'s time) wait for
+  // prepare_routes(), so that a box draws its first frame (attract needs none of them) sooner.
+  bool defer_route_tables = false;
 };
 
 // The pose of this tick and what it was made for. Spans point into the player.
@@ -75,8 +78,12 @@ class GuidePlayer {
  public:
   static Result<std::unique_ptr<GuidePlayer>> create(const motion::MotionDatabase& db, PlayerSettings settings = {});
 
-  // Legs in the board frame. Refuses an empty route and a visitor position that is not finite
-  // (the caller falls back to a default position; see firmware).
+  // Builds the leg planner's tables when create() deferred them; does nothing after the first
+  // call. Not on the tick: it allocates (about 80 ms for the default content).
+  void prepare_routes();
+  bool routes_ready() const { return planner_ != nullptr; }
+  // Legs in the board frame. Refuses a route while the tables wait for prepare_routes(), an empty route and a visitor
+  // position that is not finite (the caller falls back to a default position; see firmware).
   Status start_route(std::span<const BoardSegment> legs, const Eigen::Vector3f& visitor_world);
   // Plans at most one more leg, when the timeline runs short. Call once per tick.
   void plan_ahead();
@@ -99,8 +106,8 @@ class GuidePlayer {
   std::string_view set_state() const { return db_->state(set_state_).name; }
 
   bool explaining() const { return explaining_; }
-  std::size_t planned_legs() const { return planner_.planned_legs(); }
-  std::span<const BoardSegment> legs() const { return planner_.legs(); }
+  std::size_t planned_legs() const { return planner_ ? planner_->planned_legs() : 0; }
+  std::span<const BoardSegment> legs() const { return planner_ ? planner_->legs() : std::span<const BoardSegment>{}; }
   const TickOutput& output() const { return out_; }
   const ArmChain& arm() const { return arm_; }
   std::uint32_t neutral_frame() const { return neutral_frame_; }
@@ -129,7 +136,7 @@ class GuidePlayer {
 
   const motion::MotionDatabase* db_;
   PlayerSettings settings_;
-  LegPlanner planner_;
+  std::unique_ptr<LegPlanner> planner_;  // null until prepare_routes() when deferred
   FingertipCorrector corrector_;
   Inertializer inertializer_;
   Gaze gaze_;

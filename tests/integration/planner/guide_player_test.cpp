@@ -56,6 +56,35 @@ TEST(GuidePlayer, IkOnlyStaysWhereItStands) {
   }
 }
 
+// The boot defers the route tables past the first frame: the guide idles without them, a route
+// is refused until prepare_routes(), and then it plays as one made with them.
+TEST(GuidePlayer, DeferredRouteTablesIdleFirstAndRouteAfterPrepare) {
+  PlayerSettings settings;
+  settings.defer_route_tables = true;
+  auto player = GuidePlayer::create(default_content().motion, settings).value();
+  EXPECT_FALSE(player->routes_ready());
+  for (int tick = 0; tick < 30; ++tick) {
+    player->plan_ahead();
+    player->tick(kVisitor);
+  }
+  EXPECT_FALSE(player->explaining());
+  EXPECT_TRUE(player->output().fingertip_world_m.allFinite());
+  const Status refused = player->start_route(route_to(2), kVisitor);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("prepare_routes"), std::string::npos) << refused.error().message;
+  player->prepare_routes();
+  player->prepare_routes();  // once is enough: the second call changes nothing
+  ASSERT_TRUE(player->routes_ready());
+  ASSERT_TRUE(player->start_route(route_to(2), kVisitor));
+  int ticks = 0;
+  for (; ticks < 60 * 30 && player->explaining(); ++ticks) {
+    player->plan_ahead();
+    player->tick(kVisitor);
+  }
+  EXPECT_FALSE(player->explaining()) << "the explanation ends";
+  EXPECT_GT(player->planned_legs(), 0u);
+}
+
 TEST(GuidePlayer, RefusesAnEmptyRouteAndANonFiniteVisitor) {
   auto player = make_player(Variant::kFull);
   EXPECT_FALSE(player->start_route({}, kVisitor));
