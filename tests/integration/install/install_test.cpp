@@ -8,25 +8,16 @@
 #include <fstream>
 #include <string>
 
+#include "../appliance/run_appliance.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;
-};
+using CommandRun = kiosk::testing::ApplianceRun;
 
-CommandRun run(const std::string& command) {
-  CommandRun r;
-  FILE* pipe = popen(("cd / && " + command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+// From / : nothing may be found relative to the working directory.
+CommandRun run(const std::string& command) { return kiosk::testing::run_command("cd / && " + command); }
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::path(KIOSK_BUILD_DIR) / "test-out" / "install" / name;
