@@ -11,6 +11,7 @@ add_library(kiosk_render
   projection.cpp
   mannequin_mesh.cpp
   character_renderer.cpp
+  body_over_board.cpp
   overlay_batch.cpp
   text.cpp
   overlays.cpp

@@ -103,14 +103,29 @@ void CharacterRenderer::draw_fill(const CharacterPose& pose, const glm::mat4& wa
                  reinterpret_cast<const void*>(std::size_t{mouth_.first_index} * sizeof(std::uint32_t)));
 }
 
-Status CharacterRenderer::draw(const CharacterPose& pose, const glm::mat4& wall_to_clip, bool mirrored,
-                               const CharacterStyle& style) {
+Status CharacterRenderer::bind_pose(const CharacterPose& pose) {
   if (pose.joint_positions_world.size() != rest_positions_.size() ||
       pose.joint_rotations_world.size() != rest_positions_.size())
     return make_error("character: pose has " + std::to_string(pose.joint_positions_world.size()) +
                       " joints, the mannequin " + std::to_string(rest_positions_.size()));
   upload_skin(pose);
   glBindVertexArray(vao_.id());
+  return {};
+}
+
+void CharacterRenderer::draw_mesh(const CharacterPose& pose, GLint u_model_pre, bool with_mouth) const {
+  glUniformMatrix4fv(u_model_pre, 1, GL_FALSE, glm::value_ptr(kIdentity));
+  glDrawElements(GL_TRIANGLES, body_index_count_, GL_UNSIGNED_INT, nullptr);
+  if (!with_mouth || body_index_count_ == index_count_) return;
+  const glm::mat4 mouth = mouth_matrix(mouth_, pose.mouth_open);
+  glUniformMatrix4fv(u_model_pre, 1, GL_FALSE, glm::value_ptr(mouth));
+  glDrawElements(GL_TRIANGLES, index_count_ - body_index_count_, GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(std::size_t{mouth_.first_index} * sizeof(std::uint32_t)));
+}
+
+Status CharacterRenderer::draw(const CharacterPose& pose, const glm::mat4& wall_to_clip, bool mirrored,
+                               const CharacterStyle& style) {
+  if (Status s = bind_pose(pose); !s) return s;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);

@@ -47,6 +47,12 @@ class CharacterRenderer {
 
   int joint_count() const { return static_cast<int>(rest_positions_.size()); }
 
+  // For other passes over the same mesh (body_over_board): checks the pose, uploads its
+  // skinning and binds the mesh; then draw_mesh draws it through the program in use, whose
+  // u_model_pre is at `u_model_pre` (the body, then the mouth opened, when `with_mouth`).
+  Status bind_pose(const CharacterPose& pose);
+  void draw_mesh(const CharacterPose& pose, GLint u_model_pre, bool with_mouth) const;
+
  private:
   void upload_skin(const CharacterPose& pose);
 

@@ -20,6 +20,9 @@ Status Renderer::init(const Skeleton& skeleton, const RendererConfig& config, co
   if (!mesh) return mesh.error();
   mesh_ = std::move(*mesh);
   if (Status s = character_.init(mesh_); !s) return s;
+  if (!config.body_over_board.plain()) {
+    if (Status s = body_over_board_.init(skeleton, config.body_over_board); !s) return s;
+  }
   if (Status s = batch_.init(); !s) return s;
   auto text = TextRenderer::open(config.font_path, config.font_face_index);
   if (!text) return text.error();
@@ -50,7 +53,12 @@ Status Renderer::render(const RenderFrame& frame, const RenderTarget& target) {
   glDepthMask(GL_TRUE);
   const Rgba& bg = config_.background;
   glClearColor(bg.r, bg.g, bg.b, bg.a);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const bool plain = config_.body_over_board.plain();
+  if (!plain) {
+    glStencilMask(0xFF);
+    glClearStencil(0);
+  }
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | (plain ? 0 : GL_STENCIL_BUFFER_BIT));
 
   batch_.clear();
   if (frame.test_pattern) {
@@ -63,6 +71,7 @@ Status Renderer::render(const RenderFrame& frame, const RenderTarget& target) {
     return batch_.draw(0, batch_.size(), wall_to_clip, text_->texture(), poster_.texture());
   }
   if (frame.show_poster) poster_.draw(batch_, config_.board);
+  const std::size_t route = batch_.size();
   draw_route_layer(batch_, *text_, frame.overlays, config_.layout, config_.overlay_style);
   const std::size_t under = batch_.size();
   draw_ui_layer(batch_, *text_, frame.overlays, config_.layout, config_.overlay_style);
@@ -70,10 +79,21 @@ Status Renderer::render(const RenderFrame& frame, const RenderTarget& target) {
   if (Status s = batch_.upload(); !s) return s;
   if (Status s = batch_.draw(0, under, wall_to_clip, text_->texture(), poster_.texture()); !s) return s;
   if (frame.character != nullptr) {
-    if (Status s = character_.draw(*frame.character, wall_to_clip, homography_.mirrored(), config_.character); !s)
-      return s;
+    if (Status s = draw_character(*frame.character, wall_to_clip); !s) return s;
+    if (config_.body_over_board.route_pass()) {
+      BodyOverBoard::begin_over_body();
+      Status s = batch_.draw(route, under - route, wall_to_clip, text_->texture(), poster_.texture());
+      BodyOverBoard::end_over_body();
+      if (!s) return s;
+    }
   }
   return batch_.draw(under, batch_.size() - under, wall_to_clip, text_->texture(), poster_.texture());
+}
+
+Status Renderer::draw_character(const CharacterPose& pose, const glm::mat4& wall_to_clip) {
+  const bool mirrored = homography_.mirrored();
+  if (config_.body_over_board.plain()) return character_.draw(pose, wall_to_clip, mirrored, config_.character);
+  return body_over_board_.draw(character_, pose, wall_to_clip, mirrored, config_.character, config_.board);
 }
 
 }  // namespace kiosk::render

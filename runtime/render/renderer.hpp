@@ -3,7 +3,8 @@
 // metres warped by the board homography:
 //   1. black (no light), or the map poster under everything (preview);
 //   2. route layer: faint route, the leg revealed so far, markers, the glow at the fingertip;
-//   3. the skinned mannequin (outline, fill, soft shading, rim light);
+//   3. the skinned mannequin (outline, fill, soft shading, rim light); over the board lighter or
+//      as an outline, and the route layer again over it, when body_over_board says so;
 //   4. UI layer: destination list and subtitles (EN + JA).
 // Or, in test-pattern mode, the calibration pattern with the frame's overlays over it (route
 // layer, then UI layer: guide-appliance --self-test's readings; none when the scene is empty).
@@ -19,6 +20,7 @@
 #include <string_view>
 
 #include "core/result.hpp"
+#include "render/body_over_board.hpp"
 #include "render/character_renderer.hpp"
 #include "render/mannequin_mesh.hpp"
 #include "render/overlay_batch.hpp"
@@ -38,6 +40,7 @@ struct RendererConfig {
   std::string font_path = kDefaultFontPath;
   int font_face_index = 0;
   CharacterStyle character;
+  BodyOverBoardStyle body_over_board;  // default: solid, the route under the body (today's look)
   OverlayStyle overlay_style;
   OverlayLayout layout = default_overlay_layout(BoardGeometry{});
   Rgba background{0, 0, 0, 1};  // black: the projector adds no light
@@ -79,11 +82,13 @@ class Renderer {
  private:
   Renderer() = default;
   Status init(const Skeleton& skeleton, const RendererConfig& config, const BindPose* bind);
+  Status draw_character(const CharacterPose& pose, const glm::mat4& wall_to_clip);
 
   RendererConfig config_;
   Homography homography_;
   MannequinMesh mesh_;
   CharacterRenderer character_;
+  BodyOverBoard body_over_board_;  // built unless config_.body_over_board.plain()
   OverlayBatch batch_;
   std::unique_ptr<TextRenderer> text_;
   PosterTexture poster_;
