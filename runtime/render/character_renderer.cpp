@@ -25,6 +25,21 @@ Status CharacterRenderer::init_pass(Pass& pass, const char* name, const char* fr
   return {};
 }
 
+void CharacterRenderer::set_vertex_layout() {
+  const GLsizei stride = sizeof(MannequinVertex);
+  auto at = [](std::size_t offset) { return reinterpret_cast<const void*>(offset); };
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, at(offsetof(MannequinVertex, position_model)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, at(offsetof(MannequinVertex, normal_model)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribIPointer(2, 4, GL_UNSIGNED_BYTE, stride, at(offsetof(MannequinVertex, joints)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, at(offsetof(MannequinVertex, weights)));
+  glEnableVertexAttribArray(4);
+  glVertexAttribPointer(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, at(offsetof(MannequinVertex, colour)));
+}
+
 Status CharacterRenderer::init(const MannequinMesh& mesh) {
   if (Status s = init_pass(fill_, "character", kCharacterFragmentShader); !s) return s;
   if (Status s = init_pass(outline_, "character outline", kOutlineFragmentShader); !s) return s;
@@ -39,18 +54,7 @@ Status CharacterRenderer::init(const MannequinMesh& mesh) {
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.create());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(MannequinVertex)),
                mesh.vertices.data(), GL_STATIC_DRAW);
-  const GLsizei stride = sizeof(MannequinVertex);
-  auto at = [](std::size_t offset) { return reinterpret_cast<const void*>(offset); };
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, at(offsetof(MannequinVertex, position_model)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, at(offsetof(MannequinVertex, normal_model)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribIPointer(2, 4, GL_UNSIGNED_BYTE, stride, at(offsetof(MannequinVertex, joints)));
-  glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, at(offsetof(MannequinVertex, weights)));
-  glEnableVertexAttribArray(4);
-  glVertexAttribPointer(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, at(offsetof(MannequinVertex, colour)));
+  set_vertex_layout();
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.create());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
                mesh.indices.data(), GL_STATIC_DRAW);
@@ -109,23 +113,13 @@ Status CharacterRenderer::bind_pose(const CharacterPose& pose) {
     return make_error("character: pose has " + std::to_string(pose.joint_positions_world.size()) +
                       " joints, the mannequin " + std::to_string(rest_positions_.size()));
   upload_skin(pose);
-  glBindVertexArray(vao_.id());
   return {};
-}
-
-void CharacterRenderer::draw_mesh(const CharacterPose& pose, GLint u_model_pre, bool with_mouth) const {
-  glUniformMatrix4fv(u_model_pre, 1, GL_FALSE, glm::value_ptr(kIdentity));
-  glDrawElements(GL_TRIANGLES, body_index_count_, GL_UNSIGNED_INT, nullptr);
-  if (!with_mouth || body_index_count_ == index_count_) return;
-  const glm::mat4 mouth = mouth_matrix(mouth_, pose.mouth_open);
-  glUniformMatrix4fv(u_model_pre, 1, GL_FALSE, glm::value_ptr(mouth));
-  glDrawElements(GL_TRIANGLES, index_count_ - body_index_count_, GL_UNSIGNED_INT,
-                 reinterpret_cast<const void*>(std::size_t{mouth_.first_index} * sizeof(std::uint32_t)));
 }
 
 Status CharacterRenderer::draw(const CharacterPose& pose, const glm::mat4& wall_to_clip, bool mirrored,
                                const CharacterStyle& style) {
   if (Status s = bind_pose(pose); !s) return s;
+  glBindVertexArray(vao_.id());
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);

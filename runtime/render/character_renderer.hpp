@@ -47,11 +47,14 @@ class CharacterRenderer {
 
   int joint_count() const { return static_cast<int>(rest_positions_.size()); }
 
-  // For other passes over the same mesh (body_over_board): checks the pose, uploads its
-  // skinning and binds the mesh; then draw_mesh draws it through the program in use, whose
-  // u_model_pre is at `u_model_pre` (the body, then the mouth opened, when `with_mouth`).
+  // For other passes over the same mesh (body_over_board, with a vertex array of its own over
+  // vertex_buffer(), laid out by set_vertex_layout): checks the pose and uploads its skinning
+  // to the Joints block's binding 0.
   Status bind_pose(const CharacterPose& pose);
-  void draw_mesh(const CharacterPose& pose, GLint u_model_pre, bool with_mouth) const;
+  GLuint vertex_buffer() const { return vertices_.id(); }
+  // The MannequinVertex attributes (locations 0-4) of the bound GL_ARRAY_BUFFER, into the
+  // bound vertex array.
+  static void set_vertex_layout();
 
  private:
   void upload_skin(const CharacterPose& pose);

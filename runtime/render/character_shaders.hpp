@@ -4,9 +4,8 @@
 // half-Lambert key light + fill per body-part colour, a rim term from the view direction (the
 // orthographic view looks along -z, so the rim is where the normal turns away from +z), and
 // an outline pass that extrudes along the normal and writes a flat colour. The vertex shader
-// also hands on where a point lies on the wall and how much of it moves with the joints that
-// body_over_board.hpp keeps solid (u_solid_joints: bit j of word j / 32; 0, the default, for
-// the plain passes, which do not read them).
+// also hands on where a point lies on the wall (v_wall; body_over_board's fragment shaders
+// read it, these do not).
 #pragma once
 
 namespace kiosk::render {
@@ -18,7 +17,6 @@ layout(std140) uniform Joints { mat4 u_skin[128]; };
 uniform mat4 u_wall_to_clip;
 uniform mat4 u_model_pre;
 uniform float u_outline_m;
-uniform uvec4 u_solid_joints;
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in uvec4 a_joints;
@@ -27,8 +25,6 @@ layout(location = 4) in vec4 a_colour;
 out vec3 v_normal;
 out vec3 v_colour;
 out vec2 v_wall;
-out float v_solid;
-float solid(uint j) { return float((u_solid_joints[j >> 5u] >> (j & 31u)) & 1u); }
 void main() {
   mat4 skin = u_skin[a_joints.x] * a_weights.x;
   if (a_weights.y > 0.0) skin += u_skin[a_joints.y] * a_weights.y;
@@ -39,7 +35,6 @@ void main() {
   v_normal = n;
   v_colour = a_colour.rgb;
   v_wall = p.xy;
-  v_solid = dot(vec4(solid(a_joints.x), solid(a_joints.y), solid(a_joints.z), solid(a_joints.w)), a_weights);
   gl_Position = u_wall_to_clip * vec4(p, 1.0);
 }
 )";

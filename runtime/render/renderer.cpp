@@ -21,7 +21,7 @@ Status Renderer::init(const Skeleton& skeleton, const RendererConfig& config, co
   mesh_ = std::move(*mesh);
   if (Status s = character_.init(mesh_); !s) return s;
   if (!config.body_over_board.plain()) {
-    if (Status s = body_over_board_.init(skeleton, config.body_over_board); !s) return s;
+    if (Status s = body_over_board_.init(skeleton, mesh_, character_, config.body_over_board); !s) return s;
   }
   if (Status s = batch_.init(); !s) return s;
   auto text = TextRenderer::open(config.font_path, config.font_face_index);

@@ -197,20 +197,27 @@ TEST(BodyOverBoardConfig, NamesRoundTripAndUnknownOnesAreRefused) {
   EXPECT_NE(bad.error().message.find("\"ghost\""), std::string::npos);
 }
 
-TEST(BodyOverBoardConfig, TheSolidJointsAreTheElbowAndBelow) {
+TEST(BodyOverBoardConfig, TheSolidJointsAreTheElbowAndBelowAndTheirTrianglesAreSplitOff) {
   const Skeleton s = make_test_human();
-  const auto mask = solid_joint_mask(s, *s.find("RightForeArm"));
-  auto solid = [&](const char* name) {
-    const int j = *s.find(name);
-    return (mask[static_cast<std::size_t>(j / 32)] >> (j % 32) & 1u) != 0;
-  };
-  EXPECT_TRUE(solid("RightForeArm"));
-  EXPECT_TRUE(solid("RightHand"));
-  EXPECT_TRUE(solid("RightHandIndex3_end"));
-  EXPECT_FALSE(solid("RightArm"));
-  EXPECT_FALSE(solid("LeftForeArm"));
-  EXPECT_FALSE(solid("Spine1"));
-  EXPECT_EQ(solid_joint_mask(s, -1), (std::array<std::uint32_t, 4>{}));
+  const std::vector<bool> solid = solid_joints(s, *s.find("RightForeArm"));
+  auto is = [&](const char* name) { return static_cast<bool>(solid[static_cast<std::size_t>(*s.find(name))]); };
+  EXPECT_TRUE(is("RightForeArm"));
+  EXPECT_TRUE(is("RightHand"));
+  EXPECT_TRUE(is("RightHandIndex3_end"));
+  EXPECT_FALSE(is("RightArm"));
+  EXPECT_FALSE(is("LeftForeArm"));
+  EXPECT_FALSE(is("Spine1"));
+  const std::vector<bool> none = solid_joints(s, -1);
+  EXPECT_EQ(std::count(none.begin(), none.end(), true), 0);
+
+  auto mesh = build_mannequin(s);
+  ASSERT_TRUE(mesh) << mesh.error().message;
+  const SplitIndices split = split_body_triangles(*mesh, solid);
+  EXPECT_EQ(split.solid.size() + split.rest.size(), std::size_t{mesh->mouth.first_index});
+  ASSERT_FALSE(split.solid.empty());
+  for (std::uint32_t v : split.solid) EXPECT_TRUE(solid[mesh->vertices[v].joints[0]]) << "vertex " << v;
+  for (std::uint32_t v : split.rest) EXPECT_FALSE(solid[mesh->vertices[v].joints[0]]) << "vertex " << v;
+  EXPECT_TRUE(split_body_triangles(*mesh, none).solid.empty());
 }
 
 }  // namespace

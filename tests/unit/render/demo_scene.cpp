@@ -5,11 +5,11 @@
 
 namespace kiosk::render::testing {
 
-void make_demo_scene(const Skeleton& skeleton, float reveal_fraction, DemoScene& s) {
+void make_demo_scene(const Skeleton& skeleton, float reveal_fraction, DemoScene& s, float guide_root_x) {
   s.route = {{0.30f, 1.05f, 0}, {0.30f, 1.30f, 0}, {0.85f, 1.30f, 0}, {0.85f, 1.62f, 0}, {1.05f, 1.62f, 0}};
   s.leg = {s.route[1], s.route[2]};
   const Eigen::Vector2f target = polyline_point_at(s.leg, reveal_fraction);
-  s.guide = pointing_at(skeleton, 1.45f, -0.5f, target);
+  s.guide = pointing_at(skeleton, guide_root_x, -0.5f, target);
   s.pose_view = s.guide.pose.view();
   s.markers = {{MarkerKind::kYouAreHere, s.route.front(), "現在地 You are here"},
                {MarkerKind::kDestination, s.route.back(), "Library 図書館"}};

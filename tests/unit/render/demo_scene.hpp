@@ -24,8 +24,9 @@ struct DemoScene {
   RenderFrame frame;  // points into the members above: do not copy a DemoScene
 };
 
-// reveal_fraction: how much of the current leg is drawn; the guide points at its end.
-void make_demo_scene(const Skeleton& skeleton, float reveal_fraction, DemoScene& out);
+// reveal_fraction: how much of the current leg is drawn; the guide points at its end, standing
+// with its hips at x = guide_root_x (1.45: right of the board; 0.8: in front of its right half).
+void make_demo_scene(const Skeleton& skeleton, float reveal_fraction, DemoScene& out, float guide_root_x = 1.45f);
 
 // A pale campus-like map image (roads, blocks, a title bar), RGBA8 top-down.
 std::vector<std::uint8_t> make_demo_poster(int width_px, int height_px);
