@@ -7,6 +7,7 @@
 #include "firmware/appliance_steps.hpp"
 #include "firmware/service/content_versions.hpp"
 #include "hal/clock/monotonic_clock.hpp"
+#include "planner/arm_chain.hpp"
 #include "render/image_io/png_image.hpp"
 
 namespace kiosk::firmware {
@@ -44,10 +45,18 @@ Status make_runtime(ApplianceParts& p) {
   return {};
 }
 
+// The elbow of the arm the guide points with (the planner's and runtime/eval's): its forearm
+// and hand stay solid over the board. -1 when the motion has no such arm (the player refuses it).
+int pointing_elbow(const motion::MotionDatabase& motion) {
+  auto arm = planner::find_arm_chain(motion.skeleton(), motion.fingertip_joint());
+  return arm ? arm->joints[static_cast<std::size_t>(arm->shoulder_index + 1)] : -1;
+}
+
 Status make_renderer(ApplianceParts& p, const Content& content) {
   if (Status s = p.board.display->begin_frame(); !s) return s;
-  auto renderer =
-      render::Renderer::create(content.motion.skeleton(), renderer_config(content.map.view().board(), p.board.config));
+  render::RendererConfig config = renderer_config(content.map.view().board(), p.board.config);
+  config.body_over_board.pointing_elbow = pointing_elbow(content.motion);
+  auto renderer = render::Renderer::create(content.motion.skeleton(), config);
   if (!renderer) return renderer.error();
   p.renderer = std::move(*renderer);
   // The first frame (attract) shows no text but the marker label; the rest of the strings
@@ -91,6 +100,8 @@ render::RendererConfig renderer_config(const map::BoardRecord& b, const BoardCon
   config.board.width_m = b.width_m, config.board.height_m = b.height_m;
   config.calibration = render::default_stage_calibration(config.board, board.display_width_px, board.display_height_px);
   config.layout = render::default_overlay_layout(config.board);
+  if (auto mode = render::body_over_board_mode(board.body_over_board)) config.body_over_board.mode = *mode;
+  config.body_over_board.route_over_body = board.route_over_body;
   return config;
 }
 

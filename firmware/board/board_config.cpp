@@ -38,6 +38,8 @@ void read_display(TomlReader& r, const toml::table& root, BoardConfig& c) {
     c.display_height_px = static_cast<int>(r.number("display.height_px", c.display_height_px, {16, 4320}));
   }
   c.show_poster = r.boolean("display.show_poster", c.show_poster);
+  c.body_over_board = r.string("display.body_over_board", c.body_over_board, {"solid", "light", "outline"});
+  c.route_over_body = r.boolean("display.route_over_body", c.route_over_body);
   c.fps = r.number("loop.fps", c.fps, {1, 240});
   c.budget_share = r.number("loop.budget_share", c.budget_share, {0.1, 1.0});
 }

@@ -56,6 +56,11 @@ struct BoardConfig {
   int display_width_px = 960;
   int display_height_px = 540;
   bool show_poster = false;  // the sim's wall view: the printed map drawn under the projection
+  // The guide's body where it stands in front of the printed map (render::BodyOverBoardStyle):
+  // "solid" (as it is), "light" (blended over the map) or "outline" (its silhouette, the map
+  // showing through); the pointing arm from the elbow out stays solid.
+  std::string body_over_board = "solid";
+  bool route_over_body = false;  // the route and markers drawn again over the body where they overlap
   // backend "kms": the projector through DRM/KMS (hal/display_kms). The mode gives the size:
   // width_px/height_px are not read and are set to the opened mode's (rotated) size.
   std::string display_device;              // "/dev/dri/card0"; empty: the first card with a connected connector

@@ -36,6 +36,27 @@ TEST(BoardConfig, ErrorsNameTheLineAndTheKey) {
   EXPECT_EQ(error_of("[board]\nname = \"x\"\n[loop]\nfps = \"thirty\"\n"), "board.toml:4: loop.fps: must be a number");
 }
 
+TEST(BoardConfig, TheBodyOverTheBoardKeys) {
+  auto c = parse_board_config(
+      "[board]\nname = \"x\"\n[display]\nbody_over_board = \"outline\"\nroute_over_body = true\n", "board.toml");
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->body_over_board, "outline");
+  EXPECT_TRUE(c->route_over_body);
+  auto defaults = parse_board_config("[board]\nname = \"x\"\n", "board.toml");
+  ASSERT_TRUE(defaults) << defaults.error().message;
+  EXPECT_EQ(defaults->body_over_board, "solid");
+  EXPECT_FALSE(defaults->route_over_body);
+  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[display]\nbody_over_board = \"ghost\"\n"),
+            "board.toml:4: display.body_over_board: is \"ghost\"; expected one of \"solid\", \"light\", \"outline\"");
+  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[display]\nbody_over_board = 1\n"),
+            "board.toml:4: display.body_over_board: must be a string");
+  EXPECT_EQ(error_of("[board]\nname = \"x\"\n[display]\nroute_over_body = \"yes\"\n"),
+            "board.toml:4: display.route_over_body: must be true or false");
+  EXPECT_NE(
+      error_of("[board]\nname = \"x\"\n[display]\nbody_over = \"light\"\n").find("display.body_over: unknown key"),
+      std::string::npos);
+}
+
 TEST(BoardConfig, Kinect2DepthKeys) {
   auto c = parse_board_config(
       "[board]\nname = \"box\"\n[depth]\nbackend = \"kinect2\"\nserial = \"057120633647\"\n"
