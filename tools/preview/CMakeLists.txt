@@ -3,6 +3,7 @@
 kiosk_add_program(preview
   SOURCES main.cpp options.cpp gl_stage.cpp poster_image.cpp frame_output.cpp panels.cpp
           clip_stage.cpp bvh_preview.cpp
-          route_content.cpp route_playback.cpp route_overlay.cpp route_preview.cpp voice_track.cpp
+          route_content.cpp route_playback.cpp route_overlay.cpp route_frames.cpp route_preview.cpp route_sheet.cpp
+          voice_track.cpp
   LIBS kiosk_render kiosk_image_io kiosk_display_offscreen kiosk_capture kiosk_planner kiosk_map kiosk_motion
        kiosk_voice kiosk_cli kiosk_core)

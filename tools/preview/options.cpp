@@ -40,6 +40,19 @@ Status parse_size(const std::string& flag, const std::string& v, Options& a) {
   return parse_into(flag, v.substr(at + 1), a.height, 16, 8192);
 }
 
+// "a,b,c": non-empty items.
+Status parse_list(const std::string& flag, const std::string& v, std::vector<std::string>& out) {
+  out.clear();
+  std::size_t from = 0;
+  while (from <= v.size()) {
+    const std::size_t comma = std::min(v.find(',', from), v.size());
+    if (comma == from) return make_error(flag + ": '" + v + "' has an empty item");
+    out.push_back(v.substr(from, comma - from));
+    from = comma + 1;
+  }
+  return {};
+}
+
 template <class F>
 cli::Take into(F f) {
   return [f](const std::string& v) { return f(v); };
@@ -69,6 +82,20 @@ void declare_options(cli::Parser& cli, Options& a) {
              }));
   cli.option("--voice", a.voice, "NAME|none", "route mode: espeak-ng voice of the legs (default en-us)");
   cli.option("--rate", a.rate_wpm, "WPM", "route mode: speech rate (default 160)", 40, 400);
+  cli.choice("--body-over-board", a.body_over_board, {"solid", "light", "outline"},
+             "route modes: the guide's body over the board (default solid; the pointing arm stays solid)");
+  cli.flag("--route-over-body", a.route_over_body, "route modes: the route drawn again over the body");
+  cli.option("--sheet", "B,B,...", "sheet mode: one row per destination and visitor, into DIR/sheet.png",
+             into([&a](const std::string& v) { return parse_list("--sheet", v, a.sheet_to); }));
+  cli.repeated("--sheet-visitor", "X,Z", "sheet mode: a visitor position (repeat; default two)",
+               into([&a](const std::string& v) {
+                 Eigen::Vector2f xz;
+                 if (Status s = parse_xz("--sheet-visitor", v, xz); !s) return s;
+                 a.sheet_visitors_xz.push_back(xz);
+                 return Status{};
+               }));
+  cli.option("--sheet-frames", a.sheet_frames, "N", "sheet mode: frames per row, spread over the tracing (default 4)",
+             1, 16);
   cli.option("--bvh", a.bvh, "FILE", "clip mode: play a raw BVH capture instead of a route");
   cli.option("--at", "X,Z", "clip mode: where the clip stands",
              into([&a](const std::string& v) { return parse_xz("--at", v, a.stage.at_xz); }));
@@ -92,11 +119,18 @@ void declare_options(cli::Parser& cli, Options& a) {
 
 Status check_modes(const cli::Parser& cli, const Options& a) {
   const bool route_option = cli.given("--motion") || cli.given("--map") || cli.given("--from") || cli.given("--to") ||
-                            cli.given("--variant") || cli.given("--voice") || cli.given("--rate");
+                            cli.given("--variant") || cli.given("--voice") || cli.given("--rate") ||
+                            cli.given("--body-over-board") || cli.given("--route-over-body") || cli.given("--sheet");
   if (!a.bvh.empty() && route_option)
-    return make_error("--bvh plays a clip: it takes no --motion/--map/--from/--to/--variant/--voice/--rate");
-  if (a.route_mode() && (a.motion.empty() || a.map.empty() || a.to.empty()))
-    return make_error("--motion, --map and --to are required (or --bvh)");
+    return make_error(
+        "--bvh plays a clip: it takes no --motion/--map/--from/--to/--variant/--voice/--rate/--body-over-board/"
+        "--route-over-body/--sheet");
+  const bool sheet_option = cli.given("--sheet-visitor") || cli.given("--sheet-frames");
+  if (!a.sheet_mode() && sheet_option) return make_error("--sheet-visitor and --sheet-frames go with --sheet");
+  if (a.sheet_mode() && (cli.given("--to") || cli.given("--visitor")))
+    return make_error("--sheet names the destinations and --sheet-visitor the visitors: no --to or --visitor");
+  if (a.route_mode() && (a.motion.empty() || a.map.empty() || (a.to.empty() && !a.sheet_mode())))
+    return make_error("--motion, --map and --to (or --sheet) are required (or --bvh)");
   return {};
 }
 

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
@@ -11,9 +10,9 @@
 #include "core/wav.hpp"
 #include "frame_output.hpp"
 #include "gl_stage.hpp"
-#include "panels.hpp"
 #include "poster_image.hpp"
 #include "route_content.hpp"
+#include "route_frames.hpp"
 #include "route_overlay.hpp"
 #include "route_playback.hpp"
 #include "voice_track.hpp"
@@ -22,40 +21,6 @@ namespace kiosk::preview {
 namespace {
 
 int fail(const Error& e) { return std::fprintf(stderr, "preview: %s\n", e.message.c_str()), 1; }
-
-const char* panel_label(planner::Variant v) {
-  switch (v) {
-    case planner::Variant::kIkOnly:
-      return "IK only";
-    case planner::Variant::kNoCorrection:
-      return "no correction";
-    case planner::Variant::kFull:
-      return "full";
-  }
-  return "";
-}
-
-// --poster, else mapc's poster.png beside the map blob, else the placeholder board.
-std::string poster_path(const Options& a) {
-  if (!a.poster.empty()) return a.poster;
-  const auto beside = std::filesystem::path(a.map).parent_path() / "poster.png";
-  return std::filesystem::exists(beside) ? beside.string() : std::string();
-}
-
-// The map's board, framed as the renderer's default stage frames it (an aligned projector).
-render::RendererConfig stage_config(const map::BoardRecord& b, int width, int height) {
-  render::RendererConfig config;
-  config.board.lower_left_wall_m = Eigen::Vector2d(0.0, b.lower_edge_m);
-  config.board.width_m = b.width_m, config.board.height_m = b.height_m;
-  config.calibration = render::default_stage_calibration(config.board, width, height);
-  config.layout = render::default_overlay_layout(config.board);
-  return config;
-}
-
-Eigen::Vector3f visitor_of(const Options& a, const map::BoardRecord& b) {
-  const Eigen::Vector2f xz = a.visitor_xz.value_or(Eigen::Vector2f(0.5f * b.width_m, 1.5f));
-  return {xz.x(), 0.0f, xz.y()};
-}
 
 void report_playback(const RouteContent& c, const Playback& p) {
   std::fprintf(stderr, "%s -> %s: %zu legs", c.from_name().c_str(), c.to_name().c_str(), c.route.legs.size());
@@ -92,48 +57,6 @@ std::vector<bool> sheet_picks(std::size_t count, std::size_t want = 12) {
   for (std::size_t k = 0; k < n; ++k) pick[n == 1 ? 0 : k * (count - 1) / (n - 1)] = true;
   return pick;
 }
-
-class FrameComposer {
- public:
-  FrameComposer(GlStage& stage, RouteOverlay& overlay, const Eigen::Vector3f& visitor, std::size_t panels)
-      : stage_(&stage), overlay_(&overlay), frame_{int(panels) * stage.width(), stage.height(), {}} {
-    frame_.rgba.assign(static_cast<std::size_t>(frame_.width) * frame_.height * 4, 0);
-    const render::Homography& h = stage.renderer().homography();
-    const Eigen::Vector2d feet(visitor.x(), 0.04);
-    visitor_px_ = h.to_px(feet);
-    visitor_radius_px_ = (h.to_px(feet + Eigen::Vector2d(0.04, 0)) - visitor_px_).norm();
-  }
-
-  // `voices`: one track per variant, or empty (no voice: the legs' sentences as subtitles).
-  Status compose(const Playback& p, std::span<const VoiceTrack> voices, std::size_t tick) {
-    for (std::size_t i = 0; i < p.variants.size(); ++i) {
-      const PlayedTick& t = p.variants[i].ticks[tick];
-      render::RenderFrame frame;
-      render::CharacterPose pose{t.positions_m, t.rotations};
-      render::Subtitles said;
-      if (!voices.empty()) {
-        const VoiceMoment m = voices[i].at(static_cast<double>(tick) / p.fps, t.explaining);
-        pose.mouth_open = m.mouth_open;
-        if (m.leg >= 0) said = {m.english, m.japanese};
-      }
-      frame.character = &pose;
-      frame.show_poster = true;
-      frame.overlays = overlay_->scene(t, panel_label(p.variants[i].variant), voices.empty() ? nullptr : &said);
-      if (Status s = stage_->draw(frame, panel_); !s) return s;
-      draw_visitor_marker(panel_, visitor_px_, visitor_radius_px_);
-      blit_panel(panel_, frame_, static_cast<int>(i) * stage_->width());
-    }
-    return {};
-  }
-  const render::Image& frame() const { return frame_; }
-
- private:
-  GlStage* stage_;
-  RouteOverlay* overlay_;
-  render::Image panel_, frame_;
-  Eigen::Vector2d visitor_px_;
-  double visitor_radius_px_ = 0;
-};
 
 // The legs' English sentences, synthesised before anything plays (the appliance does this on a
 // worker thread when a route is chosen); none for --voice none.
@@ -222,7 +145,7 @@ int run_route_preview(const Options& a) {
   auto poster = poster_or_placeholder(poster_file, std::max(256, a.width));
   if (!poster) return fail(poster.error());
   const render::BindPose bind{played->bind_positions_m, played->bind_rotations};
-  auto stage = GlStage::open(content->motion.skeleton(), stage_config(board, a.width, a.height), &bind, *poster,
+  auto stage = GlStage::open(content->motion.skeleton(), stage_config(a, *content, a.width, a.height), &bind, *poster,
                              a.width, a.height);
   if (!stage) return fail(stage.error());
   RouteOverlay overlay(*content);

@@ -2,7 +2,7 @@
 // (320x180, every 10th tick) writes frames, a contact sheet and the guide's voice (voice.wav as
 // long as the video, muxed into the MP4 as an audio stream); --variant all makes frames three
 // panels wide; --voice none is silent; an unknown destination, a map made for another board and
-// an unknown voice are refused by name.
+// an unknown voice are refused by name; --sheet lays routes and visitors out on one sheet.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -165,6 +165,35 @@ TEST(PreviewRoute, RefusesAMapForAnotherBoard) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("board"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(dir + "/map.blob"), std::string::npos) << r.output;
+}
+
+TEST(PreviewRoute, ASheetHasARowPerDestinationAndVisitor) {
+  const std::string out = out_dir("sheet");
+  const Ran r = run("--motion " + kMotion + " --map " + kMap +
+                    " --sheet library,art_museum --sheet-frames 2 --body-over-board outline --route-over-body"
+                    " --size 320x180 --out " +
+                    out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto sheet = kiosk::render::read_png(out + "/sheet.png");
+  ASSERT_TRUE(sheet) << sheet.error().message;
+  EXPECT_EQ(sheet->width, 2 * (320 + 4) + 4) << "two frames across";
+  EXPECT_EQ(sheet->height, 4 * (180 + 4) + 4) << "two destinations x the two default visitors";
+  EXPECT_NE(r.output.find("Central Library"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("visitor at x 0.24"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("visitor at x 0.96"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("outline, route over body"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(frame_file(out, 0))) << "a sheet writes no frames";
+}
+
+TEST(PreviewRoute, RefusesBadSheetAndBodyOptions) {
+  const std::string base = "--motion " + kMotion + " --map " + kMap + " --size 320x180 --out " + out_dir("bad-sheet");
+  EXPECT_EQ(WEXITSTATUS(run(base + " --to library --body-over-board ghost").status), 2);
+  EXPECT_EQ(WEXITSTATUS(run(base + " --sheet library,,gym").status), 2);
+  EXPECT_EQ(WEXITSTATUS(run(base + " --to library --sheet-frames 2").status), 2);
+  EXPECT_EQ(WEXITSTATUS(run(base + " --sheet library --to gym").status), 2);
+  const Ran r = run(base + " --sheet library,atlantis");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("no destination 'atlantis'"), std::string::npos) << r.output;
 }
 
 TEST(PreviewRoute, RefusesABvhWithRouteOptions) {
