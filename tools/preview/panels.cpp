@@ -27,4 +27,16 @@ void draw_visitor_marker(render::Image& image, const Eigen::Vector2d& at, double
     }
 }
 
+void crop_panels(const render::Image& frame, int panels, int panel_width, PixelRect r, render::Image& out) {
+  r.x0 = std::clamp(r.x0, 0, panel_width), r.x1 = std::clamp(r.x1, r.x0, panel_width);
+  r.y0 = std::clamp(r.y0, 0, frame.height), r.y1 = std::clamp(r.y1, r.y0, frame.height);
+  const int w = r.x1 - r.x0, h = r.y1 - r.y0;
+  out.width = w * panels, out.height = h;
+  out.rgba.assign(static_cast<std::size_t>(out.width) * h * 4, 0);
+  for (int p = 0; p < panels; ++p)
+    for (int y = 0; y < h; ++y)
+      std::copy_n(&frame.rgba[(static_cast<std::size_t>(r.y0 + y) * frame.width + p * panel_width + r.x0) * 4], w * 4,
+                  &out.rgba[(static_cast<std::size_t>(y) * out.width + p * w) * 4]);
+}
+
 }  // namespace kiosk::preview

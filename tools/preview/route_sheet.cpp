@@ -8,6 +8,7 @@
 
 #include "frame_output.hpp"
 #include "gl_stage.hpp"
+#include "panels.hpp"
 #include "poster_image.hpp"
 #include "route_content.hpp"
 #include "route_frames.hpp"
@@ -47,8 +48,19 @@ struct SheetRun {
   const Options* a;
   std::optional<GlStage> stage;
   std::optional<render::Image> poster;
-  ContactSheet sheet;
+  std::optional<ContactSheet> sheet;
+  PixelRect crop;  // of each panel: the label, the board and where the guide stands
+  render::Image cropped;
 };
+
+// From the label left of the board to 0.9 m right of it, the floor to 15 cm above the board.
+PixelRect crop_of(GlStage& stage, const map::BoardRecord& b) {
+  const render::Homography& h = stage.renderer().homography();
+  const Eigen::Vector2d top_left = h.to_px({-0.80, b.lower_edge_m + b.height_m + 0.15});
+  const Eigen::Vector2d bottom_right = h.to_px({b.width_m + 0.90, 0.0});
+  return {static_cast<int>(top_left.x()), static_cast<int>(top_left.y()), static_cast<int>(bottom_right.x()) + 1,
+          static_cast<int>(bottom_right.y()) + 1};
+}
 
 Status open_stage(SheetRun& run, const RouteContent& c, const Playback& played) {
   if (run.stage) return {};
@@ -60,6 +72,9 @@ Status open_stage(SheetRun& run, const RouteContent& c, const Playback& played) 
                              *run.poster, run.a->width, run.a->height);
   if (!stage) return stage.error();
   run.stage.emplace(std::move(*stage));
+  run.crop = crop_of(*run.stage, c.map.view().board());
+  const int panels = static_cast<int>(played.variants.size());
+  run.sheet.emplace(run.a->sheet_frames, std::min(run.crop.x1 - run.crop.x0, 640) * panels);
   return {};
 }
 
@@ -80,7 +95,8 @@ Status add_row(SheetRun& run, const RouteContent& c, const Eigen::Vector3f& visi
   for (std::size_t t : ticks) {
     std::fprintf(stderr, " %.1fs", static_cast<double>(t) / played->fps);
     if (Status s = composer.compose(*played, {}, t); !s) return s;
-    run.sheet.add(composer.frame());
+    crop_panels(composer.frame(), static_cast<int>(played->variants.size()), run.stage->width(), run.crop, run.cropped);
+    run.sheet->add(run.cropped);
   }
   std::fprintf(stderr, "\n");
   return {};
@@ -90,8 +106,7 @@ Status add_row(SheetRun& run, const RouteContent& c, const Eigen::Vector3f& visi
 
 int run_route_sheet(const Options& a) {
   if (Status s = prepare_output_folder(a.out); !s) return fail(s.error());
-  const int panels = static_cast<int>(a.variants.size());
-  SheetRun run{&a, std::nullopt, std::nullopt, ContactSheet(a.sheet_frames, std::min(a.width, 480) * panels)};
+  SheetRun run{&a, std::nullopt, std::nullopt, std::nullopt, {}, {}};
   for (const std::string& to : a.sheet_to) {
     auto content = load_route(a.motion, a.map, a.from, to);
     if (!content) return fail(content.error());
@@ -99,7 +114,7 @@ int run_route_sheet(const Options& a) {
       if (Status s = add_row(run, *content, visitor); !s) return fail(s.error());
   }
   const std::string path = a.out + "/sheet.png";
-  if (Status s = run.sheet.write(path); !s) return fail(s.error());
+  if (Status s = run.sheet->write(path); !s) return fail(s.error());
   std::fprintf(stderr, "wrote %s: %zu rows of %d frames (body over board: %s%s)\n", path.c_str(),
                a.sheet_to.size() * (a.sheet_visitors_xz.empty() ? 2 : a.sheet_visitors_xz.size()), a.sheet_frames,
                a.body_over_board.c_str(), a.route_over_body ? ", route over body" : "");

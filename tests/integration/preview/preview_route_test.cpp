@@ -176,8 +176,15 @@ TEST(PreviewRoute, ASheetHasARowPerDestinationAndVisitor) {
   ASSERT_EQ(r.status, 0) << r.output;
   auto sheet = kiosk::render::read_png(out + "/sheet.png");
   ASSERT_TRUE(sheet) << sheet.error().message;
-  EXPECT_EQ(sheet->width, 2 * (320 + 4) + 4) << "two frames across";
-  EXPECT_EQ(sheet->height, 4 * (180 + 4) + 4) << "two destinations x the two default visitors";
+  // Two thumbnails across, four rows (two destinations x the two default visitors), 4 px gaps;
+  // each the panel cropped to the label, the board and the guide's place: narrower than 320.
+  const int thumb_w = (sheet->width - 4) / 2 - 4, thumb_h = (sheet->height - 4) / 4 - 4;
+  EXPECT_EQ(sheet->width, 2 * (thumb_w + 4) + 4);
+  EXPECT_EQ(sheet->height, 4 * (thumb_h + 4) + 4);
+  EXPECT_GT(thumb_w, 200);
+  EXPECT_LT(thumb_w, 320);
+  EXPECT_GT(thumb_h, 120);
+  EXPECT_LE(thumb_h, 180);
   EXPECT_NE(r.output.find("Central Library"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("visitor at x 0.24"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("visitor at x 0.96"), std::string::npos) << r.output;
