@@ -47,14 +47,19 @@ void main() {
 }
 )";
 
-// The hull: the usual dark outline beside the board; over it u_ghost_rgb at u_ghost_alpha.
+// The hull: the usual dark outline beside the board; over it u_ghost_rgb at u_ghost_alpha;
+// u_region as the fill's.
 constexpr const char* kHullShader = R"(
 uniform vec3 u_outline_rgb;
 uniform vec3 u_ghost_rgb;
 in vec3 v_normal;
 in vec3 v_colour;
 out vec4 o_colour;
-void main() { o_colour = on_board() ? vec4(u_ghost_rgb, u_ghost_alpha) : vec4(u_outline_rgb, 1.0); }
+void main() {
+  bool on = on_board();
+  if ((u_region == 1 && !on) || (u_region == 2 && on)) discard;
+  o_colour = on ? vec4(u_ghost_rgb, u_ghost_alpha) : vec4(u_outline_rgb, 1.0);
+}
 )";
 
 void set_stencil(GLenum func, GLint ref, GLenum on_pass) {
@@ -140,6 +145,8 @@ Status BodyOverBoard::init(const Skeleton& skeleton, const MannequinMesh& mesh, 
                       " is not a joint of the skeleton (" + std::to_string(skeleton.joint_count()) + " joints)");
   if (!(style.light_alpha >= 0.0f && style.light_alpha <= 1.0f))
     return make_error("body over board: light_alpha " + std::to_string(style.light_alpha) + " is not in 0..1");
+  if (!(style.outline_width_m >= 0.0f))
+    return make_error("body over board: outline_width_m " + std::to_string(style.outline_width_m) + " is negative");
   style_ = style;
   if (Status s = init_program(fill_, "body over board fill", kFillShader); !s) return s;
   if (Status s = init_program(hull_, "body over board hull", kHullShader); !s) return s;
@@ -247,12 +254,18 @@ void BodyOverBoard::draw_hull(const glm::mat4& wall_to_clip, const CharacterStyl
   }
   // Once per pixel where nothing was drawn (INVERT: 255, neither 1 nor 2).
   set_stencil(GL_EQUAL, 0, GL_INVERT);
-  draw_range(hull_, solid_, kEverywhere, 1.0f);
-  const bool outline = style_.mode == BodyOverBoardMode::kOutline;
-  if (outline) glUniform3fv(u_ghost_rgb_, 1, glm::value_ptr(style_.outline_rgb));
-  if (!outline) blend_over();
-  draw_range(hull_, rest_, kEverywhere, outline ? 1.0f : style_.light_alpha);
-  glDisable(GL_BLEND);
+  draw_range(hull_, solid_, kEverywhere, 1.0f);  // the arm's own outline (width 0: hidden inside)
+  if (style_.mode == BodyOverBoardMode::kLight) {
+    blend_over();
+    draw_range(hull_, rest_, kEverywhere, style_.light_alpha);
+    glDisable(GL_BLEND);
+    return;
+  }
+  // Outline: the rest's hull at the silhouette's width, over the board in its colour (one draw:
+  // beside the board the dark rim is that much wider, which on the wall is no light either way).
+  glUniform1f(hull_.u_outline_m, style_.outline_width_m);
+  glUniform3fv(u_ghost_rgb_, 1, glm::value_ptr(style_.outline_rgb));
+  draw_range(hull_, rest_, kEverywhere, 1.0f);
 }
 
 Status BodyOverBoard::draw(CharacterRenderer& character, const CharacterPose& pose, const glm::mat4& wall_to_clip,
@@ -285,7 +298,8 @@ Status BodyOverBoard::draw(CharacterRenderer& character, const CharacterPose& po
     draw_arm_first();
     draw_rest_passes(pose);
   }
-  if (style.outline_width_m > 0) draw_hull(wall_to_clip, style, board);
+  const bool outline = style_.mode == BodyOverBoardMode::kOutline;
+  if (outline ? style_.outline_width_m > 0 : style.outline_width_m > 0) draw_hull(wall_to_clip, style, board);
 
   glBindVertexArray(0);
   glDisable(GL_STENCIL_TEST);

@@ -13,8 +13,8 @@
 //   solid:   R (stencil 1), S (2), the hull: today's passes, one mesh's worth;
 //   light:   S over the board (2), S beside it, R's nearest depth where not 2, R blended once per
 //            pixel (LEQUAL; over the board at light_alpha), the hull (ghost part blended);
-//   outline: S as in light, R with alpha 0 over the board (depth only there), the hull, bright
-//            over the board, once per pixel where nothing was drawn.
+//   outline: S as in light, R with alpha 0 over the board (depth only there), the hull once per
+//            pixel where nothing was drawn, R's at outline_width_m, over the board in outline_rgb.
 // So a solid hand behind a lighter torso shows whole, beside the board the nearest part wins as
 // today, and the route redrawn with stencil == 1 lands on the body but never on the pointing arm
 // over the board.
@@ -50,9 +50,11 @@ struct BodyOverBoardStyle {
   // stay solid. -1: none (the whole body over the board follows `mode`).
   int pointing_elbow = -1;
   float light_alpha = 0.35f;  // "light": the body's opacity over the board
-  // "outline": the silhouette's colour over the board. A projector draws with light: a dark
-  // line would be no line on the printed map.
-  glm::vec3 outline_rgb{0.92f, 0.96f, 1.0f};
+  // "outline": the silhouette's colour over the board and its width (the rest of the body's
+  // outline beside the board takes that width too). A projector draws with light: a dark line
+  // would be no line on the printed map; the shirt's blue, brighter, reads on it.
+  glm::vec3 outline_rgb{0.30f, 0.62f, 1.0f};
+  float outline_width_m = 0.016f;
 
   // Today's look, drawn by CharacterRenderer alone (no stencil, no extra pass).
   bool plain() const { return mode == BodyOverBoardMode::kSolid && !route_over_body; }
@@ -73,8 +75,8 @@ SplitIndices split_body_triangles(const MannequinMesh& mesh, const std::vector<b
 class BodyOverBoard {
  public:
   // Builds the programs and the index buffer over `character`'s vertices (`mesh` is what it was
-  // initialised with); needs a current GLES 3.0 context. Refuses an elbow not in the skeleton
-  // and a light_alpha outside 0..1.
+  // initialised with); needs a current GLES 3.0 context. Refuses an elbow not in the skeleton,
+  // a light_alpha outside 0..1 and a negative outline_width_m.
   Status init(const Skeleton& skeleton, const MannequinMesh& mesh, const CharacterRenderer& character,
               const BodyOverBoardStyle& style);
 

@@ -174,7 +174,7 @@ TEST_F(BodyOverBoardTest, WithoutAnElbowTheHandIsSeeThroughToo) {
   EXPECT_LT(delta(pixel(ghost, at), pixel(shot({}, false, false), at)), 6);
 }
 
-TEST(BodyOverBoardConfig, RefusesAnElbowOutsideTheSkeletonAndABadAlpha) {
+TEST(BodyOverBoardConfig, RefusesAnElbowOutsideTheSkeletonABadAlphaAndANegativeWidth) {
   Harness h;
   RendererConfig config;
   config.body_over_board.mode = BodyOverBoardMode::kLight;
@@ -184,6 +184,10 @@ TEST(BodyOverBoardConfig, RefusesAnElbowOutsideTheSkeletonAndABadAlpha) {
   config.body_over_board.light_alpha = 1.5f;
   Harness again;
   EXPECT_NE(again.open(kW, kH, config).find("light_alpha"), std::string::npos);
+  config.body_over_board.light_alpha = 0.5f;
+  config.body_over_board.outline_width_m = -0.01f;
+  Harness third;
+  EXPECT_NE(third.open(kW, kH, config).find("outline_width_m"), std::string::npos);
 }
 
 TEST(BodyOverBoardConfig, NamesRoundTripAndUnknownOnesAreRefused) {
