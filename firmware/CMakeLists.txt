@@ -13,6 +13,12 @@ add_library(kiosk_board_config board/board_config.cpp)
 target_include_directories(kiosk_board_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_board_config PUBLIC kiosk_config kiosk_tracking kiosk_core kiosk_display_kms_logic PRIVATE kiosk_options)
 
+# calibration.toml on its own (config, the homography solve, the durable save), so that its fuzz
+# target and the tests need nothing else of the firmware.
+add_library(kiosk_calibration_file calibration/calibration_file.cpp calibration/calibration_store.cpp)
+target_include_directories(kiosk_calibration_file PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(kiosk_calibration_file PUBLIC kiosk_config kiosk_render kiosk_update kiosk_core PRIVATE kiosk_options)
+
 # The worker threads that feed the tick: depth -> tracker, microphone -> recogniser.
 add_library(kiosk_workers workers/visitor_feed.cpp workers/speech_worker.cpp workers/speech_service.cpp)
 target_include_directories(kiosk_workers PUBLIC ${PROJECT_SOURCE_DIR})
@@ -31,10 +37,12 @@ add_library(kiosk_firmware
   service/content_versions.cpp service/log_catalog.cpp service/log_sink.cpp service/event_logger.cpp
   service/log_observer.cpp service/service_status.cpp service/system_paths.cpp service/check_config.cpp service/version_text.cpp
   service/self_test.cpp service/self_test_parts.cpp service/self_test_report.cpp
+  calibration/calibration_session.cpp calibration/calibration_buttons.cpp
+  calibration/calibration_mode.cpp
   appliance_boot.cpp appliance_run.cpp appliance_update.cpp)
 target_include_directories(kiosk_firmware PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kiosk_firmware
-  PUBLIC kiosk_board_config kiosk_workers kiosk_eval kiosk_planner kiosk_voice kiosk_speech kiosk_map kiosk_motion kiosk_render
+  PUBLIC kiosk_board_config kiosk_calibration_file kiosk_workers kiosk_eval kiosk_planner kiosk_voice kiosk_speech kiosk_map kiosk_motion kiosk_render
          kiosk_image_io kiosk_tracking kiosk_input kiosk_config kiosk_hal
          kiosk_clock kiosk_systemd_notify kiosk_hal_sim kiosk_display_offscreen kiosk_hal_display_kms kiosk_audio_alsa
          kiosk_hal_gpio kiosk_hal_v4l2 kiosk_hal_kinect2 kiosk_update Threads::Threads

@@ -31,6 +31,7 @@ struct ApplianceOptions {
   std::filesystem::path report;      // JSON report when set
   std::optional<double> duration_s;  // default: the scenario's, or forever without one
   bool fast = false;                 // simulated clock, ticks back to back
+  bool calibrate = false;            // a projector calibration session first (firmware/calibration/)
   ApplianceUpdateOptions update;     // A/B content slots and the update agent (off by default)
   // Where the event log goes; null: default_log_sink() (the journal under systemd, else stderr).
   std::shared_ptr<LogSink> log_sink;

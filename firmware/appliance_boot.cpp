@@ -5,6 +5,7 @@
 
 #include "firmware/appliance_parts.hpp"
 #include "firmware/appliance_steps.hpp"
+#include "firmware/calibration/calibration_mode.hpp"
 #include "firmware/service/content_versions.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 #include "render/image_io/png_image.hpp"
@@ -46,8 +47,9 @@ Status make_runtime(ApplianceParts& p) {
 
 Status make_renderer(ApplianceParts& p, const Content& content) {
   if (Status s = p.board.display->begin_frame(); !s) return s;
-  auto renderer =
-      render::Renderer::create(content.motion.skeleton(), renderer_config(content.map.view().board(), p.board.config));
+  render::RendererConfig config = renderer_config(content.map.view().board(), p.board.config);
+  if (Status s = apply_calibration(config, p.calibration); !s) return s;
+  auto renderer = render::Renderer::create(content.motion.skeleton(), config);
   if (!renderer) return renderer.error();
   p.renderer = std::move(*renderer);
   // The first frame (attract) shows no text but the marker label; the rest of the strings
@@ -143,6 +145,13 @@ Result<std::unique_ptr<Appliance>> Appliance::boot(const ApplianceOptions& optio
   const Content& booted = *p.boot_content;  // the Guide takes it over on the side thread
   if (auto roles = line_roles(p.board.config, booted.map.view()); !roles) return roles.error();
   p.renderer_fit = RendererFit::of(booted);
+  // On-site projector calibration (firmware/calibration/): the saved one, after a session when
+  // the enter buttons are held, --calibrate asks or the content's board no longer fits it.
+  auto calibration = calibration_for_boot(p.board.config, booted,
+                                          {options.calibrate, options.fast, options.scenario, options.frames_out,
+                                           options.frame_every, p.options.update.data_dir});
+  if (!calibration) return calibration.error();
+  p.calibration = std::move(*calibration);
   phase.done("config_and_content");
   const BoardOptions board_options{options.fast, options.scenario};
   open_clock_and_notifier(p.board, board_options);

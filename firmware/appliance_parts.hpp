@@ -8,6 +8,7 @@
 
 #include "firmware/appliance.hpp"
 #include "firmware/board/board.hpp"
+#include "firmware/calibration/calibration_file.hpp"
 #include "firmware/guide/button_panel.hpp"
 #include "firmware/guide/guide.hpp"
 #include "firmware/guide/guide_build.hpp"
@@ -59,6 +60,8 @@ struct ApplianceParts {
   std::unique_ptr<Content> boot_content;
   std::unique_ptr<Guide> guide;
   RendererFit renderer_fit;  // what the renderer was made for: content must fit it to swap in
+  // The saved on-site projector calibration (firmware/calibration/); none: the default framing.
+  std::optional<CalibrationRecord> calibration;
   // A hot swap's content, taken from the loader between ticks and held until its strings are in
   // the renderer's glyph atlas and the guide is at attract.
   std::unique_ptr<GuideBuild> incoming;

@@ -1,6 +1,6 @@
 // guide-appliance: the kiosk program. Boots straight into the guide and runs visits.
 //
-//   guide-appliance [--board BOARD.toml] [--content DIR] [--scenario S]
+//   guide-appliance [--board BOARD.toml] [--content DIR] [--scenario S] [--calibrate]
 //                   [--frames-out DIR] [--frame-every N] [--json [FILE]] [--seconds S] [--fast]
 //                   [--update-data DIR [--update-key PUB]... [--update-inbox DIR] [--update-usb]
 //                    [--update-url URL [--update-ca PEM] [--update-interval S]] [--update-allow-rollback]]
@@ -76,6 +76,9 @@ void declare(kiosk::cli::Parser& cli, kiosk::firmware::ApplianceOptions& o, std:
              });
   cli.alias("--duration", "--seconds");
   cli.flag("--fast", o.fast, "simulated clock, ticks back to back (sim boards)");
+  cli.flag("--calibrate", o.calibrate,
+           "calibrate the projector with the buttons first (as holding board.toml's [calibration] enter_buttons "
+           "at boot), then run");
   cli.option("--update-data", "DIR", "the A/B content slots and their state (turns updates on)",
              path_into(o.update.data_dir));
   cli.repeated("--update-key", "PUB", "a trusted bundle key (replaces the board's list)",

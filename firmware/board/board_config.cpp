@@ -170,6 +170,33 @@ void read_update(TomlReader& r, BoardConfig& c) {
   if (sources && u.data_dir.empty()) u.data_dir = kSystemUpdateDataDir;  // the documented system path
 }
 
+void read_calibration(TomlReader& r, const toml::table& root, BoardConfig& c) {
+  BoardCalibrationConfig& k = c.calibration;
+  const toml::node* at = root.at_path("calibration.enter_buttons").node();
+  k.enter_buttons = r.strings("calibration.enter_buttons");
+  const std::string file = r.string("calibration.file", "");
+  k.file_named = !file.empty();
+  k.file = file.empty()
+               ? (c.update.data_dir.empty() ? std::filesystem::path(kSystemUpdateDataDir) : c.update.data_dir) /
+                     kCalibrationFileName
+               : board_relative(c.source.string(), file);
+  if (!r.ok() || k.enter_buttons.empty()) return;
+  if (k.enter_buttons.size() < 2 || k.enter_buttons.size() > 4)
+    return r.fail(at, "calibration.enter_buttons", "must name two to four input lines (held together at boot)");
+  for (std::size_t i = 0; i < k.enter_buttons.size(); ++i) {
+    const std::string& b = k.enter_buttons[i];
+    if (c.line_index(b) < 0)
+      return r.fail(at, "calibration.enter_buttons", "\"" + b + "\": the board has no such input line");
+    for (std::size_t j = 0; j < i; ++j)
+      if (k.enter_buttons[j] == b) return r.fail(at, "calibration.enter_buttons", "\"" + b + "\" is named twice");
+  }
+  for (const char* role : {"up", "down", "select", "back"})
+    if (c.line_index(role) < 0)
+      return r.fail(
+          at, "calibration.enter_buttons",
+          std::string("calibration needs the input lines up, down, select and back; \"") + role + "\" is missing");
+}
+
 }  // namespace
 
 int BoardConfig::line_index(std::string_view line_name) const {
@@ -193,6 +220,7 @@ Result<BoardConfig> parse_board_config(std::string_view toml_text, const std::st
   read_tracking(r, c);
   read_audio_and_guide(r, c);
   read_update(r, c);
+  read_calibration(r, *root, c);
   if (r.ok()) r.refuse_unread_keys();
   if (!r.ok()) return r.error();
   return c;

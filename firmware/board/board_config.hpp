@@ -48,6 +48,17 @@ struct BoardUpdateConfig {
   bool allow_rollback = false;              // accept a lower version signed as a rollback bundle
 };
 
+// [calibration]: on-site projector calibration (firmware/calibration/).
+struct BoardCalibrationConfig {
+  // Held together at boot, they start a calibration session; empty: never at boot (the
+  // appliance's --calibrate still does). Two to four of the board's input lines.
+  std::vector<std::string> enter_buttons;
+  // The saved calibration; default <update.data_dir>/calibration.toml, else
+  // /var/lib/guide-kiosk/calibration.toml (outside the content slots: an update keeps it).
+  std::filesystem::path file;
+  bool file_named = false;  // board.toml named it (else --update-data's folder moves it there too)
+};
+
 struct BoardConfig {
   std::string name;
   std::filesystem::path source;  // the file it came from (relative paths are resolved from it)
@@ -115,6 +126,7 @@ struct BoardConfig {
   double confirm_timeout_s = 8.0;
   double farewell_s = 3.0;
   BoardUpdateConfig update;
+  BoardCalibrationConfig calibration;
 
   // The index of a line by name, or -1.
   int line_index(std::string_view line_name) const;

@@ -7,6 +7,8 @@
 //                 so an install under any prefix or DESTDIR finds its own)
 //   update data:  /var/lib/guide-kiosk                       (the A/B slots and their state, when
 //                 board.toml's [update] names sources but no data_dir)
+//   calibration:  <update data>/calibration.toml             (board.toml's [calibration] file; beside,
+//                 not inside, the content slots)
 #pragma once
 
 #include <filesystem>
@@ -16,6 +18,7 @@ namespace kiosk::firmware {
 inline constexpr const char* kSystemBoardFile = "/etc/guide-kiosk/board.toml";
 inline constexpr const char* kSystemContentDir = "/usr/share/guide-kiosk/content";
 inline constexpr const char* kSystemUpdateDataDir = "/var/lib/guide-kiosk";
+inline constexpr const char* kCalibrationFileName = "calibration.toml";
 
 // The board beside the running program (<exe dir>/../etc/guide-kiosk/board.toml: an install
 // under a prefix), else kSystemBoardFile.

@@ -15,6 +15,8 @@ add_library(kiosk_render
   text.cpp
   overlays.cpp
   test_pattern.cpp
+  registration.cpp
+  calibration_screen.cpp
   poster.cpp
   renderer.cpp)
 target_link_libraries(kiosk_render

@@ -53,6 +53,7 @@ Status Renderer::render(const RenderFrame& frame, const RenderTarget& target) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
   batch_.clear();
+  if (frame.calibration != nullptr) return render_calibration(*frame.calibration);
   if (frame.test_pattern) {
     draw_test_pattern(batch_, *text_, config_.board, homography_, cal.width_px, cal.height_px);
     // The frame's overlays over the pattern (a self-test's readings); an empty scene adds nothing.
@@ -74,6 +75,20 @@ Status Renderer::render(const RenderFrame& frame, const RenderTarget& target) {
       return s;
   }
   return batch_.draw(under, batch_.size() - under, wall_to_clip, text_->texture(), poster_.texture());
+}
+
+// The wall part (check pattern) through the homography, then the pixel layer over it.
+Status Renderer::render_calibration(const CalibrationScreen& screen) {
+  const ProjectorCalibration& cal = config_.calibration;
+  if (screen.mode == CalibrationScreen::Mode::kCheck) draw_check_pattern(batch_, *text_, config_.board, screen.marks);
+  const std::size_t wall = batch_.size();
+  draw_calibration_pixels(batch_, *text_, screen, cal.width_px, cal.height_px);
+  if (Status s = text_->upload(); !s) return s;
+  if (Status s = batch_.upload(); !s) return s;
+  const auto wall_to_clip = homography_.wall_to_clip(cal.width_px, cal.height_px);
+  if (Status s = batch_.draw(0, wall, wall_to_clip, text_->texture(), poster_.texture()); !s) return s;
+  return batch_.draw(wall, batch_.size() - wall, pixel_layer_to_clip(cal.width_px, cal.height_px), text_->texture(),
+                     poster_.texture());
 }
 
 }  // namespace kiosk::render

@@ -19,6 +19,7 @@
 #include <string_view>
 
 #include "core/result.hpp"
+#include "render/calibration_screen.hpp"
 #include "render/character_renderer.hpp"
 #include "render/mannequin_mesh.hpp"
 #include "render/overlay_batch.hpp"
@@ -48,6 +49,9 @@ struct RenderFrame {
   OverlayScene overlays;
   bool show_poster = false;
   bool test_pattern = false;  // the calibration pattern instead of the poster and the character
+  // On-site calibration's screen instead of everything else (its check pattern goes through
+  // the current calibration: set_calibration the candidate first).
+  const CalibrationScreen* calibration = nullptr;
 };
 
 // The framebuffer to draw into and its size; the calibration's image is scaled to fill it.
@@ -79,6 +83,7 @@ class Renderer {
  private:
   Renderer() = default;
   Status init(const Skeleton& skeleton, const RendererConfig& config, const BindPose* bind);
+  Status render_calibration(const CalibrationScreen& screen);
 
   RendererConfig config_;
   Homography homography_;

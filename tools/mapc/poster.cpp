@@ -10,6 +10,7 @@
 #include <span>
 
 #include "core/file_io.hpp"
+#include "map/registration_names.hpp"
 
 namespace kiosk::mapsrc {
 namespace {
@@ -182,9 +183,18 @@ class Painter {
     text({m + 0.005, m * 0.45}, s_.attribution, 0.0065, false, 0.0);
   }
 
+  // Crosshairs with their names ("A lower-left"), which the appliance's calibration shows on the
+  // wall while the crosshair is moved onto that mark (firmware/calibration/).
   void registration_marks() {
     rgb(0, 0, 0);
     cairo_set_line_width(cr_, 0.0005);
+    const auto w = static_cast<float>(s_.board.width_m), h = static_cast<float>(s_.board.height_m);
+    for (std::size_t i = 0; i < c_.marks.size(); ++i) {
+      const map::RegistrationMark& r = c_.marks[i];
+      // Above a lower mark, below an upper one: inside the print and clear of the title.
+      const double dv = r.v_m < h / 2 ? 0.012 : -0.013;
+      text({r.u_m, r.v_m + dv}, map::registration_mark_name(i, r, w, h), 0.0045, true);
+    }
     for (const auto& r : c_.marks) {
       cairo_new_path(cr_);
       cairo_arc(cr_, r.u_m, r.v_m, 0.004, 0, 2 * std::numbers::pi);
