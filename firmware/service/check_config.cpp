@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "firmware/board/board_config.hpp"
+#include "firmware/calibration/calibration_file.hpp"
 #include "firmware/guide/guide.hpp"
 #include "firmware/service/content_versions.hpp"
 
@@ -53,6 +54,20 @@ void check_routes(const Content& c, const std::filesystem::path& dir, ConfigChec
                       " destinations planned");
 }
 
+// The saved projector calibration: readable, and made for this content's board size (else the
+// box boots into the recalibration prompt).
+void check_calibration(const BoardConfig& b, const Content& c, ConfigCheck& out) {
+  const std::filesystem::path& file = b.calibration.file;
+  auto saved = load_calibration(file);
+  if (!saved) return out.errors.push_back(saved.error().message);
+  if (!saved->has_value())
+    return out.notes.push_back("calibration: none saved in " + file.string() + " (default framing)");
+  const map::BoardRecord& board = c.map.view().board();
+  if (const std::string why = board_mismatch(**saved, board.width_m, board.height_m); !why.empty())
+    return out.errors.push_back(file.string() + ": " + why + ": the box will ask for a recalibration");
+  out.notes.push_back("calibration: " + file.string());
+}
+
 }  // namespace
 
 ConfigCheck check_config(const std::filesystem::path& board_file, const std::filesystem::path& content_dir) {
@@ -79,6 +94,7 @@ ConfigCheck check_config(const std::filesystem::path& board_file, const std::fil
   }
   out.notes.push_back("content: " + content_dir.string() + ": " + content_versions_text(*content));
   check_routes(*content, content_dir, out);
+  check_calibration(b, *content, out);
   NoObserver observer;
   auto guide = Guide::create(std::make_unique<Content>(std::move(*content)), b, observer);
   if (!guide) out.errors.push_back(b.source.string() + ": " + guide.error().message);
