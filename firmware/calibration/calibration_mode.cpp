@@ -80,11 +80,14 @@ Result<CalibrationSetup> session_setup(const Content& content, const render::Ren
 enum class SessionEnd { kSaved, kLeft, kTimeUp };
 
 // One session on the board's display: ticks at the board's rate until saved, left, or the
-// time is up; the frames go to the recorder when there is one.
+// time is up; the frames go to the recorder when there is one. Its strings are made when the
+// session starts or a mark is saved, not per frame.
 class SessionRun {
  public:
   SessionRun(Board& b, CalibrationButtons& buttons, CalibrationSetup setup)
-      : b_(b), buttons_(buttons), session_(std::move(setup)) {}
+      : b_(b), buttons_(buttons), session_(std::move(setup)) {
+    for (int i = 0; i < 4; ++i) mark_titles_[i] = "Mark " + session_.setup().marks[i].name;  // not per frame
+  }
 
   Result<SessionEnd> run(render::Renderer& renderer, const std::filesystem::path& file, FrameRecorder* frames,
                          std::int64_t deadline_ns) {
@@ -138,7 +141,7 @@ class SessionRun {
       screen.crosshair_px = session_.crosshair_px();
       screen.horizontal = session_.horizontal();
       screen.placed = session_.placed();
-      title_ = "Mark " + setup.marks[session_.mark()].name;
+      title_ = mark_titles_[session_.mark()];
       add_line(session_.horizontal() ? "across: up = right, down = left (hold: faster)"
                                      : "up and down: up = up, down = down (hold: faster)");
       add_line("select: next   back: previous");
@@ -169,7 +172,9 @@ class SessionRun {
   CalibrationButtons& buttons_;
   CalibrationSession session_;
   bool in_check_ = false;
-  std::string title_, saved_file_;
+  std::array<std::string, 4> mark_titles_;
+  std::string_view title_;
+  std::string saved_file_;
   std::array<std::string_view, 4> lines_{};
   std::size_t lines_count_ = 0;
   char where_[64] = {};
@@ -188,6 +193,7 @@ Result<std::optional<CalibrationRecord>> run_sessions(Board& b, CalibrationButto
   if (Status s = b.display->begin_frame(); !s) return s.error();
   auto renderer = render::Renderer::create(content.motion.skeleton(), config);
   if (!renderer) return renderer.error();
+  (*renderer)->prepare_text("x y px 0123456789");  // the crosshair's position, rasterised once
   std::unique_ptr<FrameRecorder> frames;
   if (!options.frames_out.empty()) {
     std::error_code ec;

@@ -54,10 +54,12 @@ void draw_calibration_pixels(OverlayBatch& batch, TextRenderer& text, const Cali
     for (const Eigen::Vector2d& p : s.placed) cross(batch, pixel_layer_point(p, height_px), 14, 2, kGreen);
     crosshair(batch, pixel_layer_point(s.crosshair_px, height_px), s.horizontal, width_px, height_px);
   }
-  // The check pattern's text under the board (at the top of a default framing), the rest at the top.
+  // The text clear of the crosshair: below it when it is in the upper half, else above; the
+  // check pattern's under the board (the upper middle of a default framing).
+  const bool crosshair_high = s.crosshair_px.y() < h / 2;
   float y = s.mode == CalibrationScreen::Mode::kMessage ? h * 0.62f
             : s.mode == CalibrationScreen::Mode::kCheck ? h * 0.3f
-                                                        : h - 1.6f * em;
+                                                        : (crosshair_high ? h * 0.38f : h * 0.85f);
   text.draw(batch, s.title, {w / 2, y}, 1.1f * em, TextAlign::kCentre, kWhite);
   y -= 1.5f * em;
   for (std::string_view line : s.lines) {

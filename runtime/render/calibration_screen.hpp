@@ -3,7 +3,8 @@
 // marks placed so far, the name of the mark wanted and the instructions; or, once four marks
 // are placed, the check pattern through the new homography on the wall (the board's outline, a
 // 10 cm grid and a cross with its name on each mark, which must land on the printed ones); or
-// a message alone (a recalibration prompt, "saved"). A refusal's reason is drawn in red.
+// a message alone (a recalibration prompt, "saved"). A refusal's reason is drawn in red. The
+// text goes below the crosshair when it is in the image's upper half, else above it.
 #pragma once
 
 #include <Eigen/Core>

@@ -50,11 +50,18 @@ Marks content_marks() {
   return m;
 }
 
-// The projector as mounted on site: the default framing's corners pushed about.
-render::Homography true_projector(const render::BoardGeometry& board) {
+// The projector as mounted on site: the default framing's corners pushed about (a keystone),
+// or the whole image turned 2.5 degrees about a point off its centre, 6 % smaller, and shifted.
+render::Homography true_projector(const render::BoardGeometry& board, bool turned = false) {
   render::ProjectorCalibration c = render::default_stage_calibration(board, kWidth, kHeight);
   const Eigen::Vector2d push[4] = {{-23.4, 14.2}, {19.7, 6.1}, {8.3, -21.6}, {-12.9, -4.4}};
-  for (int i = 0; i < 4; ++i) c.board_corners_px[i] += push[i];
+  const double a = 2.5 * 3.14159265358979 / 180;
+  const Eigen::Matrix2d turn =
+      0.94 * (Eigen::Matrix2d() << std::cos(a), -std::sin(a), std::sin(a), std::cos(a)).finished();
+  const Eigen::Vector2d about(430, 250), shift(17.3, -11.8);
+  for (int i = 0; i < 4; ++i)
+    c.board_corners_px[i] = turned ? Eigen::Vector2d(about + turn * (c.board_corners_px[i] - about) + shift)
+                                   : Eigen::Vector2d(c.board_corners_px[i] + push[i]);
   return *render::solve_board_homography(board, c);
 }
 
@@ -140,10 +147,12 @@ std::size_t frames_in(const fs::path& dir) {
   return n;
 }
 
-TEST(CalibrationAppliance, ScriptedButtonsRecoverAKnownProjectorWithinAPixelAtTheCorners) {
-  const fs::path dir = kiosk::testing::scratch_dir("calibration-scripted");
+class ScriptedCalibration : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ScriptedCalibration, ButtonsRecoverAKnownProjectorWithinAPixelAtTheCorners) {
+  const fs::path dir = kiosk::testing::scratch_dir(GetParam() ? "calibration-turned" : "calibration-scripted");
   const Marks m = content_marks();
-  const render::Homography truth = true_projector(m.board);
+  const render::Homography truth = true_projector(m.board, GetParam());
   Script s(0.3);
   place_marks(s, m, truth);
   write(dir / "scenario.toml", s.text(2.0));
@@ -158,10 +167,13 @@ TEST(CalibrationAppliance, ScriptedButtonsRecoverAKnownProjectorWithinAPixelAtTh
   ASSERT_TRUE(saved && saved->has_value()) << (saved ? "no file" : saved.error().message) << "\n" << run.output;
   for (int i = 0; i < 4; ++i) EXPECT_EQ((*saved)->marks[i].name, m.names[i]);
   const double worst = worst_corner_error_px(**saved, m, truth);
-  std::printf("corner error, worst of 4: %.3f px (marks on the nearest pixel)\n", worst);
+  std::printf("%s projector: corner error, worst of 4: %.3f px (marks on the nearest pixel)\n",
+              GetParam() ? "turned" : "keystoned", worst);
   EXPECT_LE(worst, 1.0);
   EXPECT_GT(frames_in(dir / "out/calibration"), 5u);  // the session drew: crosshair, check, saved
 }
+
+INSTANTIATE_TEST_SUITE_P(KeystonedAndTurned, ScriptedCalibration, ::testing::Bool());
 
 TEST(CalibrationAppliance, EnterButtonsHeldAtBootStartItAndBackLeavesWithoutSaving) {
   const fs::path dir = kiosk::testing::scratch_dir("calibration-held");
