@@ -1,5 +1,6 @@
 #include "firmware/calibration/calibration_file.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -44,11 +45,21 @@ Status read_mark(TomlReader& r, const toml::table& t, std::size_t i, Calibration
   return {};
 }
 
+// For messages: six decimals at most, trailing zeros off, one decimal kept ("1.5", "612.0").
 std::string number(double v) {
   char t[40];
   std::snprintf(t, sizeof t, "%.6f", v);
-  std::string s = t;  // trailing zeros off, one decimal kept ("612.0")
+  std::string s = t;
   while (s.size() > 2 && s.back() == '0' && s[s.size() - 2] != '.') s.pop_back();
+  return s;
+}
+
+// For the file: the shortest text that reads back as exactly this double, as a TOML float.
+std::string exact_number(double v) {
+  char t[40];
+  const auto [end, ec] = std::to_chars(t, t + sizeof t, v);
+  std::string s(t, ec == std::errc() ? end : t);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
   return s;
 }
 
@@ -86,16 +97,26 @@ std::string calibration_text(const CalibrationRecord& c) {
   std::string t =
       "# guide-kiosk projector calibration (firmware/calibration/README.md); made on site with the buttons\n"
       "[calibration]\nversion = " +
-      std::to_string(kCalibrationFileVersion) + "\nboard_width_m = " + number(c.board_width_m) +
-      "\nboard_height_m = " + number(c.board_height_m) + "\nimage_width_px = " + std::to_string(c.image_width_px) +
+      std::to_string(kCalibrationFileVersion) + "\nboard_width_m = " + exact_number(c.board_width_m) +
+      "\nboard_height_m = " + exact_number(c.board_height_m) +
+      "\nimage_width_px = " + std::to_string(c.image_width_px) +
       "\nimage_height_px = " + std::to_string(c.image_height_px) + "\n";
   for (const CalibrationRecord::Mark& m : c.marks) {
-    std::string name;  // a TOML basic string: quotes and backslashes escaped, controls dropped
-    for (char ch : m.name)
-      if (ch == '"' || ch == '\\') name += std::string("\\") + ch;
-      else if (static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f) name += ch;
-    t += "\n[[mark]]\nname = \"" + name + "\"\nboard_m = [" + number(m.board_m.x()) + ", " + number(m.board_m.y()) +
-         "]\npx = [" + number(m.px.x()) + ", " + number(m.px.y()) + "]\n";
+    std::string name;  // a TOML basic string: quotes, backslashes and control characters escaped
+    for (char ch : m.name) {
+      const auto u = static_cast<unsigned char>(ch);
+      if (ch == '"' || ch == '\\') {
+        name += std::string("\\") + ch;
+      } else if (u < 0x20 || u == 0x7f) {
+        char esc[8];
+        std::snprintf(esc, sizeof esc, "\\u%04x", u);
+        name += esc;
+      } else {
+        name += ch;
+      }
+    }
+    t += "\n[[mark]]\nname = \"" + name + "\"\nboard_m = [" + exact_number(m.board_m.x()) + ", " +
+         exact_number(m.board_m.y()) + "]\npx = [" + exact_number(m.px.x()) + ", " + exact_number(m.px.y()) + "]\n";
   }
   return t;
 }

@@ -141,11 +141,22 @@ void CalibrationSession::save_failed(const std::string& why) {
   error_ = "not saved: " + why;
 }
 
+namespace {
+
+// Board metres from the blob's floats, to the micrometre: "0.02" in the file, not
+// "0.019999999552965164".
+double micrometres(double m) { return std::round(m * 1e6) / 1e6; }
+
+}  // namespace
+
 CalibrationRecord CalibrationSession::record() const {
   CalibrationRecord r;
-  r.board_width_m = setup_.board.width_m, r.board_height_m = setup_.board.height_m;
+  r.board_width_m = micrometres(setup_.board.width_m), r.board_height_m = micrometres(setup_.board.height_m);
   r.image_width_px = setup_.width_px, r.image_height_px = setup_.height_px;
-  for (int i = 0; i < 4; ++i) r.marks[i] = {setup_.marks[i].name, setup_.marks[i].board_m, placed_[i]};
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d board_m(micrometres(setup_.marks[i].board_m.x()), micrometres(setup_.marks[i].board_m.y()));
+    r.marks[i] = {setup_.marks[i].name, board_m, placed_[i]};
+  }
   return r;
 }
 

@@ -65,7 +65,7 @@ TEST(CalibrationFile, SavedFileReadsBackTheSame) {
 
 TEST(CalibrationFile, NamesInQuotesSurviveTheText) {
   CalibrationRecord r = sample();
-  r.marks[1].name = "B \"right\" \\ low";
+  r.marks[1].name = "B \"right\" \\ low\ttab \x7f";
   auto back = parse_calibration(calibration_text(r), "cal.toml");
   ASSERT_TRUE(back) << back.error().message;
   EXPECT_EQ(back->marks[1].name, r.marks[1].name);
