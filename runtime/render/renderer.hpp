@@ -21,6 +21,7 @@
 
 #include "core/result.hpp"
 #include "render/body_over_board.hpp"
+#include "render/calibration_screen.hpp"
 #include "render/character_renderer.hpp"
 #include "render/mannequin_mesh.hpp"
 #include "render/overlay_batch.hpp"
@@ -51,6 +52,9 @@ struct RenderFrame {
   OverlayScene overlays;
   bool show_poster = false;
   bool test_pattern = false;  // the calibration pattern instead of the poster and the character
+  // On-site calibration's screen instead of everything else (its check pattern goes through
+  // the current calibration: set_calibration the candidate first).
+  const CalibrationScreen* calibration = nullptr;
 };
 
 // The framebuffer to draw into and its size; the calibration's image is scaled to fill it.
@@ -83,6 +87,7 @@ class Renderer {
   Renderer() = default;
   Status init(const Skeleton& skeleton, const RendererConfig& config, const BindPose* bind);
   Status draw_character(const CharacterPose& pose, const glm::mat4& wall_to_clip);
+  Status render_calibration(const CalibrationScreen& screen);
 
   RendererConfig config_;
   Homography homography_;
