@@ -132,7 +132,9 @@ Status CharacterView::validate_joints() {
     skeleton_.names.emplace_back(text(jt.name_offset));
     skeleton_.parents.push_back(jt.parent);
     skeleton_.rest_offsets.emplace_back(jt.rest_translation_m[0], jt.rest_translation_m[1], jt.rest_translation_m[2]);
-    skeleton_.is_end_site.push_back(!has_child[j] && (jt.flags & kJointSkinned) == 0);
+    // The fingertip is the pointing end site even where a file weights it.
+    const bool fingertip = static_cast<std::int32_t>(j) == header_->fingertip_joint;
+    skeleton_.is_end_site.push_back(!has_child[j] && (fingertip || (jt.flags & kJointSkinned) == 0));
   }
   if (Status s = skeleton_.validate(); !s) return view_.section_error(kTagJoints, s.error().message);
   return {};

@@ -11,6 +11,8 @@ add_library(kiosk_render
   projection.cpp
   mannequin_mesh.cpp
   character_renderer.cpp
+  skinned_character_renderer.cpp
+  character_stage.cpp
   overlay_batch.cpp
   text.cpp
   overlays.cpp
@@ -18,6 +20,6 @@ add_library(kiosk_render
   poster.cpp
   renderer.cpp)
 target_link_libraries(kiosk_render
-  PUBLIC kiosk_body_parts kiosk_skeleton kiosk_core Eigen3::Eigen glm::glm PkgConfig::RENDER_GLES
+  PUBLIC kiosk_body_parts kiosk_character kiosk_skeleton kiosk_core Eigen3::Eigen glm::glm PkgConfig::RENDER_GLES
   PRIVATE PkgConfig::RENDER_TEXT kiosk_options)
 kiosk_add_all_subdirectories()

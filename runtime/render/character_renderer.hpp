@@ -25,6 +25,9 @@ struct CharacterPose {
   std::span<const Eigen::Vector3f> joint_positions_world;
   std::span<const Eigen::Quaternionf> joint_rotations_world;
   float mouth_open = 0.0f;  // 0 closed .. 1 wide open (runtime/voice: mouth_openness)
+  // Where the eyes look (a compiled character's eye bones; null: with the head). The mannequin
+  // has no eye bones and ignores it.
+  const Eigen::Vector3f* gaze_target_world = nullptr;
 };
 
 struct CharacterStyle {

@@ -70,10 +70,20 @@ Status Renderer::render(const RenderFrame& frame, const RenderTarget& target) {
   if (Status s = batch_.upload(); !s) return s;
   if (Status s = batch_.draw(0, under, wall_to_clip, text_->texture(), poster_.texture()); !s) return s;
   if (frame.character != nullptr) {
-    if (Status s = character_.draw(*frame.character, wall_to_clip, homography_.mirrored(), config_.character); !s)
-      return s;
+    const Status s = stage_
+                         ? stage_->draw(*frame.character, wall_to_clip, homography_.mirrored(), config_.character)
+                         : character_.draw(*frame.character, wall_to_clip, homography_.mirrored(), config_.character);
+    if (!s) return s;
   }
   return batch_.draw(under, batch_.size() - under, wall_to_clip, text_->texture(), poster_.texture());
+}
+
+Status Renderer::use_character(const character::CharacterView& character, const Skeleton& capture,
+                               int capture_fingertip) {
+  auto stage = CharacterStage::create(character, capture, capture_fingertip);
+  if (!stage) return stage.error();
+  stage_ = std::move(*stage);
+  return {};
 }
 
 }  // namespace kiosk::render

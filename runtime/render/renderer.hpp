@@ -20,6 +20,7 @@
 
 #include "core/result.hpp"
 #include "render/character_renderer.hpp"
+#include "render/character_stage.hpp"
 #include "render/mannequin_mesh.hpp"
 #include "render/overlay_batch.hpp"
 #include "render/overlays.hpp"
@@ -68,6 +69,12 @@ class Renderer {
   // Replaces the calibration; a degenerate one is refused and the old one kept.
   Status set_calibration(const ProjectorCalibration& calibration);
   Status set_poster(std::span<const std::uint8_t> rgba, int width_px, int height_px);
+  // From now on the guide is drawn as this compiled character (character_stage.hpp) instead of
+  // the mannequin; the frames' poses stay the capture's (`capture`, the skeleton create() was
+  // given; `capture_fingertip` its pointing end site). Refused, keeping the mannequin, when the
+  // character cannot follow the capture.
+  Status use_character(const character::CharacterView& character, const Skeleton& capture, int capture_fingertip);
+  const CharacterStage* character_stage() const { return stage_.get(); }
   // Rasterises the glyphs of `utf8` now, so that drawing it later does not allocate.
   void prepare_text(std::string_view utf8);
 
@@ -84,6 +91,7 @@ class Renderer {
   Homography homography_;
   MannequinMesh mesh_;
   CharacterRenderer character_;
+  std::unique_ptr<CharacterStage> stage_;  // null: the mannequin
   OverlayBatch batch_;
   std::unique_ptr<TextRenderer> text_;
   PosterTexture poster_;
