@@ -71,6 +71,8 @@ std::optional<planner::ArmChain> chain_from_roles(const CharacterView& c) {
   return chain;
 }
 
+constexpr float kReachSlackM = 0.002f;  // closer than this: the arm alone is enough
+constexpr float kMaxStepM = 0.3f;
 constexpr float kEyeMaxTurnRad = 0.45f;  // about 26°: beyond it the head turns, not the eyes
 
 }  // namespace
@@ -210,7 +212,23 @@ void Retargeter::fit_fingertip(RetargetOutput& out) {
   job.weight = 1.0f;
   job.wall_min_z_m = std::min(0.0f, out.fingertip_target_world.z());
   job.local_rotations = local_;
-  if (job.run()) forward_kinematics(out);
+  if (!job.run()) return;
+  forward_kinematics(out);
+  // An arm shorter than the performer's may not reach a target the capture reached with a
+  // straight arm: the whole figure steps towards it (along the floor, at most kMaxStepM), and
+  // the arm tries again, so the fingertip stays on the route.
+  float stepped_m = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    Eigen::Vector3f miss = out.fingertip_target_world - out.positions_world[static_cast<std::size_t>(chain_.fingertip)];
+    miss.y() = 0;
+    if (miss.norm() < kReachSlackM || stepped_m >= kMaxStepM) return;
+    if (miss.norm() > kMaxStepM - stepped_m) miss *= (kMaxStepM - stepped_m) / miss.norm();
+    stepped_m += miss.norm();
+    for (auto& p : out.positions_world) p += miss;
+    job.chain_parent_position_m = out.positions_world[static_cast<std::size_t>(parent)];
+    if (!job.run()) return;
+    forward_kinematics(out);
+  }
 }
 
 void Retargeter::run(const RetargetInput& in, RetargetOutput& out) {
