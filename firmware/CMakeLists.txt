@@ -25,7 +25,7 @@ pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 add_library(kiosk_firmware
   board/board_open.cpp board/board_sim.cpp board/board_alsa.cpp board/board_gpio.cpp board/board_v4l2.cpp board/board_kms.cpp board/board_kinect2.cpp
   guide/content.cpp guide/guide.cpp guide/button_panel.cpp guide/guide_state_machine.cpp guide/guide_scene.cpp
-  guide/guide_voice.cpp guide/lamps.cpp guide/guide_build.cpp
+  guide/guide_voice.cpp guide/lamps.cpp guide/guide_build.cpp guide/character_choice.cpp
   report/report_recorder.cpp report/report_json.cpp report/frame_recorder.cpp
   loop/tick_loop.cpp loop/stage_timer.cpp
   service/content_versions.cpp service/log_catalog.cpp service/log_sink.cpp service/event_logger.cpp

@@ -5,6 +5,7 @@
 
 #include "firmware/appliance_parts.hpp"
 #include "firmware/appliance_steps.hpp"
+#include "firmware/guide/character_choice.hpp"
 #include "firmware/service/content_versions.hpp"
 #include "hal/clock/monotonic_clock.hpp"
 #include "render/image_io/png_image.hpp"
@@ -50,6 +51,8 @@ Status make_renderer(ApplianceParts& p, const Content& content) {
       render::Renderer::create(content.motion.skeleton(), renderer_config(content.map.view().board(), p.board.config));
   if (!renderer) return renderer.error();
   p.renderer = std::move(*renderer);
+  auto character = choose_character(*p.renderer, p.board.config.character, p.options.content, content);
+  if (!character) return character.error();
   // The first frame (attract) shows no text but the marker label; the rest of the strings
   // are rasterised after it (Appliance::run), before the first counted tick.
   p.renderer->prepare_text("You are here");

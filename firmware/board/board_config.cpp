@@ -142,6 +142,7 @@ void read_audio_and_guide(TomlReader& r, BoardConfig& c) {
   c.audio_playback_device = r.string("audio.playback_device", c.audio_playback_device);
   c.listen_mode = r.string("audio.listen_mode", c.listen_mode, {"push-to-talk", "presence", "off"});
   c.variant = r.string("guide.variant", c.variant, {"full", "no-correction", "ik-only"});
+  c.character = r.string("guide.character", c.character);
   c.greet_s = r.number("guide.greet_s", c.greet_s, {0, 60});
   c.select_timeout_s = r.number("guide.select_timeout_s", c.select_timeout_s, {1, 600});
   c.confirm_timeout_s = r.number("guide.confirm_timeout_s", c.confirm_timeout_s, {1, 600});

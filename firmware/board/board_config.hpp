@@ -110,6 +110,9 @@ struct BoardConfig {
   std::string listen_mode = "push-to-talk";  // or "presence"
 
   std::string variant = "full";
+  // [guide] character: a character.blob, "mannequin", or empty: CONTENT/character.blob when there
+  // (the project's default character), else the mannequin (firmware/guide/character_choice.hpp).
+  std::string character;
   double greet_s = 4.0;
   double select_timeout_s = 30.0;
   double confirm_timeout_s = 8.0;

@@ -231,15 +231,20 @@ void face(GuideModel& m, Builder& b, float s) {
       m.blink_deltas[v] = Eigen::Vector3f(0, (eye_centre_y[e] - m.vertices[v].position.y()) * 0.9f, 0);
 }
 
-void palette(GuideModel& m) {
+void palette(GuideModel& m, bool grain) {
   const int px = m.texture_px, cell = px / 4;
+  std::uint32_t noise = 12345u;
   m.texture_rgba.assign(static_cast<std::size_t>(px * px * 4), 255);
   for (int y = 0; y < px; ++y)
     for (int x = 0; x < px; ++x) {
       const int c = (y / cell) * 4 + x / cell;
       const auto base = kPalette[static_cast<std::size_t>(std::min(c, kCellCount - 1))];
       // Lighter towards the cell's top: the texture carries a soft vertical gradient.
-      const float shade = 1.08f - 0.16f * static_cast<float>(y % cell) / static_cast<float>(cell);
+      float shade = 1.08f - 0.16f * static_cast<float>(y % cell) / static_cast<float>(cell);
+      if (grain) {
+        noise = noise * 1664525u + 1013904223u;
+        shade *= 0.94f + 0.12f * static_cast<float>(noise >> 24) / 255.0f;
+      }
       for (int k = 0; k < 3; ++k)
         m.texture_rgba[static_cast<std::size_t>((y * px + x) * 4 + k)] = static_cast<std::uint8_t>(
             std::clamp(static_cast<float>(base[static_cast<std::size_t>(k)]) * shade, 0.0f, 255.0f));
@@ -255,7 +260,8 @@ GuideModel make_guide(const GuideOptions& options) {
   Builder b(m, options.segments);
   body(m, b, s);
   face(m, b, s);
-  palette(m);
+  m.texture_px = std::max(4, options.texture_px / 4 * 4);
+  palette(m, options.texture_grain);
   return m;
 }
 

@@ -40,7 +40,9 @@ struct GuideModel {
 
 struct GuideOptions {
   float height_m = 1.65f;
-  int segments = 12;  // around each limb: 5.4k triangles at 12
+  int segments = 12;           // around each limb: 6.7k triangles at 12
+  int texture_px = 64;         // the palette's side (4 x 4 cells)
+  bool texture_grain = false;  // per-pixel grain (a fabric look; big, incompressible test files)
 };
 
 GuideModel make_guide(const GuideOptions& options = {});

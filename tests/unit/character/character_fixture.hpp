@@ -26,7 +26,8 @@ inline std::filesystem::path scratch_dir() {
 inline std::string guide_glb(guidechar::GlbFlavour flavour, const guidechar::GuideOptions& options = {}) {
   const char* names[] = {"vrm1", "vrm0", "gltf"};
   const auto path = scratch_dir() / ("guide_" + std::string(names[static_cast<int>(flavour)]) + "_" +
-                                     std::to_string(options.height_m) + ".glb");
+                                     std::to_string(options.height_m) + "_" + std::to_string(options.segments) + "_" +
+                                     std::to_string(options.texture_px) + (options.texture_grain ? "g" : "") + ".glb");
   const Status s = guidechar::write_glb(guidechar::make_guide(options), flavour, path.string());
   EXPECT_TRUE(s) << (s ? "" : s.error().message);
   return path.string();
