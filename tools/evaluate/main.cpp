@@ -22,6 +22,8 @@
 #include "core/file_io.hpp"
 #include "core/number_text.hpp"
 #include "map/map_view.hpp"
+#include "character/character_view.hpp"
+#include "character_metrics.hpp"
 #include "metrics.hpp"
 #include "motion/motion_database.hpp"
 #include "planner/guide_player.hpp"
@@ -35,6 +37,7 @@ using namespace kiosk;
 
 struct Args {
   std::string motion, map, variant = "all";
+  std::string character;            // --character C.blob: the fingertip table for it too
   std::optional<std::string> json;  // --json [FILE]: "" is stdout
   int routes = 20, visitors = 3;
   std::uint64_t seed = 1;
@@ -53,6 +56,8 @@ void declare(cli::Parser& cli, Args& a) {
   cli.option("--max-added-speed", a.added_speed, "RAD_S",
              "the player's max_added_speed_rad_s (0: the corrections' steps are not blended)", 0.0, 1000.0);
   cli.optional_value("--json", a.json, "FILE", "the report as JSON, to FILE (and the table) or stdout");
+  cli.option("--character", a.character, "C.blob",
+             "also the fingertip table of this compiled character (tools/charc), retargeted every tick");
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -68,7 +73,8 @@ double thread_cpu_s() {
 
 // One route for one visitor: play it to the end (or 90 s), then a second of idle.
 void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, evaluate::ViewMetrics& view,
-              const planner::RouteExplanation& route, const Eigen::Vector3f& visitor) {
+              const planner::RouteExplanation& route, const Eigen::Vector3f& visitor,
+              evaluate::CharacterMetrics* character) {
   auto t0 = std::chrono::steady_clock::now();
   double cpu0 = thread_cpu_s();
   if (!player.start_route(route.segments.segments, visitor)) return;
@@ -87,6 +93,7 @@ void run_case(planner::GuidePlayer& player, evaluate::VariantMetrics& metrics, e
     player.tick(visitor);
     metrics.add_tick(player);
     view.add_tick(player);
+    if (character) character->add_tick(player, route);
   }
   view.end_route();
   for (int tick = 0; tick < 30; ++tick) {
@@ -125,6 +132,13 @@ void print_table(const nlohmann::json& report) {
                 v["view"]["route_occluded_share"]["median"].get<double>(),
                 v["view"]["route_occluded_share"]["p95"].get<double>(),
                 v["view"]["facing_visitor_share"]["all"].get<double>(), v["view"]["body_on_board_share"].get<double>());
+  for (const auto& [name, v] : report["variants"].items())
+    if (v.contains("character"))
+      std::printf(
+          "%-14s %10.1f %8.1f   (the character: fingertip med / p95 mm; to the capture's med %.2f max %.2f mm)\n",
+          (name + "+char").c_str(), v["character"]["fingertip_error_mm"]["median"].get<double>(),
+          v["character"]["fingertip_error_mm"]["p95"].get<double>(),
+          v["character"]["fit_error_mm"]["median"].get<double>(), v["character"]["fit_error_mm"]["max"].get<double>());
 }
 
 }  // namespace
@@ -146,6 +160,16 @@ int main(int argc, char** argv) {
   if (!routes) return fail(routes.error().message);
   auto visitors = evaluate::make_visitors(map->view(), args.visitors, args.seed);
   double captured_p99 = evaluate::captured_speed_p99(*db);
+  std::optional<MappedFile> character_file;
+  std::optional<character::CharacterView> character_view;
+  if (!args.character.empty()) {
+    auto file = MappedFile::open(args.character);
+    if (!file) return fail(file.error().message);
+    character_file = std::move(*file);
+    auto view = character::CharacterView::open(character_file->bytes(), args.character);
+    if (!view) return fail(view.error().message);
+    character_view = std::move(*view);
+  }
 
   nlohmann::json report = {{"routes", routes->size()},
                            {"visitors", visitors.size()},
@@ -165,13 +189,19 @@ int main(int argc, char** argv) {
     auto player = planner::GuidePlayer::create(*db, settings);
     if (!player) return fail(player.error().message);
     evaluate::VariantMetrics metrics(*db, (*player)->arm());
+    std::unique_ptr<evaluate::CharacterMetrics> character;
+    if (character_view) {
+      auto r = character::Retargeter::create(*character_view, db->skeleton(), db->fingertip_joint());
+      if (!r) return fail(args.character + ": " + r.error().message);
+      character = std::make_unique<evaluate::CharacterMetrics>(std::move(*r));
+    }
     auto view = evaluate::ViewMetrics::make(*db, **player, settings.visitor_eye_height_m);
     if (!view) return fail(view.error().message);
     const long cases = static_cast<long>(routes->size() * visitors.size()), first = cases * variants_done;
     long done = 0;
     for (const auto& c : *routes)
       for (const auto& visitor : visitors) {
-        run_case(**player, metrics, *view, c.route, visitor);
+        run_case(**player, metrics, *view, c.route, visitor, character.get());
         progress.update(first + ++done, cases * variant_count);
       }
     auto greet = db->find_state("greet");
@@ -180,6 +210,7 @@ int main(int argc, char** argv) {
       if (Status s = run_greetings(**player, *view, visitors); !s) return fail(s.error().message);
     report["variants"][name] = metrics.report(captured_p99);
     report["variants"][name]["view"] = view->report();
+    if (character) report["variants"][name]["character"] = character->report();
     ++variants_done;
   }
   progress.finish();
