@@ -9,6 +9,6 @@ kiosk_add_test(appliance_test
   LIBS kiosk_core nlohmann_json::nlohmann_json
   LABELS integration)
 if(TARGET appliance_test)
-  add_dependencies(appliance_test guide-appliance default_motion default_map)
+  add_dependencies(appliance_test guide-appliance default_motion default_map default_character)
   set_tests_properties(appliance_test PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
 endif()
