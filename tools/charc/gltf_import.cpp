@@ -1,6 +1,7 @@
 #include "charc/gltf_import.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -52,6 +53,32 @@ void finish(CharacterSource& out) {
   }
   const auto diffs = character::rest_differences(s, roles, positions);
   for (std::size_t j = 0; j < out.joints.size(); ++j) out.joints[j].to_canonical = diffs[j];
+}
+
+template <std::size_t N>
+bool finite(const float (&v)[N]) {
+  for (float f : v)
+    if (!std::isfinite(f)) return false;
+  return true;
+}
+
+// What the blob may only hold finite: transforms that overflow (huge scales, degenerate inverse
+// bind matrices) are refused here, naming the joint, mesh vertex or morph, rather than written.
+Status check_finite(const CharacterSource& out, const std::string& file) {
+  for (const auto& j : out.joints)
+    if (!j.bind_position_model.allFinite() || !j.bind_rotation_model.coeffs().allFinite() ||
+        !j.to_canonical.coeffs().allFinite())
+      return make_error(file + ": joint '" + j.name + "': its transform is not finite");
+  for (std::size_t v = 0; v < out.vertices.size(); ++v) {
+    const auto& x = out.vertices[v];
+    if (!finite(x.position_model) || !finite(x.normal_model) || !finite(x.uv))
+      return make_error(file + ": vertex " + std::to_string(v) +
+                        " is not finite after skinning into the bind pose (inverse bind matrices?)");
+  }
+  for (const auto& m : out.morphs)
+    for (const auto& d : m.deltas)
+      if (!finite(d.delta_position_m)) return make_error(file + ": expression '" + m.name + "': a delta is not finite");
+  return {};
 }
 
 }  // namespace
@@ -109,10 +136,14 @@ Result<CharacterSource> import_character(const tinygltf::Model& model, const std
   if (!expressions) return expressions.error();
   if (Status s = detail::import_meshes(model, file, *scene, *joints, options, out, *expressions); !s) return s.error();
   finish(out);
+  if (Status s = check_finite(out, file); !s) return s.error();
   if (out.standing_height_m < 0.3f || out.standing_height_m > 3.0f)
     out.warnings.push_back("standing height " + std::to_string(out.standing_height_m) +
                            " m: glTF is in metres; is the file scaled?");
-  if (out.standing_height_m <= 0.05f) return make_error(file + ": the mesh has no height");
+  if (!(out.standing_height_m > 0.05f)) return make_error(file + ": the mesh has no height");
+  if (!(out.standing_height_m <= 10.0f))
+    return make_error(file + ": the mesh is " + std::to_string(out.standing_height_m) +
+                      " m tall: glTF is in metres, and no character is that tall");
   return out;
 }
 

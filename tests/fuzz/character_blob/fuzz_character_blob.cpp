@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::uint64_t> aligned((bytes.size() + 7) / 8 + 8);
   auto* base = reinterpret_cast<std::byte*>(aligned.data());
   base += (64 - reinterpret_cast<std::uintptr_t>(base) % 64) % 64;
-  std::memcpy(base, bytes.data(), bytes.size());
+  if (!bytes.empty()) std::memcpy(base, bytes.data(), bytes.size());
   auto view = character::CharacterView::open(std::span<const std::byte>(base, bytes.size()), "fuzz.blob");
   if (view) use(*view);
   return 0;

@@ -3,6 +3,7 @@
 // textures), then the blob layout and CharacterView::open on the result.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <span>
 #include <string>
 
@@ -25,6 +26,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!bytes) return 0;
   auto view = character::CharacterView::open(*bytes, "fuzz.blob");
   // What charc writes, the runtime must accept.
-  if (!view) __builtin_trap();
+  if (!view) {
+    std::fprintf(stderr, "charc wrote a blob the runtime refuses: %s\n", view.error().message.c_str());
+    __builtin_trap();
+  }
   return 0;
 }
