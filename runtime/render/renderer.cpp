@@ -80,12 +80,14 @@ Status Renderer::render(const RenderFrame& frame, const RenderTarget& target) {
   if (Status s = batch_.upload(); !s) return s;
   if (Status s = batch_.draw(0, under, wall_to_clip, text_->texture(), poster_.texture()); !s) return s;
   if (frame.character != nullptr) {
-    if (Status s = draw_character(*frame.character, wall_to_clip); !s) return s;
+    const Status s = stage_ ? stage_->draw(*frame.character, wall_to_clip, homography_.mirrored(), config_.character)
+                            : draw_character(*frame.character, wall_to_clip);
+    if (!s) return s;
     if (config_.body_over_board.route_pass()) {
       BodyOverBoard::begin_over_body();
-      Status s = batch_.draw(route, under - route, wall_to_clip, text_->texture(), poster_.texture());
+      Status over = batch_.draw(route, under - route, wall_to_clip, text_->texture(), poster_.texture());
       BodyOverBoard::end_over_body();
-      if (!s) return s;
+      if (!over) return over;
     }
   }
   return batch_.draw(under, batch_.size() - under, wall_to_clip, text_->texture(), poster_.texture());
@@ -109,6 +111,19 @@ Status Renderer::render_calibration(const CalibrationScreen& screen) {
   if (Status s = batch_.draw(0, wall, wall_to_clip, text_->texture(), poster_.texture()); !s) return s;
   return batch_.draw(wall, batch_.size() - wall, pixel_layer_to_clip(cal.width_px, cal.height_px), text_->texture(),
                      poster_.texture());
+}
+
+Status Renderer::use_character(const character::CharacterView& character, const Skeleton& capture,
+                               int capture_fingertip) {
+  // The light / outline body and the route over it are cut from the mannequin's mesh (the arm's
+  // triangles, the stencil); a compiled character has no such split yet.
+  if (!config_.body_over_board.plain())
+    return make_error("[display] body_over_board \"" + std::string(body_over_board_name(config_.body_over_board.mode)) +
+                      "\" / route_over_body are drawn for the mannequin only ([guide] character = \"mannequin\")");
+  auto stage = CharacterStage::create(character, capture, capture_fingertip);
+  if (!stage) return stage.error();
+  stage_ = std::move(*stage);
+  return {};
 }
 
 }  // namespace kiosk::render
