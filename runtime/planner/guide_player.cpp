@@ -243,8 +243,7 @@ void GuidePlayer::forward_kinematics() {
 
 void GuidePlayer::correct_fingertip(const TimelineEntry& entry) {
   const BoardSegment* leg = entry.leg >= 0 && explaining_ ? &planner_->legs()[entry.leg] : nullptr;
-  Eigen::Vector3f captured = model_positions_[arm_.fingertip];
-  out_.captured_fingertip_world_m = captured;
+  const Eigen::Vector3f captured = out_.captured_fingertip_world_m;
   CorrectionGoal goal = corrector_.update(settings_.variant, entry, leg, world_to_board(captured), dt_s_);
   out_.target_world_m = board_to_world(goal.target_uvn);
   out_.correction_weight = goal.weight;
@@ -275,7 +274,7 @@ void GuidePlayer::turn_head(const TimelineEntry& entry, const Eigen::Vector3f& v
   bool pointing = entry.phase == Phase::kTrace;
   out_.gaze_target_world_m = pointing ? out_.target_world_m : visitor_eyes;
   // Looks at the visitor between legs and when idle; at the spot while tracing.
-  gaze_.apply(out_.gaze_target_world_m, dt_s_, local_, model_positions_, model_rotations_, jumped);
+  gaze_.apply(out_.gaze_target_world_m, dt_s_, local_, model_positions_, model_rotations_, jumped, !pointing);
 }
 
 void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
@@ -288,6 +287,14 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   std::copy(local_.begin(), local_.end(), captured_local_.begin());
 
   forward_kinematics();
+  // The captured fingertip, before any turn of the trunk: the correction's weight and progress
+  // follow the captured hand.
+  out_.captured_fingertip_world_m = model_positions_[arm_.fingertip];
+  // Toward the visitor while not tracing (between legs, greeting, idle): the trunk first, so the
+  // arm's IK aims from the turned chest.
+  const Eigen::Vector3f visitor_eyes(visitor_world.x(), settings_.visitor_eye_height_m, visitor_world.z());
+  if (gaze_.turn_trunk(visitor_eyes, dt_s_, local_, model_positions_, model_rotations_, entry.phase != Phase::kTrace))
+    forward_kinematics();
   correct_fingertip(entry);
   forward_kinematics();
   turn_head(entry, visitor_world, jump);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace kiosk::planner {
@@ -10,6 +11,66 @@ LegPlanner::LegPlanner(const motion::MotionDatabase& db, Variant variant, LegPla
     : db_(&db), variant_(variant), settings_(settings), query_(db, settings.query), search_(db, settings.search) {
   legs_.reserve(settings.max_legs);
   path_.reserve(settings.max_path_frames);
+  if (variant_ != Variant::kIkOnly && settings_.talk.enabled) collect_talk_frames();
+}
+
+// The explain graph's frames with the hand lifted and kept lifted for talk.min_s as it plays on.
+void LegPlanner::collect_talk_frames() {
+  auto state = db_->explain_state();
+  if (!state) return;
+  auto tips = db_->fingertip_board_m();
+  const auto min_frames = static_cast<int>(std::lround(settings_.talk.min_s * db_->fps()));
+  std::vector<std::uint32_t> frames;
+  for (std::uint32_t f : state->graph_frames) {
+    std::uint32_t g = f;
+    int run = 0;
+    while (tips[g].z >= settings_.talk.off_board_m && run < min_frames) {
+      auto next = db_->next_frame(g);
+      if (!next) break;
+      g = *next;
+      ++run;
+    }
+    // Every talk.stride-th frame of a lifted-hand run is enough to choose from (the scan is
+    // per leg).
+    if (run >= min_frames && (frames.empty() || f >= frames.back() + settings_.talk.stride || f < frames.back()))
+      frames.push_back(f);
+  }
+  talk_ = ChestFacing(*db_, frames);
+}
+
+// The talk frame with the chest most turned to the visitor, near where the guide stands for
+// the legs on either side (a far one would mean walking over and back).
+std::uint32_t LegPlanner::pick_talk_frame(std::uint32_t from, std::uint32_t to) const {
+  auto roots = db_->guide_root_world_m();
+  auto floor_gap = [&](std::uint32_t a, std::uint32_t b) {
+    return Eigen::Vector2f(roots[a].x - roots[b].x, roots[a].z - roots[b].z).norm();
+  };
+  float best = std::numeric_limits<float>::infinity();
+  std::uint32_t best_frame = talk_.frame(0);
+  for (std::size_t i = 0; i < talk_.size(); ++i) {
+    const std::uint32_t f = talk_.frame(i);
+    const float angle = talk_.angle_to(i, visitor_world_);
+    const float cost = settings_.talk.per_rad * angle +
+                       settings_.talk.per_rad_beyond * std::max(0.0f, angle - settings_.talk.turnable_rad) +
+                       settings_.talk.per_m * (floor_gap(f, from) + floor_gap(f, to));
+    if (cost < best) best = cost, best_frame = f;
+  }
+  return best_frame;
+}
+
+// Plays on from the talk frame while the hand stays lifted, for at most talk.max_s; returns the
+// last frame played.
+std::uint32_t LegPlanner::append_talk(std::uint32_t talk, std::size_t leg, std::vector<TimelineEntry>& timeline) const {
+  auto tips = db_->fingertip_board_m();
+  const auto max_frames = static_cast<int>(std::lround(settings_.talk.max_s * db_->fps()));
+  std::uint32_t f = talk;
+  for (int i = 1; i < max_frames; ++i) {
+    auto next = db_->next_frame(f);
+    if (!next || tips[*next].z < settings_.talk.off_board_m) break;
+    f = *next;
+    timeline.push_back({f, static_cast<std::int16_t>(leg), Phase::kApproach, 0.0f});
+  }
+  return f;
 }
 
 Status LegPlanner::begin(std::span<const BoardSegment> legs, const Eigen::Vector3f& visitor_world,
@@ -42,7 +103,19 @@ void LegPlanner::plan_graph_leg(std::size_t leg, std::vector<TimelineEntry>& tim
   const BoardSegment& segment = legs_[leg];
   std::uint32_t t_start = query_.find({segment.start_uv.x(), segment.start_uv.y(), 0.0f}, visitor_world_);
   std::uint32_t t_end = query_.find({segment.end_uv.x(), segment.end_uv.y(), 0.0f}, visitor_world_);
-  append_path(last_frame_, t_start, nullptr, Phase::kApproach, leg, false, timeline);
+  const std::size_t approach_begin = timeline.size();
+  std::uint32_t from = last_frame_;
+  if (leg > 0 && !talk_.empty()) {
+    const std::uint32_t talk = pick_talk_frame(last_frame_, t_start);
+    append_path(from, talk, nullptr, Phase::kApproach, leg, false, timeline);
+    from = append_talk(talk, leg, timeline);
+  }
+  append_path(from, t_start, nullptr, Phase::kApproach, leg, false, timeline);
+  // One time-based progress over the whole approach (the correction's reach follows it).
+  const std::size_t approach_count = timeline.size() - approach_begin;
+  for (std::size_t i = 0; i < approach_count; ++i)
+    timeline[approach_begin + i].progress =
+        approach_count > 1 ? static_cast<float>(i) / static_cast<float>(approach_count - 1) : 1.0f;
   append_path(t_start, t_end, &segment, Phase::kTrace, leg, true, timeline);
   last_frame_ = t_end;
 }

@@ -17,6 +17,7 @@
 
 #include "core/result.hpp"
 #include "motion/motion_database.hpp"
+#include "planner/chest_facing.hpp"
 #include "planner/graph_search.hpp"
 #include "planner/pose_query.hpp"
 #include "planner/segment.hpp"
@@ -25,8 +26,27 @@
 
 namespace kiosk::planner {
 
+// Between legs the guide lifts the hand and turns to the visitor while it says the next leg:
+// the approach to leg 1 and later goes through a captured "talk" frame (the explain state's
+// frames with the hand lifted off the board, as the performer lifts it to talk) chosen by where
+// the visitor stands, and plays on from it, before the reach to the next leg's start.
+struct TalkSettings {
+  bool enabled = true;
+  float off_board_m = 0.15f;  // the fingertip at least this far from the board: the hand is lifted
+  float min_s = 0.6f;         // a talk frame has at least this much lifted-hand motion after it
+  float max_s = 1.5f;         // of which this much is played
+  std::uint32_t stride = 6;   // talk frames chosen from: one every this many frames
+  float per_rad = 1.0f;       // cost of the chest's horizontal angle away from the visitor's head
+  // ... and per radian beyond what the trunk's turn (GazeSettings::trunk_max_rad) and 35° more
+  // make up: the chest is then not within 45° of the visitor
+  float per_rad_beyond = 5.0f;
+  float turnable_rad = 1.2f;
+  float per_m = 1.0f;  // cost per metre of the root from where the legs on either side stand
+};
+
 struct LegPlanSettings {
   PoseQueryWeights query;
+  TalkSettings talk;
   SearchCosts search;
   std::size_t max_path_frames = 30 * 30;  // one search never plans more than 30 s
   std::size_t max_legs = 64;
@@ -52,6 +72,9 @@ class LegPlanner {
   void plan_ik_leg(std::size_t leg, std::vector<TimelineEntry>& timeline);
   void append_path(std::uint32_t from, std::uint32_t to, const BoardSegment* segment, Phase phase, std::size_t leg,
                    bool include_first, std::vector<TimelineEntry>& timeline);
+  std::uint32_t pick_talk_frame(std::uint32_t from, std::uint32_t to) const;
+  std::uint32_t append_talk(std::uint32_t talk, std::size_t leg, std::vector<TimelineEntry>& timeline) const;
+  void collect_talk_frames();
   void append_hold(std::uint32_t frame, Phase phase, std::size_t leg, int ticks,
                    std::vector<TimelineEntry>& timeline) const;
 
@@ -60,6 +83,7 @@ class LegPlanner {
   LegPlanSettings settings_;
   PoseQuery query_;
   GraphSearch search_;
+  ChestFacing talk_;  // the talk frames and where their chests face
   std::vector<BoardSegment> legs_;
   std::vector<std::uint32_t> path_;
   Eigen::Vector3f visitor_world_ = Eigen::Vector3f::Zero();
