@@ -3,6 +3,7 @@
 // graph playback with fingertip correction (Fig. 4, the method).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string_view>
 
@@ -22,8 +23,13 @@ inline std::string_view variant_name(Variant v) {
   return "full";
 }
 
+// Every variant, in the order tools report them.
+inline constexpr std::array<Variant, 3> all_variants() {
+  return {Variant::kFull, Variant::kNoCorrection, Variant::kIkOnly};
+}
+
 inline std::optional<Variant> parse_variant(std::string_view name) {
-  for (Variant v : {Variant::kFull, Variant::kNoCorrection, Variant::kIkOnly})
+  for (Variant v : all_variants())
     if (variant_name(v) == name) return v;
   return std::nullopt;
 }

@@ -3,9 +3,12 @@
 // fingertip follows the route, how the body copes (over-extension, joint limits, the wall,
 // root travel toward far targets, transition speed, foot slide) and how long planning takes.
 //
-//   evaluate --motion M --map P [--routes N] [--visitors K] [--seed S] [--variant V|all] [--json [FILE]]
+//   evaluate --motion M [--motion M2 ...] [--content-seeds 7,8-10 [--content-takes T]] --map P
+//            [--routes N] [--visitors K] [--seed S] [--variant V|all] [--json [FILE]]
 // Without --json a table, one line per variant; --json: the report as JSON on stdout, or in FILE
-// (and the table on stdout).
+// (and the table on stdout). With several capture sets (more than one --motion, or performer
+// seeds built here: capture_sets.hpp) a table per set, the report's "capture_sets" (one report
+// each) and "worst" (each measure's worst over the sets, per variant).
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -26,6 +29,7 @@
 #include "motion/motion_database.hpp"
 #include "planner/guide_player.hpp"
 #include "planner/route_explanation.hpp"
+#include "capture_sets.hpp"
 #include "scenarios.hpp"
 #include "view_metrics.hpp"
 
@@ -34,7 +38,9 @@ namespace {
 using namespace kiosk;
 
 struct Args {
-  std::string motion, map, variant = "all";
+  std::vector<std::string> motions;
+  std::string map, variant = "all", content_seeds;
+  int content_takes = 15;
   std::optional<std::string> json;  // --json [FILE]: "" is stdout
   int routes = 20, visitors = 3;
   std::uint64_t seed = 1;
@@ -44,7 +50,12 @@ struct Args {
 // Numbers are parsed strictly (runtime/core/number_text.hpp): "1e3" routes or seed "abc" used
 // to become 1 and 0; an unknown variant used to run none and exit 0.
 void declare(cli::Parser& cli, Args& a) {
-  cli.option("--motion", a.motion, "M", "the motion blob").required();
+  cli.repeated("--motion", a.motions, "M", "a motion blob (repeat it for several capture sets)");
+  cli.option("--content-seeds", a.content_seeds, "LIST",
+             "also build a capture set per performer seed (\"7,8,11\" or \"7-16\") with performer and mgc, in a "
+             "temporary folder");
+  cli.option("--content-takes", a.content_takes, "T",
+             "takes per built capture set (default 15, as the default content)", 1, 200);
   cli.option("--map", a.map, "P", "the map blob").required();
   cli.option("--routes", a.routes, "N", "routes between random destinations (default 20)", 1, 100000);
   cli.option("--visitors", a.visitors, "K", "visitor positions per route (default 3)", 1, 1000);
@@ -127,6 +138,68 @@ void print_table(const nlohmann::json& report) {
                 v["view"]["facing_visitor_share"]["all"].get<double>(), v["view"]["body_on_board_share"].get<double>());
 }
 
+// Each measure's worst over the capture sets, per variant, and the set it came from.
+void print_worst(const nlohmann::json& worst) {
+  std::printf("\nworst over the capture sets\n");
+  for (const auto& [variant, measures] : worst.items()) {
+    std::printf("%s\n", variant.c_str());
+    for (const auto& [name, m] : measures.items())
+      std::printf("  %-24s %10.3f  %s\n", name.c_str(), m["value"].get<double>(), m["set"].get<std::string>().c_str());
+  }
+}
+
+// One capture set: every variant's numbers, as one report.
+Result<nlohmann::json> evaluate_set(const Args& args, const motion::MotionDatabase& db, const map::MapFile& map,
+                                    cli::Progress& progress, long& cases_done, long cases_total) {
+  if (Status same = planner::check_same_board(map.view(), db); !same) return same.error();
+  auto routes = evaluate::make_routes(map.view(), args.routes, args.seed);
+  if (!routes) return routes.error();
+  auto visitors = evaluate::make_visitors(map.view(), args.visitors, args.seed);
+  double captured_p99 = evaluate::captured_speed_p99(db);
+  nlohmann::json report = {{"routes", routes->size()},
+                           {"visitors", visitors.size()},
+                           {"seed", args.seed},
+                           {"captured_speed_p99_rad_s", captured_p99},
+                           {"variants", nlohmann::json::object()}};
+  for (auto variant : planner::all_variants()) {
+    std::string name(planner::variant_name(variant));
+    if (args.variant != "all" && args.variant != name) continue;
+    planner::PlayerSettings settings;
+    settings.variant = variant;
+    settings.seed = args.seed;
+    settings.max_added_speed_rad_s = static_cast<float>(args.added_speed);
+    auto player = planner::GuidePlayer::create(db, settings);
+    if (!player) return player.error();
+    evaluate::VariantMetrics metrics(db, (*player)->arm());
+    auto view = evaluate::ViewMetrics::make(db, **player, settings.visitor_eye_height_m);
+    if (!view) return view.error();
+    for (const auto& c : *routes)
+      for (const auto& visitor : visitors) {
+        run_case(**player, metrics, *view, c.route, visitor);
+        progress.update(++cases_done, cases_total);
+      }
+    auto greet = db.find_state("greet");
+    if (greet && !greet->graph_frames.empty())
+      if (Status s = run_greetings(**player, *view, visitors); !s) return s.error();
+    report["variants"][name] = metrics.report(captured_p99);
+    report["variants"][name]["view"] = view->report();
+  }
+  return report;
+}
+
+// The sets named on the command line, then one per performer seed (built into `scratch`).
+Result<std::vector<evaluate::CaptureSet>> capture_sets(const Args& args) {
+  std::vector<evaluate::CaptureSet> sets;
+  for (const auto& m : args.motions) sets.push_back({m, m});
+  if (!args.content_seeds.empty()) {
+    auto seeds = evaluate::parse_seed_list(args.content_seeds);
+    if (!seeds) return seeds.error();
+    for (std::uint64_t s : *seeds) sets.push_back({"performer seed " + std::to_string(s), "", s, false});
+  }
+  if (sets.empty()) return make_error("give a motion blob (--motion M) or performer seeds (--content-seeds LIST)");
+  return sets;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -137,56 +210,51 @@ int main(int argc, char** argv) {
   const auto fail = [&cli](const std::string& why) { return cli.fail(why); };
   if (args.json)
     if (Status s = cli::check_output(*args.json); !s) return fail(s.error().message);
-  auto db = motion::MotionDatabase::open_file(args.motion);
-  if (!db) return fail(db.error().message);
+  auto sets = capture_sets(args);
+  if (!sets) return fail(sets.error().message);
   auto map = map::MapFile::open(args.map);
   if (!map) return fail(map.error().message);
-  if (Status same = planner::check_same_board(map->view(), *db); !same) return fail(same.error().message);
-  auto routes = evaluate::make_routes(map->view(), args.routes, args.seed);
-  if (!routes) return fail(routes.error().message);
-  auto visitors = evaluate::make_visitors(map->view(), args.visitors, args.seed);
-  double captured_p99 = evaluate::captured_speed_p99(*db);
-
-  nlohmann::json report = {{"routes", routes->size()},
-                           {"visitors", visitors.size()},
-                           {"seed", args.seed},
-                           {"captured_speed_p99_rad_s", captured_p99},
-                           {"variants", nlohmann::json::object()}};
-  const int variant_count = args.variant == "all" ? 3 : 1;
+  std::optional<evaluate::ScratchFolder> scratch;
+  const long variant_count = args.variant == "all" ? static_cast<long>(planner::all_variants().size()) : 1;
+  const long cases_total = static_cast<long>(sets->size()) * variant_count * args.routes * args.visitors;
+  long cases_done = 0;
   cli::Progress progress("evaluate");
-  int variants_done = 0;
-  for (auto variant : {planner::Variant::kFull, planner::Variant::kNoCorrection, planner::Variant::kIkOnly}) {
-    std::string name(planner::variant_name(variant));
-    if (args.variant != "all" && args.variant != name) continue;
-    planner::PlayerSettings settings;
-    settings.variant = variant;
-    settings.seed = args.seed;
-    settings.max_added_speed_rad_s = static_cast<float>(args.added_speed);
-    auto player = planner::GuidePlayer::create(*db, settings);
-    if (!player) return fail(player.error().message);
-    evaluate::VariantMetrics metrics(*db, (*player)->arm());
-    auto view = evaluate::ViewMetrics::make(*db, **player, settings.visitor_eye_height_m);
-    if (!view) return fail(view.error().message);
-    const long cases = static_cast<long>(routes->size() * visitors.size()), first = cases * variants_done;
-    long done = 0;
-    for (const auto& c : *routes)
-      for (const auto& visitor : visitors) {
-        run_case(**player, metrics, *view, c.route, visitor);
-        progress.update(first + ++done, cases * variant_count);
+  std::vector<nlohmann::json> reports;
+  std::vector<std::string> names;
+  for (auto& set : *sets) {
+    if (set.motion.empty()) {
+      if (!scratch) {
+        auto folder = evaluate::ScratchFolder::make();
+        if (!folder) return fail(folder.error().message);
+        scratch.emplace(std::move(*folder));
       }
-    auto greet = db->find_state("greet");
-    bool greets = greet && !greet->graph_frames.empty();
-    if (greets)
-      if (Status s = run_greetings(**player, *view, visitors); !s) return fail(s.error().message);
-    report["variants"][name] = metrics.report(captured_p99);
-    report["variants"][name]["view"] = view->report();
-    ++variants_done;
+      if (Status s = evaluate::build_capture_set(set, args.content_takes, scratch->path()); !s)
+        return fail(s.error().message);
+    }
+    auto db = motion::MotionDatabase::open_file(set.motion);
+    if (!db) return fail(db.error().message);
+    auto report = evaluate_set(args, *db, *map, progress, cases_done, cases_total);
+    if (!report) return fail(set.name + ": " + report.error().message);
+    (*report)["capture_set"] = set.name;
+    reports.push_back(std::move(*report));
+    names.push_back(set.name);
   }
   progress.finish();
+  nlohmann::json out;
+  if (reports.size() == 1) {
+    out = reports.front();
+  } else {
+    out = {{"capture_sets", reports}, {"worst", evaluate::worst_of(names, reports)}};
+  }
   if (args.json)
-    if (Status s = cli::write_output(*args.json, report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
-        !s)
+    if (Status s = cli::write_output(*args.json, out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace)); !s)
       return fail(s.error().message);
-  if (!args.json || !cli::is_stdout(*args.json)) print_table(report);
+  if (!args.json || !cli::is_stdout(*args.json)) {
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+      if (reports.size() > 1) std::printf("%s%s\n", i ? "\n" : "", names[i].c_str());
+      print_table(reports[i]);
+    }
+    if (reports.size() > 1) print_worst(out["worst"]);
+  }
   return 0;
 }

@@ -121,6 +121,31 @@ void VariantMetrics::add_pointing(const planner::GuidePlayer& player) {
   float ratio = (out.fingertip_world_m - p[j[s]]).norm() / length;
   reach_ratio_.push_back(ratio);
   if (ratio >= kOverextended) ++overextended_ticks_;
+  note_worst_tip(player, ratio);
+}
+
+// The worst fingertip ticks and what the planner and the arm did there: how far the captured
+// fingertip was from the leg (the frame chosen), the correction's weight, how far the shoulder
+// is from the target against the arm's reach (out of reach: the IK clamps), ticks since a jump.
+void VariantMetrics::note_worst_tip(const planner::GuidePlayer& player, float reach_ratio) {
+  const auto& out = player.output();
+  WorstTip w;
+  w.error_mm = fingertip_error_mm_.back();
+  w.leg = out.leg;
+  w.frame = out.frame;
+  w.weight = out.correction_weight;
+  w.captured_mm = planner::fingertip_distance_m(*route_, out.leg, out.captured_fingertip_world_m) * 1000.0;
+  w.target_mm = planner::fingertip_distance_m(*route_, out.leg, out.target_world_m) * 1000.0;
+  w.shoulder_to_target_m = (out.target_world_m - out.model_positions_m[arm_.joints[arm_.shoulder_index]]).norm();
+  w.reach_m = arm_.full_reach_m;
+  w.reach_ratio = reach_ratio;
+  w.ticks_since_jump = ticks_since_jump_;
+  constexpr std::size_t kKept = 12;
+  if (worst_tips_.size() == kKept && w.error_mm <= worst_tips_.back().error_mm) return;
+  auto at = std::upper_bound(worst_tips_.begin(), worst_tips_.end(), w,
+                             [](const WorstTip& a, const WorstTip& b) { return a.error_mm > b.error_mm; });
+  worst_tips_.insert(at, w);
+  if (worst_tips_.size() > kKept) worst_tips_.pop_back();
 }
 
 void VariantMetrics::add_speed(const planner::TickOutput& out) {
@@ -209,6 +234,22 @@ void VariantMetrics::add_tick(const planner::GuidePlayer& player) {
   }
 }
 
+nlohmann::json VariantMetrics::worst_tips_json() const {
+  nlohmann::json list = nlohmann::json::array();
+  for (const WorstTip& w : worst_tips_)
+    list.push_back({{"error_mm", w.error_mm},
+                    {"leg", w.leg},
+                    {"frame", w.frame},
+                    {"correction_weight", w.weight},
+                    {"captured_from_leg_mm", w.captured_mm},
+                    {"target_from_leg_mm", w.target_mm},
+                    {"shoulder_to_target_m", w.shoulder_to_target_m},
+                    {"arm_reach_m", w.reach_m},
+                    {"reach_ratio", w.reach_ratio},
+                    {"ticks_since_jump", w.ticks_since_jump}});
+  return list;
+}
+
 // Where the fast transitions are: the share of them faster than the data's p99, by the joint
 // that peaked, and the fastest few with their frames (what to look at when the ratio rises).
 nlohmann::json VariantMetrics::transitions_above(double captured_p99) const {
@@ -259,6 +300,7 @@ nlohmann::json VariantMetrics::report(double captured_p99) const {
   if (!root_travel_far_m_.empty()) travel /= static_cast<double>(root_travel_far_m_.size());
   return {
       {"fingertip_error_mm", {{"median", err.median}, {"p95", err.p95}, {"max", err.max}}},
+      {"worst_fingertip_ticks", worst_tips_json()},
       {"reach_ratio", {{"median", reach.median}, {"p95", reach.p95}, {"max", reach.max}}},
       {"overextended_share", pointing_ticks_ ? double(overextended_ticks_) / double(pointing_ticks_) : 0.0},
       {"joint_limit_violations", limit_elbow_ + limit_wrist_ + limit_neck_},

@@ -46,6 +46,15 @@ class VariantMetrics {
   void add_speed(const planner::TickOutput& out);
   void add_feet(const planner::TickOutput& out);
   void add_root_travel(const planner::GuidePlayer& player);
+  void note_worst_tip(const planner::GuidePlayer& player, float reach_ratio);
+  nlohmann::json worst_tips_json() const;
+  struct WorstTip {
+    double error_mm = 0, captured_mm = 0, target_mm = 0;
+    float weight = 0, shoulder_to_target_m = 0, reach_m = 0, reach_ratio = 0;
+    int leg = -1, ticks_since_jump = 0;
+    std::uint32_t frame = 0;
+  };
+  std::vector<WorstTip> worst_tips_;  // the largest errors, largest first
 
   const motion::MotionDatabase* db_;
   const planner::RouteExplanation* route_ = nullptr;
