@@ -305,6 +305,10 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   if (jump) {
     bool state_change = db_->frame_states()[entry.frame] != db_->frame_states()[previous_frame_];
     begin_blend(entry.frame, state_change ? settings_.state_change_halflife_s : settings_.transition_halflife_s);
+    // Both sides of the jump have the fingertip on the leg, but the blend between two arm
+    // configurations does not: aim the blended arm again while the offset decays.
+    if (entry.phase == Phase::kTrace && settings_.jump_reaim_s > 0)
+      reaim_ticks_left_ = std::max(reaim_ticks_left_, static_cast<int>(std::lround(settings_.jump_reaim_s / dt_s_)));
   }
   inertializer_.apply(dt_s_, root_, local_);
   forward_kinematics();

@@ -49,6 +49,11 @@ struct PlayerSettings {
   // While an arm's step so carried decays, the arm is aimed again from the blended pose at the
   // tick's IK goal, for this long: the fingertip stays on the leg while the arm moves over.
   float carried_reaim_s = 0.5f;
+  // After a jump while tracing, the blended arm is aimed again at the IK goal for this long.
+  // Off by default: 0.4 s took the fingertip p95 from 7.7 to 3.8 mm (seed 1) but the transition
+  // speed ratio from 1.19 to 1.44 (the arm no longer blends), and the max stayed 160 mm on the
+  // seed-7 capture (evaluate --jump-reaim).
+  float jump_reaim_s = 0.0f;
   float visitor_eye_height_m = 1.55f;  // where the guide looks when it looks at the visitor
   std::size_t timeline_capacity = 64 * 2 * 30 * 30;
   std::uint64_t seed = 1;  // the idle walk's choices

@@ -45,6 +45,7 @@ struct Args {
   int routes = 20, visitors = 3;
   std::uint64_t seed = 1;
   double added_speed = planner::PlayerSettings{}.max_added_speed_rad_s;
+  double jump_reaim = planner::PlayerSettings{}.jump_reaim_s;
 };
 
 // Numbers are parsed strictly (runtime/core/number_text.hpp): "1e3" routes or seed "abc" used
@@ -63,6 +64,7 @@ void declare(cli::Parser& cli, Args& a) {
   cli.choice("--variant", a.variant, {"full", "no-correction", "ik-only", "all"}, "which variants (default all)");
   cli.option("--max-added-speed", a.added_speed, "RAD_S",
              "the player's max_added_speed_rad_s (0: the corrections' steps are not blended)", 0.0, 1000.0);
+  cli.option("--jump-reaim", a.jump_reaim, "S", "the player's jump_reaim_s (default 0: off)", 0.0, 10.0);
   cli.optional_value("--json", a.json, "FILE", "the report as JSON, to FILE (and the table) or stdout");
 }
 
@@ -168,6 +170,7 @@ Result<nlohmann::json> evaluate_set(const Args& args, const motion::MotionDataba
     settings.variant = variant;
     settings.seed = args.seed;
     settings.max_added_speed_rad_s = static_cast<float>(args.added_speed);
+    settings.jump_reaim_s = static_cast<float>(args.jump_reaim);
     auto player = planner::GuidePlayer::create(db, settings);
     if (!player) return player.error();
     evaluate::VariantMetrics metrics(db, (*player)->arm());
