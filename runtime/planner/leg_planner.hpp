@@ -34,7 +34,7 @@ struct TalkSettings {
   bool enabled = true;
   float off_board_m = 0.15f;  // the fingertip at least this far from the board: the hand is lifted
   float min_s = 0.6f;         // a talk frame has at least this much lifted-hand motion after it
-  float max_s = 1.5f;         // of which this much is played
+  float max_s = 2.5f;         // of which this much is played
   std::uint32_t stride = 6;   // talk frames chosen from: one every this many frames
   float per_rad = 1.0f;       // cost of the chest's horizontal angle away from the visitor's head
   // ... and per radian beyond what the trunk's turn (GazeSettings::trunk_max_rad) and 35° more
