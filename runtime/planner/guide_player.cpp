@@ -13,6 +13,12 @@
 #include "planner/arm_ik.hpp"
 
 namespace kiosk::planner {
+
+namespace {
+// The trunk turns to the visitor only with the captured fingertip at least this far off the board.
+constexpr float kTrunkTurnHandOffBoardM = 0.12f;
+}  // namespace
+
 namespace {
 
 // One-shot gestures: entered at the start of a captured run, so they are seen from the start.
@@ -293,7 +299,12 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   // Toward the visitor while not tracing (between legs, greeting, idle): the trunk first, so the
   // arm's IK aims from the turned chest.
   const Eigen::Vector3f visitor_eyes(visitor_world.x(), settings_.visitor_eye_height_m, visitor_world.z());
-  if (gaze_.turn_trunk(visitor_eyes, dt_s_, local_, model_positions_, model_rotations_, entry.phase != Phase::kTrace))
+  // Only while the captured hand is lifted off the board: turned during the reach to the board,
+  // the trunk came back while the trace began, and the arm's IK made up for it at the shoulder
+  // (the transition speed peaks of issue 22's first step).
+  const bool hand_lifted = out_.captured_fingertip_world_m.z() >= kTrunkTurnHandOffBoardM;
+  if (gaze_.turn_trunk(visitor_eyes, dt_s_, local_, model_positions_, model_rotations_,
+                       entry.phase != Phase::kTrace && hand_lifted))
     forward_kinematics();
   correct_fingertip(entry);
   forward_kinematics();
