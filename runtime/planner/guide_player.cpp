@@ -13,6 +13,12 @@
 #include "planner/arm_ik.hpp"
 
 namespace kiosk::planner {
+
+namespace {
+// The trunk turns to the visitor only with the captured fingertip at least this far off the board.
+constexpr float kTrunkTurnHandOffBoardM = 0.12f;
+}  // namespace
+
 namespace {
 
 // One-shot gestures: entered at the start of a captured run, so they are seen from the start.
@@ -243,8 +249,7 @@ void GuidePlayer::forward_kinematics() {
 
 void GuidePlayer::correct_fingertip(const TimelineEntry& entry) {
   const BoardSegment* leg = entry.leg >= 0 && explaining_ ? &planner_->legs()[entry.leg] : nullptr;
-  Eigen::Vector3f captured = model_positions_[arm_.fingertip];
-  out_.captured_fingertip_world_m = captured;
+  const Eigen::Vector3f captured = out_.captured_fingertip_world_m;
   CorrectionGoal goal = corrector_.update(settings_.variant, entry, leg, world_to_board(captured), dt_s_);
   out_.target_world_m = board_to_world(goal.target_uvn);
   out_.correction_weight = goal.weight;
@@ -275,7 +280,7 @@ void GuidePlayer::turn_head(const TimelineEntry& entry, const Eigen::Vector3f& v
   bool pointing = entry.phase == Phase::kTrace;
   out_.gaze_target_world_m = pointing ? out_.target_world_m : visitor_eyes;
   // Looks at the visitor between legs and when idle; at the spot while tracing.
-  gaze_.apply(out_.gaze_target_world_m, dt_s_, local_, model_positions_, model_rotations_, jumped);
+  gaze_.apply(out_.gaze_target_world_m, dt_s_, local_, model_positions_, model_rotations_, jumped, !pointing);
 }
 
 void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
@@ -288,6 +293,19 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   std::copy(local_.begin(), local_.end(), captured_local_.begin());
 
   forward_kinematics();
+  // The captured fingertip, before any turn of the trunk: the correction's weight and progress
+  // follow the captured hand.
+  out_.captured_fingertip_world_m = model_positions_[arm_.fingertip];
+  // Toward the visitor while not tracing (between legs, greeting, idle): the trunk first, so the
+  // arm's IK aims from the turned chest.
+  const Eigen::Vector3f visitor_eyes(visitor_world.x(), settings_.visitor_eye_height_m, visitor_world.z());
+  // Only while the captured hand is lifted off the board: turned during the reach to the board,
+  // the trunk came back while the trace began, and the arm's IK made up for it at the shoulder
+  // (the transition speed peaks of issue 22's first step).
+  const bool hand_lifted = out_.captured_fingertip_world_m.z() >= kTrunkTurnHandOffBoardM;
+  if (gaze_.turn_trunk(visitor_eyes, dt_s_, local_, model_positions_, model_rotations_,
+                       entry.phase != Phase::kTrace && hand_lifted))
+    forward_kinematics();
   correct_fingertip(entry);
   forward_kinematics();
   turn_head(entry, visitor_world, jump);
@@ -298,6 +316,10 @@ void GuidePlayer::tick(const Eigen::Vector3f& visitor_world_in) {
   if (jump) {
     bool state_change = db_->frame_states()[entry.frame] != db_->frame_states()[previous_frame_];
     begin_blend(entry.frame, state_change ? settings_.state_change_halflife_s : settings_.transition_halflife_s);
+    // Both sides of the jump have the fingertip on the leg, but the blend between two arm
+    // configurations does not: aim the blended arm again while the offset decays.
+    if (entry.phase == Phase::kTrace && settings_.jump_reaim_s > 0)
+      reaim_ticks_left_ = std::max(reaim_ticks_left_, static_cast<int>(std::lround(settings_.jump_reaim_s / dt_s_)));
   }
   inertializer_.apply(dt_s_, root_, local_);
   forward_kinematics();
