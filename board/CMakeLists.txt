@@ -2,7 +2,7 @@
 # content (the blobs the build made), the board files and the systemd unit, at the paths
 # guide-appliance looks in when the command line names none (firmware/service/system_paths.hpp):
 #   bin/guide-appliance, bin/kiosk-update, bin/blobtool
-#   share/guide-kiosk/content/{motion.blob,map.blob,poster.png}
+#   share/guide-kiosk/content/{motion.blob,map.blob,poster.png,character.blob}
 #   share/guide-kiosk/boards/{sim,vm}/...     the shipped boards, as examples
 #   etc/guide-kiosk/board.toml                the box's board (the sim board until the installer
 #                                             puts its own there)
@@ -21,6 +21,7 @@ endif()
 
 install(TARGETS guide-appliance kiosk-update blobtool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_BINARY_DIR}/data/motion.blob ${CMAKE_BINARY_DIR}/data/map.blob ${CMAKE_BINARY_DIR}/data/poster.png
+              ${CMAKE_BINARY_DIR}/data/character.blob
         DESTINATION ${CMAKE_INSTALL_DATADIR}/guide-kiosk/content)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/guide-kiosk/boards)
 install(DIRECTORY sim vm DESTINATION ${CMAKE_INSTALL_DATADIR}/guide-kiosk/boards

@@ -29,11 +29,11 @@ fs::path scratch(const std::string& name) {
 const std::string kInstall = std::string(KIOSK_CMAKE_COMMAND) + " --install " + KIOSK_BUILD_DIR;
 
 void expect_installed(const fs::path& root) {
-  for (const char* f :
-       {"bin/guide-appliance", "bin/kiosk-update", "bin/blobtool", "share/guide-kiosk/content/motion.blob",
-        "share/guide-kiosk/content/map.blob", "share/guide-kiosk/content/poster.png",
-        "share/guide-kiosk/boards/sim/board.toml", "share/guide-kiosk/boards/vm/board.toml",
-        "etc/guide-kiosk/board.toml", "lib/systemd/system/guide-kiosk.service"})
+  for (const char* f : {"bin/guide-appliance", "bin/kiosk-update", "bin/blobtool",
+                        "share/guide-kiosk/content/motion.blob", "share/guide-kiosk/content/map.blob",
+                        "share/guide-kiosk/content/poster.png", "share/guide-kiosk/content/character.blob",
+                        "share/guide-kiosk/boards/sim/board.toml", "share/guide-kiosk/boards/vm/board.toml",
+                        "etc/guide-kiosk/board.toml", "lib/systemd/system/guide-kiosk.service"})
     EXPECT_TRUE(fs::is_regular_file(root / f)) << root / f;
 }
 
