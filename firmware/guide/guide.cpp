@@ -129,6 +129,7 @@ void Guide::speak(hal::AudioSink* speaker, std::int64_t now_ns) {
 render::RenderFrame Guide::frame(std::int64_t now_ns, bool listening, bool show_poster, render::CharacterPose& pose) {
   const planner::TickOutput& out = player_->output();
   pose = {out.model_positions_m, out.model_rotations, voice_.mouth_open(now_ns)};
+  pose.gaze_target_world = &out.gaze_target_world_m;  // a character's eyes: the visitor or the spot traced
   render::RenderFrame frame;
   frame.character = &pose;
   frame.show_poster = show_poster;
