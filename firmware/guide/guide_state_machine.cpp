@@ -57,10 +57,50 @@ void GuideStateMachine::enter(GuideState s, double now_s) {
   }
 }
 
+// The candidates heard this tick that are destinations of this map.
+int GuideStateMachine::heard_count(const StateInputs& in) const {
+  int n = 0;
+  if (in.heard_candidate_count > 0) {
+    for (int i = 0; i < in.heard_candidate_count && i < kMaxHeardCandidates; ++i)
+      n += in.heard_candidates[i] >= 0 && in.heard_candidates[i] < destination_count_;
+    return n;
+  }
+  return in.heard_destination >= 0 && in.heard_destination < destination_count_ ? 1 : 0;
+}
+
+// What was heard goes on screen for the visitor to confirm (one) or pick from (several).
+void GuideStateMachine::propose(const StateInputs& in) {
+  candidate_count_ = 0;
+  if (in.heard_candidate_count > 0) {
+    for (int i = 0; i < in.heard_candidate_count && i < kMaxHeardCandidates; ++i)
+      if (in.heard_candidates[i] >= 0 && in.heard_candidates[i] < destination_count_)
+        candidates_[candidate_count_++] = in.heard_candidates[i];
+  } else {
+    candidates_[candidate_count_++] = in.heard_destination;
+  }
+  cursor_ = 0;
+  confirming_ = candidate_count_ == 1 ? candidates_[0] : -1;
+  highlighted_ = candidates_[0];
+  shown_s_ = in.now_s;
+  enter(GuideState::kConfirm, in.now_s);  // (again: a new request restarts the wait)
+}
+
+SpokenAnswer GuideStateMachine::answer_to_screen(const StateInputs& in) const {
+  if (in.heard_speech_start_s >= 0 && in.heard_speech_start_s < shown_s_) return SpokenAnswer::none;
+  return in.heard_answer;
+}
+
+void GuideStateMachine::back_to_select(const StateInputs& in) {
+  confirming_ = -1;
+  candidate_count_ = 0;
+  enter(GuideState::kSelect, in.now_s);
+}
+
 void GuideStateMachine::explain(int destination, double now_s) {
   if (destination < 0 || destination >= destination_count_) return;
   destination_ = destination;
   confirming_ = -1;
+  candidate_count_ = 0;
   highlighted_ = destination;
   enter(GuideState::kExplain, now_s);
   actions_.start_route_to = destination;
@@ -111,7 +151,7 @@ void GuideStateMachine::step_attract(const StateInputs& in) {
 
 void GuideStateMachine::step_greet(const StateInputs& in) {
   if (!in.present) return enter(GuideState::kAttract, in.now_s);
-  if (any_button(in) || in.heard_destination >= 0 || in.now_s - entered_s_ >= timings_.greet_s) {
+  if (any_button(in) || heard_count(in) > 0 || in.now_s - entered_s_ >= timings_.greet_s) {
     highlighted_ = 0;  // a new visitor starts at the top of the list
     enter(GuideState::kSelect, in.now_s);
     step_select(in);  // the press or the request that ended the greeting counts
@@ -126,13 +166,9 @@ void GuideStateMachine::move_highlight(const StateInputs& in) {
 
 void GuideStateMachine::step_select(const StateInputs& in) {
   if (!in.present && !any_button(in)) return enter(GuideState::kFarewell, in.now_s);
-  if (any_button(in) || in.heard_destination >= 0) last_input_s_ = in.now_s;
+  if (any_button(in) || heard_count(in) > 0) last_input_s_ = in.now_s;
   if (in.destination_button >= 0) return explain(in.destination_button, in.now_s);
-  if (in.heard_destination >= 0 && in.heard_destination < destination_count_) {
-    confirming_ = in.heard_destination;
-    highlighted_ = confirming_;
-    return enter(GuideState::kConfirm, in.now_s);
-  }
+  if (heard_count(in) > 0) return propose(in);
   move_highlight(in);
   if (in.select) return explain(highlighted_, in.now_s);
   if (in.now_s - last_input_s_ >= timings_.select_timeout_s) enter(GuideState::kFarewell, in.now_s);
@@ -140,17 +176,38 @@ void GuideStateMachine::step_select(const StateInputs& in) {
 
 void GuideStateMachine::step_confirm(const StateInputs& in) {
   if (!in.present && !any_button(in)) return enter(GuideState::kFarewell, in.now_s);
-  if (in.select) return explain(confirming_, in.now_s);
-  if (in.back || in.up || in.down || in.destination_button >= 0 ||
+  if (heard_count(in) > 0) return propose(in);  // a new request ("no, the library")
+  if (candidate_count_ > 1) return step_choosing(in);
+  const SpokenAnswer said = answer_to_screen(in);
+  if (in.select || said == SpokenAnswer::yes) return explain(confirming_, in.now_s);
+  if (in.back || in.up || in.down || in.destination_button >= 0 || said == SpokenAnswer::no ||
       in.now_s - entered_s_ >= timings_.confirm_timeout_s) {
-    confirming_ = -1;
-    enter(GuideState::kSelect, in.now_s);
+    back_to_select(in);
     if (in.destination_button >= 0 || in.up || in.down) step_select(in);
+  }
+}
+
+// Several candidates on screen: up/down + select (explained at once: the visitor's own
+// press), a number said (confirmed once more), "no" / back / the timeout: the list again.
+void GuideStateMachine::step_choosing(const StateInputs& in) {
+  if (in.destination_button >= 0) return explain(in.destination_button, in.now_s);
+  if (in.select) return explain(candidates_[cursor_], in.now_s);
+  const SpokenAnswer said = answer_to_screen(in);
+  if (said == SpokenAnswer::pick && in.heard_pick >= 0 && in.heard_pick < candidate_count_) {
+    confirming_ = highlighted_ = candidates_[in.heard_pick];
+    candidates_[0] = confirming_;
+    candidate_count_ = 1;
+    cursor_ = 0;
+    entered_s_ = shown_s_ = in.now_s;
     return;
   }
-  if (in.heard_destination >= 0 && in.heard_destination < destination_count_) {
-    confirming_ = highlighted_ = in.heard_destination;
-    entered_s_ = in.now_s;  // a new request restarts the wait
+  if (in.back || said == SpokenAnswer::no || in.now_s - entered_s_ >= timings_.confirm_timeout_s)
+    return back_to_select(in);
+  if (in.down) cursor_ = (cursor_ + 1) % candidate_count_;
+  if (in.up) cursor_ = (cursor_ + candidate_count_ - 1) % candidate_count_;
+  if (in.up || in.down) {
+    highlighted_ = candidates_[cursor_];
+    entered_s_ = in.now_s;  // the visitor is choosing
   }
 }
 
@@ -160,7 +217,7 @@ void GuideStateMachine::step_explain(const StateInputs& in) {
     return enter(GuideState::kFarewell, in.now_s);
   }
   if (in.explanation_done) return enter(GuideState::kFarewell, in.now_s);
-  if (any_button(in) || in.heard_destination >= 0) {  // a new choice interrupts
+  if (any_button(in) || heard_count(in) > 0 || in.heard_answer == SpokenAnswer::no) {  // a new choice interrupts
     actions_.stop_route = true;
     destination_ = -1;
     enter(GuideState::kSelect, in.now_s);

@@ -2,8 +2,16 @@
 //
 //   attract --someone present--> greet --greet_s--> select --choice--> explain --done--> farewell --> attract
 //                                                     |  ^ heard "library"      |
-//                                                     v  | back / timeout       | a button or a new request:
-//                                                   confirm --select--> explain  back to select / confirm
+//                                                     v  | back / "no" / timeout | a button or a new request:
+//                                                   confirm --select / "yes"--> explain  back to select / confirm
+//
+// Speech proposes, the visitor decides: a request gives one to three candidates. One is
+// confirmed ("Library? yes / no"); several are shown numbered ("1 Main Gate  2 Station"):
+// the visitor picks one with up/down + select (a button press is their own choice: explained
+// at once) or by saying its number (then confirmed once more by "yes" or select, since a
+// number can be misheard too). "no" goes back to the list; "no, the library" (a new request)
+// replaces the candidates, also while a route is being explained (barge-in). Nothing heard is
+// ever explained without the visitor's yes or button.
 //
 // Interruptions: presence lost in greet/select/confirm/explain -> farewell (the route is
 // dropped); nobody chooses for select_timeout_s -> farewell; a heard destination waits
@@ -18,6 +26,10 @@
 #include <string_view>
 
 namespace kiosk::firmware {
+
+enum class SpokenAnswer : std::uint8_t { none, yes, no, pick };
+
+inline constexpr int kMaxHeardCandidates = 3;
 
 enum class GuideState : std::uint8_t { kAttract, kGreet, kSelect, kConfirm, kExplain, kFarewell };
 std::string_view state_name(GuideState s);  // "attract", "greet", ...
@@ -37,7 +49,15 @@ struct StateInputs {
   bool up = false, down = false, select = false, back = false;  // pressed this tick
   int destination_button = -1;                                  // a one-per-destination board: the destination pressed
   int heard_destination = -1;                                   // speech recognised a destination this tick
-  bool explanation_done = false;                                // the planner has finished the route
+  // or several it may have been, best first (heard_destination is then ignored)
+  int heard_candidates[kMaxHeardCandidates] = {-1, -1, -1};
+  int heard_candidate_count = 0;
+  SpokenAnswer heard_answer = SpokenAnswer::none;  // "yes", "no", a number (heard_pick, 0-based)
+  int heard_pick = -1;
+  // When the heard speech began (the tick's clock; < 0: unknown). An answer begun before the
+  // screen showed what it would answer is not an answer to it (a "yes" to the previous one).
+  double heard_speech_start_s = -1;
+  bool explanation_done = false;  // the planner has finished the route
 };
 
 struct StateActions {
@@ -56,6 +76,14 @@ class GuideStateMachine {
   GuideState state() const { return state_; }
   int highlighted() const { return highlighted_; }  // the destination list's cursor
   int confirming() const { return confirming_; }    // the heard destination awaiting "select", or -1
+  // Several candidates on screen, awaiting a pick (confirming() is -1 meanwhile).
+  bool choosing() const { return state_ == GuideState::kConfirm && candidate_count_ > 1; }
+  int candidate_count() const { return candidate_count_; }
+  int candidate(int i) const { return i >= 0 && i < candidate_count_ ? candidates_[i] : -1; }
+  int candidate_cursor() const { return cursor_; }  // the candidate up/down has reached
+  // What speech should listen for: answers (yes / no / a number / a destination again) while a
+  // choice is on screen or a route is explained, requests otherwise.
+  bool wants_answer() const { return state_ == GuideState::kConfirm || state_ == GuideState::kExplain; }
   int destination() const { return destination_; }  // the destination being explained, or -1
   bool wants_speech() const;                        // the states in which a request makes sense
   double entered_s() const { return entered_s_; }
@@ -71,6 +99,11 @@ class GuideStateMachine {
   bool any_button(const StateInputs& in) const;
   void move_highlight(const StateInputs& in);
   void explain(int destination, double now_s);
+  int heard_count(const StateInputs& in) const;
+  void propose(const StateInputs& in);
+  void step_choosing(const StateInputs& in);
+  void back_to_select(const StateInputs& in);
+  SpokenAnswer answer_to_screen(const StateInputs& in) const;
 
   StateTimings timings_;
   int destination_count_;
@@ -84,6 +117,10 @@ class GuideStateMachine {
   int highlighted_ = 0;
   int confirming_ = -1;
   int destination_ = -1;
+  int candidates_[kMaxHeardCandidates] = {-1, -1, -1};
+  int candidate_count_ = 0;
+  int cursor_ = 0;
+  double shown_s_ = 0;  // when the candidates on screen were shown
 };
 
 }  // namespace kiosk::firmware

@@ -49,6 +49,14 @@ bool speakable(Builder& b, const std::string& word, const std::string& id) {
   return true;
 }
 
+// A speakable word's pronunciation: the dictionary's, or the one glued from pieces.
+std::string word_phones(const Builder& b, const std::string& word) {
+  if (auto p = b.lookup(word)) return *p;
+  for (const AddedWord& a : b.grammar.added_words)
+    if (a.word == word) return a.phones;
+  return {};
+}
+
 void add_destination(Builder& b, const DestinationSpeech& d, std::int32_t index) {
   for (const std::string& text : d.texts) {
     std::vector<std::string> words = speech_words(text);
@@ -62,10 +70,15 @@ void add_destination(Builder& b, const DestinationSpeech& d, std::int32_t index)
       break;
     }
     if (!ok) continue;
+    std::vector<std::string> phones;
+    for (const std::string& w : words) {
+      const std::vector<std::string> p = split_at_spaces(word_phones(b, w));
+      phones.insert(phones.end(), p.begin(), p.end());
+    }
     auto same = std::find_if(b.grammar.phrases.begin(), b.grammar.phrases.end(),
                              [&](const DestinationPhrase& p) { return p.words == words; });
     if (same == b.grammar.phrases.end()) {
-      b.grammar.phrases.push_back({std::move(words), index});
+      b.grammar.phrases.push_back({std::move(words), index, std::move(phones)});
     } else if (same->destination != index) {
       b.grammar.warnings.push_back("destination '" + d.id + "': '" + text +
                                    "' skipped: it names another destination too");
@@ -207,6 +220,9 @@ std::vector<std::string> vowel_variants(const std::string& phones, std::size_t m
   }
   return out;
 }
+
+std::string jsgf_weight(double weight) { return weight_text(weight); }
+std::string jsgf_alternatives(const std::vector<std::string>& items) { return alternatives(items); }
 
 std::string phone_word(std::string_view phone) {
   std::string word = "ph_";

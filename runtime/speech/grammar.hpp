@@ -33,7 +33,8 @@ struct DestinationSpeech {
 // One spoken phrase of a destination, as grammar words.
 struct DestinationPhrase {
   std::vector<std::string> words;
-  std::int32_t destination = -1;  // index into the DestinationSpeech list (= map destinations)
+  std::int32_t destination = -1;    // index into the DestinationSpeech list (= map destinations)
+  std::vector<std::string> phones;  // the words' first pronunciations, in order ("L AY B R EH R IY")
 };
 
 // A word added to the decoder's dictionary before the grammar is loaded.
@@ -88,5 +89,9 @@ std::vector<std::string> vowel_variants(const std::string& phones, std::size_t m
 
 // The word used in the grammar for a phone of the phone loop ("AA" -> "ph_aa").
 std::string phone_word(std::string_view phone);
+// A JSGF weight as sphinxbase reads it: plain decimals, no exponent (1e-8 -> "0.0000000100").
+std::string jsgf_weight(double weight);
+// "a | b | c".
+std::string jsgf_alternatives(const std::vector<std::string>& items);
 
 }  // namespace kiosk::speech

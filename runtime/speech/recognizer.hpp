@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "core/result.hpp"
+#include "speech/answer.hpp"
+#include "speech/candidates.hpp"
 #include "speech/grammar.hpp"
 #include "speech/rejection.hpp"
 #include "speech/sphinx_decoder.hpp"
@@ -25,6 +27,9 @@ struct RecognizerConfig {
   std::string dictionary_path = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
   GrammarOptions grammar;
   RejectionThresholds rejection;
+  CandidateThresholds candidates;
+  // An answer ("no", "two") is short: the shortest speech taken as one.
+  std::int32_t min_answer_ms = 150;
   // Silence after speech that ends an utterance. 230, not 250: the worst end-of-speech ->
   // destination latency on tune fell from 313 to 291 ms for 0.4 % of accuracy (README).
   std::int32_t vad_hangover_ms = 230;
@@ -33,8 +38,18 @@ struct RecognizerConfig {
   std::vector<std::string> decoder_options;
 };
 
+// What the recognizer listens for: a request naming a destination, or an answer to what the
+// screen shows (yes / no / a candidate's number, or a destination again: answer.hpp).
+enum class Listening : std::uint8_t { request, answer };
+
 struct RecognitionResult {
-  std::int32_t destination = -1;  // index into map.destinations(), -1: rejected
+  std::int32_t destination = -1;  // the grammar's accepted destination (map.destinations()), -1: none
+  // The destinations it may have been, ranked (candidates.hpp); act on none of them before
+  // the visitor confirms. Empty: ask again.
+  Candidates candidates;
+  Listening heard_as = Listening::request;
+  AnswerKind answer = AnswerKind::none;  // an answer heard (Listening::answer only)
+  std::int32_t pick = -1;                // AnswerKind::pick: the candidate's 0-based number
   Verdict verdict = Verdict::garbage;
   std::string text;         // the decoder's words ("take me to the library")
   float confidence = 0.0f;  // 0..1, 0 when rejected (rejection.hpp: confidence())
@@ -63,6 +78,9 @@ class Recognizer {
   std::optional<RecognitionResult> finish();
   // Drops an utterance in progress without a result.
   void reset();
+  // Requests or answers from the next utterance on (one in progress is decoded as it began).
+  void listen_for(Listening what);
+  Listening listening_for() const { return pending_; }
 
   bool in_speech() const { return in_utterance_; }
   // CPU time this thread spent in feed() and finish() so far (for the real-time factor).
@@ -70,13 +88,20 @@ class Recognizer {
   const Grammar& grammar() const { return grammar_; }
 
  private:
-  Recognizer(std::unique_ptr<SphinxDecoder> words, Grammar grammar, const RecognizerConfig& config);
+  Recognizer(std::unique_ptr<SphinxDecoder> words, Grammar grammar, AnswerGrammar answers,
+             const RecognizerConfig& config);
   RecognitionResult end_utterance();
-  UtteranceEvidence evidence(const std::vector<ScoredSegment>& segments) const;
+  void decide(const std::vector<std::string>& words, const UtteranceEvidence& e, RecognitionResult& r) const;
+  void apply_listening();
+  void switch_search();
 
   std::unique_ptr<SphinxDecoder> words_;
   Grammar grammar_;
+  AnswerGrammar answers_;
   RejectionThresholds rejection_;
+  CandidateThresholds candidate_thresholds_;
+  std::int32_t min_answer_ms_ = 150;
+  Listening active_ = Listening::request, pending_ = Listening::request;
   bool in_utterance_ = false;
   std::int64_t speech_start_ns_ = 0;
   std::int64_t next_sample_ns_ = 0;

@@ -84,7 +84,7 @@ std::optional<std::string> SphinxDecoder::lookup(const std::string& word) const 
   return s;
 }
 
-Status SphinxDecoder::load_grammar(const Grammar& g) {
+Status SphinxDecoder::load_grammar(const Grammar& g, const std::string& answer_jsgf) {
   for (std::size_t i = 0; i < g.added_words.size(); ++i) {
     const AddedWord& w = g.added_words[i];
     if (ps_add_word(h_->ps, w.word.c_str(), w.phones.c_str(), i + 1 == g.added_words.size()) < 0)
@@ -92,7 +92,15 @@ Status SphinxDecoder::load_grammar(const Grammar& g) {
   }
   if (ps_set_jsgf_string(h_->ps, "kiosk", g.jsgf.c_str()) < 0 || ps_set_search(h_->ps, "kiosk") < 0)
     return make_error("grammar: pocketsphinx refused the generated JSGF");
+  if (!answer_jsgf.empty() && ps_set_jsgf_string(h_->ps, "answer", answer_jsgf.c_str()) < 0)
+    return make_error("answer grammar: pocketsphinx refused the generated JSGF");
   if (ps_start_utt(h_->ps) < 0) return make_error("pocketsphinx: could not start an utterance");
+  return {};
+}
+
+Status SphinxDecoder::use_search(bool answer) {
+  if (ps_set_search(h_->ps, answer ? "answer" : "kiosk") < 0)
+    return make_error(std::string("pocketsphinx: no ") + (answer ? "answer" : "request") + " search");
   return {};
 }
 

@@ -31,7 +31,12 @@ class SphinxDecoder {
   SphinxDecoder& operator=(const SphinxDecoder&) = delete;
 
   std::optional<std::string> lookup(const std::string& word) const;
-  Status load_grammar(const Grammar& grammar);  // adds the words, sets the JSGF, starts an utterance
+  // Adds the words, sets the request JSGF (and the answer JSGF as a second search when given),
+  // starts an utterance on the request search.
+  Status load_grammar(const Grammar& grammar, const std::string& answer_jsgf = {});
+  // Between end_utterance() and start_utterance(): the request or the answer search for the
+  // next utterance. pocketsphinx keeps the front end (its live CMN) across it.
+  Status use_search(bool answer);
 
   void process(std::span<const std::int16_t> samples);
   bool in_speech() const;
