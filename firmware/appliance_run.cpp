@@ -11,6 +11,7 @@
 
 #include "firmware/appliance_parts.hpp"
 #include "firmware/appliance_steps.hpp"
+#include "firmware/guide/speech_inputs.hpp"
 #include "firmware/loop/alloc_counter.hpp"
 #include "firmware/loop/ready_gate.hpp"
 #include "firmware/report/depth_sensor_watch.hpp"
@@ -168,10 +169,11 @@ void TickRunner::hear(StateInputs& in) {
   // (the sim has no echo, a real room does: there is no echo canceller yet).
   const bool always = board_.config.listen_mode == "presence" && m.wants_speech() && m.state() != GuideState::kExplain;
   w->set_always_listening(always);
+  w->set_listening_for_answer(m.wants_answer());
   listening_ = guide().buttons().talk_held() || (always && in.present);
   while (auto e = w->poll()) {
     const bool heard = e->kind == SpeechEvent::Kind::heard;
-    if (heard) in.heard_destination = e->destination;
+    if (heard || e->kind == SpeechEvent::Kind::answered) take_speech(*e, p_.start_ns, in);
     if (heard || e->kind == SpeechEvent::Kind::rejected)
       p_.observer->request_decided(tick_, heard ? e->destination : -1, e->confidence);
   }

@@ -11,7 +11,12 @@ GuideScene::GuideScene(const Content& content) : content_(&content) {
   for (const std::string& name : content.names_en) {
     confirm_titles_.push_back("Did you say \"" + name + "\"?  select = yes, back = no");
     destination_title_.push_back("The way to " + name);
+    for (int k = 0; k < 3; ++k) numbered_[k].push_back(std::to_string(k + 1) + "  " + name);
   }
+  std::size_t longest = 0;
+  for (const std::string& item : numbered_[2]) longest = std::max(longest, item.size());
+  candidate_items_.resize(3);
+  for (std::string& item : candidate_items_) item.reserve(longest + 1);
 }
 
 std::vector<std::string> GuideScene::strings() const {
@@ -19,6 +24,8 @@ std::vector<std::string> GuideScene::strings() const {
   all.insert(all.end(), confirm_titles_.begin(), confirm_titles_.end());
   all.insert(all.end(), destination_title_.begin(), destination_title_.end());
   all.insert(all.end(), content_->names_en.begin(), content_->names_en.end());
+  all.push_back(choose_title_);
+  for (const auto& numbered : numbered_) all.insert(all.end(), numbered.begin(), numbered.end());
   for (const planner::RouteExplanation& r : content_->routes)
     for (const map::Leg& leg : r.legs) all.push_back(leg.text_en), all.push_back(leg.text_ja);
   return all;
@@ -38,6 +45,17 @@ void GuideScene::list_overlay(const SceneInputs& in, render::OverlayScene& s) {
     const planner::RouteExplanation& r = content_->routes[static_cast<std::size_t>(m.confirming())];
     if (!r.polyline.empty()) s.route_world = r.polyline;
   }
+  if (m.choosing()) candidate_overlay(m, s);
+}
+
+// Two or three heard candidates, numbered, the cursor on the one up/down reached.
+void GuideScene::candidate_overlay(const GuideStateMachine& m, render::OverlayScene& s) {
+  const int n = std::min(m.candidate_count(), 3);
+  for (int i = 0; i < n; ++i)
+    candidate_items_[std::size_t(i)] = numbered_[i][static_cast<std::size_t>(m.candidate(i))];  // within capacity
+  s.list.items = std::span<const std::string>(candidate_items_).first(static_cast<std::size_t>(n));
+  s.list.highlighted = m.candidate_cursor();
+  s.list.title = choose_title_;
 }
 
 void GuideScene::route_overlay(const planner::RouteExplanation& route, const SceneInputs& in, render::OverlayScene& s) {

@@ -48,6 +48,7 @@ class GuideScene {
  private:
   void route_overlay(const planner::RouteExplanation& route, const SceneInputs& in, render::OverlayScene& s);
   void list_overlay(const SceneInputs& in, render::OverlayScene& s);
+  void candidate_overlay(const GuideStateMachine& m, render::OverlayScene& s);
 
   const Content* content_;
   std::vector<render::Marker> markers_;      // [0] you are here, [1] the destination (label set per route)
@@ -56,6 +57,11 @@ class GuideScene {
   std::string listening_title_ = "Listening...  say where you would like to go";
   std::string explaining_title_ = "The way to";
   std::vector<std::string> destination_title_;  // by destination: "The way to the Library"
+  // Several heard candidates: "1  Main Gate", "2  Station" ([number][destination], made at
+  // construction) copied into candidate_items_ (capacity reserved: no allocation per tick).
+  std::vector<std::string> numbered_[3];
+  std::vector<std::string> candidate_items_;
+  std::string choose_title_ = "Which one?  say its number, or up/down + select";
 };
 
 }  // namespace kiosk::firmware

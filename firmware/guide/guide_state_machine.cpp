@@ -86,7 +86,8 @@ void GuideStateMachine::propose(const StateInputs& in) {
 }
 
 SpokenAnswer GuideStateMachine::answer_to_screen(const StateInputs& in) const {
-  if (in.heard_speech_start_s >= 0 && in.heard_speech_start_s < shown_s_) return SpokenAnswer::none;
+  if (in.heard_speech_start_s >= 0 && in.heard_speech_start_s < shown_s_ + timings_.answer_reaction_s)
+    return SpokenAnswer::none;
   return in.heard_answer;
 }
 

@@ -40,6 +40,10 @@ struct StateTimings {
   double confirm_timeout_s = 8.0;
   double farewell_s = 3.0;
   double beckon_cooldown_s = 20.0;
+  // A spoken answer counts for what the screen shows only when it began at least this long
+  // after it was shown: a visitor needs that to see it (a "yes" begun sooner was meant for
+  // what was there before, e.g. while the guide's own voice was misheard as a new request).
+  double answer_reaction_s = 0.8;
 };
 
 struct StateInputs {
@@ -55,7 +59,7 @@ struct StateInputs {
   SpokenAnswer heard_answer = SpokenAnswer::none;  // "yes", "no", a number (heard_pick, 0-based)
   int heard_pick = -1;
   // When the heard speech began (the tick's clock; < 0: unknown). An answer begun before the
-  // screen showed what it would answer is not an answer to it (a "yes" to the previous one).
+  // screen showed what it would answer (StateTimings::answer_reaction_s) is not an answer to it.
   double heard_speech_start_s = -1;
   bool explanation_done = false;  // the planner has finished the route
 };

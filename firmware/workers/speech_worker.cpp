@@ -19,8 +19,16 @@ void copy_text(char (&dst)[96], const std::string& src) {
 
 SpeechEvent to_event(const RecognitionResult& r) {
   SpeechEvent e;
-  e.kind = r.destination >= 0 ? SpeechEvent::Kind::heard : SpeechEvent::Kind::rejected;
-  e.destination = r.destination;
+  e.kind = SpeechEvent::Kind::rejected;
+  for (const speech::Candidate& c : r.candidates.view()) e.candidates[e.candidate_count++] = c.destination;
+  e.answer = r.answer;
+  e.pick = r.pick;
+  if (e.candidate_count > 0) {
+    e.kind = SpeechEvent::Kind::heard;
+    e.destination = e.candidates[0];
+  } else if (r.answer != speech::AnswerKind::none) {
+    e.kind = SpeechEvent::Kind::answered;
+  }
   e.confidence = r.confidence;
   e.speech_start_ns = r.speech_start_ns;
   e.decided_ns = r.decided_ns;
@@ -98,6 +106,8 @@ void SpeechWorker::run() {
       continue;
     }
     listening_.store(true, std::memory_order_relaxed);
+    recognizer_->listen_for(answer_.load(std::memory_order_relaxed) ? speech::Listening::answer
+                                                                    : speech::Listening::request);
     results_.clear();
     recognizer_->feed(std::span<const std::int16_t>(buffer_.data(), *n), first_ns, results_);
     for (const RecognitionResult& r : results_) handle(r);

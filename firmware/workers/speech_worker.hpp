@@ -33,16 +33,21 @@ using speech::Recognizer;
 struct SpeechEvent {
   enum class Kind : std::uint8_t {
     speech_started,  // the detector heard speech (overlay: "listening...")
-    heard,           // a destination: confirm it on the overlay before explaining
+    heard,           // one to three candidates (destination: the first): the visitor confirms or picks
+    answered,        // an answer to the screen: answer (yes / no / pick, with pick)
     rejected,        // speech that selects nothing (overlay: "sorry?")
     audio_error,     // the source failed; text says why (the worker retries every 0.5 s)
   };
   Kind kind = Kind::rejected;
-  std::int32_t destination = -1;     // index into map.destinations() for `heard`
-  float confidence = 0.0f;           // 0..1
-  std::int64_t speech_start_ns = 0;  // stream time
-  std::int64_t decided_ns = 0;       // stream time of the sample that ended the utterance
-  char text[96] = {};                // what was heard (truncated, NUL-terminated)
+  std::int32_t destination = -1;  // index into map.destinations() for `heard`: the best candidate
+  std::int32_t candidates[speech::kMaxCandidates] = {-1, -1, -1};  // best first
+  std::int32_t candidate_count = 0;
+  speech::AnswerKind answer = speech::AnswerKind::none;  // `answered`, or "no" before a new request
+  std::int32_t pick = -1;                                // AnswerKind::pick: 0-based
+  float confidence = 0.0f;                               // 0..1
+  std::int64_t speech_start_ns = 0;                      // stream time
+  std::int64_t decided_ns = 0;                           // stream time of the sample that ended the utterance
+  char text[96] = {};                                    // what was heard (truncated, NUL-terminated)
 };
 
 struct SpeechWorkerConfig {
@@ -67,6 +72,9 @@ class SpeechWorker {
   void open_window_until(std::int64_t until_ns) { window_until_ns_.store(until_ns, std::memory_order_relaxed); }
   void set_always_listening(bool enabled) { always_listening_.store(enabled, std::memory_order_relaxed); }
   void set_presence(bool present) { presence_.store(present, std::memory_order_relaxed); }
+  // Answers (yes / no / a number / "no, the library") while the screen asks for one, requests
+  // otherwise; taken at the next utterance (speech::Recognizer::listen_for).
+  void set_listening_for_answer(bool answer) { answer_.store(answer, std::memory_order_relaxed); }
   std::optional<SpeechEvent> poll() { return events_.pop(); }
   // A hot swap of content: the worker adopts `next` (the new map's grammar) before its next
   // read and frees the old one on its own thread. Returns a replacement given earlier and not
@@ -91,6 +99,7 @@ class SpeechWorker {
   SpeechWorkerConfig config_;
   SpscQueue<SpeechEvent, 32> events_;
   std::atomic<bool> push_to_talk_{false}, always_listening_{false}, presence_{false}, listening_{false};
+  std::atomic<bool> answer_{false};
   std::atomic<std::int64_t> window_until_ns_{0};
   std::atomic<bool> stop_{false};
   std::atomic<std::uint32_t> dropped_{0};
@@ -99,7 +108,7 @@ class SpeechWorker {
   std::vector<RecognitionResult> results_;
 };
 
-// A RecognitionResult as the event the tick thread gets (heard or rejected).
+// A RecognitionResult as the event the tick thread gets (heard, answered or rejected).
 SpeechEvent to_event(const RecognitionResult& r);
 
 }  // namespace kiosk::firmware

@@ -8,7 +8,7 @@ namespace {
 constexpr int kDestinations = 5;
 
 struct Driver {
-  GuideStateMachine m{StateTimings{3.0, 30.0, 8.0, 3.0, 20.0}, kDestinations};
+  GuideStateMachine m{StateTimings{3.0, 30.0, 8.0, 3.0, 20.0, 0.8}, kDestinations};
   double now = 0;
   StateInputs in;
   StateActions last;
@@ -244,6 +244,11 @@ TEST(GuideStateMachine, AYesBegunBeforeTheScreenChangedConfirmsNothing) {
   d.answer(SpokenAnswer::yes);
   EXPECT_EQ(d.m.state(), GuideState::kConfirm);
   EXPECT_EQ(d.m.confirming(), 4);
+  d.run(0.5);
+  d.in.heard_speech_start_s = d.now;
+  d.answer(SpokenAnswer::yes);
+  EXPECT_EQ(d.m.state(), GuideState::kConfirm) << "too soon to have seen it";
+  d.run(0.5);
   d.in.heard_speech_start_s = d.now;
   d.answer(SpokenAnswer::yes);
   EXPECT_EQ(d.m.state(), GuideState::kExplain);
