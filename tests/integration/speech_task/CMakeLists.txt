@@ -1,0 +1,15 @@
+# Task success of spoken requests (issue 24): simulated visitors (espeak-ng voices, accents,
+# speeds, noise, the guide's echo) ask, answer the screen and are guided, through the real
+# recognizer, echo canceller and state machine. kiosk_visitor_sim is shared with bench_speech
+# (the full sweep); the test runs a reduced set and checks floors.
+if(KIOSK_FUZZ)
+  return()
+endif()
+add_library(kiosk_visitor_sim STATIC visitor_sim.cpp)
+target_include_directories(kiosk_visitor_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/unit/audio)
+target_link_libraries(kiosk_visitor_sim PUBLIC kiosk_speech kiosk_audio kiosk_voice kiosk_firmware kiosk_options)
+kiosk_add_test(speech_task_test SOURCES speech_task_test.cpp LIBS kiosk_visitor_sim kiosk_map LABELS integration)
+if(TARGET speech_task_test)
+  add_dependencies(speech_task_test default_map)
+  set_tests_properties(speech_task_test PROPERTIES TIMEOUT 300)
+endif()
