@@ -1,10 +1,11 @@
 // Task success on a reduced set of simulated visitors (two held-out voices, one of them an
-// accent nobody tuned on, at 160 wpm, every other destination of the campus map; about 75 s
-// on a quiet 2-core machine): nobody may ever be explained a wrong destination, and most must
-// get theirs within two requests. The full sweep (all voices, every destination, with and
-// without the echo canceller) is bench_speech's. Knobs for a look by hand: SIM_TARGETS=N (the
-// first N of them), SIM_VERBOSE=1 (every visit's log), SIM_ECHO=0 (no echo path), SIM_AEC=0
-// (echo not cancelled), SIM_RES=1 (speexdsp's residual echo suppressor on).
+// accent nobody tuned on, at 160 wpm, every other destination of the campus map: 22 visits,
+// 134 s on the shared 2-core machine at load 7-10 beside a benchmark): nobody may ever be
+// explained a wrong destination, and most must get theirs within two requests. The full
+// sweep (all voices, every destination, with and without the echo canceller) is
+// bench_speech's. Knobs for a look by hand: SIM_TARGETS=N (the first N of them),
+// SIM_VERBOSE=1 (every visit's log), SIM_ECHO=0 (no echo path), SIM_AEC=0 (echo not
+// cancelled), SIM_RES=1 (speexdsp's residual echo suppressor on).
 #include <gtest/gtest.h>
 
 #include <cstdio>
