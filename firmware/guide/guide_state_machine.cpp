@@ -31,8 +31,13 @@ bool GuideStateMachine::any_button(const StateInputs& in) const {
   return in.up || in.down || in.select || in.back || in.destination_button >= 0;
 }
 
+void GuideStateMachine::new_screen() {
+  if (++screen_ == 0) screen_ = 1;  // 0 means "unknown" in StateInputs
+}
+
 void GuideStateMachine::enter(GuideState s, double now_s) {
   state_ = s;
+  new_screen();
   beckoning_ = false;
   entered_s_ = now_s;
   last_input_s_ = now_s;
@@ -85,8 +90,15 @@ void GuideStateMachine::propose(const StateInputs& in) {
   enter(GuideState::kConfirm, in.now_s);  // (again: a new request restarts the wait)
 }
 
+// The answer heard, if it answers what is on screen now: said to this screen (when the worker
+// knows which), begun after the visitor could have seen it, and not the guide's own voice
+// leaking through the echo canceller (while it played, only a confident answer counts).
 SpokenAnswer GuideStateMachine::answer_to_screen(const StateInputs& in) const {
+  if (in.heard_screen != 0 && in.heard_screen != screen_) return SpokenAnswer::none;
   if (in.heard_speech_start_s >= 0 && in.heard_speech_start_s < shown_s_ + timings_.answer_reaction_s)
+    return SpokenAnswer::none;
+  if (in.heard_playback_share > timings_.answer_playback_share &&
+      in.heard_confidence < timings_.answer_over_playback_confidence)
     return SpokenAnswer::none;
   return in.heard_answer;
 }
@@ -200,6 +212,7 @@ void GuideStateMachine::step_choosing(const StateInputs& in) {
     candidate_count_ = 1;
     cursor_ = 0;
     entered_s_ = shown_s_ = in.now_s;
+    new_screen();  // "yes" now confirms this pick
     return;
   }
   if (in.back || said == SpokenAnswer::no || in.now_s - entered_s_ >= timings_.confirm_timeout_s)
@@ -218,7 +231,8 @@ void GuideStateMachine::step_explain(const StateInputs& in) {
     return enter(GuideState::kFarewell, in.now_s);
   }
   if (in.explanation_done) return enter(GuideState::kFarewell, in.now_s);
-  if (any_button(in) || heard_count(in) > 0 || in.heard_answer == SpokenAnswer::no) {  // a new choice interrupts
+  // A new choice interrupts; a plain "no" too, unless it may be the explanation's own echo.
+  if (any_button(in) || heard_count(in) > 0 || answer_to_screen(in) == SpokenAnswer::no) {
     actions_.stop_route = true;
     destination_ = -1;
     enter(GuideState::kSelect, in.now_s);

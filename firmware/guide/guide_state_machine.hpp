@@ -44,6 +44,12 @@ struct StateTimings {
   // after it was shown: a visitor needs that to see it (a "yes" begun sooner was meant for
   // what was there before, e.g. while the guide's own voice was misheard as a new request).
   double answer_reaction_s = 0.8;
+  // An answer heard while the guide's own voice was playing for more than this share of the
+  // utterance may be the guide's words leaking through the echo canceller ("... please say
+  // yes or no" heard as "yes"): it counts only with a confidence of at least
+  // answer_over_playback_confidence.
+  double answer_playback_share = 0.25;
+  double answer_over_playback_confidence = 0.95;
 };
 
 struct StateInputs {
@@ -61,7 +67,12 @@ struct StateInputs {
   // When the heard speech began (the tick's clock; < 0: unknown). An answer begun before the
   // screen showed what it would answer (StateTimings::answer_reaction_s) is not an answer to it.
   double heard_speech_start_s = -1;
-  bool explanation_done = false;  // the planner has finished the route
+  // The screen (GuideStateMachine::screen()) that was shown when that speech began; 0: unknown.
+  // A "yes" or a number answers only the screen it was said to.
+  std::uint32_t heard_screen = 0;
+  float heard_confidence = 1.0f;      // the recognizer's, 0..1
+  float heard_playback_share = 0.0f;  // share of the utterance the guide's voice was playing
+  bool explanation_done = false;      // the planner has finished the route
 };
 
 struct StateActions {
@@ -91,6 +102,9 @@ class GuideStateMachine {
   int destination() const { return destination_; }  // the destination being explained, or -1
   bool wants_speech() const;                        // the states in which a request makes sense
   double entered_s() const { return entered_s_; }
+  // Which question is on screen: changes whenever what an answer would answer changes (new
+  // candidates, a pick to confirm, the list, an explanation). Never 0.
+  std::uint32_t screen() const { return screen_; }
 
  private:
   void enter(GuideState s, double now_s);
@@ -107,6 +121,7 @@ class GuideStateMachine {
   void propose(const StateInputs& in);
   void step_choosing(const StateInputs& in);
   void back_to_select(const StateInputs& in);
+  void new_screen();
   SpokenAnswer answer_to_screen(const StateInputs& in) const;
 
   StateTimings timings_;
@@ -125,6 +140,7 @@ class GuideStateMachine {
   int candidate_count_ = 0;
   int cursor_ = 0;
   double shown_s_ = 0;  // when the candidates on screen were shown
+  std::uint32_t screen_ = 1;
 };
 
 }  // namespace kiosk::firmware

@@ -31,6 +31,9 @@ inline void take_speech(const SpeechEvent& e, std::int64_t clock_origin_ns, Stat
   in.heard_destination = in.heard_candidate_count > 0 ? in.heard_candidates[0] : -1;
   in.heard_answer = spoken_answer(e.answer);
   in.heard_pick = e.pick;
+  in.heard_screen = e.screen;
+  in.heard_confidence = e.confidence;
+  in.heard_playback_share = e.playback_share;
   in.heard_speech_start_s = e.speech_start_ns > 0 ? double(e.speech_start_ns - clock_origin_ns) * 1e-9 : -1.0;
 }
 

@@ -30,6 +30,7 @@ SpeechEvent to_event(const RecognitionResult& r) {
     e.kind = SpeechEvent::Kind::answered;
   }
   e.confidence = r.confidence;
+  e.playback_share = r.playback_share;
   e.speech_start_ns = r.speech_start_ns;
   e.decided_ns = r.decided_ns;
   copy_text(e.text, r.text);
@@ -72,7 +73,11 @@ void SpeechWorker::publish(const SpeechEvent& e) {
   if (!events_.push(e)) dropped_.fetch_add(1, std::memory_order_relaxed);
 }
 
-void SpeechWorker::handle(const RecognitionResult& r) { publish(to_event(r)); }
+void SpeechWorker::handle(const RecognitionResult& r) {
+  SpeechEvent e = to_event(r);
+  e.screen = utterance_screen_;
+  publish(e);
+}
 
 void SpeechWorker::run() {
   bool was_speech = false;
@@ -109,6 +114,7 @@ void SpeechWorker::run() {
     recognizer_->listen_for(answer_.load(std::memory_order_relaxed) ? speech::Listening::answer
                                                                     : speech::Listening::request);
     results_.clear();
+    if (!recognizer_->in_speech()) utterance_screen_ = screen_.load(std::memory_order_relaxed);
     recognizer_->feed(std::span<const std::int16_t>(buffer_.data(), *n), first_ns, results_);
     for (const RecognitionResult& r : results_) handle(r);
     if (recognizer_->in_speech() && !was_speech) {

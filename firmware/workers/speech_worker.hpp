@@ -45,9 +45,11 @@ struct SpeechEvent {
   speech::AnswerKind answer = speech::AnswerKind::none;  // `answered`, or "no" before a new request
   std::int32_t pick = -1;                                // AnswerKind::pick: 0-based
   float confidence = 0.0f;                               // 0..1
-  std::int64_t speech_start_ns = 0;                      // stream time
-  std::int64_t decided_ns = 0;                           // stream time of the sample that ended the utterance
-  char text[96] = {};                                    // what was heard (truncated, NUL-terminated)
+  float playback_share = 0.0f;                           // of the utterance, the guide's voice playing
+  std::uint32_t screen = 0;  // the tick's screen id when the speech began (set_listening_for_answer), 0: unknown
+  std::int64_t speech_start_ns = 0;  // stream time
+  std::int64_t decided_ns = 0;       // stream time of the sample that ended the utterance
+  char text[96] = {};                // what was heard (truncated, NUL-terminated)
 };
 
 struct SpeechWorkerConfig {
@@ -74,7 +76,12 @@ class SpeechWorker {
   void set_presence(bool present) { presence_.store(present, std::memory_order_relaxed); }
   // Answers (yes / no / a number / "no, the library") while the screen asks for one, requests
   // otherwise; taken at the next utterance (speech::Recognizer::listen_for).
-  void set_listening_for_answer(bool answer) { answer_.store(answer, std::memory_order_relaxed); }
+  // `screen` (GuideStateMachine::screen()) is latched when speech begins and carried by the
+  // event, so an answer is taken only for the question it was said to.
+  void set_listening_for_answer(bool answer, std::uint32_t screen = 0) {
+    answer_.store(answer, std::memory_order_relaxed);
+    screen_.store(screen, std::memory_order_relaxed);
+  }
   std::optional<SpeechEvent> poll() { return events_.pop(); }
   // A hot swap of content: the worker adopts `next` (the new map's grammar) before its next
   // read and frees the old one on its own thread. Returns a replacement given earlier and not
@@ -100,6 +107,8 @@ class SpeechWorker {
   SpscQueue<SpeechEvent, 32> events_;
   std::atomic<bool> push_to_talk_{false}, always_listening_{false}, presence_{false}, listening_{false};
   std::atomic<bool> answer_{false};
+  std::atomic<std::uint32_t> screen_{0};
+  std::uint32_t utterance_screen_ = 0;  // worker thread: screen_ when the current speech began
   std::atomic<std::int64_t> window_until_ns_{0};
   std::atomic<bool> stop_{false};
   std::atomic<std::uint32_t> dropped_{0};

@@ -2,7 +2,7 @@
 # from the map) and rejection of out-of-grammar speech. The thread that feeds it from a
 # microphone is firmware's (firmware/workers/speech_worker); the guide's own voice is not here.
 add_library(kiosk_speech speech_text.cpp grammar_words.cpp grammar.cpp destination_speech.cpp rejection.cpp
-  answer.cpp candidates.cpp recognizer.cpp
+  answer.cpp candidates.cpp playback_activity.cpp recognizer.cpp
   sphinx_decoder.cpp)
 # Debian's sphinxbase.pc names /usr/include/sphinxbase, which does not exist (the headers are in
 # /usr/include/x86_64-linux-gnu/sphinxbase), so PkgConfig::POCKETSPHINX fails at generate time:

@@ -175,6 +175,7 @@ RecognitionResult Recognizer::end_utterance() {
   r.garbage_ms = e.garbage_ms;
   r.speech_start_ns = speech_start_ns_;
   r.decided_ns = next_sample_ns_;
+  r.playback_share = playback_.share(speech_start_ns_, next_sample_ns_);
   in_utterance_ = false;
   switch_search();
   words_->start_utterance();

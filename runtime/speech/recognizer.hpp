@@ -16,6 +16,7 @@
 #include "core/result.hpp"
 #include "speech/answer.hpp"
 #include "speech/candidates.hpp"
+#include "speech/playback_activity.hpp"
 #include "speech/grammar.hpp"
 #include "speech/rejection.hpp"
 #include "speech/sphinx_decoder.hpp"
@@ -54,7 +55,10 @@ struct RecognitionResult {
   std::string text;         // the decoder's words ("take me to the library")
   float confidence = 0.0f;  // 0..1, 0 when rejected (rejection.hpp: confidence())
   std::int32_t speech_ms = 0;
-  std::int32_t garbage_ms = 0;       // time in garbage-loop words
+  std::int32_t garbage_ms = 0;  // time in garbage-loop words
+  // Share of the utterance during which the guide's own voice was playing (note_playback;
+  // 0 when nothing was noted): an answer heard over it may be the guide's echo.
+  float playback_share = 0.0f;
   std::int64_t speech_start_ns = 0;  // stream time: when the detector heard speech start
   std::int64_t decided_ns = 0;       // stream time of the sample that closed the utterance
   std::int64_t final_decode_ns = 0;  // wall time of ending the utterance and reading the lattice
@@ -74,6 +78,11 @@ class Recognizer {
   // utterance that ended inside them is appended to `out`. Returns how many were appended.
   std::size_t feed(std::span<const std::int16_t> samples, std::int64_t first_sample_ns,
                    std::vector<RecognitionResult>& out);
+  // What the speaker played (the echo canceller's reference), on feed()'s stream clock; call
+  // it for the same samples before or after feeding the microphone's.
+  void note_playback(std::span<const std::int16_t> reference, std::int64_t first_sample_ns) {
+    playback_.note(reference, first_sample_ns);
+  }
   // Ends an utterance in progress now (listening window closed, end of a file).
   std::optional<RecognitionResult> finish();
   // Drops an utterance in progress without a result.
@@ -106,6 +115,7 @@ class Recognizer {
   std::int64_t speech_start_ns_ = 0;
   std::int64_t next_sample_ns_ = 0;
   std::int64_t cpu_ns_ = 0;
+  PlaybackActivity playback_;
 };
 
 }  // namespace kiosk::speech

@@ -9,3 +9,5 @@ kiosk_add_test(alloc_counter_test SOURCES alloc_counter_test.cpp LIBS kiosk_allo
 # The appliance as a service (firmware/service/): the event log's records, sinks, queue and the
 # Guide's events as lines (posting counted by the counting operator new), STATUS= on a change.
 kiosk_add_test(service_log_test SOURCES service_log_test.cpp $<TARGET_OBJECTS:kiosk_alloc_counter> LIBS kiosk_firmware)
+# What a spoken answer refers to (issue 24): the screen it was said to, not the guide's own echo.
+kiosk_add_test(speech_answer_gate_test SOURCES speech_answer_gate_test.cpp LIBS kiosk_firmware)
