@@ -1,15 +1,18 @@
 // Task success on a reduced set of simulated visitors (two held-out voices, one of them an
-// accent nobody tuned on, at 160 wpm, every other destination of the campus map: 22 visits,
-// 134 s on the shared 2-core machine at load 7-10 beside a benchmark): nobody may ever be
-// explained a wrong destination, and most must get theirs within two requests. The full
-// sweep (all voices, every destination, with and without the echo canceller) is
-// bench_speech's. Knobs for a look by hand: SIM_TARGETS=N (the first N of them),
+// accent nobody tuned on, at 160 wpm, every 5th destination of the campus map: 10 visits):
+// nobody may ever be explained a wrong destination, and most must get theirs within two
+// requests. speech_task_held_sweep (label slow) runs this test over the seven held-out voices
+// at every destination (SIM_HELD=1 SIM_ALL=1, 154 visits); bench_speech the full sweep with
+// and without the echo canceller. Knobs for a look by hand: SIM_STEP=N (every Nth
+// destination), SIM_TARGETS=N (the first N of them), SIM_VOICE=name (one voice only),
 // SIM_VERBOSE=1 (every visit's log), SIM_ECHO=0 (no echo path), SIM_AEC=0 (echo not
 // cancelled), SIM_RES=1 (speexdsp's residual echo suppressor on).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "map/map_view.hpp"
 #include "speech/destination_speech.hpp"
@@ -38,16 +41,20 @@ TEST(SpeechTask, SimulatedVisitorsReachTheirDestinationAndNeverAWrongOne) {
   auto canceller = audio::EchoCanceller::create(aec);
   ASSERT_TRUE(canceller.ok()) << canceller.error().message;
   std::vector<std::int32_t> targets;
-  for (std::size_t i = 0; i < destinations.size(); i += 2) targets.push_back(std::int32_t(i));
+  // every 5th destination (10 visits) unless SIM_STEP / SIM_ALL say otherwise
+  std::size_t step = std::getenv("SIM_ALL") ? 1 : 5;
+  if (const char* e = std::getenv("SIM_STEP")) step = std::size_t(std::max(1, std::atoi(e)));
+  for (std::size_t i = 0; i < destinations.size(); i += step) targets.push_back(std::int32_t(i));
   if (const char* n = std::getenv("SIM_TARGETS")) targets.resize(std::min(targets.size(), std::size_t(std::atoi(n))));
   std::vector<VisitOutcome> outcomes;
-  auto score =
-      run_visits(**recognizer, **canceller, destinations, reduced_held_visitors(), targets, sim_config(), &outcomes);
+  std::vector<Visitor> visitors = std::getenv("SIM_HELD") ? held_visitors() : reduced_held_visitors();
+  if (const char* v = std::getenv("SIM_VOICE")) std::erase_if(visitors, [&](const Visitor& x) { return x.voice != v; });
+  auto score = run_visits(**recognizer, **canceller, destinations, visitors, targets, sim_config(), &outcomes);
   ASSERT_TRUE(score.ok()) << score.error().message;
   for (const VisitOutcome& o : outcomes) {
     if (o.right() && o.turns <= 2 && !std::getenv("SIM_VERBOSE")) continue;
-    std::printf("visit to %s: explained %d after %d turns\n", destinations[std::size_t(o.target)].id.c_str(),
-                o.explained, o.turns);
+    std::printf("visit to %s: explained %d after %d turns%s\n", destinations[std::size_t(o.target)].id.c_str(),
+                o.explained, o.turns, o.wrong() ? " WRONG" : "");
     for (const std::string& line : o.log) std::printf("  %s\n", line.c_str());
   }
   std::printf(

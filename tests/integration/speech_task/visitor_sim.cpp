@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <map>
 #include <random>
@@ -82,8 +83,13 @@ std::string prompt_text(const GuideStateMachine& m, std::span<const DestinationS
   return s + "?";
 }
 
-StateInputs inputs_of(const RecognitionResult& r, double now_s) {
+// What the firmware's take_speech() gives the machine (speech_inputs.hpp), from a result and
+// the screen the tick showed when that speech began (the worker latches it).
+StateInputs inputs_of(const RecognitionResult& r, double now_s, std::uint32_t screen) {
   StateInputs in;
+  in.heard_screen = screen;
+  in.heard_confidence = r.confidence;
+  in.heard_playback_share = r.playback_share;
   in.now_s = now_s;
   in.present = true;
   for (const Candidate& c : r.candidates.view()) in.heard_candidates[in.heard_candidate_count++] = c.destination;
@@ -119,6 +125,7 @@ struct Visit {
   VisitOutcome out;
   std::vector<RecognitionResult> results;
   double first_word_s = -1;
+  std::uint32_t utterance_screen = 0;  // machine.screen() when the current speech began
 
   double now_s() const { return double(stream_ns) * 1e-9; }
 
@@ -148,9 +155,13 @@ struct Visit {
   void apply(const RecognitionResult& r, double speech_end_s) {
     score.latency_ms.push_back(std::max(0.0, double(r.decided_ns) * 1e-6 - speech_end_s * 1e3) +
                                double(r.final_decode_ns) * 1e-6);
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "at %.2f-%.2f s, screen %u (now %u), confidence %.2f, playback %.2f",
+                  double(r.speech_start_ns) * 1e-9, double(r.decided_ns) * 1e-9, utterance_screen, machine.screen(),
+                  double(r.confidence), double(r.playback_share));
     out.log.push_back("  heard '" + r.text + "' (" + std::to_string(r.candidates.count) + " candidates, answer " +
-                      std::string(answer_name(r.answer)) + ")");
-    const firmware::StateActions& a = machine.step(inputs_of(r, double(r.decided_ns) * 1e-9));
+                      std::string(answer_name(r.answer)) + ") " + detail);
+    const firmware::StateActions& a = machine.step(inputs_of(r, double(r.decided_ns) * 1e-9, utterance_screen));
     if (a.start_route_to >= 0) {
       out.explained = a.start_route_to;
       out.seconds = double(r.decided_ns) * 1e-9 - first_word_s + double(r.final_decode_ns) * 1e-9;
@@ -212,6 +223,8 @@ struct Visit {
           echo_in += double(mic_chunk[i]) * mic_chunk[i], echo_left += double(clean[i]) * clean[i];
       }
       results.clear();
+      if (!recognizer.in_speech()) utterance_screen = machine.screen();
+      recognizer.note_playback(std::span(reference).subspan(at, kChunk), stream_ns);
       recognizer.feed(clean, stream_ns, results);
       stream_ns += std::int64_t(kChunk) * kNsPerSample;
       for (const RecognitionResult& r : results) apply(r, speech_end_s);
