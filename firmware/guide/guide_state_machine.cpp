@@ -100,6 +100,8 @@ SpokenAnswer GuideStateMachine::answer_to_screen(const StateInputs& in) const {
   if (in.heard_playback_share > timings_.answer_playback_share &&
       in.heard_confidence < timings_.answer_over_playback_confidence)
     return SpokenAnswer::none;
+  const bool agrees = in.heard_answer == SpokenAnswer::yes || in.heard_answer == SpokenAnswer::pick;
+  if (agrees && in.heard_playback_share >= timings_.yes_inside_playback_share) return SpokenAnswer::none;
   return in.heard_answer;
 }
 

@@ -50,6 +50,11 @@ struct StateTimings {
   // answer_over_playback_confidence.
   double answer_playback_share = 0.25;
   double answer_over_playback_confidence = 0.95;
+  // A "yes" or a number lying (almost) wholly inside the guide's playback is its own words
+  // ("Did you mean: one, ...") however confident: a visitor answers a question once it is
+  // asked, so their answer runs past its end (the simulation's barged-in answers: 0.71-0.85;
+  // the guide's echoed "one": 1.00, confidence 1.00). A "no" costs a turn at most: not gated.
+  double yes_inside_playback_share = 0.95;
 };
 
 struct StateInputs {

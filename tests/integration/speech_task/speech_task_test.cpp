@@ -4,7 +4,7 @@
 // requests. speech_task_held_sweep (label slow) runs this test over the seven held-out voices
 // at every destination (SIM_HELD=1 SIM_ALL=1, 154 visits); bench_speech the full sweep with
 // and without the echo canceller. Knobs for a look by hand: SIM_STEP=N (every Nth
-// destination), SIM_TARGETS=N (the first N of them), SIM_VOICE=name (one voice only),
+// destination), SIM_TARGETS=N (the first N of them), SIM_ONLY=i (destination i only), SIM_VOICE=name (one voice only),
 // SIM_VERBOSE=1 (every visit's log), SIM_ECHO=0 (no echo path), SIM_AEC=0 (echo not
 // cancelled), SIM_RES=1 (speexdsp's residual echo suppressor on).
 #include <gtest/gtest.h>
@@ -45,6 +45,7 @@ TEST(SpeechTask, SimulatedVisitorsReachTheirDestinationAndNeverAWrongOne) {
   std::size_t step = std::getenv("SIM_ALL") ? 1 : 5;
   if (const char* e = std::getenv("SIM_STEP")) step = std::size_t(std::max(1, std::atoi(e)));
   for (std::size_t i = 0; i < destinations.size(); i += step) targets.push_back(std::int32_t(i));
+  if (const char* e = std::getenv("SIM_ONLY")) targets = {std::int32_t(std::atoi(e))};
   if (const char* n = std::getenv("SIM_TARGETS")) targets.resize(std::min(targets.size(), std::size_t(std::atoi(n))));
   std::vector<VisitOutcome> outcomes;
   std::vector<Visitor> visitors = std::getenv("SIM_HELD") ? held_visitors() : reduced_held_visitors();

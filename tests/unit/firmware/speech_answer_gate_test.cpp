@@ -77,6 +77,28 @@ TEST(SpeechAnswerGate, AConfidentAnswerOverThePromptStillCounts) {  // barge-in 
   EXPECT_EQ(v.last.start_route_to, 2);
 }
 
+// Seen in the simulation (en-us-nyc, the observatory): the guide's own "Did you mean: one,
+// Student Dormitory; ..." came back through the canceller as the pick "one", confidence 1.00,
+// wholly inside the playback; the visitor's "two" then answered a screen that asked no number.
+TEST(SpeechAnswerGate, TheGuidesOwnNumberPicksNothing) {
+  Visit v;
+  v.to_list();
+  v.hear({3, 1}, v.m.screen());
+  ASSERT_TRUE(v.m.choosing());
+  const std::uint32_t list = v.m.screen();
+  v.wait(1.2);
+  v.answer(SpokenAnswer::pick, list, 0.3, 1.0f, 1.0f, 0);  // the guide's "one"
+  EXPECT_TRUE(v.m.choosing()) << "the guide's echo picked a candidate";
+  v.wait(1.0);
+  v.answer(SpokenAnswer::pick, list, 0.8, 1.0f, 0.71f, 1);  // the visitor's "two", barged in
+  EXPECT_EQ(v.m.confirming(), 1);
+  v.wait(1.5);
+  v.answer(SpokenAnswer::yes, v.m.screen(), 0.5, 1.0f, 1.0f);  // "... say yes or no" echoed
+  EXPECT_EQ(v.last.start_route_to, -1);
+  v.answer(SpokenAnswer::yes, v.m.screen(), 0.5, 1.0f, 0.85f);
+  EXPECT_EQ(v.last.start_route_to, 1);
+}
+
 TEST(SpeechAnswerGate, AYesSaidToThePreviousScreenConfirmsNotTheNewOne) {
   Visit v;
   v.to_list();
