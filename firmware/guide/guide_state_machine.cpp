@@ -93,15 +93,19 @@ void GuideStateMachine::propose(const StateInputs& in) {
 // The answer heard, if it answers what is on screen now: said to this screen (when the worker
 // knows which), begun after the visitor could have seen it, and not the guide's own voice
 // leaking through the echo canceller (while it played, only a confident answer counts).
+bool GuideStateMachine::over_playback(const StateInputs& in) const {
+  return in.heard_playback_share > timings_.answer_playback_share &&
+         in.heard_confidence < timings_.answer_over_playback_confidence;
+}
+
 SpokenAnswer GuideStateMachine::answer_to_screen(const StateInputs& in) const {
   if (in.heard_screen != 0 && in.heard_screen != screen_) return SpokenAnswer::none;
   if (in.heard_speech_start_s >= 0 && in.heard_speech_start_s < shown_s_ + timings_.answer_reaction_s)
     return SpokenAnswer::none;
-  if (in.heard_playback_share > timings_.answer_playback_share &&
-      in.heard_confidence < timings_.answer_over_playback_confidence)
-    return SpokenAnswer::none;
+  // A "no" costs a turn at most: only a yes or a number is held to the guide's voice here.
   const bool agrees = in.heard_answer == SpokenAnswer::yes || in.heard_answer == SpokenAnswer::pick;
-  if (agrees && in.heard_playback_share >= timings_.yes_inside_playback_share) return SpokenAnswer::none;
+  if (agrees && (over_playback(in) || in.heard_playback_share >= timings_.yes_inside_playback_share))
+    return SpokenAnswer::none;
   return in.heard_answer;
 }
 
@@ -234,7 +238,7 @@ void GuideStateMachine::step_explain(const StateInputs& in) {
   }
   if (in.explanation_done) return enter(GuideState::kFarewell, in.now_s);
   // A new choice interrupts; a plain "no" too, unless it may be the explanation's own echo.
-  if (any_button(in) || heard_count(in) > 0 || answer_to_screen(in) == SpokenAnswer::no) {
+  if (any_button(in) || heard_count(in) > 0 || (answer_to_screen(in) == SpokenAnswer::no && !over_playback(in))) {
     actions_.stop_route = true;
     destination_ = -1;
     enter(GuideState::kSelect, in.now_s);

@@ -53,7 +53,8 @@ struct StateTimings {
   // A "yes" or a number lying (almost) wholly inside the guide's playback is its own words
   // ("Did you mean: one, ...") however confident: a visitor answers a question once it is
   // asked, so their answer runs past its end (the simulation's barged-in answers: 0.71-0.85;
-  // the guide's echoed "one": 1.00, confidence 1.00). A "no" costs a turn at most: not gated.
+  // the guide's echoed "one": 1.00, confidence 1.00). A "no" costs a turn at most: neither
+  // playback rule gates it, except the confidence rule while a route is explained.
   double yes_inside_playback_share = 0.95;
 };
 
@@ -128,6 +129,7 @@ class GuideStateMachine {
   void back_to_select(const StateInputs& in);
   void new_screen();
   SpokenAnswer answer_to_screen(const StateInputs& in) const;
+  bool over_playback(const StateInputs& in) const;  // heard over the guide's voice, not confidently
 
   StateTimings timings_;
   int destination_count_;
