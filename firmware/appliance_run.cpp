@@ -169,7 +169,7 @@ void TickRunner::hear(StateInputs& in) {
   // (the sim has no echo, a real room does: there is no echo canceller yet).
   const bool always = board_.config.listen_mode == "presence" && m.wants_speech() && m.state() != GuideState::kExplain;
   w->set_always_listening(always);
-  w->set_listening_for_answer(m.wants_answer());
+  w->set_listening_for_answer(m.wants_answer(), m.screen());
   listening_ = guide().buttons().talk_held() || (always && in.present);
   while (auto e = w->poll()) {
     const bool heard = e->kind == SpeechEvent::Kind::heard;

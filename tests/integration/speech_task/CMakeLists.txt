@@ -1,7 +1,7 @@
 # Task success of spoken requests (issue 24): simulated visitors (espeak-ng voices, accents,
 # speeds, noise, the guide's echo) ask, answer the screen and are guided, through the real
 # recognizer, echo canceller and state machine. kiosk_visitor_sim is shared with bench_speech
-# (the full sweep); the test runs a reduced set and checks floors; speech_task_held_sweep (slow) the
+# (the full sweep); the test runs a reduced set and checks floors; speech_task_held_sweep (label sweep) the
 # seven held-out voices at every destination.
 if(KIOSK_FUZZ)
   return()
@@ -14,7 +14,8 @@ if(TARGET speech_task_test)
   add_dependencies(speech_task_test default_map)
   set_tests_properties(speech_task_test PROPERTIES TIMEOUT 300)
   # The whole held-out sweep (seven voices x every destination, 154 visits; about 15 min on
-  # the shared machine): the same assertions, labelled slow.
+  # the shared machine): the same assertions, label `sweep`, which ./dev test leaves out (it alone
+  # would take half the suite's budget); run it with `ctest --test-dir build -L sweep`.
   add_test(NAME speech_task_held_sweep COMMAND speech_task_test)
-  set_tests_properties(speech_task_held_sweep PROPERTIES LABELS slow TIMEOUT 2400 ENVIRONMENT "SIM_HELD=1;SIM_ALL=1")
+  set_tests_properties(speech_task_held_sweep PROPERTIES LABELS sweep TIMEOUT 2400 ENVIRONMENT "SIM_HELD=1;SIM_ALL=1")
 endif()
