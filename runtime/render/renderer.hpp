@@ -100,7 +100,7 @@ class Renderer {
   Homography homography_;
   MannequinMesh mesh_;
   CharacterRenderer character_;
-  BodyOverBoard body_over_board_;  // built unless config_.body_over_board.plain()
+  BodyOverBoard body_over_board_;          // built unless config_.body_over_board.plain()
   std::unique_ptr<CharacterStage> stage_;  // null: the mannequin
   OverlayBatch batch_;
   std::unique_ptr<TextRenderer> text_;
