@@ -135,5 +135,20 @@ TEST_F(CharacterGl, ACharacterThatCannotFollowIsRefusedAndTheMannequinStays) {
   EXPECT_EQ(h_.renderer->character_stage(), nullptr);
 }
 
+// The light / outline body is cut from the mannequin's mesh: a compiled character is refused
+// with the reason while the board asks for it, and the mannequin stays.
+TEST(CharacterBodyOverBoard, ACharacterIsRefusedWhileTheBoardAsksForTheLightBody) {
+  RendererConfig config;
+  config.body_over_board.mode = BodyOverBoardMode::kLight;
+  Harness h;
+  const std::string err = h.open(480, 270, config);
+  if (!err.empty()) GTEST_SKIP() << "no offscreen GL: " << err;
+  const Compiled guide = compile(kiosk::test::guide_glb(guidechar::GlbFlavour::kVrm1));
+  const Status s = h.renderer->use_character(guide.view, h.skeleton, *h.skeleton.find("RightHandIndex3_end"));
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("mannequin only"), std::string::npos) << s.error().message;
+  EXPECT_EQ(h.renderer->character_stage(), nullptr);
+}
+
 }  // namespace
 }  // namespace kiosk::render::testing
