@@ -49,21 +49,6 @@ constexpr Said kAnswers[] = {{"yes", AnswerKind::yes, -1},
                              {"the third one", AnswerKind::pick, 2},
                              {"the top one", AnswerKind::pick, 0}};
 
-std::vector<std::string> split(std::string_view text) {
-  std::vector<std::string> out;
-  std::string w;
-  for (char c : text) {
-    if (c == ' ') {
-      if (!w.empty()) out.push_back(std::move(w));
-      w.clear();
-    } else {
-      w.push_back(c);
-    }
-  }
-  if (!w.empty()) out.push_back(std::move(w));
-  return out;
-}
-
 std::vector<std::string> texts(std::span<const std::string_view> list) { return {list.begin(), list.end()}; }
 
 std::string kind_rule(const AnswerGrammar& g, AnswerKind kind) {
@@ -93,7 +78,7 @@ Result<AnswerGrammar> build_answer_grammar(const Grammar& requests, const Pronun
                                            const GrammarOptions& options) {
   AnswerGrammar g;
   for (const Said& a : kAnswers) {
-    std::vector<std::string> words = split(a.text);
+    std::vector<std::string> words = split_on_spaces(a.text);
     auto missing = std::find_if(words.begin(), words.end(), [&](const std::string& w) { return !lookup(w); });
     if (missing != words.end()) {
       g.warnings.push_back("answer '" + std::string(a.text) + "' left out: '" + *missing +

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "speech/grammar_words.hpp"
+#include "speech/speech_text.hpp"
 
 namespace kiosk::speech {
 
@@ -19,21 +20,6 @@ float substitution(const std::string& a, const std::string& b) {
   if (vowel(a) && vowel(b)) return 0.5f;
   if (!vowel(a) && !vowel(b)) return 0.75f;
   return 1.0f;
-}
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::string w;
-  for (char c : text) {
-    if (c == ' ') {
-      if (!w.empty()) out.push_back(std::move(w));
-      w.clear();
-    } else {
-      w.push_back(c);
-    }
-  }
-  if (!w.empty()) out.push_back(std::move(w));
-  return out;
 }
 
 // "ph_aa" -> "AA"; anything else -> "".
@@ -63,7 +49,7 @@ float phone_similarity(std::span<const std::string> heard, std::span<const std::
 std::vector<std::string> slot_phones(const Grammar& g, std::span<const std::string> words) {
   std::set<std::string> suffix_words;
   for (std::string_view s : carrier_suffixes())
-    for (const std::string& w : split(std::string(s))) suffix_words.insert(w);
+    for (const std::string& w : split_on_spaces(s)) suffix_words.insert(w);
   std::set<std::string> destination_words;
   for (const DestinationPhrase& p : g.phrases) destination_words.insert(p.words.begin(), p.words.end());
   std::size_t end = words.size();

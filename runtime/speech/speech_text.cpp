@@ -42,4 +42,19 @@ std::string join_words(const std::vector<std::string>& words) {
   return out;
 }
 
+std::vector<std::string> split_on_spaces(std::string_view text) {
+  std::vector<std::string> out;
+  std::string w;
+  for (char c : text) {
+    if (c == ' ') {
+      if (!w.empty()) out.push_back(std::move(w));
+      w.clear();
+    } else {
+      w.push_back(c);
+    }
+  }
+  if (!w.empty()) out.push_back(std::move(w));
+  return out;
+}
+
 }  // namespace kiosk::speech

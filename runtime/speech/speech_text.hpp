@@ -12,6 +12,9 @@ namespace kiosk::speech {
 
 std::vector<std::string> speech_words(std::string_view text);
 
+// A decoder's hypothesis as it is ("ph_aa ph_b <sil>"): split on spaces only, nothing stripped.
+std::vector<std::string> split_on_spaces(std::string_view text);
+
 // Words joined by single spaces.
 std::string join_words(const std::vector<std::string>& words);
 
