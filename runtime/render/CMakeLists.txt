@@ -11,6 +11,7 @@ add_library(kiosk_render
   projection.cpp
   mannequin_mesh.cpp
   character_renderer.cpp
+  skin_palette.cpp
   body_over_board.cpp
   skinned_character_renderer.cpp
   character_stage.cpp

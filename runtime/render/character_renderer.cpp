@@ -63,27 +63,14 @@ Status CharacterRenderer::init(const MannequinMesh& mesh) {
   mouth_ = mesh.mouth;
   body_index_count_ = mouth_.joint >= 0 ? static_cast<GLsizei>(mouth_.first_index) : index_count_;
 
-  glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.create());
-  glBufferData(GL_UNIFORM_BUFFER, kMaxSkinJoints * sizeof(glm::mat4), nullptr, GL_DYNAMIC_DRAW);
-  glBindBuffer(GL_UNIFORM_BUFFER, 0);
-  rest_positions_ = mesh.rest_positions_model;
-  rest_rotations_inverse_.clear();
-  for (const auto& q : mesh.rest_rotations_model) rest_rotations_inverse_.push_back(q.conjugate());
-  skin_palette_.assign(rest_positions_.size(), glm::mat4(1.0f));
+  skin_.init(mesh.rest_positions_model, mesh.rest_rotations_model);
   return check_gl("character: mesh upload");
 }
 
 // skin(j) = T(position_world) R(rotation_world) R(bind_rotation)^-1 T(-bind_position): the
 // bind pose is the mesh's pose (the rest pose unless the mesh was built in another).
 void CharacterRenderer::upload_skin(const CharacterPose& pose) {
-  for (std::size_t j = 0; j < rest_positions_.size(); ++j) {
-    const Eigen::Matrix3f r = (pose.joint_rotations_world[j] * rest_rotations_inverse_[j]).toRotationMatrix();
-    skin_palette_[j] = rigid_matrix(r, pose.joint_positions_world[j] - r * rest_positions_[j]);
-  }
-  glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.id());
-  glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(skin_palette_.size() * sizeof(glm::mat4)),
-                  skin_palette_.data());
-  glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_.id());
+  skin_.upload(pose.joint_positions_world, pose.joint_rotations_world);
 }
 
 // The body, then the mouth with its opening applied before skinning.
@@ -108,10 +95,10 @@ void CharacterRenderer::draw_fill(const CharacterPose& pose, const glm::mat4& wa
 }
 
 Status CharacterRenderer::bind_pose(const CharacterPose& pose) {
-  if (pose.joint_positions_world.size() != rest_positions_.size() ||
-      pose.joint_rotations_world.size() != rest_positions_.size())
+  if (pose.joint_positions_world.size() != static_cast<std::size_t>(joint_count()) ||
+      pose.joint_rotations_world.size() != static_cast<std::size_t>(joint_count()))
     return make_error("character: pose has " + std::to_string(pose.joint_positions_world.size()) +
-                      " joints, the mannequin " + std::to_string(rest_positions_.size()));
+                      " joints, the mannequin " + std::to_string(joint_count()));
   upload_skin(pose);
   return {};
 }

@@ -15,6 +15,7 @@
 #include "core/result.hpp"
 #include "render/gl_util.hpp"
 #include "render/gpu_types.hpp"
+#include "render/skin_palette.hpp"
 #include "render/mannequin_mesh.hpp"
 
 namespace kiosk::render {
@@ -48,7 +49,7 @@ class CharacterRenderer {
   // of the skeleton the mesh was built from. No allocation.
   Status draw(const CharacterPose& pose, const glm::mat4& wall_to_clip, bool mirrored, const CharacterStyle& style);
 
-  int joint_count() const { return static_cast<int>(rest_positions_.size()); }
+  int joint_count() const { return skin_.joint_count(); }
 
   // For other passes over the same mesh (body_over_board, with a vertex array of its own over
   // vertex_buffer(), laid out by set_vertex_layout): checks the pose and uploads its skinning
@@ -71,15 +72,13 @@ class CharacterRenderer {
 
   Pass fill_, outline_;
   GlVertexArray vao_;
-  GlBuffer vertices_, indices_, joints_ubo_;
+  GlBuffer vertices_, indices_;
   GLsizei index_count_ = 0;
   GLsizei body_index_count_ = 0;  // everything but the mouth, which ends the index buffer
   MannequinMouth mouth_;
   GLint u_outline_rgb_ = -1;
   GLint u_rim_rgb_ = -1, u_rim_strength_ = -1, u_shadow_level_ = -1, u_light_dir_ = -1;
-  std::vector<Eigen::Vector3f> rest_positions_;
-  std::vector<Eigen::Quaternionf> rest_rotations_inverse_;
-  std::vector<glm::mat4> skin_palette_;  // the Joints block, one matrix per joint, sized once
+  SkinPalette skin_;  // the Joints block
 };
 
 }  // namespace kiosk::render

@@ -118,27 +118,19 @@ Status SkinnedCharacterRenderer::init(const character::CharacterView& c) {
   u_light_dir_ = glGetUniformLocation(p, "u_light_dir");
   if (Status s = upload_mesh(c); !s) return s;
   upload_textures(c);
-  glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.create());
-  glBufferData(GL_UNIFORM_BUFFER, kMaxSkinJoints * sizeof(glm::mat4), nullptr, GL_DYNAMIC_DRAW);
-  glBindBuffer(GL_UNIFORM_BUFFER, 0);
+  std::vector<Eigen::Vector3f> bind_positions;
+  std::vector<Eigen::Quaternionf> bind_rotations;
   for (const auto& j : c.joints()) {
-    bind_positions_.emplace_back(j.bind_position_model_m[0], j.bind_position_model_m[1], j.bind_position_model_m[2]);
-    bind_rotations_inverse_.push_back(quat(j.bind_rotation_model).conjugate());
+    bind_positions.emplace_back(j.bind_position_model_m[0], j.bind_position_model_m[1], j.bind_position_model_m[2]);
+    bind_rotations.push_back(quat(j.bind_rotation_model));
   }
-  skin_palette_.assign(bind_positions_.size(), glm::mat4(1.0f));
+  skin_.init(std::move(bind_positions), bind_rotations);
   return check_gl("skinned character: init");
 }
 
 // skin(j) = T(position_world) R(rotation_world) R(bind_rotation)^-1 T(-bind_position).
 void SkinnedCharacterRenderer::upload_skin(const SkinnedPose& pose) {
-  for (std::size_t j = 0; j < bind_positions_.size(); ++j) {
-    const Eigen::Matrix3f r = (pose.joint_rotations_world[j] * bind_rotations_inverse_[j]).toRotationMatrix();
-    skin_palette_[j] = rigid_matrix(r, pose.joint_positions_world[j] - r * bind_positions_[j]);
-  }
-  glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_.id());
-  glBufferSubData(GL_UNIFORM_BUFFER, 0, static_cast<GLsizeiptr>(skin_palette_.size() * sizeof(glm::mat4)),
-                  skin_palette_.data());
-  glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_.id());
+  skin_.upload(pose.joint_positions_world, pose.joint_rotations_world);
 }
 
 void SkinnedCharacterRenderer::draw_parts(bool textured) {
@@ -154,10 +146,10 @@ void SkinnedCharacterRenderer::draw_parts(bool textured) {
 
 Status SkinnedCharacterRenderer::draw(const SkinnedPose& pose, const glm::mat4& wall_to_clip, bool mirrored,
                                       const CharacterStyle& style) {
-  if (pose.joint_positions_world.size() != bind_positions_.size() ||
-      pose.joint_rotations_world.size() != bind_positions_.size())
+  if (pose.joint_positions_world.size() != static_cast<std::size_t>(joint_count()) ||
+      pose.joint_rotations_world.size() != static_cast<std::size_t>(joint_count()))
     return make_error("skinned character: pose has " + std::to_string(pose.joint_positions_world.size()) +
-                      " joints, the character " + std::to_string(bind_positions_.size()));
+                      " joints, the character " + std::to_string(joint_count()));
   upload_skin(pose);
   glBindVertexArray(vao_.id());
   glEnable(GL_DEPTH_TEST);

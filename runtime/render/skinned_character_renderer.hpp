@@ -37,7 +37,7 @@ class SkinnedCharacterRenderer {
   Status init(const character::CharacterView& character);
   Status draw(const SkinnedPose& pose, const glm::mat4& wall_to_clip, bool mirrored, const CharacterStyle& style);
 
-  int joint_count() const { return static_cast<int>(bind_positions_.size()); }
+  int joint_count() const { return skin_.joint_count(); }
   int triangle_count() const { return triangle_count_; }
 
  private:
@@ -57,16 +57,14 @@ class SkinnedCharacterRenderer {
 
   Pass fill_, outline_;
   GlVertexArray vao_;
-  GlBuffer vertices_, morphs_, indices_, joints_ubo_;
+  GlBuffer vertices_, morphs_, indices_;
   std::unique_ptr<GlTexture[]> textures_;  // GL objects do not move: sized once at init
   GlTexture white_;
   std::vector<Part> parts_;
   int triangle_count_ = 0;
   GLint u_texture_ = -1, u_outline_rgb_ = -1;
   GLint u_rim_rgb_ = -1, u_rim_strength_ = -1, u_shadow_level_ = -1, u_light_dir_ = -1;
-  std::vector<Eigen::Vector3f> bind_positions_;
-  std::vector<Eigen::Quaternionf> bind_rotations_inverse_;
-  std::vector<glm::mat4> skin_palette_;
+  SkinPalette skin_;  // the Joints block
 };
 
 }  // namespace kiosk::render
